@@ -1,0 +1,2 @@
+add_executable(studyrun_bench analytic_bench.cc)
+target_link_libraries(studyrun_bench PRIVATE studyrun_engine benchmark::benchmark)

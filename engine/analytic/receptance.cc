@@ -1,0 +1,52 @@
+#include "engine/analytic/receptance.h"
+
+#include <cmath>
+
+namespace studyrun::analytic {
+
+Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator) : stator_(stator) {
+  for (const auto& m : rotor.modes) {
+    const double w = m.natural_frequency;
+    terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact, w, m.damping_ratio});
+  }
+}
+
+Complex Receptance::Rotor(double w) const {
+  double re = 0, im = 0;
+  for (const auto& t : terms_) {
+    // residue / (a + j c) = residue (a - j c) / (a^2 + c^2)
+    const double a = t.w2 - w * w;
+    const double c = t.two_zeta_w * w;
+    const double scale = t.residue / (a * a + c * c);
+    re += a * scale;
+    im -= c * scale;
+  }
+  return {re, im};
+}
+
+Complex Receptance::Stator(double w) const {
+  const double a = stator_.stiffness - stator_.mass * w * w;
+  const double c = stator_.damping * w;
+  const double d = a * a + c * c;
+  return {a / d, -c / d};
+}
+
+std::vector<Receptance::Resonance> Receptance::Resonances() const {
+  std::vector<Resonance> out;
+  for (const auto& t : terms_)
+    if (t.residue > 0) out.push_back({t.w, t.zeta});
+  if (stator_.mass > 0) {
+    const double ws = std::sqrt(stator_.stiffness / stator_.mass);
+    out.push_back({ws, stator_.damping / (2.0 * std::sqrt(stator_.stiffness * stator_.mass))});
+  }
+  return out;
+}
+
+bool Receptance::IsDamped() const {
+  if (stator_.damping > 0) return true;
+  for (const auto& t : terms_)
+    if (t.zeta > 0 && t.residue > 0) return true;
+  return false;
+}
+
+}  // namespace studyrun::analytic

@@ -1,0 +1,159 @@
+#include "engine/analytic/whirl_bands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <boost/math/tools/minima.hpp>
+#include <boost/math/tools/roots.hpp>
+
+namespace studyrun::analytic {
+
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+// Samples per decade of the background geometric grid.
+constexpr int kSamplesPerDecade = 16;
+// Lowest sampled frequency relative to max_frequency (S is static-like below).
+constexpr double kLowestRelativeFrequency = 1e-5;
+// Around a resonance omega_n with damping ratio zeta the peak has half-width
+// zeta*omega_n: samples start at zeta/8 from it and grow by this ratio.
+constexpr double kResonanceStepRatio = 1.4;
+constexpr double kResonanceFirstOffset = 0.125;
+// Floor for the relative peak width of (nearly) undamped resonances.
+constexpr double kMinimumRelativeWidth = 1e-10;
+// Root and minimum refinement: relative precision in bits (~1e-14).
+constexpr int kRootBits = 46;
+constexpr std::uintmax_t kMaxIterations = 200;
+
+std::vector<double> SampleFrequencies(const Receptance& s, double max_w) {
+  const double lo = max_w * kLowestRelativeFrequency;
+  std::vector<double> w;
+  const int decades = static_cast<int>(std::ceil(-std::log10(kLowestRelativeFrequency)));
+  const int n = decades * kSamplesPerDecade;
+  for (int i = 0; i <= n; ++i) w.push_back(lo * std::pow(max_w / lo, static_cast<double>(i) / n));
+  for (const auto& r : s.Resonances()) {
+    const double width = std::max(r.damping_ratio, kMinimumRelativeWidth) * r.frequency;
+    w.push_back(r.frequency);
+    for (double d = kResonanceFirstOffset * width; d < r.frequency; d *= kResonanceStepRatio) {
+      w.push_back(r.frequency - d);
+      w.push_back(r.frequency + d);
+    }
+  }
+  std::sort(w.begin(), w.end());
+  w.erase(std::remove_if(w.begin(), w.end(), [&](double x) { return !(x >= lo && x <= max_w); }), w.end());
+  w.erase(std::unique(w.begin(), w.end()), w.end());
+  if (w.empty() || w.back() != max_w) w.push_back(max_w);
+  return w;
+}
+
+template <class F>
+double Root(F f, double a, double b, double fa, double fb) {
+  std::uintmax_t iterations = kMaxIterations;
+  auto r = boost::math::tools::toms748_solve(f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(kRootBits),
+                                             iterations);
+  return 0.5 * (r.first + r.second);
+}
+
+template <class F>
+std::pair<double, double> Minimum(F f, double a, double b) {
+  std::uintmax_t iterations = kMaxIterations;
+  return boost::math::tools::brent_find_minima(f, a, b, kRootBits / 2, iterations);
+}
+
+}  // namespace
+
+double RequiredFriction(const Receptance& s, double frequency_hz) {
+  const Complex v = s.Backward(kTwoPi * frequency_hz);
+  return -v.imag() / v.real();
+}
+
+double RollingSpeedRpm(double precession_hz, double clearance, double radius) {
+  return precession_hz * 60.0 * clearance / radius;
+}
+
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz) {
+  WhirlAnalysis out;
+  // Without damping Im S = 0, so mu* = 0 wherever Re S < 0: Eq. (12) asks 0 < mu*.
+  if (!s.IsDamped()) return out;
+  const double max_w = kTwoPi * max_frequency_hz;
+  const std::vector<double> w = SampleFrequencies(s, max_w);
+  const size_t n = w.size();
+  std::vector<double> g(n), re(n), im(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Complex v = s.Backward(w[i]);
+    re[i] = v.real();
+    im[i] = v.imag();
+    g[i] = im[i] + mu * re[i];
+  }
+  auto gf = [&](double x) {
+    const Complex v = s.Backward(x);
+    return v.imag() + mu * v.real();
+  };
+  auto ref = [&](double x) { return s.Backward(x).real(); };
+
+  // Roots of g: sign changes between samples, plus pairs hidden between samples
+  // around a local extremum of g (a narrow band, or a narrow gap in a band).
+  std::vector<double> roots;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if ((g[i] <= 0) != (g[i + 1] <= 0)) roots.push_back(Root(gf, w[i], w[i + 1], g[i], g[i + 1]));
+    if (i == 0 || i + 1 >= n) continue;
+    const bool valley = g[i] > 0 && g[i] < g[i - 1] && g[i] <= g[i + 1];
+    const bool peak = g[i] <= 0 && g[i] > g[i - 1] && g[i] >= g[i + 1];
+    if (!valley && !peak) continue;
+    const double sign = valley ? 1.0 : -1.0;
+    const auto m = Minimum([&](double x) { return sign * gf(x); }, w[i - 1], w[i + 1]);
+    const double gm = sign * m.second;  // the extreme value of g near sample i
+    if (valley ? gm < 0 : gm > 0) {     // it crosses zero: two roots around m.first
+      roots.push_back(Root(gf, w[i - 1], m.first, g[i - 1], gm));
+      roots.push_back(Root(gf, m.first, w[i + 1], gm, g[i + 1]));
+    }
+  }
+  std::sort(roots.begin(), roots.end());
+
+  // g > 0 at the low end (static compliance, Re S > 0), so roots alternate
+  // entry / exit; a band still open at max_frequency is clipped there.
+  bool inside = g.front() <= 0;
+  double entry = w.front();
+  for (double r : roots) {
+    if (!inside) {
+      entry = r;
+    } else if (r > entry) {
+      out.bands.push_back({entry / kTwoPi, r / kTwoPi, false});
+    }
+    inside = !inside;
+  }
+  if (inside) out.bands.push_back({entry / kTwoPi, max_frequency_hz, true});
+
+  // First region where Re S < 0: its upward zero crossing is the first
+  // +inf -> -inf jump of mu*, and its lowest mu* is the friction threshold.
+  size_t first = 0;
+  while (first < n && re[first] >= 0) ++first;
+  if (first < n) {
+    size_t last = first;
+    while (last + 1 < n && re[last + 1] < 0) ++last;
+    if (last + 1 < n) out.sign_change_hz = Root(ref, w[last], w[last + 1], re[last], re[last + 1]) / kTwoPi;
+    size_t best = first;
+    for (size_t i = first; i <= last; ++i)
+      if (-im[i] / re[i] < -im[best] / re[best]) best = i;
+    const double a = w[best > 0 ? best - 1 : 0];
+    const double b = w[std::min(best + 1, n - 1)];
+    const auto m = Minimum(
+        [&](double x) {
+          const Complex v = s.Backward(x);
+          return v.real() < 0 ? -v.imag() / v.real() : HUGE_VAL;
+        },
+        a, b);
+    const double sampled = -im[best] / re[best];
+    out.friction_threshold = std::min(m.second, sampled);
+    out.friction_threshold_hz = (m.second < sampled ? m.first : w[best]) / kTwoPi;
+  }
+
+  if (out.sign_change_hz) {
+    for (const auto& band : out.bands)
+      if (!band.clipped && band.high_hz <= *out.sign_change_hz) out.whip_hz = band.high_hz;
+  }
+  return out;
+}
+
+}  // namespace studyrun::analytic

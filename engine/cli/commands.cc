@@ -1,0 +1,157 @@
+#include "engine/cli/commands.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "engine/cli/table_printer.h"
+#include "engine/store/result_store.h"
+#include "engine/store/sqlite.h"
+#include "engine/study/plan.h"
+#include "engine/study/runner.h"
+#include "engine/study/study_reader.h"
+
+namespace studyrun::cli {
+
+namespace {
+
+int ReportInputError(const study::InputError& e) {
+  const auto& ds = e.diagnostics();
+  for (const auto& d : ds) std::cerr << "error: " << study::Format(d) << "\n";
+  std::cerr << fmt::format("{} error{} in the study; nothing was written.\n", ds.size(), ds.size() == 1 ? "" : "s");
+  return kExitInvalidInput;
+}
+
+std::string Duration(double seconds) {
+  if (!std::isfinite(seconds)) return "?";
+  if (seconds < 60) return fmt::format("{:.0f}s", seconds);
+  if (seconds < 3600) return fmt::format("{:.0f}m{:02.0f}s", std::floor(seconds / 60), std::fmod(seconds, 60));
+  return fmt::format("{:.0f}h{:02.0f}m", std::floor(seconds / 3600), std::fmod(seconds / 60, 60));
+}
+
+// Progress line on a terminal: done/total, cases per second, ETA.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  void Update(size_t done, size_t total) {
+    if (!enabled_) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = t > 0 ? static_cast<double>(done) / t : 0;
+    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : NAN;
+    std::cerr << fmt::format("\r  {}/{} cases  {:.0f} cases/s  ETA {}   ", done, total, rate, Duration(eta)) << std::flush;
+  }
+  void Finish() {
+    if (enabled_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string Cell(const store::Statement& s, int i) {
+  switch (s.ColumnType(i)) {
+    case 5: return "NULL";  // SQLITE_NULL
+    case 2: return fmt::format("{:.10g}", s.Double(i));  // SQLITE_FLOAT
+    default: return s.Text(i);
+  }
+}
+
+}  // namespace
+
+int Run(const RunArguments& args) {
+  try {
+    const study::Study s = study::ReadStudyFile(args.study_file);
+    const study::Plan plan(s);
+    study::RunOptions options;
+    options.database = args.database.empty() ? s.name + ".db" : args.database;
+    options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
+    Progress progress(!args.quiet && isatty(STDERR_FILENO));
+    options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
+    const study::RunSummary r = study::RunStudy(plan, options);
+    progress.Finish();
+    if (!args.quiet)
+      std::cerr << fmt::format("{}: {} cases planned, {} already done, {} run ({} failed) in {:.2f} s on {} job{} -> {}\n", s.name,
+                               r.planned, r.skipped, r.run, r.failed, r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
+                               options.database);
+    return r.failed > 0 ? kExitFailures : kExitOk;
+  } catch (const study::InputError& e) {
+    return ReportInputError(e);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailures;
+  }
+}
+
+int PlanCommand(const std::string& study_file, int rows) {
+  try {
+    const study::Study s = study::ReadStudyFile(study_file);
+    const study::Plan plan(s);
+    std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
+    if (s.analytic) std::cout << fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz);
+    if (s.transient)
+      std::cout << fmt::format(", transient at {} speed{} x {:g} s", s.transient->speeds_rpm.size(),
+                               s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s);
+    std::cout << "\n";
+    std::vector<std::string> header = {"case", "hash"};
+    for (size_t p : plan.swept()) header.push_back(model::ColumnName(model::ModelParameters()[p]));
+    std::vector<std::vector<std::string>> table;
+    for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
+      const auto values = plan.Case(i);
+      std::vector<std::string> row = {std::to_string(i + 1), plan.Hash(values).substr(0, 12)};
+      for (size_t p : plan.swept()) row.push_back(model::DisplayText(values[p]));
+      table.push_back(row);
+    }
+    PrintTable(std::cout, header, table, false);
+    if (plan.size() > static_cast<size_t>(rows)) std::cout << fmt::format("... {} more\n", plan.size() - rows);
+    return kExitOk;
+  } catch (const study::InputError& e) {
+    return ReportInputError(e);
+  }
+}
+
+int Status(const std::string& database) {
+  try {
+    if (access(database.c_str(), R_OK) != 0) {
+      std::cerr << "error: no database " << database << "\n";
+      return kExitInvalidInput;
+    }
+    const auto c = store::ReadStatus(database);
+    std::cout << fmt::format("done {}\nfailed {}\npending {}\n", c.done, c.failed, c.pending);
+    return c.failed > 0 ? kExitFailures : kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailures;
+  }
+}
+
+int Query(const std::string& database, const std::string& sql, bool csv) {
+  try {
+    if (access(database.c_str(), R_OK) != 0) {
+      std::cerr << "error: no database " << database << "\n";
+      return kExitInvalidInput;
+    }
+    store::Database db(database, store::Database::Mode::kReadOnly);
+    store::Statement s(db, sql);
+    std::vector<std::string> header;
+    for (int i = 0; i < s.ColumnCount(); ++i) header.push_back(s.ColumnName(i));
+    std::vector<std::vector<std::string>> rows;
+    while (s.Step()) {
+      std::vector<std::string> row;
+      for (int i = 0; i < s.ColumnCount(); ++i) row.push_back(Cell(s, i));
+      rows.push_back(std::move(row));
+    }
+    PrintTable(std::cout, header, rows, csv);
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInvalidInput;
+  }
+}
+
+}  // namespace studyrun::cli

@@ -1,0 +1,93 @@
+#pragma once
+// Typed rotor / stator / contact parameters (SI), built once from a validated
+// ParameterSet. Everything downstream (analytic, transient) reads these types,
+// never string keys.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/model/parameters.h"
+
+namespace studyrun::model {
+
+enum class RotorType { kJeffcott, kUniformBeam };
+enum class ContactLaw { kLinear, kHuntCrossley };
+enum class FrictionDirection { kSlip, kFixed };
+
+const char* ToString(RotorType t);
+const char* ToString(ContactLaw l);
+const char* ToString(FrictionDirection d);
+
+struct JeffcottRotor {
+  double mass = 0;       ///< m_r [kg], > 0
+  double stiffness = 0;  ///< k_r [N/m], > 0
+  double damping = 0;    ///< c_r [N s/m], >= 0
+};
+
+struct UniformBeamRotor {
+  double length = 0;            ///< L [m], > 0
+  double diameter = 0;          ///< outer diameter [m], > 0
+  double inner_diameter = 0;    ///< [m], 0 <= d_i < d
+  double density = 0;           ///< rho [kg/m^3], > 0
+  double youngs_modulus = 0;    ///< E [Pa], > 0
+  int modes = 1;                ///< n >= 1
+  std::vector<double> damping_ratio;  ///< zeta_i, one per mode, each in [0, 1)
+  double contact_location = 0;  ///< b [m], 0 < b < L
+  double imbalance_location = 0;  ///< [m], 0 < z < L
+};
+
+struct Rotor {
+  RotorType type = RotorType::kJeffcott;
+  JeffcottRotor jeffcott;
+  UniformBeamRotor beam;
+  double radius = 0;         ///< r [m] at the rub, > 0
+  double imbalance = 0;      ///< m*a [kg m], >= 0
+  double polar_inertia = 0;  ///< [kg m^2], 0 = imposed speed
+  double drive_torque = 0;   ///< [N m]
+};
+
+struct Stator {
+  double mass = 0;       ///< m_s [kg], >= 0 (0 = massless elastic stator)
+  double stiffness = 0;  ///< k_s [N/m], > 0
+  double damping = 0;    ///< c_s [N s/m], >= 0
+};
+
+struct Contact {
+  double clearance = 0;  ///< C_r [m], > 0
+  double friction = 0;   ///< mu [-], >= 0
+  ContactLaw law = ContactLaw::kLinear;
+  double stiffness = 0;  ///< k_L [N/m] or k_NL [N/m^m], > 0
+  double damping = 0;    ///< c_L [N s/m] or c_NL [N s/m^(m+1)], >= 0
+  double exponent = 1.5; ///< Hunt-Crossley m, > 0
+  FrictionDirection friction_direction = FrictionDirection::kSlip;
+  double slip_velocity = 1e-4;  ///< sgn regularisation velocity [m/s], > 0
+};
+
+struct Model {
+  Rotor rotor;
+  Stator stator;
+  Contact contact;
+};
+
+/// One violated rule of one parameter (index into ModelParameters()).
+struct ParameterIssue {
+  size_t parameter;
+  std::string message;
+};
+
+/// Kind and sign rule of one value of one parameter, independent of the
+/// others: "" when it holds, else the violated rule ("must be > 0, got -1").
+std::string CheckValue(const ParameterSpec& spec, const ParameterValue& value);
+
+/// Checks every rule (kind, sign, required, cross-parameter) of a full
+/// assignment. Empty result = valid.
+std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values);
+
+/// Builds the typed model; throws std::invalid_argument naming the key and
+/// value when ValidateParameters would report an issue.
+Model BuildModel(const ParameterSet& values);
+
+/// Default assignment: every parameter at its registry default (or unset).
+ParameterSet DefaultParameters();
+
+}  // namespace studyrun::model

@@ -1,0 +1,221 @@
+#include "engine/store/result_store.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "engine/model/parameters.h"
+#include "engine/store/schema.h"
+#include "engine/study/sha256.h"
+#include "engine/version.h"
+
+namespace studyrun::store {
+
+namespace {
+
+std::string UtcNow() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+std::string HostName() {
+  char buffer[256] = {};
+  gethostname(buffer, sizeof buffer - 1);
+  return buffer;
+}
+
+void BindValue(Statement& s, int index, const model::ParameterValue& v) {
+  if (const auto* d = std::get_if<double>(&v))
+    s.Bind(index, *d);
+  else if (const auto* w = std::get_if<std::string>(&v))
+    s.Bind(index, std::string_view(*w));
+  else if (std::holds_alternative<std::vector<double>>(v))
+    s.Bind(index, std::string_view(model::CanonicalText(v)));
+  else
+    s.BindNull(index);
+}
+
+void BindOptional(Statement& s, int index, const std::optional<double>& v) {
+  if (v)
+    s.Bind(index, *v);
+  else
+    s.BindNull(index);
+}
+
+}  // namespace
+
+ResultStore::ResultStore(const std::string& path) : db_(path, Database::Mode::kReadWriteCreate) { EnsureSchema(db_); }
+
+int64_t ResultStore::BeginRun(const study::Study& study, int jobs) {
+  Statement s(db_,
+              "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
+              " started_at, jobs, host) VALUES (?,?,?,?,?,?,?,?,?,?)");
+  s.Bind(1, std::string_view(study.name)).Bind(2, std::string_view(study.file)).Bind(3, std::string_view(study.text));
+  s.Bind(4, std::string_view(study::Sha256Hex(study.text))).Bind(5, std::string_view(EngineVersion()));
+  s.Bind(6, std::string_view(GitRevision())).Bind(7, std::string_view(kModelVersion));
+  s.Bind(8, std::string_view(UtcNow())).Bind(9, jobs).Bind(10, std::string_view(HostName()));
+  s.Run();
+  return db_.LastInsertRowId();
+}
+
+RegisteredPlan ResultStore::RegisterPlan(const study::Plan& plan, int64_t run_id) {
+  RegisteredPlan out;
+  const std::string& name = plan.study().name;
+  // Hashes already in the database for this study, with id and status.
+  std::unordered_map<std::string, std::pair<int64_t, bool>> known;
+  {
+    Statement q(db_, "SELECT hash, case_id, status FROM study_cases WHERE study = ?");
+    q.Bind(1, std::string_view(name));
+    while (q.Step()) known.emplace(q.Text(0), std::make_pair(q.Int(1), q.Text(2) == "done"));
+  }
+  const auto& specs = model::ModelParameters();
+  std::string columns = "study, hash, plan_index, status, run_id", marks = "?,?,?,'pending',?";
+  for (const auto& spec : specs) {
+    columns += ", " + model::ColumnName(spec);
+    marks += ",?";
+  }
+  Transaction txn(db_);
+  Statement insert(db_, fmt::format("INSERT INTO study_cases ({}) VALUES ({})", columns, marks));
+  for (size_t i = 0; i < plan.size(); ++i) {
+    const model::ParameterSet values = plan.Case(i);
+    const std::string hash = plan.Hash(values);
+    if (auto it = known.find(hash); it != known.end()) {
+      if (it->second.second)
+        ++out.already_done;
+      else
+        out.pending.push_back({i, it->second.first, true});
+      continue;
+    }
+    insert.Bind(1, std::string_view(name)).Bind(2, std::string_view(hash)).Bind(3, static_cast<int64_t>(i)).Bind(4, run_id);
+    for (size_t p = 0; p < specs.size(); ++p) BindValue(insert, static_cast<int>(p) + 5, values[p]);
+    insert.Run();
+    out.pending.push_back({i, db_.LastInsertRowId(), false});
+  }
+  Statement planned(db_, "UPDATE runs SET cases_planned = ? WHERE run_id = ?");
+  planned.Bind(1, static_cast<int64_t>(plan.size())).Bind(2, run_id).Run();
+  txn.Commit();
+  return out;
+}
+
+void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run_id) {
+  Transaction txn(db_);
+  Statement status(db_, "UPDATE study_cases SET status = ?, error = ?, run_id = ?, elapsed_s = ? WHERE case_id = ?");
+  Statement clear_analytic(db_, "DELETE FROM analytic_results WHERE case_id = ?");
+  Statement clear_bands(db_, "DELETE FROM whirl_bands WHERE case_id = ?");
+  Statement clear_curve(db_, "DELETE FROM friction_curve_points WHERE case_id = ?");
+  Statement clear_sync(db_, "DELETE FROM synchronous_points WHERE case_id = ?");
+  Statement clear_transient(db_, "DELETE FROM transient_runs WHERE case_id = ?");
+  Statement clear_series(db_, "DELETE FROM series_points WHERE case_id = ?");
+  Statement analytic(db_,
+                     "INSERT INTO analytic_results (case_id, max_frequency_hz, band_count, whip_hz, onset_rpm, sign_change_hz,"
+                     " friction_threshold, friction_threshold_hz) VALUES (?,?,?,?,?,?,?,?)");
+  Statement band(db_, "INSERT INTO whirl_bands (case_id, k, low_hz, high_hz, low_rpm, high_rpm, clipped) VALUES (?,?,?,?,?,?,?)");
+  Statement curve(db_,
+                  "INSERT INTO friction_curve_points (case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n)"
+                  " VALUES (?,?,?,?,?,?)");
+  Statement sync(db_,
+                 "INSERT INTO synchronous_points (case_id, speed_rpm, solution_exists, normal_force_n, phase_rad) VALUES (?,?,?,?,?)");
+  Statement transient(db_,
+                      "INSERT INTO transient_runs (case_id, speed_rpm, status, error, precession_hz, regime, slip_ratio,"
+                      " contact_fraction, mean_eccentricity, peak_normal_force_n, mean_normal_force_n, spectrum_forward_hz,"
+                      " spectrum_backward_hz, dominant_hz, end_speed_rpm, steps, rejected_steps, wall_s)"
+                      " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  Statement series(db_,
+                   "INSERT INTO series_points (case_id, speed_rpm, i, t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m,"
+                   " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+  for (const auto& r : batch) {
+    if (r.seen_before)
+      for (Statement* clear : {&clear_analytic, &clear_bands, &clear_curve, &clear_sync, &clear_transient, &clear_series})
+        clear->Bind(1, r.case_id).Run();
+    bool failed = r.failed;
+    std::string error = r.error;
+    if (r.analytic) {
+      const auto& a = *r.analytic;
+      const auto& w = a.whirl;
+      analytic.Bind(1, r.case_id).Bind(2, a.max_frequency_hz).Bind(3, static_cast<int64_t>(w.bands.size()));
+      BindOptional(analytic, 4, w.whip_hz);
+      BindOptional(analytic, 5,
+                   w.whip_hz ? std::optional(analytic::RollingSpeedRpm(*w.whip_hz, a.clearance, a.radius)) : std::nullopt);
+      BindOptional(analytic, 6, w.sign_change_hz);
+      BindOptional(analytic, 7, w.friction_threshold);
+      BindOptional(analytic, 8, w.friction_threshold_hz);
+      analytic.Run();
+      int k = 0;
+      for (const auto& b : w.bands) {
+        band.Bind(1, r.case_id).Bind(2, ++k).Bind(3, b.low_hz).Bind(4, b.high_hz);
+        band.Bind(5, analytic::RollingSpeedRpm(b.low_hz, a.clearance, a.radius));
+        band.Bind(6, analytic::RollingSpeedRpm(b.high_hz, a.clearance, a.radius)).Bind(7, b.clipped ? 1 : 0);
+        band.Run();
+      }
+      int i = 0;
+      for (const auto& p : a.curve) {
+        curve.Bind(1, r.case_id).Bind(2, ++i).Bind(3, p.frequency_hz);
+        BindOptional(curve, 4, std::isfinite(p.mu_required) ? std::optional(p.mu_required) : std::nullopt);
+        curve.Bind(5, p.re_s).Bind(6, p.im_s).Run();
+      }
+      for (const auto& p : a.synchronous) {
+        sync.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, p.exists ? 1 : 0);
+        BindOptional(sync, 4, p.exists ? std::optional(p.normal_force_n) : std::nullopt);
+        BindOptional(sync, 5, p.exists ? std::optional(p.phase_rad) : std::nullopt);
+        sync.Run();
+      }
+    }
+    for (const auto& t : r.transient) {
+      transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? "failed" : "done"));
+      if (t.failed) {
+        transient.Bind(4, std::string_view(t.error));
+        if (!failed) {
+          failed = true;
+          error = fmt::format("transient at {:g} rpm: {}", t.speed_rpm, t.error);
+        }
+      } else {
+        transient.BindNull(4);
+      }
+      transient.Bind(5, t.precession_hz).Bind(6, std::string_view(t.regime)).Bind(7, t.slip_ratio).Bind(8, t.contact_fraction);
+      transient.Bind(9, t.mean_eccentricity).Bind(10, t.peak_normal_force_n).Bind(11, t.mean_normal_force_n);
+      transient.Bind(12, t.spectrum_forward_hz).Bind(13, t.spectrum_backward_hz).Bind(14, t.dominant_hz);
+      transient.Bind(15, t.end_speed_rpm).Bind(16, static_cast<int64_t>(t.steps)).Bind(17, static_cast<int64_t>(t.rejected_steps));
+      transient.Bind(18, t.wall_s).Run();
+      int i = 0;
+      for (const auto& p : t.series) {
+        series.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);
+        series.Bind(7, p.stator_x).Bind(8, p.stator_y).Bind(9, p.normal_force).Bind(10, p.slip_velocity).Bind(11, p.speed_rpm);
+        series.Run();
+      }
+    }
+    status.Bind(1, std::string_view(failed ? "failed" : "done"));
+    if (failed)
+      status.Bind(2, std::string_view(error));
+    else
+      status.BindNull(2);
+    status.Bind(3, run_id).Bind(4, r.elapsed_s).Bind(5, r.case_id).Run();
+  }
+  txn.Commit();
+}
+
+void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed) {
+  Statement s(db_, "UPDATE runs SET finished_at = ?, cases_run = ?, cases_failed = ? WHERE run_id = ?");
+  s.Bind(1, std::string_view(UtcNow())).Bind(2, static_cast<int64_t>(cases_run)).Bind(3, static_cast<int64_t>(cases_failed));
+  s.Bind(4, run_id).Run();
+}
+
+StatusCounts ReadStatus(const std::string& path) {
+  Database db(path, Database::Mode::kReadOnly);
+  StatusCounts c;
+  Statement s(db, "SELECT status, count(*) FROM study_cases GROUP BY status");
+  while (s.Step()) {
+    const std::string st = s.Text(0);
+    (st == "done" ? c.done : st == "failed" ? c.failed : c.pending) = s.Int(1);
+  }
+  return c;
+}
+
+}  // namespace studyrun::store

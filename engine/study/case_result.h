@@ -1,0 +1,68 @@
+#pragma once
+// Everything computed for one case: what the store writes.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/analytic/whirl_bands.h"
+
+namespace studyrun::study {
+
+struct FrictionCurvePoint {
+  double frequency_hz;
+  double mu_required;  ///< NaN where Re S = 0
+  double re_s, im_s;   ///< [m/N]
+};
+
+struct SynchronousPoint {
+  double speed_rpm;
+  bool exists;
+  double normal_force_n;
+  double phase_rad;
+};
+
+struct AnalyticCaseResult {
+  double max_frequency_hz = 0;
+  double clearance = 0, radius = 0;  // for the rpm mapping
+  analytic::WhirlAnalysis whirl;
+  std::vector<FrictionCurvePoint> curve;
+  std::vector<SynchronousPoint> synchronous;
+};
+
+struct SeriesPoint {
+  double t_s, rotor_x, rotor_y, stator_x, stator_y, normal_force, slip_velocity, speed_rpm;
+};
+
+struct TransientRunResult {
+  double speed_rpm = 0;
+  bool failed = false;
+  std::string error;
+  std::string regime;  ///< contract names: no_contact, partial_rub, ..., failed
+  double precession_hz = 0, slip_ratio = 0, contact_fraction = 0, mean_eccentricity = 0;
+  double peak_normal_force_n = 0, mean_normal_force_n = 0;
+  double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;
+  double end_speed_rpm = 0;
+  long steps = 0, rejected_steps = 0;
+  double wall_s = 0;
+  std::vector<SeriesPoint> series;
+};
+
+struct CaseResult {
+  int64_t case_id = 0;
+  bool seen_before = false;  ///< stored earlier (pending or failed): replace its partial results
+  bool failed = false;
+  std::string error;
+  double elapsed_s = 0;
+  std::optional<AnalyticCaseResult> analytic;
+  std::vector<TransientRunResult> transient;
+};
+
+/// A case counts as failed when it, or any of its transient runs, failed.
+inline bool AnyFailure(const CaseResult& r) {
+  if (r.failed) return true;
+  for (const auto& t : r.transient)
+    if (t.failed) return true;
+  return false;
+}
+
+}  // namespace studyrun::study

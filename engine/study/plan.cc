@@ -1,0 +1,127 @@
+#include "engine/study/plan.h"
+
+#include <map>
+
+#include <fmt/format.h>
+
+#include "engine/model/model.h"
+#include "engine/study/sha256.h"
+#include "engine/version.h"
+
+namespace studyrun::study {
+
+namespace {
+constexpr size_t kMaxCases = 100'000'000;
+constexpr size_t kMaxReportedCaseIssues = 20;
+
+std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
+
+int SectionOf(std::string_view path) {
+  if (path.rfind("rotor.", 0) == 0) return 1;
+  if (path.rfind("stator.", 0) == 0) return 2;
+  return 3;
+}
+}  // namespace
+
+std::string AnalysesCanonicalText(const Study& s) {
+  std::string out;
+  if (s.analytic) {
+    const auto& a = *s.analytic;
+    out += fmt::format("analytic.max_frequency_hz={:.17g}\nanalytic.curve_points={}\nanalytic.speeds_rpm={}\n",
+                       a.max_frequency_hz, a.curve_points, Numbers(a.synchronous_speeds_rpm));
+  }
+  if (s.transient) {
+    const auto& t = *s.transient;
+    out += fmt::format(
+        "transient.speeds_rpm={}\ntransient.duration_s={:.17g}\ntransient.settle_fraction={:.17g}\n"
+        "transient.initial.eccentricity={:.17g}\ntransient.initial.precession_hz={:.17g}\n"
+        "transient.relative_tolerance={:.17g}\ntransient.absolute_tolerance={:.17g}\ntransient.store_series={}\n",
+        Numbers(t.speeds_rpm), t.duration_s, t.settle_fraction, t.initial_eccentricity, t.initial_precession_hz,
+        t.relative_tolerance, t.absolute_tolerance, t.store_series);
+    if (t.speed_profile)
+      out += fmt::format("transient.speed_profile={:.17g},{:.17g}\n", t.speed_profile->from_rpm, t.speed_profile->to_rpm);
+  }
+  return out;
+}
+
+Plan::Plan(const Study& study) : study_(study), analyses_text_(AnalysesCanonicalText(study)) {
+  for (const auto& axis : study.grid) {
+    grid_size_ *= axis.values.size();
+    swept_.push_back(axis.parameter);
+    if (grid_size_ > kMaxCases)
+      throw InputError({{study.file, axis.mark, "sweep.grid", fmt::format("the grid has more than {} cases", kMaxCases)}});
+  }
+  size_ = grid_size_ * (study.zip.empty() ? 1 : study.zip.front().values.size());
+  for (const auto& axis : study.zip) swept_.push_back(axis.parameter);
+  Validate();
+}
+
+model::ParameterSet Plan::RawCase(size_t i) const {
+  model::ParameterSet v = study_.base;
+  size_t grid_index = i % grid_size_;
+  if (!study_.zip.empty()) {
+    const size_t z = i / grid_size_;
+    for (const auto& axis : study_.zip) v[axis.parameter] = axis.values[z];
+  }
+  for (size_t a = study_.grid.size(); a-- > 0;) {
+    const auto& axis = study_.grid[a];
+    v[axis.parameter] = axis.values[grid_index % axis.values.size()];
+    grid_index /= axis.values.size();
+  }
+  return v;
+}
+
+model::ParameterSet Plan::Case(size_t i) const {
+  model::ParameterSet v = RawCase(i);
+  // Keys of the other rotor type carry only their defaults here (validation
+  // refused any other value): unset them so they hash and store as NULL.
+  const bool jeffcott = std::get<std::string>(v[model::ParameterIndex("rotor.type")]) == "jeffcott";
+  const auto& specs = model::ModelParameters();
+  for (size_t p = 0; p < specs.size(); ++p) {
+    if (specs[p].applies == model::Applies::kAll) continue;
+    if ((specs[p].applies == model::Applies::kJeffcott) != jeffcott) v[p] = std::monostate{};
+  }
+  return v;
+}
+
+std::string Plan::Hash(const model::ParameterSet& values) const {
+  std::string text = std::string(kModelVersion) + "\n";
+  const auto& specs = model::ModelParameters();
+  for (size_t p = 0; p < specs.size(); ++p) text += fmt::format("{}={}\n", specs[p].path, model::CanonicalText(values[p]));
+  return Sha256Hex(text + analyses_text_);
+}
+
+void Plan::Validate() const {
+  // Where a parameter's value in a case came from: its sweep axis, its base
+  // key, or (missing) its model section.
+  std::map<size_t, SourceMark> axis_marks;
+  for (const auto& axis : study_.grid) axis_marks[axis.parameter] = axis.mark;
+  for (const auto& axis : study_.zip) axis_marks[axis.parameter] = axis.mark;
+  auto mark_of = [&](size_t p) {
+    if (auto it = axis_marks.find(p); it != axis_marks.end()) return it->second;
+    if (study_.base_marks[p]) return *study_.base_marks[p];
+    return study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))].line > 0
+               ? study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))]
+               : study_.section_marks[0];
+  };
+  std::vector<Diagnostic> diagnostics;
+  std::map<std::string, bool> seen;
+  for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
+    const model::ParameterSet values = RawCase(i);
+    for (const auto& issue : model::ValidateParameters(values)) {
+      const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
+      if (!seen.emplace(key + issue.message, true).second) continue;
+      std::string context;
+      if (size_ > 1) {
+        context = fmt::format(" (case {}:", i + 1);
+        for (size_t p : swept_)
+          context += fmt::format(" {}={}", model::ModelParameters()[p].path, model::DisplayText(values[p]));
+        context += ")";
+      }
+      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + context});
+    }
+  }
+  if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+}
+
+}  // namespace studyrun::study

@@ -1,0 +1,44 @@
+#pragma once
+// The plan of a study: its ordered list of cases. Case i is computed on demand
+// (mixed radix over the sweep axes), so a plan of millions of cases costs no
+// memory. Order: the zip axes vary slowest, then the grid axes in file order
+// with the last one fastest. Each case has a content hash over every model
+// parameter, every analysis setting and the model version, so re-planning the
+// same file gives the same cases, and a changed file only adds new ones.
+#include <string>
+#include <vector>
+
+#include "engine/study/study.h"
+
+namespace studyrun::study {
+
+class Plan {
+ public:
+  /// Validates every case (per-case rules such as a swept contact location
+  /// beyond a swept length); throws InputError with file:line:col of the keys.
+  explicit Plan(const Study& study);
+
+  size_t size() const { return size_; }
+  /// Full, normalised parameter set of case i (keys of the other rotor type unset).
+  model::ParameterSet Case(size_t i) const;
+  /// Content hash of a case's parameter set (64 hex digits).
+  std::string Hash(const model::ParameterSet& values) const;
+  /// Parameters that vary across the plan, in axis order.
+  const std::vector<size_t>& swept() const { return swept_; }
+  const Study& study() const { return study_; }
+
+ private:
+  model::ParameterSet RawCase(size_t i) const;
+  void Validate() const;
+
+  const Study& study_;
+  size_t size_ = 1;
+  size_t grid_size_ = 1;
+  std::vector<size_t> swept_;
+  std::string analyses_text_;  // canonical text of the analysis settings (part of every hash)
+};
+
+/// Canonical text of the analysis settings (what besides the model changes results).
+std::string AnalysesCanonicalText(const Study& study);
+
+}  // namespace studyrun::study

@@ -1,0 +1,435 @@
+#include "engine/study/study_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "engine/model/model.h"
+#include "engine/study/value_forms.h"
+
+namespace studyrun::study {
+
+namespace {
+
+using model::ModelParameters;
+using model::ParameterKind;
+using model::ParameterSpec;
+using model::ParameterValue;
+
+SourceMark MarkOf(const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+std::string Join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+
+const char* TypeName(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "a scalar";
+  }
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  void Error(const SourceMark& mark, const std::string& key, const std::string& message) {
+    diagnostics_.push_back({file_, mark, key, message});
+  }
+  void Error(const YAML::Node& node, const std::string& key, const std::string& message) {
+    Error(MarkOf(node), key, message);
+  }
+  std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+
+  /// Visits the entries of a map, refusing unknown and duplicate keys.
+  /// `allowed` lists the valid keys (for the suggestion).
+  void ForEachEntry(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed,
+                    const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& visit) {
+    if (map.IsNull()) return;
+    if (!map.IsMap()) {
+      Error(map, path, fmt::format("must be a map of keys, got {}", TypeName(map)));
+      return;
+    }
+    std::set<std::string> seen;
+    for (const auto& entry : map) {
+      const std::string key = entry.first.Scalar();
+      const std::string full = Join(path, key);
+      if (!seen.insert(key).second) {
+        Error(entry.first, full, "duplicate key");
+        continue;
+      }
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        const std::string near = NearestWord(key, allowed);
+        Error(entry.first, full,
+              near.empty() ? fmt::format("unknown key (valid keys here: {})", fmt::join(allowed, ", "))
+                           : fmt::format("unknown key (did you mean '{}'?)", near));
+        continue;
+      }
+      visit(key, entry.first, entry.second);
+    }
+  }
+
+  std::optional<double> Number(const YAML::Node& node, const std::string& key) {
+    if (!node.IsScalar()) {
+      Error(node, key, fmt::format("must be a number, got {}", TypeName(node)));
+      return std::nullopt;
+    }
+    double x = 0;
+    if (!YAML::convert<double>::decode(node, x)) {
+      Error(node, key, fmt::format("must be a number, got '{}'", node.Scalar()));
+      return std::nullopt;
+    }
+    if (!std::isfinite(x)) {
+      Error(node, key, fmt::format("must be a finite number, got {}", node.Scalar()));
+      return std::nullopt;
+    }
+    return x;
+  }
+
+  template <class Check>
+  void NumberInto(const YAML::Node& node, const std::string& key, double& out, Check check, const char* rule) {
+    if (auto x = Number(node, key)) {
+      if (!check(*x))
+        Error(node, key, fmt::format("must be {}, got {:g}", rule, *x));
+      else
+        out = *x;
+    }
+  }
+
+  /// A list of numbers in any value form: [a, b], {linspace|logspace|range: [..]}.
+  std::optional<std::vector<double>> NumberList(const YAML::Node& node, const std::string& key) {
+    if (node.IsSequence()) {
+      if (node.size() == 0) {
+        Error(node, key, "must not be an empty list");
+        return std::nullopt;
+      }
+      std::vector<double> out;
+      bool ok = true;
+      for (const auto& item : node) {
+        auto x = Number(item, key);
+        ok = ok && x.has_value();
+        if (x) out.push_back(*x);
+      }
+      return ok ? std::optional(out) : std::nullopt;
+    }
+    if (node.IsMap()) {
+      if (node.size() != 1) {
+        Error(node, key, "a list form is a map of exactly one of linspace, logspace, range");
+        return std::nullopt;
+      }
+      const auto entry = *node.begin();
+      const std::string form = entry.first.Scalar();
+      static const std::vector<std::string> forms = {"linspace", "logspace", "range"};
+      if (std::find(forms.begin(), forms.end(), form) == forms.end()) {
+        const std::string near = NearestWord(form, forms);
+        Error(entry.first, Join(key, form),
+              fmt::format("unknown list form{} (valid: linspace, logspace, range)",
+                          near.empty() ? "" : fmt::format(" (did you mean '{}'?)", near)));
+        return std::nullopt;
+      }
+      const YAML::Node args = entry.second;
+      if (!args.IsSequence() || args.size() != 3) {
+        Error(args, Join(key, form),
+              fmt::format("takes a list of three numbers [start, stop, {}]", form == "range" ? "step" : "count"));
+        return std::nullopt;
+      }
+      auto a = Number(args[0], Join(key, form)), b = Number(args[1], Join(key, form)),
+           c = Number(args[2], Join(key, form));
+      if (!a || !b || !c) return std::nullopt;
+      try {
+        if (form == "linspace") return Linspace(*a, *b, *c);
+        if (form == "logspace") return Logspace(*a, *b, *c);
+        return Range(*a, *b, *c);
+      } catch (const std::invalid_argument& e) {
+        Error(args, Join(key, form), e.what());
+        return std::nullopt;
+      }
+    }
+    Error(node, key, fmt::format("must be a list ([a, b, ...] or a linspace/logspace/range form), got {}", TypeName(node)));
+    return std::nullopt;
+  }
+
+  /// One model-parameter value (not a sweep): checked for kind and rule.
+  std::optional<ParameterValue> ParameterScalar(const ParameterSpec& spec, const YAML::Node& node, const std::string& key) {
+    std::optional<ParameterValue> value;
+    switch (spec.kind) {
+      case ParameterKind::kWord:
+        if (!node.IsScalar())
+          Error(node, key, fmt::format("must be a word, got {}", TypeName(node)));
+        else
+          value = node.Scalar();
+        break;
+      case ParameterKind::kReal:
+      case ParameterKind::kInteger:
+        if (node.IsSequence() || node.IsMap()) {
+          Error(node, key, fmt::format("must be a single number, got {} (to vary it, make it an axis under sweep.grid or sweep.zip)",
+                                       TypeName(node)));
+          break;
+        }
+        if (auto x = Number(node, key)) value = *x;
+        break;
+      case ParameterKind::kRealOrList:
+        if (node.IsSequence()) {
+          std::vector<double> xs;
+          bool ok = true;
+          for (const auto& item : node) {
+            auto x = Number(item, key);
+            ok = ok && x.has_value();
+            if (x) xs.push_back(*x);
+          }
+          if (ok) value = xs;
+        } else if (auto x = Number(node, key)) {
+          value = *x;
+        }
+        break;
+    }
+    if (value) {
+      if (auto rule = model::CheckValue(spec, *value); !rule.empty()) {
+        Error(node, key, rule);
+        return std::nullopt;
+      }
+    }
+    return value;
+  }
+
+ private:
+  std::string file_;
+  std::vector<Diagnostic> diagnostics_;
+};
+
+std::vector<std::string> SectionKeys(const std::string& section) {
+  std::vector<std::string> keys;
+  for (const auto& spec : ModelParameters()) {
+    const std::string path(spec.path);
+    if (path.rfind(section + ".", 0) == 0) keys.push_back(path.substr(section.size() + 1));
+  }
+  return keys;
+}
+
+void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
+  s.section_marks[0] = MarkOf(node);
+  const std::vector<std::string> sections = {"rotor", "stator", "contact"};
+  r.ForEachEntry(node, "model", sections, [&](const std::string& section, const YAML::Node& key_node, const YAML::Node& value) {
+    const size_t which = static_cast<size_t>(std::find(sections.begin(), sections.end(), section) - sections.begin());
+    s.section_marks[which + 1] = MarkOf(key_node);
+    r.ForEachEntry(value, "model." + section, SectionKeys(section),
+                   [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+                     const size_t index = model::ParameterIndex(section + "." + key);
+                     if (auto x = r.ParameterScalar(ModelParameters()[index], v, "model." + section + "." + key)) {
+                       s.base[index] = *x;
+                       s.base_marks[index] = MarkOf(k);
+                     }
+                   });
+  });
+}
+
+void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
+  r.ForEachEntry(node, "analyses.analytic", {"max_frequency_hz", "curve_points", "speeds_rpm"},
+                 [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                   const std::string full = "analyses.analytic." + key;
+                   if (key == "max_frequency_hz") r.NumberInto(v, full, a.max_frequency_hz, [](double x) { return x > 0; }, "> 0");
+                   if (key == "curve_points") {
+                     double n = 0;
+                     r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e6 && x == std::floor(x); },
+                                  "a whole number in [0, 1e6]");
+                     a.curve_points = static_cast<int>(n);
+                   }
+                   if (key == "speeds_rpm") {
+                     if (auto xs = r.NumberList(v, full)) {
+                       for (double x : *xs)
+                         if (!(x > 0)) r.Error(v, full, fmt::format("speeds must be > 0, got {:g}", x));
+                       a.synchronous_speeds_rpm = *xs;
+                     }
+                   }
+                 });
+}
+
+void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& has_speeds) {
+  const std::vector<std::string> keys = {"speeds_rpm",         "duration_s",         "settle_fraction", "initial",
+                                         "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile"};
+  r.ForEachEntry(node, "analyses.transient", keys, [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+    const std::string full = "analyses.transient." + key;
+    auto positive = [](double x) { return x > 0; };
+    if (key == "speeds_rpm") {
+      if (auto xs = r.NumberList(v, full)) {
+        for (double x : *xs)
+          if (!(x > 0)) r.Error(v, full, fmt::format("speeds must be > 0, got {:g}", x));
+        t.speeds_rpm = *xs;
+        has_speeds = true;
+      }
+    }
+    if (key == "duration_s") r.NumberInto(v, full, t.duration_s, positive, "> 0");
+    if (key == "settle_fraction")
+      r.NumberInto(v, full, t.settle_fraction, [](double x) { return x >= 0 && x < 1; }, "in [0, 1)");
+    if (key == "relative_tolerance")
+      r.NumberInto(v, full, t.relative_tolerance, [](double x) { return x >= 1e-14 && x <= 1e-2; }, "in [1e-14, 1e-2]");
+    if (key == "absolute_tolerance") r.NumberInto(v, full, t.absolute_tolerance, positive, "> 0");
+    if (key == "store_series") {
+      double n = 0;
+      r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e7 && x == std::floor(x); }, "a whole number in [0, 1e7]");
+      t.store_series = static_cast<int>(n);
+    }
+    if (key == "initial") {
+      r.ForEachEntry(v, full, {"eccentricity", "precession_hz"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+        if (k == "eccentricity") r.NumberInto(x, full + ".eccentricity", t.initial_eccentricity, positive, "> 0");
+        if (k == "precession_hz") r.NumberInto(x, full + ".precession_hz", t.initial_precession_hz, [](double) { return true; }, "");
+      });
+    }
+    if (key == "speed_profile") {
+      SpeedProfile p;
+      int seen = 0;
+      r.ForEachEntry(v, full, {"from_rpm", "to_rpm"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+        r.NumberInto(x, full + "." + k, k == "from_rpm" ? p.from_rpm : p.to_rpm, positive, "> 0");
+        ++seen;
+      });
+      if (seen != 2) r.Error(v, full, "needs both from_rpm and to_rpm");
+      t.speed_profile = p;
+    }
+  });
+}
+
+// One sweep axis: a list form of values of the parameter's kind.
+void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, std::vector<SweepAxis>& axes) {
+  std::vector<std::string> paths;
+  for (const auto& spec : ModelParameters()) paths.push_back("model." + std::string(spec.path));
+  if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
+    const std::string near = NearestWord(key, paths);
+    r.Error(key_node, key,
+            fmt::format("not a model parameter{}", near.empty() ? " (an axis is a key path such as model.rotor.modes)"
+                                                                 : fmt::format(" (did you mean '{}'?)", near)));
+    return;
+  }
+  const size_t index = *model::FindParameter(key.substr(6));
+  const ParameterSpec& spec = ModelParameters()[index];
+  SweepAxis axis{index, {}, MarkOf(key_node)};
+  const bool numeric = spec.kind != ParameterKind::kWord;
+  bool ok = true;
+  if (node.IsSequence() && (spec.kind == ParameterKind::kWord || spec.kind == ParameterKind::kRealOrList)) {
+    if (node.size() == 0) {
+      r.Error(node, key, "must not be an empty list");
+      return;
+    }
+    for (const auto& item : node) {
+      auto v = r.ParameterScalar(spec, item, key);
+      ok = ok && v.has_value();
+      if (v) axis.values.push_back(*v);
+    }
+  } else if (numeric) {
+    auto xs = r.NumberList(node, key);
+    if (!xs) return;
+    for (double x : *xs) {
+      if (auto rule = model::CheckValue(spec, x); !rule.empty()) {
+        r.Error(node, key, "sweep value " + rule);
+        ok = false;
+      }
+      axis.values.push_back(x);
+    }
+  } else {
+    r.Error(node, key, fmt::format("must be a list of words, got {}", TypeName(node)));
+    return;
+  }
+  if (ok) axes.push_back(std::move(axis));
+}
+
+void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
+  std::set<size_t> swept;
+  r.ForEachEntry(node, "sweep", {"grid", "zip"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
+    std::vector<SweepAxis>& target = form == "grid" ? s.grid : s.zip;
+    if (!axes.IsMap()) {
+      r.Error(axes, "sweep." + form, fmt::format("must be a map of parameter paths to value lists, got {}", TypeName(axes)));
+      return;
+    }
+    for (const auto& entry : axes) {
+      const std::string key = entry.first.Scalar();
+      const size_t before = target.size();
+      ReadAxis(r, key, entry.first, entry.second, target);
+      if (target.size() > before && !swept.insert(target.back().parameter).second) {
+        r.Error(entry.first, key, "is swept twice (each parameter may be one axis only)");
+        target.pop_back();
+      }
+    }
+  });
+  for (size_t i = 1; i < s.zip.size(); ++i) {
+    if (s.zip[i].values.size() != s.zip[0].values.size()) {
+      r.Error(s.zip[i].mark, "sweep.zip",
+              fmt::format("zip axes must have equal lengths: {} has {} values, {} has {}",
+                          "model." + std::string(ModelParameters()[s.zip[0].parameter].path), s.zip[0].values.size(),
+                          "model." + std::string(ModelParameters()[s.zip[i].parameter].path), s.zip[i].values.size()));
+    }
+  }
+}
+
+}  // namespace
+
+Study ParseStudy(const std::string& text, const std::string& file) {
+  Reader r(file);
+  Study s;
+  s.file = file;
+  s.text = text;
+  s.base = model::DefaultParameters();
+  s.base_marks.assign(s.base.size(), std::nullopt);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError({{file, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg}});
+  }
+  if (!root.IsMap()) throw InputError({{file, MarkOf(root), "", "a study file is a map with keys study, model, analyses, sweep"}});
+
+  bool has_model = false, has_analyses = false, has_speeds = false;
+  YAML::Node transient_node;
+  r.ForEachEntry(root, "", {"study", "description", "model", "analyses", "sweep"},
+                 [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+                   if (key == "study") {
+                     s.name = v.IsScalar() ? v.Scalar() : "";
+                     if (!std::regex_match(s.name, std::regex("[a-z0-9_-]+")))
+                       r.Error(v, "study", "must be a name of lower-case letters, digits, '_' and '-'");
+                   } else if (key == "description") {
+                     if (v.IsScalar()) s.description = v.Scalar();
+                     else r.Error(v, "description", "must be text");
+                   } else if (key == "model") {
+                     has_model = true;
+                     ReadModel(r, v, s);
+                   } else if (key == "analyses") {
+                     has_analyses = true;
+                     r.ForEachEntry(v, "analyses", {"analytic", "transient"},
+                                    [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
+                                      if (a == "analytic") ReadAnalytic(r, body, s.analytic.emplace());
+                                      if (a == "transient") {
+                                        transient_node = body;
+                                        ReadTransient(r, body, s.transient.emplace(), has_speeds);
+                                      }
+                                    });
+                   } else if (key == "sweep") {
+                     ReadSweep(r, v, s);
+                   }
+                 });
+  if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
+  if (!has_model) r.Error(MarkOf(root), "model", "is required");
+  if (!has_analyses || (!s.analytic && !s.transient))
+    r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient");
+  if (s.transient && !has_speeds && !s.transient->speed_profile)
+    r.Error(MarkOf(transient_node), "analyses.transient.speeds_rpm", "is required (the running speeds to simulate)");
+  if (!r.diagnostics().empty()) throw InputError(std::move(r.diagnostics()));
+  return s;
+}
+
+Study ReadStudyFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({{path, {}, "", "cannot open the study file"}});
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseStudy(buffer.str(), path);
+}
+
+}  // namespace studyrun::study
