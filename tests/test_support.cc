@@ -1,0 +1,83 @@
+#include "tests/test_support.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace studyrun::testing {
+
+model::Model SimpleShaft(int modes, double b, double zeta) {
+  model::Model m;
+  m.rotor.type = model::RotorType::kUniformBeam;
+  m.rotor.beam = {12.04, 0.1778, 0, 7833, 2.068e11, modes, std::vector<double>(static_cast<size_t>(modes), zeta), b, b};
+  m.rotor.radius = 0.0889;
+  m.stator = {139, 3.361e6, 216};
+  m.contact.clearance = 0.04445;
+  m.contact.friction = 0.25;
+  return m;
+}
+
+model::Model SimpleJeffcott() {
+  model::Model m;
+  m.rotor.type = model::RotorType::kJeffcott;
+  m.rotor.jeffcott = {1171, 2.832e5, 182};
+  m.rotor.radius = 0.0889;
+  m.stator = {139, 3.361e6, 216};
+  m.contact.clearance = 0.04445;
+  m.contact.friction = 0.25;
+  return m;
+}
+
+std::string TempDir(const std::string& tag) {
+  static std::mt19937_64 rng(std::random_device{}());
+  auto dir = std::filesystem::temp_directory_path() / ("studyrun-" + tag + "-" + std::to_string(rng() % 1000000000));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+CommandResult RunStudyrun(const std::string& args, const std::string& cwd) {
+  const std::string command = "cd '" + cwd + "' && '" STUDYRUN_BINARY "' " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer{};
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string SimpleShaftModelYaml() {
+  return R"(model:
+  rotor:
+    type: uniform_beam
+    length: 12.04
+    diameter: 0.1778
+    density: 7833
+    youngs_modulus: 2.068e11
+    modes: 7
+    damping_ratio: 0.005
+    contact_location: 6.02
+    radius: 0.0889
+  stator:
+    mass: 139
+    stiffness: 3.361e6
+    damping: 216
+  contact:
+    clearance: 0.04445
+    friction: 0.25
+)";
+}
+
+}  // namespace studyrun::testing

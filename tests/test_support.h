@@ -1,0 +1,32 @@
+#pragma once
+// Shared fixtures: the paper's simple shaft, a Jeffcott rotor, temporary
+// folders and running the studyrun binary.
+#include <string>
+
+#include "engine/model/model.h"
+
+namespace studyrun::testing {
+
+/// The paper's "Simple Shaft Model Analysis" rotor (pinned-pinned steel shaft,
+/// L = 12.04 m, d = 0.1778 m) with its stator and mu = 0.25.
+model::Model SimpleShaft(int modes, double contact_location, double damping_ratio = 0.005);
+
+/// Black's Jeffcott rotor and point-mass stator with the simple shaft's values.
+model::Model SimpleJeffcott();
+
+/// A fresh empty folder under the system temp dir.
+std::string TempDir(const std::string& tag);
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  ///< stdout + stderr
+};
+/// Runs build/bin/studyrun with the arguments (shell-quoted) in folder `cwd`.
+CommandResult RunStudyrun(const std::string& args, const std::string& cwd);
+
+void WriteFile(const std::string& path, const std::string& text);
+
+/// The simple-shaft model section of a study file (YAML text, 2-space indent).
+std::string SimpleShaftModelYaml();
+
+}  // namespace studyrun::testing
