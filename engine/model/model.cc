@@ -43,7 +43,7 @@ std::string CheckValue(const ParameterSpec& spec, const ParameterValue& v) {
       for (auto w : spec.words)
         if (w == *s) return {};
       std::string options;
-      for (auto w : spec.words) options += (options.empty() ? "" : " | ") + std::string(w);
+      for (auto w : spec.words) options += (options.empty() ? "" : ", ") + std::string(w);
       return fmt::format("unknown value '{}' (allowed: {})", *s, options);
     }
     case ParameterKind::kReal:
