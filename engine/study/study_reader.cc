@@ -234,7 +234,7 @@ void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
 }
 
 void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
-  r.ForEachEntry(node, "analyses.analytic", {"max_frequency_hz", "curve_points", "speeds_rpm"},
+  r.ForEachEntry(node, "analyses.analytic", AnalyticKeys(),
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                    const std::string full = "analyses.analytic." + key;
                    if (key == "max_frequency_hz") r.NumberInto(v, full, a.max_frequency_hz, [](double x) { return x > 0; }, "> 0");
@@ -255,9 +255,7 @@ void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
 }
 
 void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& has_speeds) {
-  const std::vector<std::string> keys = {"speeds_rpm",         "duration_s",         "settle_fraction", "initial",
-                                         "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile"};
-  r.ForEachEntry(node, "analyses.transient", keys, [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+  r.ForEachEntry(node, "analyses.transient", TransientKeys(), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
     const std::string full = "analyses.transient." + key;
     auto positive = [](double x) { return x > 0; };
     if (key == "speeds_rpm") {
@@ -280,7 +278,7 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
       t.store_series = static_cast<int>(n);
     }
     if (key == "initial") {
-      r.ForEachEntry(v, full, {"eccentricity", "precession_hz"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+      r.ForEachEntry(v, full, TransientInitialKeys(), [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
         if (k == "eccentricity") r.NumberInto(x, full + ".eccentricity", t.initial_eccentricity, positive, "> 0");
         if (k == "precession_hz") r.NumberInto(x, full + ".precession_hz", t.initial_precession_hz, [](double) { return true; }, "");
       });
@@ -371,6 +369,24 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
 
 }  // namespace
 
+const std::vector<std::string>& TopLevelKeys() {
+  static const std::vector<std::string> keys = {"study", "description", "model", "analyses", "sweep"};
+  return keys;
+}
+const std::vector<std::string>& AnalyticKeys() {
+  static const std::vector<std::string> keys = {"max_frequency_hz", "curve_points", "speeds_rpm"};
+  return keys;
+}
+const std::vector<std::string>& TransientKeys() {
+  static const std::vector<std::string> keys = {"speeds_rpm",         "duration_s",         "settle_fraction", "initial",
+                                                "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile"};
+  return keys;
+}
+const std::vector<std::string>& TransientInitialKeys() {
+  static const std::vector<std::string> keys = {"eccentricity", "precession_hz"};
+  return keys;
+}
+
 Study ParseStudy(const std::string& text, const std::string& file) {
   Reader r(file);
   Study s;
@@ -388,7 +404,7 @@ Study ParseStudy(const std::string& text, const std::string& file) {
 
   bool has_model = false, has_analyses = false, has_speeds = false;
   YAML::Node transient_node;
-  r.ForEachEntry(root, "", {"study", "description", "model", "analyses", "sweep"},
+  r.ForEachEntry(root, "", TopLevelKeys(),
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                    if (key == "study") {
                      s.name = v.IsScalar() ? v.Scalar() : "";

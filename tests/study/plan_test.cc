@@ -1,0 +1,109 @@
+#include "engine/study/plan.h"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/study/sha256.h"
+#include "engine/study/study_reader.h"
+#include "tests/test_support.h"
+
+namespace studyrun::study {
+namespace {
+
+using model::ParameterIndex;
+
+std::string StudyText(const std::string& sweep, const std::string& analyses = "analyses:\n  analytic:\n    max_frequency_hz: 50\n") {
+  return "study: plan-test\n" + studyrun::testing::SimpleShaftModelYaml() + analyses + sweep;
+}
+
+double Value(const model::ParameterSet& v, const char* path) { return std::get<double>(v[ParameterIndex(path)]); }
+
+TEST(Plan, NoSweepIsOneCase) {
+  const Study s = ParseStudy(StudyText(""), "t.yaml");
+  EXPECT_EQ(Plan(s).size(), 1u);
+}
+
+TEST(Plan, GridIsTheCartesianProductWithTheLastAxisFastest) {
+  const Study s = ParseStudy(StudyText("sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n"
+                                       "    model.rotor.modes: {range: [1, 7, 3]}\n"),
+                             "t.yaml");
+  const Plan plan(s);
+  ASSERT_EQ(plan.size(), 6u);
+  const double expected[6][2] = {{6.02, 1}, {6.02, 4}, {6.02, 7}, {3.01, 1}, {3.01, 4}, {3.01, 7}};
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(Value(plan.Case(i), "rotor.contact_location"), expected[i][0]);
+    EXPECT_EQ(Value(plan.Case(i), "rotor.modes"), expected[i][1]);
+  }
+}
+
+TEST(Plan, ZipVariesItsAxesTogetherAndSlowestWithAGrid) {
+  const Study s = ParseStudy(StudyText("sweep:\n  grid:\n    model.rotor.modes: [1, 7]\n  zip:\n"
+                                       "    model.stator.mass: {linspace: [100, 300, 3]}\n"
+                                       "    model.stator.stiffness: {logspace: [1e6, 1e8, 3]}\n"),
+                             "t.yaml");
+  const Plan plan(s);
+  ASSERT_EQ(plan.size(), 6u);
+  EXPECT_EQ(Value(plan.Case(0), "stator.mass"), 100);
+  EXPECT_EQ(Value(plan.Case(1), "stator.mass"), 100);
+  EXPECT_EQ(Value(plan.Case(1), "rotor.modes"), 7);
+  EXPECT_EQ(Value(plan.Case(4), "stator.mass"), 300);
+  EXPECT_EQ(Value(plan.Case(4), "stator.stiffness"), 1e8);
+  EXPECT_NEAR(Value(plan.Case(2), "stator.stiffness"), 1e7, 1e-3);
+}
+
+TEST(Plan, ListValuedParameterCanBeAnAxis) {
+  const Study s = ParseStudy(StudyText("sweep:\n  grid:\n    model.rotor.modes: [2]\n"
+                                       "    model.rotor.damping_ratio: [0.01, [0.01, 0.02]]\n"),
+                             "t.yaml");
+  const Plan plan(s);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(std::get<std::vector<double>>(plan.Case(1)[ParameterIndex("rotor.damping_ratio")]), (std::vector<double>{0.01, 0.02}));
+}
+
+TEST(Plan, HashesAreStableAcrossReplanningAndDistinctAcrossCases) {
+  const std::string text = StudyText("sweep:\n  grid:\n    model.rotor.contact_location: {linspace: [1, 11, 11]}\n"
+                                     "    model.rotor.modes: [1, 3, 7]\n");
+  const Study a = ParseStudy(text, "a.yaml"), b = ParseStudy(text, "b.yaml");
+  const Plan pa(a), pb(b);
+  std::set<std::string> hashes;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa.Hash(pa.Case(i)), pb.Hash(pb.Case(i)));
+    hashes.insert(pa.Hash(pa.Case(i)));
+  }
+  EXPECT_EQ(hashes.size(), pa.size());
+}
+
+TEST(Plan, HashIsThatOfTheParametersNotOfTheirPlaceInTheFile) {
+  // The same case reached through a sweep or written in the model hashes alike.
+  const Study swept = ParseStudy(StudyText("sweep:\n  grid:\n    model.contact.friction: [0.1, 0.25]\n"), "t.yaml");
+  const Study fixed = ParseStudy(StudyText(""), "t.yaml");
+  const Plan ps(swept), pf(fixed);
+  EXPECT_EQ(ps.Hash(ps.Case(1)), pf.Hash(pf.Case(0)));
+  EXPECT_NE(ps.Hash(ps.Case(0)), pf.Hash(pf.Case(0)));
+}
+
+TEST(Plan, HashCoversAnalysisSettings) {
+  const Study a = ParseStudy(StudyText(""), "t.yaml");
+  const Study b = ParseStudy(StudyText("", "analyses:\n  analytic:\n    max_frequency_hz: 60\n"), "t.yaml");
+  const Plan pa(a), pb(b);
+  EXPECT_NE(pa.Hash(pa.Case(0)), pb.Hash(pb.Case(0)));
+}
+
+TEST(Sha256, MatchesTheFipsTestVectors) {
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+TEST(Plan, KeysOfTheOtherRotorTypeAreUnset) {
+  const Study s = ParseStudy(StudyText(""), "t.yaml");
+  const auto v = Plan(s).Case(0);
+  EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.mass")]));
+  EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.damping")]));
+  EXPECT_TRUE(model::IsSet(v[ParameterIndex("rotor.inner_diameter")]));
+}
+
+}  // namespace
+}  // namespace studyrun::study
