@@ -22,17 +22,15 @@ CREATE TABLE IF NOT EXISTS runs (
   cases_failed   INTEGER
 );
 
--- One row per case (a point of the model-parameter grid), keyed by its
--- content hash; one column per model parameter (path below `model`, '.' -> '_').
+-- One row per case (a point of the model-parameter grid), written when the
+-- case is planned and never changed: its content hash and one column per model
+-- parameter (path below `model`, '.' -> '_').
 CREATE TABLE IF NOT EXISTS study_cases (
   case_id     INTEGER PRIMARY KEY,
   study       TEXT NOT NULL,
-  hash        TEXT NOT NULL,
-  plan_index  INTEGER NOT NULL,
-  status      TEXT NOT NULL CHECK (status IN ('pending', 'done', 'failed')),
-  error       TEXT,
-  run_id      INTEGER REFERENCES runs(run_id),
-  elapsed_s   REAL,
+  hash        TEXT NOT NULL,      -- content hash (128 bits of SHA-256, hex)
+  plan_index  INTEGER NOT NULL,   -- 0-based position in the plan that added it
+  planned_by  INTEGER REFERENCES runs(run_id),
   rotor_type                 TEXT,
   rotor_mass                 REAL,
   rotor_stiffness            REAL,
@@ -60,16 +58,23 @@ CREATE TABLE IF NOT EXISTS study_cases (
   contact_damping            REAL,
   contact_exponent           REAL,
   contact_friction_direction TEXT,
-  contact_slip_velocity      REAL,
-  UNIQUE (study, hash)
+  contact_slip_velocity      REAL
 );
-CREATE INDEX IF NOT EXISTS study_cases_status ON study_cases (study, status);
+-- No index on (study, hash): the planner reads a study's hashes once into
+-- memory and never inserts a known one, so registration stays a pure append.
 
--- Analytic extended-Black results, one row per case with analyses.analytic.
-CREATE TABLE IF NOT EXISTS analytic_results (
+-- The outcome of a case, appended when it has run (a case without a row here
+-- is pending; rerunning a failed case replaces its row), with the analytic
+-- summary (NULL without analyses.analytic). One row per case keeps the single
+-- writer's work per case small.
+CREATE TABLE IF NOT EXISTS case_results (
   case_id               INTEGER PRIMARY KEY REFERENCES study_cases(case_id),
-  max_frequency_hz      REAL NOT NULL,
-  band_count            INTEGER NOT NULL,
+  status                TEXT NOT NULL CHECK (status IN ('done', 'failed')),
+  error                 TEXT,
+  run_id                INTEGER REFERENCES runs(run_id),
+  elapsed_s             REAL,
+  max_frequency_hz      REAL,
+  band_count            INTEGER,
   whip_hz               REAL,          -- NULL: no whip predicted in (0, max_frequency_hz]
   onset_rpm             REAL,
   sign_change_hz        REAL,          -- first +inf -> -inf jump of mu*
@@ -86,7 +91,7 @@ CREATE TABLE IF NOT EXISTS whirl_bands (
   high_rpm REAL NOT NULL,
   clipped  INTEGER NOT NULL,           -- 1: the band continues above max_frequency_hz
   PRIMARY KEY (case_id, k)
-);
+) WITHOUT ROWID;
 
 -- mu*(Omega) samples (analyses.analytic.curve_points > 0).
 CREATE TABLE IF NOT EXISTS friction_curve_points (
@@ -97,7 +102,7 @@ CREATE TABLE IF NOT EXISTS friction_curve_points (
   re_s_m_per_n REAL NOT NULL,
   im_s_m_per_n REAL NOT NULL,
   PRIMARY KEY (case_id, i)
-);
+) WITHOUT ROWID;
 
 -- Black's synchronous full-annular rub (Eqs. 4-7), per case and speed.
 CREATE TABLE IF NOT EXISTS synchronous_points (
@@ -107,7 +112,7 @@ CREATE TABLE IF NOT EXISTS synchronous_points (
   normal_force_n REAL,
   phase_rad      REAL,
   PRIMARY KEY (case_id, speed_rpm)
-);
+) WITHOUT ROWID;
 
 -- Nonlinear transient runs, per case and speed.
 CREATE TABLE IF NOT EXISTS transient_runs (
@@ -130,7 +135,7 @@ CREATE TABLE IF NOT EXISTS transient_runs (
   rejected_steps      INTEGER,
   wall_s              REAL,
   PRIMARY KEY (case_id, speed_rpm)
-);
+) WITHOUT ROWID;
 
 -- Down-sampled time histories (analyses.transient.store_series > 0).
 CREATE TABLE IF NOT EXISTS series_points (
@@ -146,18 +151,18 @@ CREATE TABLE IF NOT EXISTS series_points (
   slip_velocity_m_per_s REAL NOT NULL,
   running_speed_rpm REAL NOT NULL,
   PRIMARY KEY (case_id, speed_rpm, i)
-);
+) WITHOUT ROWID;
 
 CREATE VIEW IF NOT EXISTS cases AS
-  SELECT case_id, study, status, error,
+  SELECT c.case_id, c.study, coalesce(o.status, 'pending') AS status, o.error,
          rotor_type, rotor_mass, rotor_stiffness, rotor_damping, rotor_length, rotor_diameter,
          rotor_inner_diameter, rotor_density, rotor_youngs_modulus, rotor_modes, rotor_damping_ratio,
          rotor_contact_location, rotor_radius, rotor_imbalance, rotor_imbalance_location,
          rotor_polar_inertia, rotor_drive_torque, stator_mass, stator_stiffness, stator_damping,
          contact_clearance, contact_friction, contact_law, contact_stiffness, contact_damping,
          contact_exponent, contact_friction_direction, contact_slip_velocity,
-         hash, plan_index, run_id, elapsed_s
-  FROM study_cases;
+         c.hash, c.plan_index, o.run_id, o.elapsed_s
+  FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id;
 
 CREATE VIEW IF NOT EXISTS whirl_ranges AS
   SELECT case_id, k, low_hz, high_hz, low_rpm, high_rpm, clipped FROM whirl_bands;
@@ -165,12 +170,12 @@ CREATE VIEW IF NOT EXISTS whirl_ranges AS
 -- Cases with no band (mu below the threshold) have no row here.
 CREATE VIEW IF NOT EXISTS whip AS
   SELECT case_id, whip_hz, onset_rpm, sign_change_hz, friction_threshold
-  FROM analytic_results WHERE whip_hz IS NOT NULL;
+  FROM case_results WHERE whip_hz IS NOT NULL;
 
 -- Every analytic case, with NULL whip_hz where none is predicted.
 CREATE VIEW IF NOT EXISTS analytic AS
   SELECT case_id, max_frequency_hz, band_count, whip_hz, onset_rpm, sign_change_hz,
-         friction_threshold, friction_threshold_hz FROM analytic_results;
+         friction_threshold, friction_threshold_hz FROM case_results WHERE band_count IS NOT NULL;
 
 CREATE VIEW IF NOT EXISTS friction_curve AS
   SELECT case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n FROM friction_curve_points;
@@ -202,5 +207,5 @@ CREATE VIEW IF NOT EXISTS whirl_whip_map AS
          END AS predicted_regime
   FROM transient_runs t
   JOIN cases c ON c.case_id = t.case_id
-  LEFT JOIN analytic_results a ON a.case_id = t.case_id
+  LEFT JOIN case_results a ON a.case_id = t.case_id
   LEFT JOIN whirl_bands b ON b.case_id = t.case_id AND b.k = 1;

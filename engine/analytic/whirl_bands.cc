@@ -26,25 +26,33 @@ constexpr double kMinimumRelativeWidth = 1e-10;
 constexpr int kRootBits = 46;
 constexpr std::uintmax_t kMaxIterations = 200;
 
-std::vector<double> SampleFrequencies(const Receptance& s, double max_w) {
+// Sample frequencies in (0, max_w], ascending: a geometric background grid and,
+// around each resonance, offsets growing geometrically from a fraction of its
+// peak half-width. Built as sorted runs and merged (cheaper than a sort).
+void SampleFrequencies(const Receptance& s, double max_w, std::vector<double>& w, std::vector<double>& scratch) {
   const double lo = max_w * kLowestRelativeFrequency;
-  std::vector<double> w;
+  w.clear();
   const int decades = static_cast<int>(std::ceil(-std::log10(kLowestRelativeFrequency)));
   const int n = decades * kSamplesPerDecade;
-  for (int i = 0; i <= n; ++i) w.push_back(lo * std::pow(max_w / lo, static_cast<double>(i) / n));
+  const double ratio = std::pow(max_w / lo, 1.0 / n);
+  double x = lo;
+  for (int i = 0; i < n; ++i, x *= ratio) w.push_back(x);
+  w.push_back(max_w);
   for (const auto& r : s.Resonances()) {
+    if (r.frequency - r.frequency * kResonanceFirstOffset * r.damping_ratio > max_w) continue;
     const double width = std::max(r.damping_ratio, kMinimumRelativeWidth) * r.frequency;
+    const size_t run_start = w.size();
+    for (double d = kResonanceFirstOffset * width; d < r.frequency; d *= kResonanceStepRatio) w.push_back(r.frequency - d);
+    std::reverse(w.begin() + static_cast<long>(run_start), w.end());
     w.push_back(r.frequency);
-    for (double d = kResonanceFirstOffset * width; d < r.frequency; d *= kResonanceStepRatio) {
-      w.push_back(r.frequency - d);
-      w.push_back(r.frequency + d);
-    }
+    for (double d = kResonanceFirstOffset * width; d < r.frequency; d *= kResonanceStepRatio) w.push_back(r.frequency + d);
+    scratch.resize(w.size());
+    std::merge(w.begin(), w.begin() + static_cast<long>(run_start), w.begin() + static_cast<long>(run_start), w.end(),
+               scratch.begin());
+    w.swap(scratch);
   }
-  std::sort(w.begin(), w.end());
-  w.erase(std::remove_if(w.begin(), w.end(), [&](double x) { return !(x >= lo && x <= max_w); }), w.end());
+  w.erase(std::remove_if(w.begin(), w.end(), [&](double f) { return !(f >= lo && f <= max_w); }), w.end());
   w.erase(std::unique(w.begin(), w.end()), w.end());
-  if (w.empty() || w.back() != max_w) w.push_back(max_w);
-  return w;
 }
 
 template <class F>
@@ -77,9 +85,13 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   // Without damping Im S = 0, so mu* = 0 wherever Re S < 0: Eq. (12) asks 0 < mu*.
   if (!s.IsDamped()) return out;
   const double max_w = kTwoPi * max_frequency_hz;
-  const std::vector<double> w = SampleFrequencies(s, max_w);
+  // Per-thread buffers: no allocation per case once warm.
+  thread_local std::vector<double> w, scratch, g, re, im;
+  SampleFrequencies(s, max_w, w, scratch);
   const size_t n = w.size();
-  std::vector<double> g(n), re(n), im(n);
+  g.resize(n);
+  re.resize(n);
+  im.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Complex v = s.Backward(w[i]);
     re[i] = v.real();

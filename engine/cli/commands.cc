@@ -76,9 +76,11 @@ int Run(const RunArguments& args) {
     const study::RunSummary r = study::RunStudy(plan, options);
     progress.Finish();
     if (!args.quiet)
-      std::cerr << fmt::format("{}: {} cases planned, {} already done, {} run ({} failed) in {:.2f} s on {} job{} -> {}\n", s.name,
-                               r.planned, r.skipped, r.run, r.failed, r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
-                               options.database);
+      std::cerr << fmt::format(
+          "{}: {} cases planned, {} already done, {} run ({} failed) in {:.2f} s on {} job{} "
+          "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
+          s.name, r.planned, r.skipped, r.run, r.failed, r.wall_s, options.jobs, options.jobs == 1 ? "" : "s", r.register_s,
+          r.store_s, options.database);
     return r.failed > 0 ? kExitFailures : kExitOk;
   } catch (const study::InputError& e) {
     return ReportInputError(e);

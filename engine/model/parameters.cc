@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace studyrun::model {
 
@@ -52,9 +53,14 @@ const std::vector<ParameterSpec>& ModelParameters() {
 }
 
 std::optional<size_t> FindParameter(std::string_view path) {
-  const auto& specs = ModelParameters();
-  for (size_t i = 0; i < specs.size(); ++i)
-    if (specs[i].path == path) return i;
+  // Looked up once per parameter per case when a model is built: hashed.
+  static const std::unordered_map<std::string_view, size_t> index = [] {
+    std::unordered_map<std::string_view, size_t> m;
+    const auto& specs = ModelParameters();
+    for (size_t i = 0; i < specs.size(); ++i) m.emplace(specs[i].path, i);
+    return m;
+  }();
+  if (auto it = index.find(path); it != index.end()) return it->second;
   return std::nullopt;
 }
 

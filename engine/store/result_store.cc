@@ -66,57 +66,74 @@ int64_t ResultStore::BeginRun(const study::Study& study, int jobs) {
   return db_.LastInsertRowId();
 }
 
-RegisteredPlan ResultStore::RegisterPlan(const study::Plan& plan, int64_t run_id) {
+RegisteredPlan ResultStore::MatchPlan(const study::Plan& plan, int jobs) {
   RegisteredPlan out;
-  const std::string& name = plan.study().name;
   // Hashes already in the database for this study, with id and status.
   std::unordered_map<std::string, std::pair<int64_t, bool>> known;
   {
-    Statement q(db_, "SELECT hash, case_id, status FROM study_cases WHERE study = ?");
-    q.Bind(1, std::string_view(name));
+    Statement q(db_,
+                "SELECT c.hash, c.case_id, o.status FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id"
+                " WHERE c.study = ?");
+    q.Bind(1, std::string_view(plan.study().name));
     while (q.Step()) known.emplace(q.Text(0), std::make_pair(q.Int(1), q.Text(2) == "done"));
   }
-  const auto& specs = model::ModelParameters();
-  std::string columns = "study, hash, plan_index, status, run_id", marks = "?,?,?,'pending',?";
-  for (const auto& spec : specs) {
-    columns += ", " + model::ColumnName(spec);
-    marks += ",?";
-  }
-  Transaction txn(db_);
-  Statement insert(db_, fmt::format("INSERT INTO study_cases ({}) VALUES ({})", columns, marks));
+  // Hashing is the costly part of matching: do it on every worker thread.
+  std::vector<std::string> hashes(plan.size());
+  const auto n = static_cast<long>(plan.size());
+#pragma omp parallel for schedule(static) num_threads(jobs)
+  for (long i = 0; i < n; ++i) hashes[static_cast<size_t>(i)] = plan.Hash(plan.Case(static_cast<size_t>(i)));
+
+  int64_t next_id = db_.QueryInt("SELECT coalesce(max(case_id), 0) + 1 FROM study_cases");
   for (size_t i = 0; i < plan.size(); ++i) {
-    const model::ParameterSet values = plan.Case(i);
-    const std::string hash = plan.Hash(values);
-    if (auto it = known.find(hash); it != known.end()) {
+    if (auto it = known.find(hashes[i]); it != known.end()) {
       if (it->second.second)
         ++out.already_done;
       else
         out.pending.push_back({i, it->second.first, true});
       continue;
     }
-    insert.Bind(1, std::string_view(name)).Bind(2, std::string_view(hash)).Bind(3, static_cast<int64_t>(i)).Bind(4, run_id);
-    for (size_t p = 0; p < specs.size(); ++p) BindValue(insert, static_cast<int>(p) + 5, values[p]);
+    const PendingCase c{i, next_id++, false};
+    out.pending.push_back(c);
+    out.new_cases.push_back(c);
+    out.new_hashes.push_back(std::move(hashes[i]));
+  }
+  return out;
+}
+
+void ResultStore::InsertNewCases(const study::Plan& plan, const RegisteredPlan& registered, int64_t run_id) {
+  const auto& specs = model::ModelParameters();
+  std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
+  for (const auto& spec : specs) {
+    columns += ", " + model::ColumnName(spec);
+    marks += ",?";
+  }
+  Transaction txn(db_);
+  Statement insert(db_, fmt::format("INSERT INTO study_cases ({}) VALUES ({})", columns, marks));
+  const std::string& name = plan.study().name;
+  for (size_t k = 0; k < registered.new_cases.size(); ++k) {
+    const auto& c = registered.new_cases[k];
+    const model::ParameterSet values = plan.Case(c.plan_index);
+    insert.Bind(1, c.case_id).Bind(2, std::string_view(name)).Bind(3, std::string_view(registered.new_hashes[k]));
+    insert.Bind(4, static_cast<int64_t>(c.plan_index)).Bind(5, run_id);
+    for (size_t p = 0; p < specs.size(); ++p)
+      if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, values[p]);  // unbound = NULL
     insert.Run();
-    out.pending.push_back({i, db_.LastInsertRowId(), false});
   }
   Statement planned(db_, "UPDATE runs SET cases_planned = ? WHERE run_id = ?");
   planned.Bind(1, static_cast<int64_t>(plan.size())).Bind(2, run_id).Run();
   txn.Commit();
-  return out;
 }
 
 void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run_id) {
   Transaction txn(db_);
-  Statement status(db_, "UPDATE study_cases SET status = ?, error = ?, run_id = ?, elapsed_s = ? WHERE case_id = ?");
-  Statement clear_analytic(db_, "DELETE FROM analytic_results WHERE case_id = ?");
+  Statement outcome(db_,
+                    "INSERT OR REPLACE INTO case_results (case_id, status, error, run_id, elapsed_s, max_frequency_hz, band_count,"
+                    " whip_hz, onset_rpm, sign_change_hz, friction_threshold, friction_threshold_hz) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)");
   Statement clear_bands(db_, "DELETE FROM whirl_bands WHERE case_id = ?");
   Statement clear_curve(db_, "DELETE FROM friction_curve_points WHERE case_id = ?");
   Statement clear_sync(db_, "DELETE FROM synchronous_points WHERE case_id = ?");
   Statement clear_transient(db_, "DELETE FROM transient_runs WHERE case_id = ?");
   Statement clear_series(db_, "DELETE FROM series_points WHERE case_id = ?");
-  Statement analytic(db_,
-                     "INSERT INTO analytic_results (case_id, max_frequency_hz, band_count, whip_hz, onset_rpm, sign_change_hz,"
-                     " friction_threshold, friction_threshold_hz) VALUES (?,?,?,?,?,?,?,?)");
   Statement band(db_, "INSERT INTO whirl_bands (case_id, k, low_hz, high_hz, low_rpm, high_rpm, clipped) VALUES (?,?,?,?,?,?,?)");
   Statement curve(db_,
                   "INSERT INTO friction_curve_points (case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n)"
@@ -133,21 +150,20 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
                    " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   for (const auto& r : batch) {
     if (r.seen_before)
-      for (Statement* clear : {&clear_analytic, &clear_bands, &clear_curve, &clear_sync, &clear_transient, &clear_series})
+      for (Statement* clear : {&clear_bands, &clear_curve, &clear_sync, &clear_transient, &clear_series})
         clear->Bind(1, r.case_id).Run();
     bool failed = r.failed;
     std::string error = r.error;
     if (r.analytic) {
       const auto& a = *r.analytic;
       const auto& w = a.whirl;
-      analytic.Bind(1, r.case_id).Bind(2, a.max_frequency_hz).Bind(3, static_cast<int64_t>(w.bands.size()));
-      BindOptional(analytic, 4, w.whip_hz);
-      BindOptional(analytic, 5,
+      outcome.Bind(6, a.max_frequency_hz).Bind(7, static_cast<int64_t>(w.bands.size()));
+      BindOptional(outcome, 8, w.whip_hz);
+      BindOptional(outcome, 9,
                    w.whip_hz ? std::optional(analytic::RollingSpeedRpm(*w.whip_hz, a.clearance, a.radius)) : std::nullopt);
-      BindOptional(analytic, 6, w.sign_change_hz);
-      BindOptional(analytic, 7, w.friction_threshold);
-      BindOptional(analytic, 8, w.friction_threshold_hz);
-      analytic.Run();
+      BindOptional(outcome, 10, w.sign_change_hz);
+      BindOptional(outcome, 11, w.friction_threshold);
+      BindOptional(outcome, 12, w.friction_threshold_hz);
       int k = 0;
       for (const auto& b : w.bands) {
         band.Bind(1, r.case_id).Bind(2, ++k).Bind(3, b.low_hz).Bind(4, b.high_hz);
@@ -191,12 +207,12 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
         series.Run();
       }
     }
-    status.Bind(1, std::string_view(failed ? "failed" : "done"));
+    outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? "failed" : "done"));  // analytic columns bound above
     if (failed)
-      status.Bind(2, std::string_view(error));
+      outcome.Bind(3, std::string_view(error));
     else
-      status.BindNull(2);
-    status.Bind(3, run_id).Bind(4, r.elapsed_s).Bind(5, r.case_id).Run();
+      outcome.BindNull(3);
+    outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
   }
   txn.Commit();
 }
@@ -210,7 +226,7 @@ void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_faile
 StatusCounts ReadStatus(const std::string& path) {
   Database db(path, Database::Mode::kReadOnly);
   StatusCounts c;
-  Statement s(db, "SELECT status, count(*) FROM study_cases GROUP BY status");
+  Statement s(db, "SELECT status, count(*) FROM cases GROUP BY status");
   while (s.Step()) {
     const std::string st = s.Text(0);
     (st == "done" ? c.done : st == "failed" ? c.failed : c.pending) = s.Int(1);

@@ -21,6 +21,8 @@ struct PendingCase {
 struct RegisteredPlan {
   std::vector<PendingCase> pending;  ///< cases to run (new, pending or failed before), plan order
   size_t already_done = 0;           ///< cases whose hash is already `done` (skipped)
+  std::vector<PendingCase> new_cases;  ///< not yet in the database: rows to insert, ids assigned
+  std::vector<std::string> new_hashes; ///< their content hashes
 };
 
 struct StatusCounts {
@@ -33,9 +35,13 @@ class ResultStore {
 
   /// Records a run (provenance) and returns its id.
   int64_t BeginRun(const study::Study& study, int jobs);
-  /// Inserts the plan's new cases as `pending` (one transaction) and lists the
-  /// ones still to run: a case already `done` under the same hash is skipped.
-  RegisteredPlan RegisterPlan(const study::Plan& plan, int64_t run_id);
+  /// Matches the plan against the database by content hash (read only): a case
+  /// already `done` is skipped, the others are listed to run; cases new to the
+  /// database get the next ids in plan order.
+  RegisteredPlan MatchPlan(const study::Plan& plan, int jobs);
+  /// Inserts the new cases' rows (status pending) in one transaction. Runs
+  /// before any of their results is written.
+  void InsertNewCases(const study::Plan& plan, const RegisteredPlan& registered, int64_t run_id);
   /// Writes a batch of results in one transaction (replacing any earlier
   /// partial results of those cases).
   void Write(const std::vector<study::CaseResult>& batch, int64_t run_id);

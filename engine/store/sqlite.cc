@@ -27,7 +27,10 @@ Database::Database(const std::string& path, Mode mode) {
   } else {
     Exec("PRAGMA journal_mode = WAL");
     Exec("PRAGMA synchronous = NORMAL");
-    Exec("PRAGMA foreign_keys = ON");
+    // Large transactions (a plan of 1e5 cases) stay in memory until commit.
+    Exec("PRAGMA cache_size = -65536");
+    // REFERENCES clauses document the schema; the single writer keeps them
+    // true, so SQLite's per-row foreign-key lookups are left off (speed).
   }
 }
 

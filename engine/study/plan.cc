@@ -1,5 +1,6 @@
 #include "engine/study/plan.h"
 
+#include <cstring>
 #include <map>
 
 #include <fmt/format.h>
@@ -44,7 +45,9 @@ std::string AnalysesCanonicalText(const Study& s) {
   return out;
 }
 
-Plan::Plan(const Study& study) : study_(study), analyses_text_(AnalysesCanonicalText(study)) {
+Plan::Plan(const Study& study)
+    : study_(study),
+      analyses_digest_(Sha256Hex(std::string(kModelVersion) + "\n" + AnalysesCanonicalText(study))) {
   for (const auto& axis : study.grid) {
     grid_size_ *= axis.values.size();
     swept_.push_back(axis.parameter);
@@ -85,10 +88,30 @@ model::ParameterSet Plan::Case(size_t i) const {
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {
-  std::string text = std::string(kModelVersion) + "\n";
-  const auto& specs = model::ModelParameters();
-  for (size_t p = 0; p < specs.size(); ++p) text += fmt::format("{}={}\n", specs[p].path, model::CanonicalText(values[p]));
-  return Sha256Hex(text + analyses_text_);
+  // A compact, unambiguous byte serialisation (a kind tag per parameter, IEEE
+  // bits of numbers, length-prefixed words) in registry order, behind the model
+  // version and the digest of the analysis settings. Reordering the registry
+  // changes hashes: bump kModelVersion with it.
+  std::string bytes = analyses_digest_;
+  bytes.reserve(bytes.size() + 16 * values.size());
+  auto put_double = [&](double x) {
+    uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+  };
+  for (const auto& v : values) {
+    bytes.push_back(static_cast<char>(v.index()));
+    if (const auto* d = std::get_if<double>(&v)) {
+      put_double(*d);
+    } else if (const auto* w = std::get_if<std::string>(&v)) {
+      put_double(static_cast<double>(w->size()));
+      bytes += *w;
+    } else if (const auto* l = std::get_if<std::vector<double>>(&v)) {
+      put_double(static_cast<double>(l->size()));
+      for (double x : *l) put_double(x);
+    }
+  }
+  return Sha256Hex(bytes).substr(0, kHashHexDigits);
 }
 
 void Plan::Validate() const {

@@ -12,6 +12,9 @@
 
 namespace studyrun::study {
 
+/// Hex digits kept of a case's SHA-256: 128 bits, ample against collisions.
+inline constexpr size_t kHashHexDigits = 32;
+
 class Plan {
  public:
   /// Validates every case (per-case rules such as a swept contact location
@@ -21,7 +24,7 @@ class Plan {
   size_t size() const { return size_; }
   /// Full, normalised parameter set of case i (keys of the other rotor type unset).
   model::ParameterSet Case(size_t i) const;
-  /// Content hash of a case's parameter set (64 hex digits).
+  /// Content hash of a case's parameter set (kHashHexDigits hex digits).
   std::string Hash(const model::ParameterSet& values) const;
   /// Parameters that vary across the plan, in axis order.
   const std::vector<size_t>& swept() const { return swept_; }
@@ -35,7 +38,7 @@ class Plan {
   size_t size_ = 1;
   size_t grid_size_ = 1;
   std::vector<size_t> swept_;
-  std::string analyses_text_;  // canonical text of the analysis settings (part of every hash)
+  std::string analyses_digest_;  // SHA-256 of the model version and analysis settings (part of every hash)
 };
 
 /// Canonical text of the analysis settings (what besides the model changes results).

@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 
 // Every stored result, compared exactly (doubles as stored), keyed by hash.
 const char* kResultTables[] = {
-    "SELECT c.hash, c.status, c.error FROM {db}.study_cases c",
-    "SELECT c.hash, a.band_count, a.whip_hz, a.onset_rpm, a.sign_change_hz, a.friction_threshold FROM {db}.analytic_results a "
+    "SELECT c.hash, o.status, o.error FROM {db}.study_cases c JOIN {db}.case_results o USING (case_id)",
+    "SELECT c.hash, a.band_count, a.whip_hz, a.onset_rpm, a.sign_change_hz, a.friction_threshold FROM {db}.case_results a "
     "JOIN {db}.study_cases c USING (case_id)",
     "SELECT c.hash, b.k, b.low_hz, b.high_hz, b.low_rpm, b.high_rpm FROM {db}.whirl_bands b JOIN {db}.study_cases c USING (case_id)",
 };
@@ -126,7 +126,7 @@ TEST_F(Cli, KilledRunLosesNothingAndResumesToIdenticalResults) {
   for (int i = 0; i < 2000 && done_at_kill == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     try {
-      if (fs::exists(db)) done_at_kill = Count(db, "SELECT count(*) FROM study_cases WHERE status = 'done'");
+      if (fs::exists(db)) done_at_kill = Count(db, "SELECT count(*) FROM cases WHERE status = 'done'");
     } catch (const std::exception&) {  // schema not there yet
     }
   }
@@ -137,7 +137,7 @@ TEST_F(Cli, KilledRunLosesNothingAndResumesToIdenticalResults) {
   ASSERT_GT(done_at_kill, 0);
 
   EXPECT_EQ(Count(db, "SELECT count(*) FROM pragma_integrity_check WHERE integrity_check = 'ok'"), 1);
-  const int64_t done_after_kill = Count(db, "SELECT count(*) FROM study_cases WHERE status = 'done'");
+  const int64_t done_after_kill = Count(db, "SELECT count(*) FROM cases WHERE status = 'done'");
   EXPECT_GE(done_after_kill, done_at_kill);
   EXPECT_LT(done_after_kill, 42000);
   const auto status_output = RunStudyrun("status '" + db + "'", dir_);
@@ -146,7 +146,7 @@ TEST_F(Cli, KilledRunLosesNothingAndResumesToIdenticalResults) {
   const auto resumed = RunStudyrun("run s.yaml --db killed.db", dir_);
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find(std::to_string(done_after_kill) + " already done"), std::string::npos) << resumed.output;
-  EXPECT_EQ(Count(db, "SELECT count(*) FROM study_cases WHERE status = 'done'"), 42000);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM cases WHERE status = 'done'"), 42000);
   EXPECT_EQ(Differences(dir_ + "/whole.db", db), 0);
 }
 
@@ -159,7 +159,7 @@ TEST_F(Cli, QueryIsReadOnlyAndPrintsTablesOrCsv) {
   EXPECT_NE(table.output.find("8.299"), std::string::npos) << table.output;
   const auto csv = RunStudyrun("query q.db \"SELECT case_id, k FROM whirl_ranges ORDER BY case_id, k\" --csv", dir_);
   EXPECT_EQ(csv.output.rfind("case_id,k\n1,1\n", 0), 0u) << csv.output;
-  for (const char* write : {"DELETE FROM study_cases", "DROP VIEW whip", "INSERT INTO runs (study) VALUES ('x')",
+  for (const char* write : {"DELETE FROM case_results", "DROP VIEW whip", "INSERT INTO runs (study) VALUES ('x')",
                             "CREATE TABLE t (x)", "PRAGMA user_version = 7"}) {
     const auto r = RunStudyrun(std::string("query q.db \"") + write + "\"", dir_);
     EXPECT_NE(r.exit_code, 0) << write;
