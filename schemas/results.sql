@@ -105,13 +105,15 @@ CREATE TABLE IF NOT EXISTS friction_curve_points (
 ) WITHOUT ROWID;
 
 -- Black's synchronous full-annular rub (Eqs. 4-7), per case and speed.
+-- branch 0 = no solution at that speed; 1 = the solution (the larger N where
+-- two exist); 2 = the second, smaller-N solution.
 CREATE TABLE IF NOT EXISTS synchronous_points (
   case_id        INTEGER NOT NULL REFERENCES study_cases(case_id),
   speed_rpm      REAL NOT NULL,
-  solution_exists INTEGER NOT NULL,
+  branch         INTEGER NOT NULL,
   normal_force_n REAL,
   phase_rad      REAL,
-  PRIMARY KEY (case_id, speed_rpm)
+  PRIMARY KEY (case_id, speed_rpm, branch)
 ) WITHOUT ROWID;
 
 -- Nonlinear transient runs, per case and speed.
@@ -181,7 +183,7 @@ CREATE VIEW IF NOT EXISTS friction_curve AS
   SELECT case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n FROM friction_curve_points;
 
 CREATE VIEW IF NOT EXISTS synchronous_rub AS
-  SELECT case_id, speed_rpm, normal_force_n, phase_rad FROM synchronous_points WHERE solution_exists = 1;
+  SELECT case_id, speed_rpm, normal_force_n, phase_rad, branch FROM synchronous_points WHERE branch > 0;
 
 CREATE VIEW IF NOT EXISTS transient AS
   SELECT case_id, speed_rpm, status, error, precession_hz, regime, slip_ratio, contact_fraction,

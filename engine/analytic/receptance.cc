@@ -7,7 +7,8 @@ namespace studyrun::analytic {
 Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator) : stator_(stator) {
   for (const auto& m : rotor.modes) {
     const double w = m.natural_frequency;
-    terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact, w, m.damping_ratio});
+    terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
+                      m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
   }
 }
 
@@ -22,6 +23,12 @@ Complex Receptance::Rotor(double w) const {
     im -= c * scale;
   }
   return {re, im};
+}
+
+Complex Receptance::RotorCross(double w) const {
+  Complex sum = 0;
+  for (const auto& t : terms_) sum += t.cross / Complex(t.w2 - w * w, t.two_zeta_w * w);
+  return sum;
 }
 
 Complex Receptance::Stator(double w) const {

@@ -17,6 +17,9 @@ class Receptance {
   /// Rotor receptance at the contact, Eq. (27) with the correct damping term:
   /// alpha(b, w) = sum_i Phi_i(b)^2 / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w).  [m/N]
   Complex Rotor(double w) const;
+  /// Cross receptance from the imbalance plane z_u to the contact b:
+  /// sum_i Phi_i(b) Phi_i(z_u) / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w).  [m/N]
+  Complex RotorCross(double w) const;
   /// Stator receptance, Eq. (7): beta(w) = 1 / (k_s - m_s w^2 + j c_s w).  [m/N]
   Complex Stator(double w) const;
   /// S(Omega) = alpha(-Omega) + beta(-Omega) for a backward precession Omega [rad/s].
@@ -39,6 +42,7 @@ class Receptance {
     double w2;        // omega_ni^2
     double two_zeta_w;  // 2 zeta_i omega_ni
     double residue;   // Phi_i(b)^2
+    double cross;     // Phi_i(b) Phi_i(z_u)
     double w;         // omega_ni
     double zeta;
   };

@@ -60,7 +60,7 @@ struct Contact {
   double damping = 0;    ///< c_L [N s/m] or c_NL [N s/m^(m+1)], >= 0
   double exponent = 1.5; ///< Hunt-Crossley m, > 0
   FrictionDirection friction_direction = FrictionDirection::kSlip;
-  double slip_velocity = 1e-4;  ///< sgn regularisation velocity [m/s], > 0
+  double slip_velocity = 5e-3;  ///< sgn regularisation velocity [m/s], > 0
 };
 
 struct Model {

@@ -47,7 +47,7 @@ const std::vector<ParameterSpec>& ModelParameters() {
       {"contact.friction_direction", K::kWord, R::kAny, A::kAll, "",
        "slip: f = mu N sgn(V_t); fixed: Black's constant-direction f = mu N", std::string("slip"), false, {"slip", "fixed"}},
       {"contact.slip_velocity", K::kReal, R::kPositive, A::kAll, "m/s",
-       "regularisation of sgn(V_t): f = mu N tanh(V_t / slip_velocity)", 1.0e-4},
+       "regularisation of sgn(V_t): f = mu N tanh(V_t / slip_velocity)", 5.0e-3},
   };
   return specs;
 }

@@ -139,7 +139,7 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
                   "INSERT INTO friction_curve_points (case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n)"
                   " VALUES (?,?,?,?,?,?)");
   Statement sync(db_,
-                 "INSERT INTO synchronous_points (case_id, speed_rpm, solution_exists, normal_force_n, phase_rad) VALUES (?,?,?,?,?)");
+                 "INSERT INTO synchronous_points (case_id, speed_rpm, branch, normal_force_n, phase_rad) VALUES (?,?,?,?,?)");
   Statement transient(db_,
                       "INSERT INTO transient_runs (case_id, speed_rpm, status, error, precession_hz, regime, slip_ratio,"
                       " contact_fraction, mean_eccentricity, peak_normal_force_n, mean_normal_force_n, spectrum_forward_hz,"
@@ -178,9 +178,9 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
         curve.Bind(5, p.re_s).Bind(6, p.im_s).Run();
       }
       for (const auto& p : a.synchronous) {
-        sync.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, p.exists ? 1 : 0);
-        BindOptional(sync, 4, p.exists ? std::optional(p.normal_force_n) : std::nullopt);
-        BindOptional(sync, 5, p.exists ? std::optional(p.phase_rad) : std::nullopt);
+        sync.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, p.branch);
+        BindOptional(sync, 4, p.branch > 0 ? std::optional(p.normal_force_n) : std::nullopt);
+        BindOptional(sync, 5, p.branch > 0 ? std::optional(p.phase_rad) : std::nullopt);
         sync.Run();
       }
     }

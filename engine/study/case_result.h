@@ -16,7 +16,7 @@ struct FrictionCurvePoint {
 
 struct SynchronousPoint {
   double speed_rpm;
-  bool exists;
+  int branch;  ///< 1 = the (larger-N) solution, 2 = a second one where two exist; 0 = none
   double normal_force_n;
   double phase_rad;
 };

@@ -5,7 +5,9 @@
 #include <exception>
 
 #include "engine/analytic/receptance.h"
+#include "engine/analytic/synchronous.h"
 #include "engine/model/modal_rotor.h"
+#include "engine/transient/simulate.h"
 
 namespace studyrun::study {
 
@@ -21,6 +23,14 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::M
     const auto v = s.Backward(2 * M_PI * f);
     out.curve.push_back({f, v.real() != 0 ? -v.imag() / v.real() : NAN, v.real(), v.imag()});
   }
+  for (double rpm : config.synchronous_speeds_rpm) {
+    const double omega = rpm * 2 * M_PI / 60;
+    const auto solutions =
+        analytic::SolveSynchronousRub(s, omega, m.rotor.imbalance, m.contact.clearance, m.contact.friction);
+    if (solutions.empty()) out.synchronous.push_back({rpm, 0, NAN, NAN});
+    for (size_t k = 0; k < solutions.size(); ++k)
+      out.synchronous.push_back({rpm, static_cast<int>(k + 1), solutions[k].normal_force_n, solutions[k].phase_rad});
+  }
   return out;
 }
 
@@ -30,6 +40,11 @@ CaseResult EvaluateCase(const Study& study, const model::ParameterSet& values) {
   try {
     const model::Model m = model::BuildModel(values);
     if (study.analytic) r.analytic = EvaluateAnalytic(*study.analytic, m);
+    if (study.transient) {
+      const auto& speeds = study.transient->speed_profile ? std::vector<double>{study.transient->speed_profile->from_rpm}
+                                                          : study.transient->speeds_rpm;
+      for (double rpm : speeds) r.transient.push_back(transient::SimulateRun(m, *study.transient, rpm));
+    }
   } catch (const std::exception& e) {
     r.failed = true;
     r.error = e.what();

@@ -28,7 +28,7 @@ struct TransientConfig {
   double settle_fraction = 0.6;     ///< discarded leading fraction of the run, [0, 1)
   double initial_eccentricity = 1.0005;  ///< |Z_r(b)| / C_r at t = 0, > 0
   double initial_precession_hz = 0;      ///< initial precession of that displacement [Hz]
-  double relative_tolerance = 1e-7;      ///< integrator relative error per step
+  double relative_tolerance = 1e-6;      ///< integrator relative error per step
   double absolute_tolerance = 1e-10;     ///< integrator absolute error per step [m, m/s]
   int store_series = 0;                  ///< down-sampled time-history points per run (0 = none)
   std::optional<SpeedProfile> speed_profile;  ///< linear ramp instead of constant speeds

@@ -1,0 +1,158 @@
+#include "engine/transient/rub_system.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace studyrun::transient {
+
+RubSystem::RubSystem(const model::Model& m, const SpeedSchedule& speed)
+    : stator_(m.stator), contact_(m.contact), radius_(m.rotor.radius), imbalance_(m.rotor.imbalance),
+      polar_inertia_(m.rotor.polar_inertia), drive_torque_(m.rotor.drive_torque), speed_(speed) {
+  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  if (rotor.modes.size() > static_cast<size_t>(kMaxTransientModes))
+    throw std::invalid_argument(fmt::format("the transient analysis keeps at most {} modes, the rotor has {}",
+                                            kMaxTransientModes, rotor.modes.size()));
+  modes_ = static_cast<int>(rotor.modes.size());
+  for (int i = 0; i < modes_; ++i) {
+    const auto& mode = rotor.modes[static_cast<size_t>(i)];
+    terms_[i] = {mode.natural_frequency * mode.natural_frequency, 2 * mode.damping_ratio * mode.natural_frequency,
+                 mode.shape_at_contact, mode.shape_at_imbalance};
+    max_phi_b_ = std::max(max_phi_b_, std::abs(mode.shape_at_contact));
+  }
+  if (speed_.free_spin && !(polar_inertia_ > 0))
+    throw std::invalid_argument("a free spin needs model.rotor.polar_inertia > 0");
+}
+
+State RubSystem::InitialState(double eccentricity, double precession_hz) const {
+  State y = State::Zero(size());
+  int first = 0;
+  while (first < modes_ && std::abs(terms_[first].phi_b) < 1e-9 * max_phi_b_) ++first;
+  if (first == modes_) throw std::invalid_argument("no rotor mode moves the contact point");
+  const double eta = eccentricity * contact_.clearance / terms_[first].phi_b;
+  const double w = 2 * M_PI * precession_hz;
+  y[2 * first] = eta;                       // eta = eta0 (real)
+  y[2 * modes_ + 2 * first + 1] = w * eta;  // eta' = j w eta0
+  y[4 * modes_ + 5] = speed_.start_rad_s;
+  return y;
+}
+
+double RubSystem::NormalForce(double delta, double rate) const {
+  if (delta <= 0) return 0;
+  const double k = contact_.stiffness, c = contact_.damping;
+  double n;
+  if (stator_.mass > 0) {
+    if (contact_.law == model::ContactLaw::kLinear) {
+      n = k * delta + c * rate;
+    } else {
+      const double dm = std::pow(delta, contact_.exponent);
+      n = k * dm + c * dm * rate;
+    }
+  } else if (contact_.law == model::ContactLaw::kLinear) {
+    // Massless stator: k_s in series with k_L (Yu et al.'s rotor-only model).
+    const double ks = stator_.stiffness;
+    n = ks * k / (ks + k) * delta + c * rate;
+  } else {
+    // Series with Hunt-Crossley: k_s x = k_NL (delta - x)^m, solved by Newton on
+    // the contact share d = delta - x (monotone, bracketed in (0, delta]).
+    const double ks = stator_.stiffness, e = contact_.exponent;
+    double d = delta * 0.5, lo = 0, hi = delta;
+    for (int i = 0; i < 60; ++i) {
+      const double g = k * std::pow(d, e) - ks * (delta - d);
+      (g > 0 ? hi : lo) = d;
+      const double dg = k * e * std::pow(d, e - 1) + ks;
+      double next = d - g / dg;
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::abs(next - d) <= 1e-15 * delta) {
+        d = next;
+        break;
+      }
+      d = next;
+    }
+    const double dm = std::pow(d, e);
+    n = k * dm + c * dm * rate;
+  }
+  return n > 0 ? n : 0;
+}
+
+ContactState RubSystem::Contact(const State& y) const {
+  ContactState s;
+  const int n = modes_;
+  Complex zr = 0, vr = 0;
+  for (int i = 0; i < n; ++i) {
+    zr += terms_[i].phi_b * Complex(y[2 * i], y[2 * i + 1]);
+    vr += terms_[i].phi_b * Complex(y[2 * n + 2 * i], y[2 * n + 2 * i + 1]);
+  }
+  const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);
+  s.rotor = zr;
+  s.stator = zs;
+  s.speed = y[4 * n + 5];
+  s.relative = zr - zs;
+  const Complex rate = vr - vs;
+  s.distance = std::abs(s.relative);
+  const Complex u = s.distance > 0 ? s.relative / s.distance : Complex(1, 0);
+  const Complex local = rate * std::conj(u);  // e' e^{-j gamma}
+  s.penetration = s.distance - contact_.clearance;
+  s.penetration_rate = local.real();
+  s.slip_velocity = s.speed * radius_ + local.imag();
+  s.normal_force = NormalForce(s.penetration, s.penetration_rate);
+  const double direction = contact_.friction_direction == model::FrictionDirection::kSlip
+                               ? std::tanh(s.slip_velocity / contact_.slip_velocity)
+                               : 1.0;
+  s.friction_force = contact_.friction * s.normal_force * direction;
+  s.force_on_rotor = -Complex(s.normal_force, s.friction_force) * u;
+  return s;
+}
+
+bool RubSystem::InContact(const State& y) const {
+  Complex zr = 0;
+  for (int i = 0; i < modes_; ++i) zr += terms_[i].phi_b * Complex(y[2 * i], y[2 * i + 1]);
+  return std::abs(zr - Complex(y[4 * modes_], y[4 * modes_ + 1])) > contact_.clearance;
+}
+
+void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
+  const int n = modes_;
+  const ContactState c = Contact(y);
+  const double phi = y[4 * n + 4], omega = y[4 * n + 5];
+  const double omega_rate =
+      speed_.free_spin ? (drive_torque_ - radius_ * c.friction_force) / polar_inertia_ : speed_.ramp_rad_s2;
+  // Imbalance: m a (omega^2 - j omega') e^{j phi}.
+  const Complex fu = imbalance_ > 0 ? imbalance_ * Complex(omega * omega, -omega_rate) * std::polar(1.0, phi) : Complex(0);
+  const Complex fr = c.force_on_rotor;
+  for (int i = 0; i < n; ++i) {
+    const auto& t = terms_[i];
+    const double x = y[2 * i], v = y[2 * i + 1];
+    const double xd = y[2 * n + 2 * i], vd = y[2 * n + 2 * i + 1];
+    dy[2 * i] = xd;
+    dy[2 * i + 1] = vd;
+    dy[2 * n + 2 * i] = -t.two_zeta_w * xd - t.w2 * x + t.phi_b * fr.real() + t.phi_u * fu.real();
+    dy[2 * n + 2 * i + 1] = -t.two_zeta_w * vd - t.w2 * v + t.phi_b * fr.imag() + t.phi_u * fu.imag();
+  }
+  if (stator_.mass > 0) {
+    const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);
+    const Complex as = (-fr - stator_.damping * vs - stator_.stiffness * zs) / stator_.mass;
+    dy[4 * n] = vs.real();
+    dy[4 * n + 1] = vs.imag();
+    dy[4 * n + 2] = as.real();
+    dy[4 * n + 3] = as.imag();
+  } else {
+    dy[4 * n] = dy[4 * n + 1] = dy[4 * n + 2] = dy[4 * n + 3] = 0;
+  }
+  dy[4 * n + 4] = omega;
+  dy[4 * n + 5] = omega_rate;
+}
+
+State RubSystem::ErrorScale(double atol) const {
+  // Modal coordinates carry m sqrt(kg): a metre at the contact is 1/max|Phi_i(b)|.
+  State s(size());
+  const double modal = atol / max_phi_b_;
+  for (int i = 0; i < 4 * modes_; ++i) s[i] = modal;
+  s[4 * modes_] = s[4 * modes_ + 1] = atol;
+  s[4 * modes_ + 2] = s[4 * modes_ + 3] = atol;
+  s[4 * modes_ + 4] = atol / radius_;  // spin angle: a surface arc of atol
+  s[4 * modes_ + 5] = atol / radius_;
+  return s;
+}
+
+}  // namespace studyrun::transient

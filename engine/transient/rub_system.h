@@ -1,0 +1,99 @@
+#pragma once
+// The nonlinear rub model of the contract's "Transient model" section, reduced
+// to modes (the paper's numerical model):
+//   rotor:  eta_i'' + 2 zeta_i w_i eta_i' + w_i^2 eta_i = Phi_i(b) F_r + Phi_i(z_u) F_u,
+//           Z_r(b) = sum_i Phi_i(b) eta_i
+//   stator: m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
+//   contact: e = Z_r - Z_s = |e| e^{j gamma}, delta = |e| - C_r,
+//            delta' = Re(e' e^{-j gamma}), V_t = omega r + Im(e' e^{-j gamma}),
+//            N = k_L delta + c_L delta'  or  k_NL delta^m + c_NL delta^m delta'  (>= 0),
+//            f = mu N sgn(V_t)  (slip; sgn regularised as tanh(V_t / v_s))  or  mu N (fixed),
+//            F_r = -(N + j f) e^{j gamma}
+//   imbalance: F_u = m a (omega^2 - j omega') e^{j phi}, phi' = omega
+//   spin: omega imposed (constant or a linear ramp), or free with polar
+//         inertia I_p: I_p omega' = T_drive - r f.
+// A massless stator (m_s = 0) is the rotor-only model of Yu et al. (Eq. 17):
+// the stator stays at the origin and its spring k_s acts in series with the
+// contact spring, so the normal force follows from the force balance at each
+// instant (no stator ODE).
+//
+// State layout (no heap: a fixed-capacity Eigen vector): eta (re, im per mode),
+// eta', Z_s, Z_s', phi, omega.
+#include <complex>
+
+#include <Eigen/Core>
+
+#include "engine/model/modal_rotor.h"
+
+namespace studyrun::transient {
+
+using Complex = std::complex<double>;
+
+inline constexpr int kMaxTransientModes = 32;
+inline constexpr int kMaxStateSize = 4 * kMaxTransientModes + 6;
+using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStateSize, 1>;
+
+/// How the running speed evolves.
+struct SpeedSchedule {
+  double start_rad_s = 0;  ///< omega at t = 0 [rad/s]
+  double ramp_rad_s2 = 0;  ///< d omega / dt for an imposed ramp [rad/s^2] (0 = constant)
+  bool free_spin = false;  ///< omega is a state driven by drive torque and friction torque
+};
+
+/// Contact kinematics and forces at one state.
+struct ContactState {
+  Complex rotor, stator;       ///< Z_r(b), Z_s [m]
+  Complex relative;            ///< e [m]
+  double distance = 0;         ///< |e| [m]
+  double penetration = 0;      ///< delta [m] (negative: clearance left)
+  double penetration_rate = 0; ///< delta' [m/s]
+  double slip_velocity = 0;    ///< V_t [m/s]
+  double normal_force = 0;     ///< N [N], >= 0
+  double friction_force = 0;   ///< f [N]
+  Complex force_on_rotor;      ///< F_r [N]
+  double speed = 0;            ///< omega [rad/s]
+};
+
+class RubSystem {
+ public:
+  /// Throws std::invalid_argument for a model the transient cannot run.
+  RubSystem(const model::Model& model, const SpeedSchedule& speed);
+
+  int size() const { return 4 * modes_ + 6; }
+  int modes() const { return modes_; }
+
+  /// Initial state: the first mode that moves the contact displaced to
+  /// |Z_r(b)| = eccentricity * C_r along x, precessing at precession_hz.
+  State InitialState(double eccentricity, double precession_hz) const;
+
+  /// dy/dt. Never throws, never allocates.
+  void Derivative(double t, const State& y, State& dy) const;
+
+  ContactState Contact(const State& y) const;
+  /// delta > 0 (positions only: the integrator asks it several times a step).
+  bool InContact(const State& y) const;
+
+  double clearance() const { return contact_.clearance; }
+  double radius() const { return radius_; }
+  /// Per-component absolute error scale: metres of contact displacement.
+  State ErrorScale(double absolute_tolerance) const;
+
+ private:
+  double NormalForce(double delta, double delta_rate) const;
+
+  struct ModeTerms {
+    double w2, two_zeta_w, phi_b, phi_u;
+  };
+  int modes_ = 0;
+  ModeTerms terms_[kMaxTransientModes];
+  model::Stator stator_;
+  model::Contact contact_;
+  double radius_ = 0;
+  double imbalance_ = 0;      // m a [kg m]
+  double polar_inertia_ = 0;
+  double drive_torque_ = 0;
+  SpeedSchedule speed_;
+  double max_phi_b_ = 0;
+};
+
+}  // namespace studyrun::transient

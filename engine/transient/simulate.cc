@@ -1,0 +1,183 @@
+#include "engine/transient/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "engine/transient/dormand_prince.h"
+#include "engine/transient/spectrum.h"
+
+namespace studyrun::transient {
+
+namespace {
+
+constexpr double kRpmToRadS = 2 * M_PI / 60;
+// Uniform samples of e(t) over the settled window for the full spectrum.
+constexpr size_t kSpectrumSamples = 8192;
+// Steps resolve the fastest motion: at most this fraction of its period.
+constexpr double kStepsPerPeriod = 20;
+
+double WrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
+
+// Time-weighted statistics over the settled window, from the accepted steps.
+class WindowStatistics {
+ public:
+  WindowStatistics(const RubSystem& system, double window_start, double duration, const study::TransientConfig& config)
+      : system_(system), start_(window_start), duration_(duration), config_(config) {
+    samples_.reserve(kSpectrumSamples);
+    sample_dt_ = (duration_ - start_) / kSpectrumSamples;
+    if (config.store_series > 0) series_dt_ = duration_ / config.store_series;
+  }
+
+  void Begin(const State& y0) {
+    previous_ = system_.Contact(y0);
+    previous_t_ = 0;
+    if (config_.store_series > 0) Record(0, previous_);
+  }
+
+  // Called on every accepted step: accumulate over [max(t0, start), t1].
+  std::string Step(const DenseStep& dense, const State& y) {
+    const double t1 = dense.t0 + dense.h;
+    const ContactState now = system_.Contact(y);
+    if (!(now.distance < kDivergenceClearances * system_.clearance()) || !std::isfinite(now.distance))
+      return fmt::format("the motion diverged: |Z_r - Z_s| reached {:.3g} clearances at t = {:.4g} s",
+                         now.distance / system_.clearance(), t1);
+    const double a = std::max(previous_t_, start_);
+    if (t1 > a) {
+      const double w = t1 - a;
+      window_ += w;
+      if (previous_.penetration > 0) contact_time_ += w;  // a step holds one contact state
+      eccentricity_ += w * 0.5 * (previous_.distance + now.distance);
+      normal_force_ += w * 0.5 * (previous_.normal_force + now.normal_force);
+      slip_ += w * 0.5 * (Slip(previous_) + Slip(now));
+      if (previous_t_ >= start_) {
+        angle_ += WrapAngle(std::arg(now.relative) - std::arg(previous_.relative));
+      } else {  // the step that crosses the window start: the part inside it
+        State y_start;
+        dense.Eval((start_ - dense.t0) / dense.h, y_start);
+        angle_ += WrapAngle(std::arg(now.relative) - std::arg(system_.Contact(y_start).relative));
+      }
+      peak_normal_force_ = std::max(peak_normal_force_, now.normal_force);
+    }
+    // Uniform samples for the spectrum and the stored series (dense output).
+    State ys;
+    while (samples_.size() < kSpectrumSamples) {
+      const double ts = start_ + (static_cast<double>(samples_.size()) + 0.5) * sample_dt_;
+      if (ts > t1) break;
+      dense.Eval((ts - dense.t0) / dense.h, ys);
+      samples_.push_back(system_.Contact(ys).relative);
+    }
+    while (series_dt_ > 0 && series_.size() < static_cast<size_t>(config_.store_series)) {
+      const double ts = static_cast<double>(series_.size()) * series_dt_;
+      if (ts > t1) break;
+      dense.Eval((ts - dense.t0) / dense.h, ys);
+      Record(ts, system_.Contact(ys));
+    }
+    previous_ = now;
+    previous_t_ = t1;
+    end_speed_ = now.speed;
+    return {};
+  }
+
+  void Finish(study::TransientRunResult& r) const {
+    const double window = std::max(window_, 1e-300);
+    r.contact_fraction = contact_time_ / window;
+    r.mean_eccentricity = eccentricity_ / window / system_.clearance();
+    r.mean_normal_force_n = normal_force_ / window;
+    r.peak_normal_force_n = peak_normal_force_;
+    r.slip_ratio = slip_ / window;
+    r.precession_hz = angle_ / (2 * M_PI * window);
+    const auto peaks = FindFullSpectrumPeaks(samples_, 1.0 / sample_dt_);
+    r.spectrum_forward_hz = peaks.forward_hz;
+    r.spectrum_backward_hz = peaks.backward_hz;
+    r.dominant_hz = peaks.dominant_hz();
+    r.end_speed_rpm = end_speed_ / kRpmToRadS;
+    r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : kNoContact;
+    r.series = series_;
+  }
+
+ private:
+  double Slip(const ContactState& c) const {
+    const double surface = c.speed * system_.radius();
+    return surface != 0 ? c.slip_velocity / surface : 0;
+  }
+  void Record(double t, const ContactState& c) {
+    series_.push_back({t, c.rotor.real(), c.rotor.imag(), c.stator.real(), c.stator.imag(), c.normal_force, c.slip_velocity,
+                       c.speed / kRpmToRadS});
+  }
+
+  const RubSystem& system_;
+  double start_, duration_;
+  const study::TransientConfig& config_;
+  ContactState previous_;
+  double previous_t_ = 0;
+  double window_ = 0, contact_time_ = 0, eccentricity_ = 0, normal_force_ = 0, slip_ = 0, angle_ = 0;
+  double peak_normal_force_ = 0, end_speed_ = 0;
+  std::vector<std::complex<double>> samples_;
+  double sample_dt_ = 0, series_dt_ = 0;
+  std::vector<study::SeriesPoint> series_;
+};
+
+// The fastest motion to resolve [Hz]: modes, stator, the rolling precession
+// and the contact oscillation of the stiffest spring on the lightest mass.
+double FastestFrequencyHz(const model::Model& m, double speed_rad_s) {
+  double f = 0;
+  for (const auto& mode : model::MakeModalRotor(m.rotor).modes) f = std::max(f, mode.natural_frequency / (2 * M_PI));
+  if (m.stator.mass > 0) f = std::max(f, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
+  f = std::max(f, speed_rad_s * m.rotor.radius / m.contact.clearance / (2 * M_PI));
+  return f;
+}
+
+}  // namespace
+
+const char* ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio) {
+  if (contact_fraction < kFullContactFraction) return kPartialRub;
+  if (precession_hz > 0) return kForwardRub;
+  return slip_ratio < kWhirlSlipRatio ? kBackwardWhirl : kBackwardWhip;
+}
+
+study::TransientRunResult SimulateRun(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  study::TransientRunResult r;
+  r.speed_rpm = speed_rpm;
+  try {
+    SpeedSchedule speed;
+    speed.start_rad_s = speed_rpm * kRpmToRadS;
+    if (config.speed_profile)
+      speed.ramp_rad_s2 = (config.speed_profile->to_rpm - config.speed_profile->from_rpm) * kRpmToRadS / config.duration_s;
+    speed.free_spin = m.rotor.polar_inertia > 0;
+    const RubSystem system(m, speed);
+    IntegratorOptions options;
+    options.relative_tolerance = config.relative_tolerance;
+    options.absolute_scale = system.ErrorScale(config.absolute_tolerance);
+    const double top_speed =
+        config.speed_profile ? std::max(config.speed_profile->from_rpm, config.speed_profile->to_rpm) * kRpmToRadS
+                             : speed.start_rad_s;
+    options.max_step = std::min(config.duration_s / 100, 1.0 / (kStepsPerPeriod * FastestFrequencyHz(m, top_speed)));
+    options.initial_step = options.max_step * 1e-3;
+    const State y0 = system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
+    WindowStatistics stats(system, config.settle_fraction * config.duration_s, config.duration_s, config);
+    stats.Begin(y0);
+    auto observer = [&](const DenseStep& dense, const State& y) { return stats.Step(dense, y); };
+    const IntegrationOutcome outcome = IntegrateDormandPrince(system, y0, 0.0, config.duration_s, options, observer);
+    r.steps = outcome.steps;
+    r.rejected_steps = outcome.rejected;
+    if (!outcome.ok) {
+      r.failed = true;
+      r.error = outcome.error;
+      r.regime = kFailed;
+    } else {
+      stats.Finish(r);
+    }
+  } catch (const std::exception& e) {
+    r.failed = true;
+    r.error = e.what();
+    r.regime = kFailed;
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return r;
+}
+
+}  // namespace studyrun::transient
