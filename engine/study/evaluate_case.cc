@@ -43,7 +43,14 @@ CaseResult EvaluateCase(const Study& study, const model::ParameterSet& values) {
     if (study.transient) {
       const auto& speeds = study.transient->speed_profile ? std::vector<double>{study.transient->speed_profile->from_rpm}
                                                           : study.transient->speeds_rpm;
-      for (double rpm : speeds) r.transient.push_back(transient::SimulateRun(m, *study.transient, rpm));
+      // One task per speed: idle worker threads pick them up, so a study of few
+      // cases and many speeds still uses every core. Each run writes its own
+      // slot: the order and the numbers do not depend on scheduling.
+      r.transient.resize(speeds.size());
+      const auto n = static_cast<long>(speeds.size());
+#pragma omp taskloop grainsize(1) default(shared)
+      for (long i = 0; i < n; ++i)
+        r.transient[static_cast<size_t>(i)] = transient::SimulateRun(m, *study.transient, speeds[static_cast<size_t>(i)]);
     }
   } catch (const std::exception& e) {
     r.failed = true;

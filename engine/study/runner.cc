@@ -17,8 +17,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Results per hand-off from a worker to the shared buffer.
-constexpr size_t kChunk = 32;
+// Cases per work item: analytic cases take microseconds, so they go in chunks
+// (one hand-off to the result buffer per chunk); transient cases take long
+// enough to be scheduled one by one.
+constexpr size_t kAnalyticChunk = 32;
 
 // The bounded buffer between the workers and the database. Workers append
 // finished results; the worker that fills a batch (or finds it due by time)
@@ -164,7 +166,8 @@ RunSummary RunStudy(const Plan& plan, const RunOptions& options) {
 
   const auto& pending = registered.pending;
   ResultBuffer buffer(db, run_id, options, plan, registered);
-  const auto chunks = static_cast<long>((pending.size() + kChunk - 1) / kChunk);
+  const size_t chunk = plan.study().transient ? 1 : kAnalyticChunk;
+  const auto chunks = static_cast<long>((pending.size() + chunk - 1) / chunk);
 #pragma omp parallel num_threads(std::max(1, options.jobs))
   {
 #pragma omp single nowait
@@ -173,7 +176,7 @@ RunSummary RunStudy(const Plan& plan, const RunOptions& options) {
     for (long c = 0; c < chunks; ++c) {
       if (buffer.failed()) continue;  // the database refused a write: stop computing
       std::vector<CaseResult> results;
-      const size_t begin = static_cast<size_t>(c) * kChunk, end = std::min(pending.size(), begin + kChunk);
+      const size_t begin = static_cast<size_t>(c) * chunk, end = std::min(pending.size(), begin + chunk);
       for (size_t i = begin; i < end; ++i) results.push_back(Evaluate(plan, pending[i]));
       buffer.Add(results);
     }

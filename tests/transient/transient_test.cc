@@ -1,0 +1,277 @@
+// The nonlinear transient against the analytic model and closed forms.
+#include "engine/transient/simulate.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/analytic/receptance.h"
+#include "engine/analytic/synchronous.h"
+#include "engine/analytic/whirl_bands.h"
+#include "engine/transient/dormand_prince.h"
+#include "engine/transient/spectrum.h"
+#include "tests/test_support.h"
+
+namespace studyrun::transient {
+namespace {
+
+using studyrun::testing::SimpleJeffcott;
+using studyrun::testing::SimpleShaft;
+
+// Table 1's numerical column agrees with the analytic one; the contract asks 1 %.
+constexpr double kWhipTolerance = 0.01;
+// Rolling without slip, Omega = omega r / (C_r + delta): 0.3 %.
+constexpr double kRollingTolerance = 0.003;
+// Converged: halving tolerances or the sgn regularisation moves precession < 0.1 %.
+constexpr double kConvergenceTolerance = 0.001;
+
+study::TransientConfig Config(double duration_s = 10, double precession_hz = -5) {
+  study::TransientConfig c;
+  c.duration_s = duration_s;
+  c.settle_fraction = duration_s > 20 ? 0.75 : 0.6;
+  c.initial_eccentricity = 1.0005;
+  c.initial_precession_hz = precession_hz;
+  return c;
+}
+
+model::Model Stiff(model::Model m) {
+  m.contact.stiffness = 1e9;  // "very large k_L": clearance stays close to C_r
+  return m;
+}
+
+double AnalyticWhipHz(const model::Model& m) {
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  return *analytic::AnalyzeWhirl(s, m.contact.friction, 50).whip_hz;
+}
+
+// Whip builds up over tens of seconds (the amplitude grows until the normal
+// force settles): judge its frequency over 30-40 s.
+study::TransientConfig WhipConfig() { return Config(40); }
+
+// Rolling rate at the observed mean contact distance [Hz].
+double RollingHz(const model::Model& m, double speed_rpm, const study::TransientRunResult& r) {
+  return speed_rpm / 60 * m.rotor.radius / (m.contact.clearance * r.mean_eccentricity);
+}
+
+TEST(TransientTable1, SimpleShaftSevenModesWhipsAtTheAnalyticWhipFrequency) {
+  for (double b : {6.02, 3.01}) {
+    const auto m = Stiff(SimpleShaft(7, b));
+    const double whip = AnalyticWhipHz(m);
+    const auto r = SimulateRun(m, WhipConfig(), 360);
+    ASSERT_FALSE(r.failed) << r.error;
+    EXPECT_STREQ(r.regime.c_str(), kBackwardWhip) << "b=" << b;
+    EXPECT_NEAR(-r.precession_hz, whip, kWhipTolerance * whip) << "b=" << b;
+    EXPECT_NEAR(-r.spectrum_backward_hz, whip, kWhipTolerance * whip) << "b=" << b;
+    EXPECT_NEAR(r.dominant_hz, r.spectrum_backward_hz, 1e-12);
+    EXPECT_GT(r.slip_ratio, kWhirlSlipRatio);
+  }
+}
+
+TEST(TransientTable1, SimpleShaftInsideTheFirstBandRollsWithoutSlip) {
+  const auto m = Stiff(SimpleShaft(7, 6.02));
+  const auto r = SimulateRun(m, Config(), 180);  // 6 Hz rolling, inside 2.53 - 7.78 Hz
+  ASSERT_FALSE(r.failed) << r.error;
+  EXPECT_STREQ(r.regime.c_str(), kBackwardWhirl);
+  EXPECT_NEAR(-r.precession_hz, RollingHz(m, 180, r), kRollingTolerance * RollingHz(m, 180, r));
+  EXPECT_LT(std::abs(r.slip_ratio), 0.01);
+  EXPECT_DOUBLE_EQ(r.contact_fraction, 1.0);
+}
+
+TEST(TransientJeffcott, PointMassStatorWhirlsRollsAndWhipsAsTheAnalyticModelSays) {
+  const auto m = Stiff(SimpleJeffcott());
+  const double whip = AnalyticWhipHz(m);  // 8.30 Hz, onset 249 rpm; band from 75.8 rpm
+  const auto whirl = SimulateRun(m, Config(), 120);
+  EXPECT_STREQ(whirl.regime.c_str(), kBackwardWhirl);
+  EXPECT_NEAR(-whirl.precession_hz, RollingHz(m, 120, whirl), kRollingTolerance * RollingHz(m, 120, whirl));
+  const auto whipping = SimulateRun(m, WhipConfig(), 400);
+  EXPECT_STREQ(whipping.regime.c_str(), kBackwardWhip);
+  EXPECT_NEAR(-whipping.precession_hz, whip, kWhipTolerance * whip);
+  const auto below = SimulateRun(m, Config(), 50);
+  EXPECT_STREQ(below.regime.c_str(), kNoContact);
+  EXPECT_DOUBLE_EQ(below.contact_fraction, 0.0);
+}
+
+TEST(TransientJeffcott, MasslessElasticStatorRollsInsideTheBandAndRollsOutwardAboveIt) {
+  auto m = Stiff(SimpleJeffcott());
+  m.stator.mass = 0;  // Yu et al.'s rotor-only model: k_s in series with the contact
+  const auto whirl = SimulateRun(m, Config(), 100);
+  ASSERT_FALSE(whirl.failed) << whirl.error;
+  EXPECT_STREQ(whirl.regime.c_str(), kBackwardWhirl);
+  EXPECT_NEAR(-whirl.precession_hz, RollingHz(m, 100, whirl), kRollingTolerance * RollingHz(m, 100, whirl));
+  // Above the band (onset 263 rpm) the rigid-contact whip cannot hold: the
+  // rotor rolls on an ever larger radius, its precession climbing towards the
+  // analytic whip frequency; past 50 clearances the run is recorded as failed.
+  const double whip = AnalyticWhipHz(m);
+  double previous_radius = whirl.mean_eccentricity, previous_hz = -whirl.precession_hz;
+  for (double rpm : {300.0, 600.0, 1200.0}) {
+    const auto r = SimulateRun(m, Config(), rpm);
+    if (r.failed) {
+      EXPECT_NE(r.error.find("diverged"), std::string::npos) << r.error;
+      continue;
+    }
+    EXPECT_GT(r.mean_eccentricity, previous_radius) << rpm;
+    EXPECT_GT(-r.precession_hz, previous_hz) << rpm;
+    EXPECT_LT(-r.precession_hz, whip) << rpm;
+    previous_radius = r.mean_eccentricity;
+    previous_hz = -r.precession_hz;
+  }
+  EXPECT_GT(previous_radius, 1.5);
+}
+
+TEST(TransientConvergence, HalvingTolerancesAndRegularisationMovesPrecessionLessThanATenthOfAPercent) {
+  const auto m = Stiff(SimpleShaft(7, 6.02));
+  for (double rpm : {180.0, 360.0}) {  // a whirl and a whip
+    const auto base = SimulateRun(m, Config(), rpm);
+    auto tight = Config();
+    tight.relative_tolerance /= 2;
+    tight.absolute_tolerance /= 2;
+    auto fine = m;
+    fine.contact.slip_velocity /= 2;
+    const auto r_tol = SimulateRun(m, tight, rpm), r_reg = SimulateRun(fine, Config(), rpm);
+    EXPECT_NEAR(r_tol.precession_hz, base.precession_hz, kConvergenceTolerance * std::abs(base.precession_hz)) << rpm;
+    EXPECT_NEAR(r_reg.precession_hz, base.precession_hz, kConvergenceTolerance * std::abs(base.precession_hz)) << rpm;
+  }
+}
+
+TEST(TransientFriction, BlacksFixedDirectionForceDoesNotSettleIntoWhirl) {
+  auto m = Stiff(SimpleShaft(7, 6.02));
+  m.contact.friction_direction = model::FrictionDirection::kFixed;
+  const auto r = SimulateRun(m, Config(), 180);
+  EXPECT_STRNE(r.regime.c_str(), kBackwardWhirl);
+  EXPECT_TRUE(r.failed) << r.regime;  // the constant backward drive pumps the motion without bound
+  EXPECT_NE(r.error.find("diverged"), std::string::npos) << r.error;
+}
+
+class ContactLaws : public ::testing::TestWithParam<model::ContactLaw> {};
+
+TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
+  auto m = SimpleJeffcott();
+  m.contact.law = GetParam();
+  m.contact.stiffness = GetParam() == model::ContactLaw::kLinear ? 1e8 : 1e11;  // N/m, N/m^1.5
+  const auto r = SimulateRun(m, Config(), 150);
+  ASSERT_FALSE(r.failed) << r.error;
+  EXPECT_STREQ(r.regime.c_str(), kBackwardWhirl);
+  EXPECT_GT(r.mean_eccentricity, 1.0);
+  EXPECT_NEAR(-r.precession_hz, RollingHz(m, 150, r), kRollingTolerance * RollingHz(m, 150, r));
+}
+
+INSTANTIATE_TEST_SUITE_P(Both, ContactLaws, ::testing::Values(model::ContactLaw::kLinear, model::ContactLaw::kHuntCrossley),
+                         [](const auto& param_info) { return std::string(model::ToString(param_info.param)); });
+
+// Jeffcott rotor with friction below min mu* (no backward whirl possible) and
+// an imbalance driving it through its critical speed (148.6 rpm).
+model::Model ImbalancedJeffcott() {
+  auto m = Stiff(SimpleJeffcott());
+  m.rotor.jeffcott.damping = 910;  // zeta = 0.025: settles within the run
+  m.rotor.imbalance = 5;           // kg m
+  m.contact.friction = 0.005;
+  return m;
+}
+
+TEST(SynchronousRub, ImbalanceNearTheCriticalSpeedEndsInForwardRubWithBlacksNormalForce) {
+  const auto m = ImbalancedJeffcott();
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  const auto w = analytic::AnalyzeWhirl(s, m.contact.friction, 50);
+  ASSERT_TRUE(w.bands.empty()) << "friction must be below the whirl threshold";
+  for (double rpm : {150.0, 160.0}) {
+    const auto solutions = analytic::SolveSynchronousRub(s, rpm * M_PI / 30, m.rotor.imbalance, m.contact.clearance,
+                                                         m.contact.friction);
+    ASSERT_FALSE(solutions.empty()) << rpm;
+    const auto r = SimulateRun(m, Config(20, rpm / 60), rpm);
+    ASSERT_FALSE(r.failed) << r.error;
+    EXPECT_STREQ(r.regime.c_str(), kForwardRub) << rpm;
+    EXPECT_NEAR(r.precession_hz, rpm / 60, 1e-3 * rpm / 60) << rpm;
+    EXPECT_NEAR(r.mean_normal_force_n, solutions.front().normal_force_n, 0.02 * solutions.front().normal_force_n) << rpm;
+  }
+}
+
+TEST(SynchronousRub, BelowTheSolutionsSpeedRangeThereIsNoContact) {
+  const auto m = ImbalancedJeffcott();
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  EXPECT_TRUE(analytic::SolveSynchronousRub(s, 120 * M_PI / 30, m.rotor.imbalance, m.contact.clearance, m.contact.friction)
+                  .empty());
+  auto config = Config(20, 2);
+  config.initial_eccentricity = 0.9;
+  const auto r = SimulateRun(m, config, 120);
+  EXPECT_STREQ(r.regime.c_str(), kNoContact);
+}
+
+TEST(SynchronousRub, SolutionSatisfiesEquationSix) {
+  const auto m = ImbalancedJeffcott();
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  const double w = 170 * M_PI / 30;
+  for (const auto& sol : analytic::SolveSynchronousRub(s, w, m.rotor.imbalance, m.contact.clearance, m.contact.friction)) {
+    const std::complex<double> lhs = m.contact.clearance + (s.Rotor(w) + s.Stator(w)) * sol.normal_force_n *
+                                                               std::complex<double>(1, m.contact.friction);
+    const std::complex<double> rhs = s.Rotor(w) * m.rotor.imbalance * w * w * std::polar(1.0, sol.phase_rad);
+    EXPECT_NEAR(std::abs(lhs - rhs), 0, 1e-12 * m.contact.clearance);
+  }
+}
+
+TEST(Regime, FollowsTheContractRules) {
+  EXPECT_STREQ(ClassifyRegime(0.5, -7, 0.3), kPartialRub);
+  EXPECT_STREQ(ClassifyRegime(1.0, 2.5, 1.5), kForwardRub);
+  EXPECT_STREQ(ClassifyRegime(1.0, -6, 0.01), kBackwardWhirl);
+  EXPECT_STREQ(ClassifyRegime(0.995, -7.7, 0.3), kBackwardWhip);
+}
+
+TEST(Spectrum, SeparatesForwardAndBackwardLines) {
+  const double rate = 200, f_back = 7.765, f_fwd = 3.1;
+  std::vector<std::complex<double>> z(4096);
+  for (size_t i = 0; i < z.size(); ++i) {
+    const double t = static_cast<double>(i) / rate;
+    z[i] = 2.0 * std::polar(1.0, -2 * M_PI * f_back * t) + 0.5 * std::polar(1.0, 2 * M_PI * f_fwd * t);
+  }
+  const auto p = FindFullSpectrumPeaks(z, rate);
+  EXPECT_NEAR(p.backward_hz, -f_back, 0.2 * rate / 4096);
+  EXPECT_NEAR(p.forward_hz, f_fwd, 0.2 * rate / 4096);
+  EXPECT_DOUBLE_EQ(p.dominant_hz(), p.backward_hz);
+}
+
+// A system the integrator must get right to its tolerance: an undamped
+// oscillator, x'' = -w^2 x, with a fake "contact" when x > 0.5.
+struct Oscillator {
+  double w = 3.0;
+  int size() const { return 2; }
+  void Derivative(double, const State& y, State& dy) const {
+    dy[0] = y[1];
+    dy[1] = -w * w * y[0];
+  }
+  bool InContact(const State& y) const { return y[0] > 0.5; }
+};
+
+TEST(DormandPrince, MatchesTheClosedFormAndStopsAtEveryContactEvent) {
+  const Oscillator osc;
+  State y0(2);
+  y0 << 1.0, 0.0;
+  IntegratorOptions o;
+  o.relative_tolerance = 1e-10;
+  o.absolute_scale = State::Constant(2, 1e-12);
+  o.max_step = 0.1;
+  int crossings = 0;
+  bool was_in = true;
+  double worst_event_miss = 0;
+  auto observer = [&](const DenseStep& d, const State& y) {
+    const bool in = osc.InContact(y);
+    if (in != was_in) {
+      ++crossings;
+      worst_event_miss = std::max(worst_event_miss, std::abs(y[0] - 0.5));
+    }
+    was_in = in;
+    State mid;
+    d.Eval(0.5, mid);
+    EXPECT_NEAR(mid[0], std::cos(osc.w * (d.t0 + 0.5 * d.h)), 1e-7);
+    return std::string();
+  };
+  const double t1 = 10.0;
+  const auto out = IntegrateDormandPrince(osc, y0, 0.0, t1, o, observer);
+  ASSERT_TRUE(out.ok) << out.error;
+  EXPECT_NEAR(out.t_end, t1, 1e-12);
+  // x = cos(3t) crosses 0.5 twice per period: 2 * 10 * 3 / (2 pi) = 9.5 -> 9 or 10.
+  EXPECT_GE(crossings, 9);
+  EXPECT_GE(out.events, crossings);  // a cut that lands a hair early is cut again
+  EXPECT_LT(worst_event_miss, 1e-6);  // each step ends just past the crossing
+}
+
+}  // namespace
+}  // namespace studyrun::transient
