@@ -22,6 +22,11 @@ find_package(Boost 1.70 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports a false -Wmaybe-uninitialized inside std::variant copies
+# (GCC bug 105562 and kin); every other warning stays on.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 
 # The engine version and git revision are recorded with every run (provenance).
 execute_process(COMMAND git rev-parse --short=12 HEAD

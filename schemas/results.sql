@@ -155,6 +155,20 @@ CREATE TABLE IF NOT EXISTS series_points (
   PRIMARY KEY (case_id, speed_rpm, i)
 ) WITHOUT ROWID;
 
+-- Time-resolved precession of runs whose speed varies (run-up, run-down,
+-- free spin): the whip frequency against running speed.
+CREATE TABLE IF NOT EXISTS track_points (
+  case_id          INTEGER NOT NULL REFERENCES study_cases(case_id),
+  speed_rpm        REAL NOT NULL,        -- the run's starting speed (its key)
+  i                INTEGER NOT NULL,
+  t_s              REAL NOT NULL,
+  running_speed_rpm REAL NOT NULL,
+  precession_hz    REAL NOT NULL,
+  contact_fraction REAL NOT NULL,
+  mean_normal_force_n REAL NOT NULL,
+  PRIMARY KEY (case_id, speed_rpm, i)
+) WITHOUT ROWID;
+
 CREATE VIEW IF NOT EXISTS cases AS
   SELECT c.case_id, c.study, coalesce(o.status, 'pending') AS status, o.error,
          rotor_type, rotor_mass, rotor_stiffness, rotor_damping, rotor_length, rotor_diameter,
@@ -194,6 +208,10 @@ CREATE VIEW IF NOT EXISTS transient AS
 CREATE VIEW IF NOT EXISTS series AS
   SELECT case_id, speed_rpm, i, t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m,
          normal_force_n, slip_velocity_m_per_s, running_speed_rpm FROM series_points;
+
+CREATE VIEW IF NOT EXISTS precession_track AS
+  SELECT case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction, mean_normal_force_n
+  FROM track_points;
 
 -- One row per transient run: the case, the observed regime, and the analytic
 -- prediction for that speed.

@@ -1,5 +1,5 @@
 # Childs & Bhattacharya (2007), "Simple Shaft Model Analysis" and Table 1
-# (analytic columns), Figs. 4 and 5: a 12.04 m drill-pipe-like steel shaft,
+# (analytic columns), Figs. 4 and 5 (scripts/plot friction-curve): a 12.04 m drill-pipe-like steel shaft,
 # pinned-pinned, rubbing a stiff housing at mid-span or quarter-span, with the
 # one-mode (Black's Jeffcott) and seven-mode extended-Black models.
 # Expected whip frequencies: n=1: 8.29 Hz (b=L/2), 6.26 Hz (b=L/4);
@@ -27,6 +27,7 @@ model:
 analyses:
   analytic:
     max_frequency_hz: 50
+    curve_points: 2000       # store mu*(Omega) for the friction-curve plots (Figs. 4 and 5)
 sweep:
   grid:
     model.rotor.contact_location: [6.02, 3.01]   # L/2 and L/4

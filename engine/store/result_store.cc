@@ -134,6 +134,10 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
   Statement clear_sync(db_, "DELETE FROM synchronous_points WHERE case_id = ?");
   Statement clear_transient(db_, "DELETE FROM transient_runs WHERE case_id = ?");
   Statement clear_series(db_, "DELETE FROM series_points WHERE case_id = ?");
+  Statement clear_track(db_, "DELETE FROM track_points WHERE case_id = ?");
+  Statement track(db_,
+                  "INSERT INTO track_points (case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction,"
+                  " mean_normal_force_n) VALUES (?,?,?,?,?,?,?,?)");
   Statement band(db_, "INSERT INTO whirl_bands (case_id, k, low_hz, high_hz, low_rpm, high_rpm, clipped) VALUES (?,?,?,?,?,?,?)");
   Statement curve(db_,
                   "INSERT INTO friction_curve_points (case_id, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n)"
@@ -150,7 +154,7 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
                    " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   for (const auto& r : batch) {
     if (r.seen_before)
-      for (Statement* clear : {&clear_bands, &clear_curve, &clear_sync, &clear_transient, &clear_series})
+      for (Statement* clear : {&clear_bands, &clear_curve, &clear_sync, &clear_transient, &clear_series, &clear_track})
         clear->Bind(1, r.case_id).Run();
     bool failed = r.failed;
     std::string error = r.error;
@@ -205,6 +209,11 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
         series.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);
         series.Bind(7, p.stator_x).Bind(8, p.stator_y).Bind(9, p.normal_force).Bind(10, p.slip_velocity).Bind(11, p.speed_rpm);
         series.Run();
+      }
+      int j = 0;
+      for (const auto& p : t.track) {
+        track.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, ++j).Bind(4, p.t_s).Bind(5, p.speed_rpm).Bind(6, p.precession_hz);
+        track.Bind(7, p.contact_fraction).Bind(8, p.mean_normal_force_n).Run();
       }
     }
     outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? "failed" : "done"));  // analytic columns bound above

@@ -33,6 +33,15 @@ struct SeriesPoint {
   double t_s, rotor_x, rotor_y, stator_x, stator_y, normal_force, slip_velocity, speed_rpm;
 };
 
+/// One window of the time-resolved precession of a run whose speed varies.
+struct TrackPoint {
+  double t_s;              ///< window centre [s]
+  double speed_rpm;        ///< mean running speed in the window
+  double precession_hz;    ///< signed mean precession rate of e in the window
+  double contact_fraction;
+  double mean_normal_force_n;
+};
+
 struct TransientRunResult {
   double speed_rpm = 0;
   bool failed = false;
@@ -45,6 +54,7 @@ struct TransientRunResult {
   long steps = 0, rejected_steps = 0;
   double wall_s = 0;
   std::vector<SeriesPoint> series;
+  std::vector<TrackPoint> track;
 };
 
 struct CaseResult {

@@ -36,9 +36,10 @@ std::string AnalysesCanonicalText(const Study& s) {
     out += fmt::format(
         "transient.speeds_rpm={}\ntransient.duration_s={:.17g}\ntransient.settle_fraction={:.17g}\n"
         "transient.initial.eccentricity={:.17g}\ntransient.initial.precession_hz={:.17g}\n"
-        "transient.relative_tolerance={:.17g}\ntransient.absolute_tolerance={:.17g}\ntransient.store_series={}\n",
+        "transient.relative_tolerance={:.17g}\ntransient.absolute_tolerance={:.17g}\ntransient.store_series={}\n"
+        "transient.track_windows={}\n",
         Numbers(t.speeds_rpm), t.duration_s, t.settle_fraction, t.initial_eccentricity, t.initial_precession_hz,
-        t.relative_tolerance, t.absolute_tolerance, t.store_series);
+        t.relative_tolerance, t.absolute_tolerance, t.store_series, t.track_windows);
     if (t.speed_profile)
       out += fmt::format("transient.speed_profile={:.17g},{:.17g}\n", t.speed_profile->from_rpm, t.speed_profile->to_rpm);
   }

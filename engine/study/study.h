@@ -31,6 +31,9 @@ struct TransientConfig {
   double relative_tolerance = 1e-6;      ///< integrator relative error per step
   double absolute_tolerance = 1e-10;     ///< integrator absolute error per step [m, m/s]
   int store_series = 0;                  ///< down-sampled time-history points per run (0 = none)
+  /// Windows of the time-resolved precession track over the whole run
+  /// (-1 = automatic: 100 when the speed varies, none at constant speed).
+  int track_windows = -1;
   std::optional<SpeedProfile> speed_profile;  ///< linear ramp instead of constant speeds
 };
 

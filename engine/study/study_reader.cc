@@ -277,6 +277,11 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
       r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e7 && x == std::floor(x); }, "a whole number in [0, 1e7]");
       t.store_series = static_cast<int>(n);
     }
+    if (key == "track_windows") {
+      double n = 0;
+      r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e5 && x == std::floor(x); }, "a whole number in [0, 1e5]");
+      t.track_windows = static_cast<int>(n);
+    }
     if (key == "initial") {
       r.ForEachEntry(v, full, TransientInitialKeys(), [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
         if (k == "eccentricity") r.NumberInto(x, full + ".eccentricity", t.initial_eccentricity, positive, "> 0");
@@ -379,7 +384,8 @@ const std::vector<std::string>& AnalyticKeys() {
 }
 const std::vector<std::string>& TransientKeys() {
   static const std::vector<std::string> keys = {"speeds_rpm",         "duration_s",         "settle_fraction", "initial",
-                                                "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile"};
+                                                "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile",
+                                                "track_windows"};
   return keys;
 }
 const std::vector<std::string>& TransientInitialKeys() {

@@ -16,6 +16,8 @@ namespace {
 constexpr double kRpmToRadS = 2 * M_PI / 60;
 // Uniform samples of e(t) over the settled window for the full spectrum.
 constexpr size_t kSpectrumSamples = 8192;
+// Precession-track windows of a run whose speed varies, when not set.
+constexpr int kAutomaticTrackWindows = 100;
 // Steps resolve the fastest motion: at most this fraction of its period.
 constexpr double kStepsPerPeriod = 20;
 
@@ -31,6 +33,9 @@ class WindowStatistics {
     if (config.store_series > 0) series_dt_ = duration_ / config.store_series;
   }
 
+  /// Time-resolved precession over the whole run, in `windows` windows.
+  void EnableTrack(int windows) { track_.assign(static_cast<size_t>(windows), TrackSums{}); }
+
   void Begin(const State& y0) {
     previous_ = system_.Contact(y0);
     previous_t_ = 0;
@@ -44,6 +49,15 @@ class WindowStatistics {
     if (!(now.distance < kDivergenceClearances * system_.clearance()) || !std::isfinite(now.distance))
       return fmt::format("the motion diverged: |Z_r - Z_s| reached {:.3g} clearances at t = {:.4g} s",
                          now.distance / system_.clearance(), t1);
+    if (!track_.empty()) {
+      auto& w = track_[std::min(track_.size() - 1, static_cast<size_t>(t1 / duration_ * static_cast<double>(track_.size())))];
+      const double dt = t1 - previous_t_;
+      w.time += dt;
+      w.angle += WrapAngle(std::arg(now.relative) - std::arg(previous_.relative));
+      w.speed += dt * 0.5 * (previous_.speed + now.speed);
+      w.normal_force += dt * 0.5 * (previous_.normal_force + now.normal_force);
+      if (previous_.penetration > 0) w.contact += dt;
+    }
     const double a = std::max(previous_t_, start_);
     if (t1 > a) {
       const double w = t1 - a;
@@ -96,6 +110,13 @@ class WindowStatistics {
     r.end_speed_rpm = end_speed_ / kRpmToRadS;
     r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : kNoContact;
     r.series = series_;
+    const double window_length = duration_ / static_cast<double>(std::max<size_t>(1, track_.size()));
+    for (size_t i = 0; i < track_.size(); ++i) {
+      const auto& w = track_[i];
+      if (w.time <= 0) continue;
+      r.track.push_back({(static_cast<double>(i) + 0.5) * window_length, w.speed / w.time / kRpmToRadS,
+                         w.angle / (2 * M_PI * w.time), w.contact / w.time, w.normal_force / w.time});
+    }
   }
 
  private:
@@ -118,6 +139,10 @@ class WindowStatistics {
   std::vector<std::complex<double>> samples_;
   double sample_dt_ = 0, series_dt_ = 0;
   std::vector<study::SeriesPoint> series_;
+  struct TrackSums {
+    double time = 0, angle = 0, speed = 0, normal_force = 0, contact = 0;
+  };
+  std::vector<TrackSums> track_;
 };
 
 // The fastest motion to resolve [Hz]: modes, stator, the rolling precession
@@ -159,6 +184,9 @@ study::TransientRunResult SimulateRun(const model::Model& m, const study::Transi
     options.initial_step = options.max_step * 1e-3;
     const State y0 = system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
     WindowStatistics stats(system, config.settle_fraction * config.duration_s, config.duration_s, config);
+    const bool speed_varies = config.speed_profile || speed.free_spin;
+    const int track = config.track_windows >= 0 ? config.track_windows : (speed_varies ? kAutomaticTrackWindows : 0);
+    if (track > 0) stats.EnableTrack(track);
     stats.Begin(y0);
     auto observer = [&](const DenseStep& dense, const State& y) { return stats.Step(dense, y); };
     const IntegrationOutcome outcome = IntegrateDormandPrince(system, y0, 0.0, config.duration_s, options, observer);

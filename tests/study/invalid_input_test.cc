@@ -84,8 +84,8 @@ TEST_P(InvalidStudy, CommandLineExitsTwoAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, InvalidStudy, ::testing::ValuesIn(Fixtures()),
-                         [](const ::testing::TestParamInfo<fs::path>& info) {
-                           std::string name = info.param.stem().string();
+                         [](const ::testing::TestParamInfo<fs::path>& param_info) {
+                           std::string name = param_info.param.stem().string();
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;

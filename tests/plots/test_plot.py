@@ -1,0 +1,111 @@
+"""scripts/plot on small databases: every kind writes a non-empty PNG and an
+SVG with the expected axis labels, and refuses a database without its data
+with a one-line message and exit 2. Run by ctest (tests/CMakeLists.txt)."""
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+STUDYRUN = os.environ.get("STUDYRUN_BINARY", os.path.join(ROOT, "build", "bin", "studyrun"))
+PLOT = os.path.join(ROOT, "scripts", "plot")
+
+MODEL = """model:
+  rotor: {type: uniform_beam, length: 12.04, diameter: 0.1778, density: 7833, youngs_modulus: 2.068e11,
+          modes: 3, damping_ratio: 0.005, contact_location: 6.02, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e8}
+"""
+STUDIES = {
+    "analytic": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30, curve_points: 300}\n"
+    "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n    model.rotor.modes: [1, 3]\n",
+    "plain": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n",
+    "transient": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speeds_rpm: [50, 180, 360]\n"
+    "    duration_s: 2\n    store_series: 2000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
+    "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n",
+    "rundown": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speed_profile: {from_rpm: 300, to_rpm: 60}\n"
+    "    duration_s: 8\n    store_series: 8000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n",
+}
+
+
+class PlotTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="studyrun-plot-")
+        for name, body in STUDIES.items():
+            path = os.path.join(cls.dir, name + ".yaml")
+            with open(path, "w") as f:
+                f.write(f"study: plot-{name}\n" + body)
+            subprocess.run([STUDYRUN, "run", path, "--db", os.path.join(cls.dir, name + ".db"), "--quiet"], check=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir)
+
+    def plot(self, *args):
+        return subprocess.run([PLOT, *args], cwd=self.dir, capture_output=True, text=True)
+
+    def db(self, name):
+        return os.path.join(self.dir, name + ".db")
+
+    def check_writes(self, kind, db, extra, labels):
+        for ext in ("png", "svg"):
+            out = os.path.join(self.dir, f"{kind}.{ext}")
+            r = self.plot(kind, db, *extra, "--output", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertGreater(os.path.getsize(out), 1000)
+            with open(out, "rb") as f:
+                head = f.read()
+            if ext == "png":
+                self.assertTrue(head.startswith(b"\x89PNG\r\n\x1a\n"))
+            else:
+                text = head.decode("utf-8")
+                for label in labels:
+                    self.assertIn(label, text, f"{kind}: no '{label}' in the SVG")
+
+    def check_refuses(self, kind, db, extra, words):
+        r = self.plot(kind, db, *extra, "--output", os.path.join(self.dir, "refused.png"))
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
+        for w in words:
+            self.assertIn(w, r.stderr)
+
+    def test_friction_curve(self):
+        self.check_writes("friction-curve", self.db("analytic"), ["--case", "1", "--case", "2"],
+                          ["backward precession frequency", "[Hz]", "required friction factor", "plot-analytic", "case 1"])
+        self.check_refuses("friction-curve", self.db("plain"), ["--case", "1"], ["curve_points"])
+
+    def test_regime_map(self):
+        self.check_writes("map", self.db("transient"), ["--x", "speed_rpm", "--y", "rotor_contact_location"],
+                          ["running speed [rpm]", "rotor_contact_location [m]", "plot-transient", "backward_whip"])
+        self.check_refuses("map", self.db("analytic"), ["--x", "speed_rpm", "--y", "rotor_modes"], ["transient"])
+
+    def test_analytic_whip_map(self):
+        self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes"],
+                          ["whip frequency [Hz]", "rotor_contact_location [m]", "plot-analytic"])
+
+    def test_orbit(self):
+        self.check_writes("orbit", self.db("transient"), ["--case", "1", "--speed", "360"],
+                          ["x [mm]", "y [mm]", "clearance", "plot-transient", "360 rpm", "backward"])
+        self.check_refuses("orbit", self.db("analytic"), ["--case", "1", "--speed", "360"], ["store_series"])
+
+    def test_cascade(self):
+        self.check_writes("cascade", self.db("rundown"), ["--case", "1"],
+                          ["precession frequency [Hz]", "running speed [rpm]", "plot-rundown", "analytic whip"])
+        self.check_refuses("cascade", self.db("transient"), ["--case", "1", "--speed", "180"], ["constant speed"])
+        self.check_refuses("cascade", self.db("plain"), ["--case", "1"], ["store_series"])
+
+    def test_missing_database_and_case(self):
+        self.check_refuses("orbit", os.path.join(self.dir, "nothing.db"), ["--case", "1"], ["no database"])
+        self.check_refuses("orbit", self.db("transient"), ["--case", "99", "--speed", "360"], ["no case 99"])
+
+    def test_default_output_names_study_case_and_kind(self):
+        r = self.plot("friction-curve", self.db("analytic"), "--case", "2")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(os.path.exists(os.path.join(self.dir, "plot-analytic-case2-friction-curve.png")))
+
+
+if __name__ == "__main__":
+    unittest.main()
