@@ -1,0 +1,119 @@
+// What a case stores besides the headline numbers: friction curves, time
+// series, the precession track of a varying speed, and the free spin.
+#include "engine/study/evaluate_case.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/analytic/receptance.h"
+#include "engine/analytic/whirl_bands.h"
+#include "engine/model/modal_rotor.h"
+#include "engine/transient/simulate.h"
+#include "tests/test_support.h"
+
+namespace studyrun::study {
+namespace {
+
+using studyrun::testing::SimpleShaft;
+
+TEST(FrictionCurve, StoresMuStarAtEvenlySpacedFrequencies) {
+  AnalyticConfig config;
+  config.max_frequency_hz = 50;
+  config.curve_points = 500;
+  const auto m = SimpleShaft(7, 3.01);
+  const auto r = EvaluateAnalytic(config, m);
+  ASSERT_EQ(r.curve.size(), 500u);
+  EXPECT_DOUBLE_EQ(r.curve.back().frequency_hz, 50.0);
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  for (const auto& p : r.curve) {
+    EXPECT_NEAR(p.frequency_hz / 0.1, std::round(p.frequency_hz / 0.1), 1e-9);
+    EXPECT_DOUBLE_EQ(p.mu_required, analytic::RequiredFriction(s, p.frequency_hz));
+    EXPECT_DOUBLE_EQ(p.mu_required, -p.im_s / p.re_s);
+  }
+}
+
+TransientConfig Short(double duration) {
+  TransientConfig c;
+  c.duration_s = duration;
+  c.initial_eccentricity = 1.0005;
+  c.initial_precession_hz = -5;
+  return c;
+}
+
+TEST(Series, StoresEvenlySpacedStatesOfTheWholeRun) {
+  auto config = Short(2);
+  config.store_series = 400;
+  auto m = SimpleShaft(3, 6.02);
+  m.contact.stiffness = 1e9;
+  const auto r = transient::SimulateRun(m, config, 180);
+  ASSERT_EQ(r.series.size(), 400u);
+  EXPECT_DOUBLE_EQ(r.series[0].t_s, 0.0);
+  EXPECT_NEAR(r.series[1].t_s, 0.005, 1e-12);
+  // At t = 0 the contact point sits at 1.0005 C_r on the x axis.
+  EXPECT_NEAR(r.series[0].rotor_x, 1.0005 * m.contact.clearance, 1e-12);
+  EXPECT_NEAR(r.series[0].speed_rpm, 180, 1e-9);
+  for (const auto& p : r.series) EXPECT_GE(p.normal_force, 0);
+}
+
+TEST(SpeedProfile, RampsTheSpeedAndTracksThePrecessionOverTheRun) {
+  auto config = Short(20);
+  config.speed_profile = SpeedProfile{300, 100};
+  auto m = SimpleShaft(7, 6.02);
+  m.contact.stiffness = 1e9;
+  const auto r = transient::SimulateRun(m, config, 300);
+  ASSERT_FALSE(r.failed) << r.error;
+  EXPECT_NEAR(r.end_speed_rpm, 100, 1e-6);
+  ASSERT_EQ(r.track.size(), 100u);  // automatic: 100 windows when the speed varies
+  EXPECT_NEAR(r.track.front().speed_rpm, 299, 0.01);
+  EXPECT_NEAR(r.track.back().speed_rpm, 101, 0.01);
+  // Late in the ramp (well inside the whirl band) the rotor rolls:
+  // Omega = omega r / C_r within the contact deflection.
+  const auto& late = r.track.back();
+  EXPECT_NEAR(-late.precession_hz, late.speed_rpm / 60 * 2, 0.02 * late.speed_rpm / 30);
+}
+
+TEST(FreeSpin, FrictionTorqueDeceleratesTheRotorByItsImpulse) {
+  // No drive torque: I domega/dt = -r f, f = mu N tanh(V_t / v_s).
+  auto config = Short(10);
+  config.store_series = 40000;  // 4 kHz: resolves the contact ringing in N
+  auto m = SimpleShaft(7, 6.02);
+  m.contact.stiffness = 1e9;
+  m.rotor.polar_inertia = 2e4;  // kg m^2: slows the whip noticeably, not to a stop
+  const auto r = transient::SimulateRun(m, config, 360);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.series.size(), 40000u);
+  double impulse = 0;  // integral of r f dt, trapezoidal over the series
+  auto torque = [&](const SeriesPoint& p) {
+    return m.rotor.radius * m.contact.friction * p.normal_force * std::tanh(p.slip_velocity / m.contact.slip_velocity);
+  };
+  for (size_t i = 1; i < r.series.size(); ++i)
+    impulse += 0.5 * (torque(r.series[i - 1]) + torque(r.series[i])) * (r.series[i].t_s - r.series[i - 1].t_s);
+  const double drop_rad_s = (r.series.front().speed_rpm - r.series.back().speed_rpm) * 2 * M_PI / 60;
+  EXPECT_GT(drop_rad_s, 1.0);
+  EXPECT_NEAR(drop_rad_s, impulse / m.rotor.polar_inertia, 0.03 * drop_rad_s);
+}
+
+TEST(EvaluateCase, AnInvalidModelFailsTheCaseWithItsReasonInsteadOfThrowing) {
+  Study s;
+  s.analytic = AnalyticConfig{};
+  model::ParameterSet values = model::DefaultParameters();  // rotor.type and friends unset
+  const CaseResult r = EvaluateCase(s, values);
+  EXPECT_TRUE(r.failed);
+  EXPECT_NE(r.error.find("is required"), std::string::npos) << r.error;
+}
+
+TEST(EvaluateCase, TooManyModesForTheTransientFailsThatRunOnly) {
+  Study s;
+  s.analytic = AnalyticConfig{};
+  s.transient = Short(1);
+  s.transient->speeds_rpm = {100};
+  auto m = SimpleShaft(40, 6.02);
+  const auto r = transient::SimulateRun(m, *s.transient, 100);
+  EXPECT_TRUE(r.failed);
+  EXPECT_STREQ(r.regime.c_str(), transient::kFailed);
+  EXPECT_NE(r.error.find("at most 32 modes"), std::string::npos) << r.error;
+}
+
+}  // namespace
+}  // namespace studyrun::study
