@@ -42,6 +42,7 @@ analyses:
     speeds_rpm: [50, 100, 120, 140, 160, 200, 220, 260, 300, 360]
     duration_s: 40
     settle_fraction: 0.75
+    store_series: 8000        # for the orbit plots
     initial:
       eccentricity: 1.0005    # just touching, through the first mode
       precession_hz: -5       # a backward kick

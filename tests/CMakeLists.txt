@@ -12,5 +12,5 @@ add_dependencies(studyrun_tests studyrun)
 gtest_discover_tests(studyrun_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The plot commands (Python 3 with Debian's matplotlib) on small databases.
-add_test(NAME plots COMMAND /usr/bin/python3 -m unittest -v ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plot.py)
+add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plot.py -v)
 set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
