@@ -5,13 +5,13 @@
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/whirl_bands.h"
 #include "engine/model/modal_rotor.h"
-#include "bench/bench_models.h"
+#include "engine/model/paper_models.h"
 
 namespace {
-using studyrun::bench::SimpleShaft;
+using studyrun::model::PaperSimpleShaft;
 
 void BM_AnalyticCase_SimpleShaft7Modes(benchmark::State& state) {
-  const auto m = SimpleShaft(7, 6.02);
+  const auto m = PaperSimpleShaft(7, 6.02);
   for (auto _ : state) {
     const studyrun::analytic::Receptance s(studyrun::model::MakeModalRotor(m.rotor), m.stator);
     auto w = studyrun::analytic::AnalyzeWhirl(s, m.contact.friction, 50.0);

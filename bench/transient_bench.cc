@@ -5,12 +5,12 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/transient/simulate.h"
-#include "bench/bench_models.h"
+#include "engine/model/paper_models.h"
 
 namespace {
 
 void RunTransient(benchmark::State& state, double speed_rpm) {
-  auto m = studyrun::bench::SimpleShaft(7, 6.02);
+  auto m = studyrun::model::PaperSimpleShaft(7, 6.02);
   m.contact.stiffness = 1e9;
   studyrun::study::TransientConfig config;
   config.duration_s = 10;

@@ -219,6 +219,7 @@ CREATE VIEW IF NOT EXISTS whirl_whip_map AS
   SELECT c.*,
          t.speed_rpm, t.status AS run_status, t.error AS run_error, t.precession_hz, t.regime,
          t.slip_ratio, t.contact_fraction, t.mean_eccentricity, t.peak_normal_force_n,
+         t.mean_normal_force_n, t.spectrum_backward_hz, t.dominant_hz,
          a.whip_hz, a.onset_rpm, b.low_rpm AS whirl_low_rpm, b.high_rpm AS whirl_high_rpm,
          CASE
            WHEN a.whip_hz IS NOT NULL AND t.speed_rpm > a.onset_rpm THEN 'backward_whip'

@@ -12,28 +12,6 @@
 
 namespace studyrun::testing {
 
-model::Model SimpleShaft(int modes, double b, double zeta) {
-  model::Model m;
-  m.rotor.type = model::RotorType::kUniformBeam;
-  m.rotor.beam = {12.04, 0.1778, 0, 7833, 2.068e11, modes, std::vector<double>(static_cast<size_t>(modes), zeta), b, b};
-  m.rotor.radius = 0.0889;
-  m.stator = {139, 3.361e6, 216};
-  m.contact.clearance = 0.04445;
-  m.contact.friction = 0.25;
-  return m;
-}
-
-model::Model SimpleJeffcott() {
-  model::Model m;
-  m.rotor.type = model::RotorType::kJeffcott;
-  m.rotor.jeffcott = {1171, 2.832e5, 182};
-  m.rotor.radius = 0.0889;
-  m.stator = {139, 3.361e6, 216};
-  m.contact.clearance = 0.04445;
-  m.contact.friction = 0.25;
-  return m;
-}
-
 std::string TempDir(const std::string& tag) {
   static std::mt19937_64 rng(std::random_device{}());
   auto dir = std::filesystem::temp_directory_path() / ("studyrun-" + tag + "-" + std::to_string(rng() % 1000000000));

@@ -3,16 +3,14 @@
 // folders and running the studyrun binary.
 #include <string>
 
-#include "engine/model/model.h"
+#include "engine/model/paper_models.h"
 
 namespace studyrun::testing {
 
-/// The paper's "Simple Shaft Model Analysis" rotor (pinned-pinned steel shaft,
-/// L = 12.04 m, d = 0.1778 m) with its stator and mu = 0.25.
-model::Model SimpleShaft(int modes, double contact_location, double damping_ratio = 0.005);
-
-/// Black's Jeffcott rotor and point-mass stator with the simple shaft's values.
-model::Model SimpleJeffcott();
+inline model::Model SimpleShaft(int modes, double contact_location, double damping_ratio = 0.005) {
+  return model::PaperSimpleShaft(modes, contact_location, damping_ratio);
+}
+inline model::Model SimpleJeffcott() { return model::PaperSimpleJeffcott(); }
 
 /// A fresh empty folder under the system temp dir.
 std::string TempDir(const std::string& tag);

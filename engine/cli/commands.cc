@@ -55,9 +55,9 @@ class Progress {
 };
 
 std::string Cell(const store::Statement& s, int i) {
-  switch (s.ColumnType(i)) {
-    case 5: return "NULL";  // SQLITE_NULL
-    case 2: return fmt::format("{:.10g}", s.Double(i));  // SQLITE_FLOAT
+  switch (s.ColumnKind(i)) {
+    case store::Statement::Kind::kNull: return "NULL";
+    case store::Statement::Kind::kReal: return fmt::format("{:.10g}", s.Double(i));  // --csv: 10 digits; use SQL for more
     default: return s.Text(i);
   }
 }

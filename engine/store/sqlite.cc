@@ -98,7 +98,15 @@ void Statement::Reset() {
 int Statement::ColumnCount() const { return sqlite3_column_count(stmt_); }
 std::string Statement::ColumnName(int i) const { return sqlite3_column_name(stmt_, i); }
 bool Statement::IsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
-int Statement::ColumnType(int i) const { return sqlite3_column_type(stmt_, i); }
+Statement::Kind Statement::ColumnKind(int i) const {
+  switch (sqlite3_column_type(stmt_, i)) {
+    case SQLITE_INTEGER: return Kind::kInteger;
+    case SQLITE_FLOAT: return Kind::kReal;
+    case SQLITE_TEXT: return Kind::kText;
+    case SQLITE_BLOB: return Kind::kBlob;
+    default: return Kind::kNull;
+  }
+}
 double Statement::Double(int i) const { return sqlite3_column_double(stmt_, i); }
 int64_t Statement::Int(int i) const { return sqlite3_column_int64(stmt_, i); }
 std::string Statement::Text(int i) const {

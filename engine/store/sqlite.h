@@ -45,10 +45,11 @@ class Statement {
   void Run();
   void Reset();
 
+  enum class Kind { kInteger, kReal, kText, kBlob, kNull };
   int ColumnCount() const;
   std::string ColumnName(int i) const;
   bool IsNull(int i) const;
-  int ColumnType(int i) const;
+  Kind ColumnKind(int i) const;
   double Double(int i) const;
   int64_t Int(int i) const;
   std::string Text(int i) const;

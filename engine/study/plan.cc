@@ -7,6 +7,7 @@
 
 #include "engine/model/model.h"
 #include "engine/study/sha256.h"
+#include "engine/transient/rub_system.h"
 #include "engine/version.h"
 
 namespace studyrun::study {
@@ -130,9 +131,16 @@ void Plan::Validate() const {
   };
   std::vector<Diagnostic> diagnostics;
   std::map<std::string, bool> seen;
+  const size_t modes = model::ParameterIndex("rotor.modes");
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
     const model::ParameterSet values = RawCase(i);
-    for (const auto& issue : model::ValidateParameters(values)) {
+    auto issues = model::ValidateParameters(values);
+    if (study_.transient && issues.empty()) {
+      if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
+        issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
+                                             transient::kMaxTransientModes, *n)});
+    }
+    for (const auto& issue : issues) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
       if (!seen.emplace(key + issue.message, true).second) continue;
       std::string context;

@@ -178,16 +178,9 @@ class Reader {
         }
         if (auto x = Number(node, key)) value = *x;
         break;
-      case ParameterKind::kRealOrList:
-        if (node.IsSequence()) {
-          std::vector<double> xs;
-          bool ok = true;
-          for (const auto& item : node) {
-            auto x = Number(item, key);
-            ok = ok && x.has_value();
-            if (x) xs.push_back(*x);
-          }
-          if (ok) value = xs;
+      case ParameterKind::kRealOrList:  // a number, or a list (in any list form) of them
+        if (node.IsSequence() || node.IsMap()) {
+          if (auto xs = NumberList(node, key)) value = *xs;
         } else if (auto x = Number(node, key)) {
           value = *x;
         }

@@ -150,6 +150,45 @@ TEST_F(Cli, KilledRunLosesNothingAndResumesToIdenticalResults) {
   EXPECT_EQ(Differences(dir_ + "/whole.db", db), 0);
 }
 
+std::string TransientStudy(const std::string& name, const std::string& extra_contact = "") {
+  std::string model = testing::SimpleShaftModelYaml();
+  model.replace(model.find("    friction: 0.25\n"), 19, "    friction: 0.25\n    stiffness: 1.0e9\n" + extra_contact);
+  return "study: " + name + "\n" + model +
+         "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    speeds_rpm: [50, 180, 360]\n"
+         "    duration_s: 2\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
+         "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n    model.rotor.modes: [1, 3]\n";
+}
+
+TEST_F(Cli, TransientResultsDoNotDependOnTheNumberOfJobs) {
+  WriteFile(dir_ + "/t.yaml", TransientStudy("tjobs"));
+  ASSERT_EQ(RunStudyrun("run t.yaml --db one.db --jobs 1 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("run t.yaml --db two.db --jobs 2 --quiet", dir_).exit_code, 0);
+  store::Database db(dir_ + "/one.db", store::Database::Mode::kReadWriteCreate);
+  db.Exec("ATTACH '" + dir_ + "/two.db' AS other");
+  const std::string columns =
+      "c.hash, t.speed_rpm, t.status, t.precession_hz, t.regime, t.slip_ratio, t.contact_fraction, t.mean_eccentricity,"
+      " t.peak_normal_force_n, t.spectrum_backward_hz, t.steps";
+  const std::string a = "SELECT " + columns + " FROM main.transient_runs t JOIN main.study_cases c USING (case_id)";
+  const std::string b = "SELECT " + columns + " FROM other.transient_runs t JOIN other.study_cases c USING (case_id)";
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM (" + a + ")"), 12);
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM (" + a + " EXCEPT " + b + ")"), 0);
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM (" + b + " EXCEPT " + a + ")"), 0);
+}
+
+TEST_F(Cli, AFailingRunIsRecordedWithItsReasonAndTheStudyGoesOn) {
+  // Black's constant-direction friction pumps the motion without bound.
+  WriteFile(dir_ + "/t.yaml", TransientStudy("tfail", "    friction_direction: fixed\n"));
+  const auto r = RunStudyrun("run t.yaml", dir_);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("4 run (4 failed)"), std::string::npos) << r.output;
+  const std::string db = dir_ + "/tfail.db";
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM cases WHERE status = 'failed' AND error LIKE '%diverged%'"), 4);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient WHERE regime = 'failed' AND error LIKE '%diverged%'"), 12);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM analytic"), 4);  // the analytic part of each case is kept
+  const auto status = RunStudyrun("status tfail.db", dir_);
+  EXPECT_NE(status.output.find("failed 4"), std::string::npos) << status.output;
+}
+
 TEST_F(Cli, QueryIsReadOnlyAndPrintsTablesOrCsv) {
   WriteFile(dir_ + "/s.yaml", AnalyticStudy("q", "    model.rotor.modes: [1, 7]\n"));
   ASSERT_EQ(RunStudyrun("run s.yaml", dir_).exit_code, 0);
