@@ -54,10 +54,12 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-std::string Cell(const store::Statement& s, int i) {
+// Tables show 10 significant digits; CSV the shortest text that reads back
+// to the same double (exact export).
+std::string Cell(const store::Statement& s, int i, bool csv) {
   switch (s.ColumnKind(i)) {
-    case store::Statement::Kind::kNull: return "NULL";
-    case store::Statement::Kind::kReal: return fmt::format("{:.10g}", s.Double(i));  // --csv: 10 digits; use SQL for more
+    case store::Statement::Kind::kNull: return csv ? "" : "NULL";
+    case store::Statement::Kind::kReal: return csv ? fmt::format("{}", s.Double(i)) : fmt::format("{:.10g}", s.Double(i));
     default: return s.Text(i);
   }
 }
@@ -145,7 +147,7 @@ int Query(const std::string& database, const std::string& sql, bool csv) {
     std::vector<std::vector<std::string>> rows;
     while (s.Step()) {
       std::vector<std::string> row;
-      for (int i = 0; i < s.ColumnCount(); ++i) row.push_back(Cell(s, i));
+      for (int i = 0; i < s.ColumnCount(); ++i) row.push_back(Cell(s, i, csv));
       rows.push_back(std::move(row));
     }
     PrintTable(std::cout, header, rows, csv);

@@ -198,6 +198,12 @@ TEST_F(Cli, QueryIsReadOnlyAndPrintsTablesOrCsv) {
   EXPECT_NE(table.output.find("8.299"), std::string::npos) << table.output;
   const auto csv = RunStudyrun("query q.db \"SELECT case_id, k FROM whirl_ranges ORDER BY case_id, k\" --csv", dir_);
   EXPECT_EQ(csv.output.rfind("case_id,k\n1,1\n", 0), 0u) << csv.output;
+  // CSV numbers read back to the stored doubles exactly.
+  const auto exact = RunStudyrun("query q.db \"SELECT whip_hz FROM whip WHERE case_id = 1\" --csv", dir_);
+  store::Database qdb(dir_ + "/q.db", store::Database::Mode::kReadOnly);
+  store::Statement stored(qdb, "SELECT whip_hz FROM whip WHERE case_id = 1");
+  ASSERT_TRUE(stored.Step());
+  EXPECT_EQ(std::stod(exact.output.substr(exact.output.find('\n') + 1)), stored.Double(0)) << exact.output;
   for (const char* write : {"DELETE FROM case_results", "DROP VIEW whip", "INSERT INTO runs (study) VALUES ('x')",
                             "CREATE TABLE t (x)", "PRAGMA user_version = 7"}) {
     const auto r = RunStudyrun(std::string("query q.db \"") + write + "\"", dir_);
