@@ -81,6 +81,18 @@ TEST_F(Cli, RunWritesTheStudyDatabaseAndExitsZero) {
   EXPECT_EQ(Count(dir_ + "/small.db", "SELECT count(*) FROM runs WHERE finished_at IS NOT NULL AND study_text LIKE 'study: small%'"), 1);
 }
 
+TEST_F(Cli, ACaseBelowTheFrictionThresholdHasNoBandAndNoWhipInSql) {
+  WriteFile(dir_ + "/s.yaml", AnalyticStudy("nob", "    model.contact.friction: [0.005, 0.25]\n"));
+  ASSERT_EQ(RunStudyrun("run s.yaml", dir_).exit_code, 0);
+  const std::string db = dir_ + "/nob.db";
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM whirl_ranges JOIN cases USING (case_id) WHERE contact_friction = 0.005"
+                      " AND low_hz < 20"), 0);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM whip JOIN cases USING (case_id) WHERE contact_friction = 0.005"), 0);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM analytic JOIN cases USING (case_id) WHERE contact_friction = 0.005"
+                      " AND whip_hz IS NULL AND friction_threshold > 0.005"), 1);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM whip JOIN cases USING (case_id) WHERE contact_friction = 0.25"), 1);
+}
+
 TEST_F(Cli, PlanValidatesAndWritesNothing) {
   WriteFile(dir_ + "/s.yaml", AnalyticStudy("p", kLargeGrid));
   const auto r = RunStudyrun("plan s.yaml", dir_);

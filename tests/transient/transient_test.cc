@@ -142,12 +142,15 @@ TEST(TransientFriction, BlacksFixedDirectionForceDoesNotSettleIntoWhirl) {
   EXPECT_NE(r.error.find("diverged"), std::string::npos) << r.error;
 }
 
-class ContactLaws : public ::testing::TestWithParam<model::ContactLaw> {};
+// Every force model: linear and Hunt-Crossley, point-mass and massless stator.
+class ContactLaws : public ::testing::TestWithParam<std::tuple<model::ContactLaw, double>> {};
 
 TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
   auto m = SimpleJeffcott();
-  m.contact.law = GetParam();
-  m.contact.stiffness = GetParam() == model::ContactLaw::kLinear ? 1e8 : 1e11;  // N/m, N/m^1.5
+  const auto [law, stator_mass] = GetParam();
+  m.contact.law = law;
+  m.contact.stiffness = law == model::ContactLaw::kLinear ? 1e8 : 1e11;  // N/m, N/m^1.5
+  m.stator.mass = stator_mass;
   const auto r = SimulateRun(m, Config(), 150);
   ASSERT_FALSE(r.failed) << r.error;
   EXPECT_STREQ(r.regime.c_str(), kBackwardWhirl);
@@ -155,8 +158,13 @@ TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
   EXPECT_NEAR(-r.precession_hz, RollingHz(m, 150, r), kRollingTolerance * RollingHz(m, 150, r));
 }
 
-INSTANTIATE_TEST_SUITE_P(Both, ContactLaws, ::testing::Values(model::ContactLaw::kLinear, model::ContactLaw::kHuntCrossley),
-                         [](const auto& param_info) { return std::string(model::ToString(param_info.param)); });
+INSTANTIATE_TEST_SUITE_P(All, ContactLaws,
+                         ::testing::Combine(::testing::Values(model::ContactLaw::kLinear, model::ContactLaw::kHuntCrossley),
+                                            ::testing::Values(139.0, 0.0)),
+                         [](const auto& param_info) {
+                           return std::string(model::ToString(std::get<0>(param_info.param))) +
+                                  (std::get<1>(param_info.param) > 0 ? "_point_mass_stator" : "_massless_stator");
+                         });
 
 // Jeffcott rotor with friction below min mu* (no backward whirl possible) and
 // an imbalance driving it through its critical speed (148.6 rpm).
