@@ -106,6 +106,26 @@ class Reader {
     }
   }
 
+  /// A whole number in [0, max] (a count).
+  void CountInto(const YAML::Node& node, const std::string& key, int& out, double max) {
+    double n = 0;
+    const std::string rule = fmt::format("a whole number in [0, {:g}]", max);
+    NumberInto(node, key, n, [&](double x) { return x >= 0 && x <= max && x == std::floor(x); }, rule.c_str());
+    out = static_cast<int>(n);
+  }
+
+  /// Running speeds: a list in any value form, every one > 0.
+  std::optional<std::vector<double>> Speeds(const YAML::Node& node, const std::string& key) {
+    auto xs = NumberList(node, key);
+    if (!xs) return std::nullopt;
+    for (double x : *xs)
+      if (!(x > 0)) {
+        Error(node, key, fmt::format("speeds must be > 0, got {:g}", x));
+        return std::nullopt;
+      }
+    return xs;
+  }
+
   /// A list of numbers in any value form: [a, b], {linspace|logspace|range: [..]}.
   std::optional<std::vector<double>> NumberList(const YAML::Node& node, const std::string& key) {
     if (node.IsSequence()) {
@@ -231,19 +251,9 @@ void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                    const std::string full = "analyses.analytic." + key;
                    if (key == "max_frequency_hz") r.NumberInto(v, full, a.max_frequency_hz, [](double x) { return x > 0; }, "> 0");
-                   if (key == "curve_points") {
-                     double n = 0;
-                     r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e6 && x == std::floor(x); },
-                                  "a whole number in [0, 1e6]");
-                     a.curve_points = static_cast<int>(n);
-                   }
-                   if (key == "speeds_rpm") {
-                     if (auto xs = r.NumberList(v, full)) {
-                       for (double x : *xs)
-                         if (!(x > 0)) r.Error(v, full, fmt::format("speeds must be > 0, got {:g}", x));
-                       a.synchronous_speeds_rpm = *xs;
-                     }
-                   }
+                   if (key == "curve_points") r.CountInto(v, full, a.curve_points, 1e6);
+                   if (key == "speeds_rpm")
+                     if (auto xs = r.Speeds(v, full)) a.synchronous_speeds_rpm = *xs;
                  });
 }
 
@@ -252,12 +262,8 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
     const std::string full = "analyses.transient." + key;
     auto positive = [](double x) { return x > 0; };
     if (key == "speeds_rpm") {
-      if (auto xs = r.NumberList(v, full)) {
-        for (double x : *xs)
-          if (!(x > 0)) r.Error(v, full, fmt::format("speeds must be > 0, got {:g}", x));
-        t.speeds_rpm = *xs;
-        has_speeds = true;
-      }
+      if (auto xs = r.Speeds(v, full)) t.speeds_rpm = *xs;
+      has_speeds = true;
     }
     if (key == "duration_s") r.NumberInto(v, full, t.duration_s, positive, "> 0");
     if (key == "settle_fraction")
@@ -265,16 +271,8 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
     if (key == "relative_tolerance")
       r.NumberInto(v, full, t.relative_tolerance, [](double x) { return x >= 1e-14 && x <= 1e-2; }, "in [1e-14, 1e-2]");
     if (key == "absolute_tolerance") r.NumberInto(v, full, t.absolute_tolerance, positive, "> 0");
-    if (key == "store_series") {
-      double n = 0;
-      r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e7 && x == std::floor(x); }, "a whole number in [0, 1e7]");
-      t.store_series = static_cast<int>(n);
-    }
-    if (key == "track_windows") {
-      double n = 0;
-      r.NumberInto(v, full, n, [](double x) { return x >= 0 && x <= 1e5 && x == std::floor(x); }, "a whole number in [0, 1e5]");
-      t.track_windows = static_cast<int>(n);
-    }
+    if (key == "store_series") r.CountInto(v, full, t.store_series, 1e7);
+    if (key == "track_windows") r.CountInto(v, full, t.track_windows, 1e5);
     if (key == "initial") {
       r.ForEachEntry(v, full, TransientInitialKeys(), [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
         if (k == "eccentricity") r.NumberInto(x, full + ".eccentricity", t.initial_eccentricity, positive, "> 0");
@@ -292,6 +290,8 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
       t.speed_profile = p;
     }
   });
+  if (has_speeds && t.speed_profile)
+    r.Error(node, "analyses.transient", "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");
 }
 
 // One sweep axis: a list form of values of the parameter's kind.
