@@ -163,16 +163,14 @@ void ResultStore::Write(const std::vector<study::CaseResult>& batch, int64_t run
       const auto& w = a.whirl;
       outcome.Bind(6, a.max_frequency_hz).Bind(7, static_cast<int64_t>(w.bands.size()));
       BindOptional(outcome, 8, w.whip_hz);
-      BindOptional(outcome, 9,
-                   w.whip_hz ? std::optional(analytic::RollingSpeedRpm(*w.whip_hz, a.clearance, a.radius)) : std::nullopt);
+      BindOptional(outcome, 9, a.onset_rpm);
       BindOptional(outcome, 10, w.sign_change_hz);
       BindOptional(outcome, 11, w.friction_threshold);
       BindOptional(outcome, 12, w.friction_threshold_hz);
-      int k = 0;
-      for (const auto& b : w.bands) {
-        band.Bind(1, r.case_id).Bind(2, ++k).Bind(3, b.low_hz).Bind(4, b.high_hz);
-        band.Bind(5, analytic::RollingSpeedRpm(b.low_hz, a.clearance, a.radius));
-        band.Bind(6, analytic::RollingSpeedRpm(b.high_hz, a.clearance, a.radius)).Bind(7, b.clipped ? 1 : 0);
+      for (size_t k = 0; k < w.bands.size(); ++k) {
+        const auto& b = w.bands[k];
+        band.Bind(1, r.case_id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, b.low_hz).Bind(4, b.high_hz);
+        band.Bind(5, a.band_rpm[k].first).Bind(6, a.band_rpm[k].second).Bind(7, b.clipped ? 1 : 0);
         band.Run();
       }
       int i = 0;

@@ -23,8 +23,10 @@ struct SynchronousPoint {
 
 struct AnalyticCaseResult {
   double max_frequency_hz = 0;
-  double clearance = 0, radius = 0;  // for the rpm mapping
   analytic::WhirlAnalysis whirl;
+  /// Running speeds [rpm] of each band's edges (rolling without slip), and the whip onset.
+  std::vector<std::pair<double, double>> band_rpm;
+  std::optional<double> onset_rpm;
   std::vector<FrictionCurvePoint> curve;
   std::vector<SynchronousPoint> synchronous;
 };

@@ -6,6 +6,7 @@
 
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/synchronous.h"
+#include "engine/analytic/whirl_bands.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/simulate.h"
 
@@ -14,10 +15,11 @@ namespace studyrun::study {
 AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::Model& m) {
   AnalyticCaseResult out;
   out.max_frequency_hz = config.max_frequency_hz;
-  out.clearance = m.contact.clearance;
-  out.radius = m.rotor.radius;
   const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   out.whirl = analytic::AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz);
+  auto rpm = [&](double hz) { return analytic::RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius); };
+  for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rpm(band.low_hz), rpm(band.high_hz));
+  if (out.whirl.whip_hz) out.onset_rpm = rpm(*out.whirl.whip_hz);
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = config.max_frequency_hz * i / config.curve_points;
     const auto v = s.Backward(2 * M_PI * f);
