@@ -17,9 +17,9 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::M
   out.max_frequency_hz = config.max_frequency_hz;
   const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   out.whirl = analytic::AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz);
-  auto rpm = [&](double hz) { return analytic::RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius); };
-  for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rpm(band.low_hz), rpm(band.high_hz));
-  if (out.whirl.whip_hz) out.onset_rpm = rpm(*out.whirl.whip_hz);
+  auto rolling_rpm = [&](double hz) { return analytic::RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius); };
+  for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rolling_rpm(band.low_hz), rolling_rpm(band.high_hz));
+  if (out.whirl.whip_hz) out.onset_rpm = rolling_rpm(*out.whirl.whip_hz);
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = config.max_frequency_hz * i / config.curve_points;
     const auto v = s.Backward(2 * M_PI * f);
