@@ -97,7 +97,6 @@ void Statement::Reset() {
 
 int Statement::ColumnCount() const { return sqlite3_column_count(stmt_); }
 std::string Statement::ColumnName(int i) const { return sqlite3_column_name(stmt_, i); }
-bool Statement::IsNull(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
 Statement::Kind Statement::ColumnKind(int i) const {
   switch (sqlite3_column_type(stmt_, i)) {
     case SQLITE_INTEGER: return Kind::kInteger;

@@ -48,7 +48,6 @@ class Statement {
   enum class Kind { kInteger, kReal, kText, kBlob, kNull };
   int ColumnCount() const;
   std::string ColumnName(int i) const;
-  bool IsNull(int i) const;
   Kind ColumnKind(int i) const;
   double Double(int i) const;
   int64_t Int(int i) const;

@@ -60,7 +60,6 @@ class RubSystem {
   RubSystem(const model::Model& model, const SpeedSchedule& speed);
 
   int size() const { return 4 * modes_ + 6; }
-  int modes() const { return modes_; }
 
   /// Initial state: the first mode that moves the contact displaced to
   /// |Z_r(b)| = eccentricity * C_r along x, precessing at precession_hz.
