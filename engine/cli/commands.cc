@@ -64,6 +64,14 @@ std::string Cell(const store::Statement& s, int i, bool csv) {
   }
 }
 
+// status and query read an existing database; refuse a missing one up front
+// (opening it read-only would otherwise fail less clearly).
+bool RequireDatabase(const std::string& database) {
+  if (access(database.c_str(), R_OK) == 0) return true;
+  std::cerr << "error: no database " << database << "\n";
+  return false;
+}
+
 }  // namespace
 
 int Run(const RunArguments& args) {
@@ -121,10 +129,7 @@ int PlanCommand(const std::string& study_file, int rows) {
 
 int Status(const std::string& database) {
   try {
-    if (access(database.c_str(), R_OK) != 0) {
-      std::cerr << "error: no database " << database << "\n";
-      return kExitInvalidInput;
-    }
+    if (!RequireDatabase(database)) return kExitInvalidInput;
     const auto c = store::ReadStatus(database);
     std::cout << fmt::format("done {}\nfailed {}\npending {}\n", c.done, c.failed, c.pending);
     return c.failed > 0 ? kExitFailures : kExitOk;
@@ -136,10 +141,7 @@ int Status(const std::string& database) {
 
 int Query(const std::string& database, const std::string& sql, bool csv) {
   try {
-    if (access(database.c_str(), R_OK) != 0) {
-      std::cerr << "error: no database " << database << "\n";
-      return kExitInvalidInput;
-    }
+    if (!RequireDatabase(database)) return kExitInvalidInput;
     store::Database db(database, store::Database::Mode::kReadOnly);
     store::Statement s(db, sql);
     std::vector<std::string> header;

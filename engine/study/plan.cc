@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -125,12 +126,11 @@ void Plan::Validate() const {
   auto mark_of = [&](size_t p) {
     if (auto it = axis_marks.find(p); it != axis_marks.end()) return it->second;
     if (study_.base_marks[p]) return *study_.base_marks[p];
-    return study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))].line > 0
-               ? study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))]
-               : study_.section_marks[0];
+    const SourceMark& section = study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))];
+    return section.line > 0 ? section : study_.section_marks[0];
   };
   std::vector<Diagnostic> diagnostics;
-  std::map<std::string, bool> seen;
+  std::set<std::string> seen;  // key + rule: each distinct issue reported once
   const size_t modes = model::ParameterIndex("rotor.modes");
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
     const model::ParameterSet values = RawCase(i);
@@ -142,7 +142,7 @@ void Plan::Validate() const {
     }
     for (const auto& issue : issues) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
-      if (!seen.emplace(key + issue.message, true).second) continue;
+      if (!seen.insert(key + issue.message).second) continue;
       std::string context;
       if (size_ > 1) {
         context = fmt::format(" (case {}:", i + 1);

@@ -56,7 +56,7 @@ class ResultBuffer {
       for (auto& r : chunk) buffer_.push_back(std::move(r));
       due = buffer_.size() >= options_.batch_size ||
             std::chrono::duration<double>(Clock::now() - last_commit_).count() >= options_.batch_seconds;
-      full = buffer_.size() >= options_.queue_capacity;
+      full = buffer_.size() >= options_.buffer_capacity;
     }
     chunk.clear();
     if (!due) return;

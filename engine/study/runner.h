@@ -18,7 +18,7 @@ struct RunOptions {
   std::function<void(size_t done, size_t total)> progress;
   size_t batch_size = 512;     ///< results per transaction
   double batch_seconds = 0.5;  ///< or commit at least this often
-  size_t queue_capacity = 32768;  ///< results buffered at most before workers wait for the writer
+  size_t buffer_capacity = 32768;  ///< results buffered at most before workers wait for the writer
 };
 
 struct RunSummary {

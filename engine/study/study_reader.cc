@@ -296,9 +296,9 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
 
 // One sweep axis: a list form of values of the parameter's kind.
 void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, std::vector<SweepAxis>& axes) {
-  std::vector<std::string> paths;
-  for (const auto& spec : ModelParameters()) paths.push_back("model." + std::string(spec.path));
   if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
+    std::vector<std::string> paths;
+    for (const auto& spec : ModelParameters()) paths.push_back("model." + std::string(spec.path));
     const std::string near = NearestWord(key, paths);
     r.Error(key_node, key,
             fmt::format("not a model parameter{}", near.empty() ? " (an axis is a key path such as model.rotor.modes)"

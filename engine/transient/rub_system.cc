@@ -79,11 +79,7 @@ double RubSystem::NormalForce(double delta, double rate) const {
 ContactState RubSystem::Contact(const State& y) const {
   ContactState s;
   const int n = modes_;
-  Complex zr = 0, vr = 0;
-  for (int i = 0; i < n; ++i) {
-    zr += terms_[i].phi_b * Complex(y[2 * i], y[2 * i + 1]);
-    vr += terms_[i].phi_b * Complex(y[2 * n + 2 * i], y[2 * n + 2 * i + 1]);
-  }
+  const Complex zr = AtContact(y, 0), vr = AtContact(y, 2 * n);
   const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);
   s.rotor = zr;
   s.stator = zs;
@@ -105,10 +101,14 @@ ContactState RubSystem::Contact(const State& y) const {
   return s;
 }
 
+Complex RubSystem::AtContact(const State& y, int offset) const {
+  Complex sum = 0;
+  for (int i = 0; i < modes_; ++i) sum += terms_[i].phi_b * Complex(y[offset + 2 * i], y[offset + 2 * i + 1]);
+  return sum;
+}
+
 bool RubSystem::InContact(const State& y) const {
-  Complex zr = 0;
-  for (int i = 0; i < modes_; ++i) zr += terms_[i].phi_b * Complex(y[2 * i], y[2 * i + 1]);
-  return std::abs(zr - Complex(y[4 * modes_], y[4 * modes_ + 1])) > contact_.clearance;
+  return std::abs(AtContact(y, 0) - Complex(y[4 * modes_], y[4 * modes_ + 1])) > contact_.clearance;
 }
 
 void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {

@@ -79,6 +79,9 @@ class RubSystem {
 
  private:
   double NormalForce(double delta, double delta_rate) const;
+  /// sum_i Phi_i(b) (y[offset + 2i] + j y[offset + 2i + 1]): the contact point's
+  /// position (offset 0) or velocity (offset 2n) from the modal coordinates.
+  Complex AtContact(const State& y, int offset) const;
 
   struct ModeTerms {
     double w2, two_zeta_w, phi_b, phi_u;

@@ -26,8 +26,8 @@ double WrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
 // Time-weighted statistics over the settled window, from the accepted steps.
 class WindowStatistics {
  public:
-  WindowStatistics(const RubSystem& system, double window_start, double duration, const study::TransientConfig& config)
-      : system_(system), start_(window_start), duration_(duration), config_(config) {
+  WindowStatistics(const RubSystem& system, const study::TransientConfig& config)
+      : system_(system), start_(config.settle_fraction * config.duration_s), duration_(config.duration_s), config_(config) {
     samples_.reserve(kSpectrumSamples);
     sample_dt_ = (duration_ - start_) / kSpectrumSamples;
     if (config.store_series > 0) series_dt_ = duration_ / config.store_series;
@@ -183,7 +183,7 @@ study::TransientRunResult SimulateRun(const model::Model& m, const study::Transi
     options.max_step = std::min(config.duration_s / 100, 1.0 / (kStepsPerPeriod * FastestFrequencyHz(m, top_speed)));
     options.initial_step = options.max_step * 1e-3;
     const State y0 = system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
-    WindowStatistics stats(system, config.settle_fraction * config.duration_s, config.duration_s, config);
+    WindowStatistics stats(system, config);
     const bool speed_varies = config.speed_profile || speed.free_spin;
     const int track = config.track_windows >= 0 ? config.track_windows : (speed_varies ? kAutomaticTrackWindows : 0);
     if (track > 0) stats.EnableTrack(track);
