@@ -10,6 +10,45 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
     terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
                       m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
   }
+  for (const auto& t : terms_)
+    if (t.two_zeta_w == 0 && t.residue > 0) poles_.push_back(t.w2);
+  stator_pole_ = stator_.damping == 0 && stator_.mass > 0;
+  if (stator_pole_) poles_.push_back(stator_.stiffness / stator_.mass);
+}
+
+Complex Receptance::BackwardPoleFree(double omega) const {
+  if (poles_.empty()) return Backward(omega);
+  const double o2 = omega * omega;
+  thread_local std::vector<double> d;
+  d.resize(poles_.size());
+  double weight = 1;
+  for (size_t p = 0; p < poles_.size(); ++p) {
+    d[p] = (poles_[p] - o2) / (poles_[p] + o2);
+    weight *= d[p] * d[p];
+  }
+  // prod_{q != p} d_q^2, without dividing by a d_p that may be 0.
+  auto weight_without = [&](size_t p) {
+    double w = 1;
+    for (size_t q = 0; q < d.size(); ++q)
+      if (q != p) w *= d[q] * d[q];
+    return w;
+  };
+  Complex sum = 0;
+  size_t pole = 0;
+  for (const auto& t : terms_) {
+    if (t.residue == 0) continue;
+    if (t.two_zeta_w == 0) {  // residue / (omega_p^2 - Omega^2) times d_p^2
+      sum += t.residue * d[pole] / (t.w2 + o2) * weight_without(pole);
+      ++pole;
+    } else {
+      sum += weight * (t.residue / Complex(t.w2 - o2, -t.two_zeta_w * omega));
+    }
+  }
+  if (stator_pole_)  // 1 / (m_s (omega_s^2 - Omega^2)) times d_s^2
+    sum += d.back() / (stator_.mass * (poles_.back() + o2)) * weight_without(poles_.size() - 1);
+  else
+    sum += weight * Stator(-omega);
+  return sum;
 }
 
 Complex Receptance::Rotor(double w) const {

@@ -24,6 +24,13 @@ class Receptance {
   Complex Stator(double w) const;
   /// S(Omega) = alpha(-Omega) + beta(-Omega) for a backward precession Omega [rad/s].
   Complex Backward(double omega) const { return Rotor(-omega) + Stator(-omega); }
+  /// W(Omega) S(Omega), finite everywhere: W = prod_p d_p^2 over the undamped
+  /// resonances p (a rotor mode with zeta_i = 0, or a massive stator with
+  /// c_s = 0), d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2) in (-1, 1].
+  /// W > 0 away from the poles, so W S has the signs of S (and the same
+  /// mu* = -Im S / Re S); at a pole it is continuous and crosses zero where S
+  /// jumps through infinity. Equals Backward() when there is no undamped pole.
+  Complex BackwardPoleFree(double omega) const;
 
   /// Frequencies [rad/s] near which S varies fast (the rotor modes and, for a
   /// massive stator, sqrt(k_s/m_s)), each with the relative half-width (damping
@@ -48,6 +55,9 @@ class Receptance {
   };
   std::vector<Term> terms_;
   model::Stator stator_;
+  // omega_p^2 of each undamped resonance; the stator's, if undamped, is last.
+  std::vector<double> poles_;
+  bool stator_pole_ = false;
 };
 
 }  // namespace studyrun::analytic

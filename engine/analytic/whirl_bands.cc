@@ -12,9 +12,15 @@ namespace studyrun::analytic {
 namespace {
 
 constexpr double kTwoPi = 6.28318530717958647692;
-// Samples per decade of the background geometric grid.
+// Samples per decade of the background geometric grid. The grid is anchored
+// at fixed frequencies (10^(k/16) rad/s), so the samples below any frequency,
+// and hence the bands found there, do not depend on where the sweep ends.
 constexpr int kSamplesPerDecade = 16;
-// Lowest sampled frequency relative to max_frequency (S is static-like below).
+// The grid starts this far below the lowest resonance: S is static-like there
+// (Re S > 0, g > 0), whatever max_frequency is.
+constexpr double kLowestRelativeToResonance = 1e-3;
+// Without any resonance (massless stator, every mode shape zero at the
+// contact) S is constant; sample a token range below max_frequency.
 constexpr double kLowestRelativeFrequency = 1e-5;
 // Around a resonance omega_n with damping ratio zeta the peak has half-width
 // zeta*omega_n: samples start at zeta/8 from it and grow by this ratio.
@@ -26,19 +32,25 @@ constexpr double kMinimumRelativeWidth = 1e-10;
 constexpr int kRootBits = 46;
 constexpr std::uintmax_t kMaxIterations = 200;
 
-// Sample frequencies in (0, max_w], ascending: a geometric background grid and,
+// Sample frequencies in (0, max_w], ascending: the anchored geometric grid and,
 // around each resonance, offsets growing geometrically from a fraction of its
 // peak half-width. Built as sorted runs and merged (cheaper than a sort).
 void SampleFrequencies(const Receptance& s, double max_w, std::vector<double>& w, std::vector<double>& scratch) {
-  const double lo = max_w * kLowestRelativeFrequency;
+  const auto resonances = s.Resonances();
+  double lowest = HUGE_VAL;
+  for (const auto& r : resonances) lowest = std::min(lowest, r.frequency);
+  const double lo = std::isfinite(lowest) ? lowest * kLowestRelativeToResonance : max_w * kLowestRelativeFrequency;
   w.clear();
-  const int decades = static_cast<int>(std::ceil(-std::log10(kLowestRelativeFrequency)));
-  const int n = decades * kSamplesPerDecade;
-  const double ratio = std::pow(max_w / lo, 1.0 / n);
-  double x = lo;
-  for (int i = 0; i < n; ++i, x *= ratio) w.push_back(x);
+  const auto first = static_cast<long>(std::floor(kSamplesPerDecade * std::log10(lo)));
+  for (long k = first;; ++k) {
+    const double x = std::pow(10.0, static_cast<double>(k) / kSamplesPerDecade);
+    if (x >= max_w) break;
+    w.push_back(x);
+  }
+  if (w.empty()) w.push_back(0.5 * max_w);
   w.push_back(max_w);
-  for (const auto& r : s.Resonances()) {
+  const double low_end = w.front();
+  for (const auto& r : resonances) {
     if (r.frequency - r.frequency * kResonanceFirstOffset * r.damping_ratio > max_w) continue;
     const double width = std::max(r.damping_ratio, kMinimumRelativeWidth) * r.frequency;
     const size_t run_start = w.size();
@@ -51,16 +63,33 @@ void SampleFrequencies(const Receptance& s, double max_w, std::vector<double>& w
                scratch.begin());
     w.swap(scratch);
   }
-  w.erase(std::remove_if(w.begin(), w.end(), [&](double f) { return !(f >= lo && f <= max_w); }), w.end());
+  w.erase(std::remove_if(w.begin(), w.end(), [&](double f) { return !(f >= low_end && f <= max_w); }), w.end());
   w.erase(std::unique(w.begin(), w.end()), w.end());
 }
 
+// A sign change of f in [a, b] (f(a) and f(b) on either side of 0), refined
+// with TOMS 748. Should TOMS 748 refuse (a value that is not finite, rounding
+// that loses the bracket), bisection on the sign finishes the job: a solver's
+// complaint never becomes a case failure.
 template <class F>
 double Root(F f, double a, double b, double fa, double fb) {
-  std::uintmax_t iterations = kMaxIterations;
-  auto r = boost::math::tools::toms748_solve(f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(kRootBits),
-                                             iterations);
-  return 0.5 * (r.first + r.second);
+  if (std::isfinite(fa) && std::isfinite(fb) && (fa <= 0) != (fb <= 0) && fa != 0 && fb != 0) {
+    try {
+      std::uintmax_t iterations = kMaxIterations;
+      auto r = boost::math::tools::toms748_solve(f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(kRootBits),
+                                                 iterations);
+      return 0.5 * (r.first + r.second);
+    } catch (const std::exception&) {
+    }
+  }
+  if (fa == 0) return a;
+  if (fb == 0) return b;
+  const bool a_inside = fa <= 0;
+  for (int i = 0; i < 200 && b - a > 1e-15 * std::abs(b); ++i) {
+    const double m = 0.5 * (a + b);
+    (((f(m) <= 0) == a_inside) ? a : b) = m;
+  }
+  return 0.5 * (a + b);
 }
 
 template <class F>
@@ -92,17 +121,19 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   g.resize(n);
   re.resize(n);
   im.resize(n);
+  // W S (Receptance::BackwardPoleFree): finite at undamped resonances, with
+  // the signs of S, so g = Im + mu Re keeps its roots and loses its poles.
   for (size_t i = 0; i < n; ++i) {
-    const Complex v = s.Backward(w[i]);
+    const Complex v = s.BackwardPoleFree(w[i]);
     re[i] = v.real();
     im[i] = v.imag();
     g[i] = im[i] + mu * re[i];
   }
   auto gf = [&](double x) {
-    const Complex v = s.Backward(x);
+    const Complex v = s.BackwardPoleFree(x);
     return v.imag() + mu * v.real();
   };
-  auto ref = [&](double x) { return s.Backward(x).real(); };
+  auto ref = [&](double x) { return s.BackwardPoleFree(x).real(); };
 
   // Roots of g: sign changes between samples, plus pairs hidden between samples
   // around a local extremum of g (a narrow band, or a narrow gap in a band).
@@ -152,7 +183,7 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
     const double b = w[std::min(best + 1, n - 1)];
     const auto m = Minimum(
         [&](double x) {
-          const Complex v = s.Backward(x);
+          const Complex v = s.BackwardPoleFree(x);
           return v.real() < 0 ? -v.imag() / v.real() : HUGE_VAL;
         },
         a, b);
