@@ -1,4 +1,4 @@
--- studyrun results database, schema version 1 (PRAGMA user_version).
+-- studyrun results database: schema step 1 (PRAGMA user_version 1); later steps are in engine/store/schema.cc.
 -- Tables hold the data; the views are the published interface
 -- (../shared/spec/interface.md): cases, whirl_ranges, whip, transient,
 -- whirl_whip_map, and more. Units are in the column names.
@@ -60,8 +60,8 @@ CREATE TABLE IF NOT EXISTS study_cases (
   contact_friction_direction TEXT,
   contact_slip_velocity      REAL
 );
--- No index on (study, hash): the planner reads a study's hashes once into
--- memory and never inserts a known one, so registration stays a pure append.
+-- Schema step 2 (engine/store/schema.cc) adds a UNIQUE index on (study, hash):
+-- a case is registered once, whatever runs write the database.
 
 -- The outcome of a case, appended when it has run (a case without a row here
 -- is pending; rerunning a failed case replaces its row), with the analytic

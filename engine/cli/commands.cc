@@ -1,8 +1,10 @@
 #include "engine/cli/commands.h"
 
 #include <omp.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -11,6 +13,7 @@
 
 #include "engine/cli/table_printer.h"
 #include "engine/store/result_store.h"
+#include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
 #include "engine/study/runner.h"
@@ -34,6 +37,32 @@ std::string Duration(double seconds) {
   return fmt::format("{:.0f}h{:02.0f}m", std::floor(seconds / 3600), std::fmod(seconds / 60, 60));
 }
 
+// SIGINT / SIGTERM during a run: the first asks the run to stop after the
+// cases in flight (SA_RESETHAND: a second one kills at once).
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+
+void OnStopSignal(int signal_number) {
+  g_signal.store(signal_number);
+  g_stop.store(true);
+  const char message[] = "\nstudyrun: stopping after the cases in flight (again to abort at once)\n";
+  [[maybe_unused]] const auto ignored = write(STDERR_FILENO, message, sizeof message - 1);
+}
+
+void InstallStopHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+int ReportEnvironmentError(const std::exception& e) {
+  std::cerr << "error: " << e.what() << "\n";
+  return kExitEnvironment;
+}
+
 // Progress line on a terminal: done/total, cases per second, ETA.
 class Progress {
  public:
@@ -44,13 +73,17 @@ class Progress {
     const double rate = t > 0 ? static_cast<double>(done) / t : 0;
     const double eta = rate > 0 ? static_cast<double>(total - done) / rate : NAN;
     std::cerr << fmt::format("\r  {}/{} cases  {:.0f} cases/s  ETA {}   ", done, total, rate, Duration(eta)) << std::flush;
+    shown_ = true;
   }
+  /// Ends the progress line (once), so that what follows starts on its own line.
   void Finish() {
-    if (enabled_) std::cerr << "\n";
+    if (enabled_ && shown_) std::cerr << "\n";
+    shown_ = false;
   }
 
  private:
   bool enabled_;
+  bool shown_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -74,29 +107,54 @@ bool RequireDatabase(const std::string& database) {
 
 }  // namespace
 
+int MaxJobs() { return std::min(1024, 4 * std::max(1, omp_get_num_procs())); }
+
+std::string ParseJobs(const std::string& text, int& jobs) {
+  size_t used = 0;
+  long value = -1;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || value < 0)
+    return fmt::format("--jobs must be a whole number of worker threads, 1 to {} (0 = one per core), got '{}'", MaxJobs(),
+                       text);
+  if (value > MaxJobs())
+    return fmt::format("--jobs {} is more than {} (4 per core, {} cores here): extra threads only compete for the cores",
+                       text, MaxJobs(), omp_get_num_procs());
+  jobs = static_cast<int>(value);
+  return {};
+}
+
 int Run(const RunArguments& args) {
+  Progress progress(!args.quiet && isatty(STDERR_FILENO));
   try {
     const study::Study s = study::ReadStudyFile(args.study_file);
     const study::Plan plan(s);
     study::RunOptions options;
     options.database = args.database.empty() ? s.name + ".db" : args.database;
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
-    Progress progress(!args.quiet && isatty(STDERR_FILENO));
     options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
+    options.stop = &g_stop;
+    InstallStopHandlers();
     const study::RunSummary r = study::RunStudy(plan, options);
     progress.Finish();
     if (!args.quiet)
       std::cerr << fmt::format(
-          "{}: {} cases planned, {} already done, {} run ({} failed) in {:.2f} s on {} job{} "
+          "{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{} "
           "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
-          s.name, r.planned, r.skipped, r.run, r.failed, r.wall_s, options.jobs, options.jobs == 1 ? "" : "s", r.register_s,
-          r.store_s, options.database);
+          s.name, r.planned, r.skipped, r.run, r.failed,
+          r.interrupted ? "; interrupted: run again to resume" : "", r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
+          r.register_s, r.store_s, options.database);
+    if (r.interrupted) return kExitInterrupted + g_signal.load();
     return r.failed > 0 ? kExitFailures : kExitOk;
   } catch (const study::InputError& e) {
+    progress.Finish();
     return ReportInputError(e);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitFailures;
+    progress.Finish();
+    return ReportEnvironmentError(e);
   }
 }
 
@@ -134,25 +192,33 @@ int Status(const std::string& database) {
     std::cout << fmt::format("done {}\nfailed {}\npending {}\n", c.done, c.failed, c.pending);
     return c.failed > 0 ? kExitFailures : kExitOk;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitFailures;
+    return ReportEnvironmentError(e);
   }
 }
 
 int Query(const std::string& database, const std::string& sql, bool csv) {
+  std::unique_ptr<store::Database> db;
   try {
     if (!RequireDatabase(database)) return kExitInvalidInput;
-    store::Database db(database, store::Database::Mode::kReadOnly);
-    store::Statement s(db, sql);
+    db = std::make_unique<store::Database>(database, store::Database::Mode::kReadOnly);
+    store::CheckStudyrunDatabase(*db, /*allow_empty=*/false);
+  } catch (const std::exception& e) {
+    return ReportEnvironmentError(e);
+  }
+  try {
+    const auto s = store::PrepareSingleStatement(*db, sql);
+    // Refused before it runs: a statement that could write (VACUUM INTO
+    // would create its file even when query_only stops the rest).
+    if (!s->ReadOnly()) throw std::invalid_argument("query is read-only: the statement would write");
     std::vector<std::string> header;
-    for (int i = 0; i < s.ColumnCount(); ++i) header.push_back(s.ColumnName(i));
-    std::vector<std::vector<std::string>> rows;
-    while (s.Step()) {
+    for (int i = 0; i < s->ColumnCount(); ++i) header.push_back(s->ColumnName(i));
+    TableStream table(std::cout, header, csv);
+    while (s->Step()) {
       std::vector<std::string> row;
-      for (int i = 0; i < s.ColumnCount(); ++i) row.push_back(Cell(s, i, csv));
-      rows.push_back(std::move(row));
+      for (int i = 0; i < s->ColumnCount(); ++i) row.push_back(Cell(*s, i, csv));
+      table.Add(std::move(row));
     }
-    PrintTable(std::cout, header, rows, csv);
+    table.Finish();
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -1,7 +1,10 @@
 #pragma once
 // The studyrun sub-commands. Each returns the process exit code of the
-// contract: 0 all done, 1 finished with failures (or a runtime error),
-// 2 invalid input (nothing written).
+// contract: 0 all done, 1 finished with failed cases, 2 invalid input
+// (nothing written), 3 the environment refused (the database is not
+// studyrun's, locked by another run, on a full disk or read-only, ...: the
+// message names the file), 130 / 143 interrupted by SIGINT / SIGTERM after
+// storing the cases in flight.
 #include <string>
 
 namespace studyrun::cli {
@@ -9,6 +12,8 @@ namespace studyrun::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailures = 1;
 inline constexpr int kExitInvalidInput = 2;
+inline constexpr int kExitEnvironment = 3;
+inline constexpr int kExitInterrupted = 128;  ///< plus the signal number
 
 struct RunArguments {
   std::string study_file;
@@ -16,6 +21,11 @@ struct RunArguments {
   int jobs = 0;          ///< 0 = number of cores
   bool quiet = false;
 };
+
+/// Largest --jobs accepted: more threads than 4 per core only compete for them.
+int MaxJobs();
+/// Parses --jobs (0 = number of cores); "" on success, else the message.
+std::string ParseJobs(const std::string& text, int& jobs);
 
 int Run(const RunArguments& args);
 int PlanCommand(const std::string& study_file, int rows);

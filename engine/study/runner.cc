@@ -3,8 +3,9 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <mutex>
 
@@ -17,45 +18,32 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
 // Cases per work item: analytic cases take microseconds, so they go in chunks
 // (one hand-off to the result buffer per chunk); transient cases take long
 // enough to be scheduled one by one.
 constexpr size_t kAnalyticChunk = 32;
 
-// The bounded buffer between the workers and the database. Workers append
-// finished results; the worker that fills a batch (or finds it due by time)
-// takes the one database connection and commits it while the others go on
-// computing. Only one thread writes at a time (single writer); a worker that
-// finds the buffer at capacity waits for the write in progress, so memory stays
-// bounded however many cases a study has. There is no dedicated writer thread:
-// on 2 cores one would oversubscribe them (measured: its commits took 1.5x
-// longer in wall time), whereas here N jobs means N busy threads.
-class ResultBuffer {
+// The one database connection, shared by the workers under a mutex: the
+// bounded result buffer and the registration of plan slices both go through
+// it. Workers append finished results; the worker that fills a batch (or finds
+// it due by time) commits it while the others go on computing. A worker that
+// finds the buffer at capacity waits for the write in progress, so memory
+// stays bounded. There is no dedicated writer thread: on 2 cores one would
+// oversubscribe them (measured: its commits took 1.5x longer in wall time),
+// whereas here N jobs means N busy threads.
+class Writer {
  public:
-  ResultBuffer(store::ResultStore& db, int64_t run_id, const RunOptions& options, const Plan& plan,
-               const store::RegisteredPlan& registered)
-      : db_(db),
-        run_id_(run_id),
-        options_(options),
-        plan_(plan),
-        registered_(registered),
-        total_(registered.pending.size()),
-        last_commit_(Clock::now()) {}
-
-  /// Inserts the new case rows; whichever thread writes first does it, so it
-  /// overlaps with the other workers' computing and precedes every result.
-  void InsertCases() {
-    std::lock_guard<std::mutex> writer(write_mutex_);
-    EnsureCasesInserted();
-  }
+  Writer(store::ResultStore& db, int64_t run_id, const RunOptions& options, size_t total)
+      : db_(db), run_id_(run_id), options_(options), total_(total), last_commit_(Clock::now()) {}
 
   void Add(std::vector<CaseResult>& chunk) {
     bool due, full;
     {
       std::lock_guard<std::mutex> lock(buffer_mutex_);
       for (auto& r : chunk) buffer_.push_back(std::move(r));
-      due = buffer_.size() >= options_.batch_size ||
-            std::chrono::duration<double>(Clock::now() - last_commit_).count() >= options_.batch_seconds;
+      due = buffer_.size() >= options_.batch_size || Seconds(last_commit_) >= options_.batch_seconds;
       full = buffer_.size() >= options_.buffer_capacity;
     }
     chunk.clear();
@@ -68,38 +56,44 @@ class ResultBuffer {
     WriteBuffered();
   }
 
+  /// Registers a slice of the plan; returns false when the database refused.
+  bool Register(const std::string& study, const std::vector<store::PlannedCase>& slice,
+                std::vector<store::PendingCase>& pending, size_t& already_done) {
+    std::lock_guard<std::mutex> writer(write_mutex_);
+    if (failed_) return false;
+    try {
+      const size_t done_before = already_done;
+      db_.Register(study, slice, run_id_, pending, already_done);
+      total_ -= already_done - done_before;
+      return true;
+    } catch (...) {
+      Fail();
+      return false;
+    }
+  }
+
   /// Commits whatever is left (call after the workers are done).
   void Finish() {
     std::lock_guard<std::mutex> writer(write_mutex_);
     WriteBuffered();
   }
 
-  bool failed() const { return write_failed_; }
+  bool failed() const { return failed_; }
   std::exception_ptr error() const { return error_; }
   size_t written() const { return written_; }
   size_t failed_cases() const { return failed_cases_; }
   double store_seconds() const { return store_seconds_; }
-  double insert_seconds() const { return insert_seconds_; }
 
  private:
   // Caller holds write_mutex_.
-  void EnsureCasesInserted() {
-    if (cases_inserted_ || write_failed_) return;
-    try {
-      const auto t0 = Clock::now();
-      db_.InsertNewCases(plan_, registered_, run_id_);
-      insert_seconds_ = std::chrono::duration<double>(Clock::now() - t0).count();
-      cases_inserted_ = true;
-    } catch (...) {
-      error_ = std::current_exception();
-      write_failed_ = true;
-    }
+  void Fail() {
+    error_ = std::current_exception();
+    failed_ = true;
   }
 
   // Caller holds write_mutex_.
   void WriteBuffered() {
-    EnsureCasesInserted();
-    if (write_failed_) return;
+    if (failed_) return;
     batch_.clear();
     {
       std::lock_guard<std::mutex> lock(buffer_mutex_);
@@ -110,10 +104,9 @@ class ResultBuffer {
     try {
       const auto t0 = Clock::now();
       db_.Write(batch_, run_id_);
-      store_seconds_ += std::chrono::duration<double>(Clock::now() - t0).count();
+      store_seconds_ += Seconds(t0);
     } catch (...) {
-      error_ = std::current_exception();
-      write_failed_ = true;
+      Fail();
       return;
     }
     written_ += batch_.size();
@@ -124,19 +117,95 @@ class ResultBuffer {
   store::ResultStore& db_;
   int64_t run_id_;
   const RunOptions& options_;
-  const Plan& plan_;
-  const store::RegisteredPlan& registered_;
-  size_t total_;
+  size_t total_;  // cases to run: the plan less those found done so far
   std::mutex buffer_mutex_;  // guards buffer_, last_commit_
   std::vector<CaseResult> buffer_;
   Clock::time_point last_commit_;
   std::mutex write_mutex_;   // the one database connection; guards the rest
   std::vector<CaseResult> batch_;
-  std::atomic<bool> write_failed_{false};
+  std::atomic<bool> failed_{false};
   std::exception_ptr error_;
   size_t written_ = 0, failed_cases_ = 0;
-  double store_seconds_ = 0, insert_seconds_ = 0;
-  bool cases_inserted_ = false;
+  double store_seconds_ = 0;
+};
+
+// Registered cases waiting for a worker, fed slice by slice from the plan in
+// plan order (so new cases get their ids in plan order, whatever the thread
+// count). A worker that finds the queue below half a slice registers the next
+// slice itself, outside the queue's lock, while the others keep computing.
+class WorkQueue {
+ public:
+  WorkQueue(const Plan& plan, Writer& writer, const RunOptions& options)
+      : plan_(plan), writer_(writer), options_(options) {}
+
+  /// Up to `n` cases to compute, or none when the plan is exhausted (or the
+  /// run stops).
+  std::vector<store::PendingCase> Take(size_t n) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      if (Stopping()) return {};
+      const bool low = queue_.size() < options_.register_slice / 2;
+      if (low && !registering_ && next_ < plan_.size()) {
+        RegisterNext(lock);
+        continue;
+      }
+      if (!queue_.empty()) {
+        std::vector<store::PendingCase> out;
+        while (!queue_.empty() && out.size() < n) {
+          out.push_back(queue_.front());
+          queue_.pop_front();
+        }
+        return out;
+      }
+      if (!registering_) return {};  // everything registered and taken
+      registered_.wait(lock);
+    }
+  }
+
+  size_t already_done() const { return already_done_; }
+  double register_seconds() const { return register_seconds_; }
+
+ private:
+  bool Stopping() const {
+    return writer_.failed() || (options_.stop && options_.stop->load(std::memory_order_relaxed));
+  }
+
+  // Called with the lock held; releases it while hashing and registering.
+  void RegisterNext(std::unique_lock<std::mutex>& lock) {
+    registering_ = true;
+    const size_t begin = next_, end = std::min(plan_.size(), begin + options_.register_slice);
+    next_ = end;
+    lock.unlock();
+    const auto t0 = Clock::now();
+    std::vector<store::PlannedCase> slice;
+    slice.reserve(end - begin);
+    for (size_t i = begin; i < end; ++i) {
+      model::ParameterSet values = plan_.Case(i);
+      std::string hash = plan_.Hash(values);
+      slice.push_back({i, std::move(hash), std::move(values)});
+    }
+    std::vector<store::PendingCase> pending;
+    size_t done = 0;
+    writer_.Register(plan_.study().name, slice, pending, done);
+    const double seconds = Seconds(t0);
+    lock.lock();
+    for (const auto& p : pending) queue_.push_back(p);
+    already_done_ += done;
+    register_seconds_ += seconds;
+    registering_ = false;
+    registered_.notify_all();
+  }
+
+  const Plan& plan_;
+  Writer& writer_;
+  const RunOptions& options_;
+  std::mutex mutex_;
+  std::condition_variable registered_;
+  std::deque<store::PendingCase> queue_;
+  size_t next_ = 0;  // first plan index not yet registered
+  bool registering_ = false;
+  size_t already_done_ = 0;
+  double register_seconds_ = 0;
 };
 
 CaseResult Evaluate(const Plan& plan, const store::PendingCase& pending) {
@@ -160,39 +229,32 @@ CaseResult Evaluate(const Plan& plan, const store::PendingCase& pending) {
 RunSummary RunStudy(const Plan& plan, const RunOptions& options) {
   const auto start = Clock::now();
   store::ResultStore db(options.database);
-  const int64_t run_id = db.BeginRun(plan.study(), options.jobs);
-  const store::RegisteredPlan registered = db.MatchPlan(plan, options.jobs);
-  const double match_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, plan.size()});
 
-  const auto& pending = registered.pending;
-  ResultBuffer buffer(db, run_id, options, plan, registered);
+  Writer writer(db, run_id, options, plan.size());
+  WorkQueue work(plan, writer, options);
   const size_t chunk = plan.study().transient ? 1 : kAnalyticChunk;
-  const auto chunks = static_cast<long>((pending.size() + chunk - 1) / chunk);
 #pragma omp parallel num_threads(std::max(1, options.jobs))
   {
-#pragma omp single nowait
-    buffer.InsertCases();
-#pragma omp for schedule(dynamic, 1) nowait
-    for (long c = 0; c < chunks; ++c) {
-      if (buffer.failed()) continue;  // the database refused a write: stop computing
-      std::vector<CaseResult> results;
-      const size_t begin = static_cast<size_t>(c) * chunk, end = std::min(pending.size(), begin + chunk);
-      for (size_t i = begin; i < end; ++i) results.push_back(Evaluate(plan, pending[i]));
-      buffer.Add(results);
+    std::vector<CaseResult> results;
+    for (auto cases = work.Take(chunk); !cases.empty(); cases = work.Take(chunk)) {
+      for (const auto& c : cases) results.push_back(Evaluate(plan, c));
+      writer.Add(results);
     }
   }
-  buffer.Finish();
-  if (buffer.error()) std::rethrow_exception(buffer.error());
+  writer.Finish();
+  if (writer.error()) std::rethrow_exception(writer.error());
 
   RunSummary summary;
   summary.planned = plan.size();
-  summary.skipped = registered.already_done;
-  summary.run = buffer.written();
-  summary.failed = buffer.failed_cases();
-  summary.register_s = match_s + buffer.insert_seconds();
-  summary.store_s = buffer.store_seconds();
-  db.FinishRun(run_id, summary.run, summary.failed);
-  summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  summary.skipped = work.already_done();
+  summary.run = writer.written();
+  summary.failed = writer.failed_cases();
+  summary.interrupted = options.stop && options.stop->load();
+  summary.register_s = work.register_seconds();
+  summary.store_s = writer.store_seconds();
+  db.FinishRun(run_id, summary.run, summary.failed, summary.interrupted);
+  summary.wall_s = Seconds(start);
   return summary;
 }
 

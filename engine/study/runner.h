@@ -1,9 +1,12 @@
 #pragma once
-// Runs a planned study into its database: registers the plan (resume: `done`
-// hashes are skipped), evaluates the remaining cases on OpenMP worker threads
-// (dynamic schedule) and commits their results in batches through one
-// database connection (single writer, WAL mode). An exception inside a case
-// never escapes: the case is recorded `failed` with its message.
+// Runs a planned study into its database. The plan is streamed: slices of it
+// are hashed and registered (resume: `done` hashes are skipped) by whichever
+// worker finds the queue of registered cases running low, while the others
+// compute; results are committed in batches through the one database
+// connection (single writer, WAL mode). Memory stays flat whatever the size of
+// the plan. An exception inside a case never escapes: the case is recorded
+// `failed` with its message.
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -14,11 +17,17 @@ namespace studyrun::study {
 struct RunOptions {
   std::string database;
   int jobs = 1;
-  /// Called after each committed batch (done, total), from the writing thread.
+  /// Called after each committed batch (cases run, cases to run), from the
+  /// writing thread. The second number shrinks as registration finds cases
+  /// that are already done.
   std::function<void(size_t done, size_t total)> progress;
-  size_t batch_size = 512;     ///< results per transaction
-  double batch_seconds = 0.5;  ///< or commit at least this often
+  size_t batch_size = 512;         ///< results per transaction
+  double batch_seconds = 0.5;      ///< or commit at least this often
   size_t buffer_capacity = 32768;  ///< results buffered at most before workers wait for the writer
+  size_t register_slice = 8192;    ///< plan cases hashed and registered per transaction
+  /// When set (by a signal), no new case starts; those in flight finish and
+  /// are stored, and the run ends as interrupted.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunSummary {
@@ -26,8 +35,9 @@ struct RunSummary {
   size_t skipped = 0;  ///< already done in the database
   size_t run = 0;
   size_t failed = 0;
+  bool interrupted = false;
   double wall_s = 0;
-  double register_s = 0;  ///< matching the plan with the database and inserting its new cases
+  double register_s = 0;  ///< hashing the plan and matching it with the database
   double store_s = 0;     ///< time inside result transactions
 };
 

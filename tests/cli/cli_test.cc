@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "tests/test_support.h"
 
@@ -222,7 +223,7 @@ TEST_F(Cli, QueryIsReadOnlyAndPrintsTablesOrCsv) {
     EXPECT_NE(r.exit_code, 0) << write;
   }
   EXPECT_EQ(Count(dir_ + "/q.db", "SELECT count(*) FROM cases"), 2);
-  EXPECT_EQ(Count(dir_ + "/q.db", "PRAGMA user_version"), 1);
+  EXPECT_EQ(Count(dir_ + "/q.db", "PRAGMA user_version"), store::kSchemaVersion);
 }
 
 TEST_F(Cli, VersionAndHelpTeach) {
