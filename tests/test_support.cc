@@ -21,7 +21,11 @@ std::string TempDir(const std::string& tag) {
 }
 
 CommandResult RunStudyrun(const std::string& args, const std::string& cwd) {
-  const std::string command = "cd '" + cwd + "' && '" STUDYRUN_BINARY "' " + args + " 2>&1";
+  return RunShell("\"$STUDYRUN\" " + args, cwd);
+}
+
+CommandResult RunShell(const std::string& line, const std::string& cwd) {
+  const std::string command = "cd '" + cwd + "' && STUDYRUN='" STUDYRUN_BINARY "' && { " + line + "\n} 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   std::array<char, 4096> buffer{};

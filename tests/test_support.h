@@ -21,6 +21,8 @@ struct CommandResult {
 };
 /// Runs build/bin/studyrun with the arguments (shell-quoted) in folder `cwd`.
 CommandResult RunStudyrun(const std::string& args, const std::string& cwd);
+/// Runs a shell command line in folder `cwd`; $STUDYRUN is the binary.
+CommandResult RunShell(const std::string& command, const std::string& cwd);
 
 void WriteFile(const std::string& path, const std::string& text);
 
