@@ -14,7 +14,6 @@
 namespace studyrun::study {
 
 namespace {
-constexpr size_t kMaxCases = 100'000'000;
 constexpr size_t kMaxReportedCaseIssues = 20;
 
 std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
@@ -57,7 +56,11 @@ Plan::Plan(const Study& study)
     if (grid_size_ > kMaxCases)
       throw InputError({{study.file, axis.mark, "sweep.grid", fmt::format("the grid has more than {} cases", kMaxCases)}});
   }
-  size_ = grid_size_ * (study.zip.empty() ? 1 : study.zip.front().values.size());
+  const size_t zip_size = study.zip.empty() ? 1 : study.zip.front().values.size();
+  if (static_cast<double>(grid_size_) * static_cast<double>(zip_size) > static_cast<double>(kMaxCases))
+    throw InputError({{study.file, study.zip.front().mark, "sweep",
+                       fmt::format("the sweep has more than {} cases (grid x zip)", kMaxCases)}});
+  size_ = grid_size_ * zip_size;
   for (const auto& axis : study.zip) swept_.push_back(axis.parameter);
   Validate();
 }
@@ -98,6 +101,7 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
   std::string bytes = analyses_digest_;
   bytes.reserve(bytes.size() + 16 * values.size());
   auto put_double = [&](double x) {
+    if (x == 0) x = 0;  // -0 and 0 are one value
     uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));

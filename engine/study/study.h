@@ -11,6 +11,11 @@
 
 namespace studyrun::study {
 
+/// Most cases a study may plan (refused at read time, before any list is expanded).
+inline constexpr size_t kMaxCases = 100'000'000;
+/// Most time-history points stored per transient run (analyses.transient.store_series).
+inline constexpr int kMaxSeriesPoints = 100'000;
+
 struct AnalyticConfig {
   double max_frequency_hz = 50;  ///< upper end of the precession sweep [Hz], > 0
   int curve_points = 0;          ///< samples of mu*(Omega) stored per case (0 = none)

@@ -1,5 +1,6 @@
 #include "engine/study/study_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -39,6 +40,14 @@ const char* TypeName(const YAML::Node& n) {
   }
 }
 
+// A value that occurs twice in a list of numbers, if any.
+std::optional<double> RepeatedNumber(std::vector<double> xs) {
+  std::sort(xs.begin(), xs.end());
+  const auto twice = std::adjacent_find(xs.begin(), xs.end());
+  if (twice == xs.end()) return std::nullopt;
+  return *twice;
+}
+
 class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
@@ -64,6 +73,11 @@ class Reader {
     for (const auto& entry : map) {
       const std::string key = entry.first.Scalar();
       const std::string full = Join(path, key);
+      if (key == "<<") {
+        Error(entry.first, full.empty() ? key : full,
+              "YAML merge keys (<<) are not supported in a study file: write the keys out");
+        continue;
+      }
       if (!seen.insert(key).second) {
         Error(entry.first, full, "duplicate key");
         continue;
@@ -93,6 +107,7 @@ class Reader {
       Error(node, key, fmt::format("must be a finite number, got {}", node.Scalar()));
       return std::nullopt;
     }
+    if (x == 0) x = 0;  // -0 is 0: one value, one hash
     return x;
   }
 
@@ -123,6 +138,10 @@ class Reader {
         Error(node, key, fmt::format("speeds must be > 0, got {:g}", x));
         return std::nullopt;
       }
+    if (auto twice = RepeatedNumber(*xs)) {
+      Error(node, key, fmt::format("speed {:g} rpm is given more than once (each speed is run once per case)", *twice));
+      return std::nullopt;
+    }
     return xs;
   }
 
@@ -177,6 +196,24 @@ class Reader {
     }
     Error(node, key, fmt::format("must be a list ([a, b, ...] or a linspace/logspace/range form), got {}", TypeName(node)));
     return std::nullopt;
+  }
+
+  /// How many values a list form gives, without expanding it (0 when the form
+  /// is invalid: reading it then reports why).
+  static double ListLength(const YAML::Node& node) {
+    if (node.IsSequence()) return static_cast<double>(node.size());
+    if (!node.IsMap() || node.size() != 1) return 0;
+    const auto entry = *node.begin();
+    const YAML::Node args = entry.second;
+    if (!args.IsSequence() || args.size() != 3) return 0;
+    double a = 0, b = 0, c = 0;
+    if (!YAML::convert<double>::decode(args[0], a) || !YAML::convert<double>::decode(args[1], b) ||
+        !YAML::convert<double>::decode(args[2], c))
+      return 0;
+    const std::string form = entry.first.Scalar();
+    if (form == "linspace" || form == "logspace") return c >= 1 ? std::floor(c) : 0;
+    if (form == "range" && c != 0 && std::isfinite((b - a) / c) && (b - a) / c >= 0) return std::floor((b - a) / c) + 1;
+    return 0;
   }
 
   /// One model-parameter value (not a sweep): checked for kind and rule.
@@ -271,7 +308,7 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
     if (key == "relative_tolerance")
       r.NumberInto(v, full, t.relative_tolerance, [](double x) { return x >= 1e-14 && x <= 1e-2; }, "in [1e-14, 1e-2]");
     if (key == "absolute_tolerance") r.NumberInto(v, full, t.absolute_tolerance, positive, "> 0");
-    if (key == "store_series") r.CountInto(v, full, t.store_series, 1e7);
+    if (key == "store_series") r.CountInto(v, full, t.store_series, kMaxSeriesPoints);
     if (key == "track_windows") r.CountInto(v, full, t.track_windows, 1e5);
     if (key == "initial") {
       r.ForEachEntry(v, full, TransientInitialKeys(), [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
@@ -334,10 +371,50 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
     r.Error(node, key, fmt::format("must be a list of words, got {}", TypeName(node)));
     return;
   }
-  if (ok) axes.push_back(std::move(axis));
+  if (ok) {
+    // A value twice on an axis would be the same case twice: refuse it.
+    std::vector<std::pair<std::string, size_t>> seen;
+    seen.reserve(axis.values.size());
+    for (size_t i = 0; i < axis.values.size(); ++i) seen.emplace_back(model::CanonicalText(axis.values[i]), i);
+    std::sort(seen.begin(), seen.end());
+    for (size_t i = 1; i < seen.size(); ++i) {
+      if (seen[i].first != seen[i - 1].first) continue;
+      r.Error(node, key,
+              fmt::format("value {} is given more than once (entries {} and {}): the sweep would run the same case twice",
+                          model::DisplayText(axis.values[seen[i].second]), seen[i - 1].second + 1, seen[i].second + 1));
+      return;
+    }
+    axes.push_back(std::move(axis));
+  }
+}
+
+// The number of cases a sweep asks for, from the lengths of its value lists
+// alone (nothing is expanded): the grid's product times the zip's length.
+double SweepSize(const YAML::Node& node) {
+  double grid = 1, zip = 1;
+  if (!node.IsMap()) return 1;
+  for (const auto& form : node) {
+    if (!form.second.IsMap()) continue;
+    const bool is_zip = form.first.Scalar() == "zip";
+    for (const auto& axis : form.second) {
+      const double n = Reader::ListLength(axis.second);
+      if (n <= 0) continue;
+      if (is_zip)
+        zip = std::max(zip, n);
+      else
+        grid *= n;
+    }
+  }
+  return grid * zip;
 }
 
 void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
+  if (const double cases = SweepSize(node); cases > static_cast<double>(kMaxCases)) {
+    r.Error(node, "sweep",
+            fmt::format("asks for {:.3g} cases, more than the limit of {:g}: split the study or narrow its axes", cases,
+                        static_cast<double>(kMaxCases)));
+    return;
+  }
   std::set<size_t> swept;
   r.ForEachEntry(node, "sweep", {"grid", "zip"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
     std::vector<SweepAxis>& target = form == "grid" ? s.grid : s.zip;
@@ -395,7 +472,11 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   s.base_marks.assign(s.base.size(), std::nullopt);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw InputError({{file, MarkOf(documents[1]), "",
+                         "a second YAML document ('---') follows the study: a study file holds one document"}});
+    if (!documents.empty()) root = documents.front();
   } catch (const YAML::Exception& e) {
     throw InputError({{file, {e.mark.line + 1, e.mark.column + 1}, "", "invalid YAML: " + e.msg}});
   }

@@ -1,5 +1,6 @@
 #include "engine/study/plan.h"
 
+#include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -103,6 +104,42 @@ TEST(Plan, KeysOfTheOtherRotorTypeAreUnset) {
   EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.mass")]));
   EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.damping")]));
   EXPECT_TRUE(model::IsSet(v[ParameterIndex("rotor.inner_diameter")]));
+}
+
+}  // namespace
+}  // namespace studyrun::study
+
+namespace studyrun::study {
+namespace {
+
+TEST(Plan, NegativeZeroIsZeroInTheHash) {
+  std::string with_minus = StudyText("");
+  with_minus.replace(with_minus.find("damping: 216"), 12, "damping: -0.0");
+  std::string with_zero = StudyText("");
+  with_zero.replace(with_zero.find("damping: 216"), 12, "damping: 0");
+  const Study a = ParseStudy(with_minus, "a.yaml"), b = ParseStudy(with_zero, "b.yaml");
+  const Plan pa(a), pb(b);
+  EXPECT_EQ(pa.Hash(pa.Case(0)), pb.Hash(pb.Case(0)));
+  EXPECT_FALSE(std::signbit(Value(pa.Case(0), "stator.damping")));
+  // Also for a value that reaches the hash without the reader.
+  model::ParameterSet values = pb.Case(0);
+  values[ParameterIndex("stator.damping")] = -0.0;
+  EXPECT_EQ(pb.Hash(values), pb.Hash(pb.Case(0)));
+}
+
+TEST(Plan, AHugeSweepIsRefusedBeforeAnyListIsExpanded) {
+  // 1e7 x 1e7 x zip 2: expanding it would take gigabytes; refusing it must not.
+  const Study* never = nullptr;
+  try {
+    const Study s = ParseStudy(StudyText("sweep:\n  grid:\n    model.contact.friction: {linspace: [0.1, 0.4, 1e7]}\n"
+                                         "    model.stator.damping: {linspace: [0, 400, 1e7]}\n"
+                                         "  zip:\n    model.stator.mass: [139, 278]\n"),
+                               "t.yaml");
+    never = &s;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("asks for 2e+14 cases"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(never, nullptr);
 }
 
 }  // namespace
