@@ -132,6 +132,8 @@ int Run(const RunArguments& args) {
   try {
     const study::Study s = study::ReadStudyFile(args.study_file);
     const study::Plan plan(s);
+    if (!args.quiet)
+      for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     study::RunOptions options;
     options.database = args.database.empty() ? s.name + ".db" : args.database;
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
@@ -162,6 +164,7 @@ int PlanCommand(const std::string& study_file, int rows) {
   try {
     const study::Study s = study::ReadStudyFile(study_file);
     const study::Plan plan(s);
+    for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
     if (s.analytic) std::cout << fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz);
     if (s.transient)

@@ -9,12 +9,16 @@
 #include "engine/model/model.h"
 #include "engine/study/sha256.h"
 #include "engine/transient/rub_system.h"
+#include "engine/transient/simulate.h"
 #include "engine/version.h"
 
 namespace studyrun::study {
 
 namespace {
 constexpr size_t kMaxReportedCaseIssues = 20;
+// A transient run expected to need more steps than this gets a warning: the
+// usual runs take 1e4-1e5 steps, and 5e7 took a minute before failing.
+constexpr double kManyStepsWarning = 2e6;
 
 std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
 
@@ -121,7 +125,7 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
   return Sha256Hex(bytes).substr(0, kHashHexDigits);
 }
 
-void Plan::Validate() const {
+void Plan::Validate() {
   // Where a parameter's value in a case came from: its sweep axis, its base
   // key, or (missing) its model section.
   std::map<size_t, SourceMark> axis_marks;
@@ -136,6 +140,14 @@ void Plan::Validate() const {
   std::vector<Diagnostic> diagnostics;
   std::set<std::string> seen;  // key + rule: each distinct issue reported once
   const size_t modes = model::ParameterIndex("rotor.modes");
+  auto case_context = [&](size_t i, const model::ParameterSet& values) {
+    if (size_ <= 1) return std::string();
+    std::string context = fmt::format(" (case {}:", i + 1);
+    for (size_t p : swept_) context += fmt::format(" {}={}", model::ModelParameters()[p].path, model::DisplayText(values[p]));
+    return context + ")";
+  };
+  double most_steps = 0, most_steps_fastest_hz = 0;
+  std::string most_steps_text;
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
     const model::ParameterSet values = RawCase(i);
     auto issues = model::ValidateParameters(values);
@@ -144,20 +156,43 @@ void Plan::Validate() const {
         issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
                                              transient::kMaxTransientModes, *n)});
     }
+    if (study_.transient && issues.empty()) {
+      // Runs that cannot produce a settled window, and runs far longer than usual.
+      const TransientConfig& t = *study_.transient;
+      const model::Model m = model::BuildModel(values);
+      const auto speeds = t.speed_profile ? std::vector<double>{t.speed_profile->from_rpm} : t.speeds_rpm;
+      for (double rpm : speeds) {
+        const transient::RunEstimate e = transient::EstimateRun(m, t, rpm);
+        if (e.expected_steps > most_steps) {
+          most_steps = e.expected_steps;
+          most_steps_fastest_hz = e.fastest_hz;
+          most_steps_text = fmt::format("{:g} rpm{}", rpm, case_context(i, values));
+        }
+        if (e.window_periods() >= transient::kMinWindowPeriods) continue;
+        const std::string key = e.rolling_limits && !t.speed_profile ? "analyses.transient.speeds_rpm"
+                                                                      : "analyses.transient.duration_s";
+        const std::string message = fmt::format(
+            "at {:g} rpm the slowest expected precession is {:.3g} Hz ({}); the settled window, duration_s x (1 - "
+            "settle_fraction) = {:.3g} s, holds {:.3g} of its periods, fewer than {:g}: raise {}{}",
+            rpm, e.precession_hz,
+            e.rolling_limits ? "rolling, omega r / C_r" : "the lowest natural frequency", e.window_s, e.window_periods(),
+            transient::kMinWindowPeriods, e.rolling_limits ? "the speed or duration_s" : "duration_s",
+            case_context(i, values));
+        if (seen.insert(key + "window").second) diagnostics.push_back({study_.file, study_.SettingMark(key), key, message});
+      }
+    }
     for (const auto& issue : issues) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
       if (!seen.insert(key + issue.message).second) continue;
-      std::string context;
-      if (size_ > 1) {
-        context = fmt::format(" (case {}:", i + 1);
-        for (size_t p : swept_)
-          context += fmt::format(" {}={}", model::ModelParameters()[p].path, model::DisplayText(values[p]));
-        context += ")";
-      }
-      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + context});
+      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + case_context(i, values)});
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  if (most_steps > kManyStepsWarning)
+    warnings_.push_back(fmt::format(
+        "analyses.transient: the longest run ({}) needs at least {:.2g} integrator steps (fastest motion {:.3g} Hz over "
+        "{:g} s), far above the usual 1e4-1e5: each such run may take minutes",
+        most_steps_text, most_steps, most_steps_fastest_hz, study_.transient->duration_s));
 }
 
 }  // namespace studyrun::study

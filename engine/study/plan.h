@@ -29,15 +29,19 @@ class Plan {
   /// Parameters that vary across the plan, in axis order.
   const std::vector<size_t>& swept() const { return swept_; }
   const Study& study() const { return study_; }
+  /// What is valid but worth knowing before a run (e.g. transient runs that
+  /// need far more steps than usual), one line each.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   model::ParameterSet RawCase(size_t i) const;
-  void Validate() const;
+  void Validate();
 
   const Study& study_;
   size_t size_ = 1;
   size_t grid_size_ = 1;
   std::vector<size_t> swept_;
+  std::vector<std::string> warnings_;
   std::string analyses_digest_;  // SHA-256 of the model version and analysis settings (part of every hash)
 };
 

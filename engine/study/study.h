@@ -2,6 +2,7 @@
 // A study as read from its file: the base model, the analyses to run and the
 // sweep axes. Reading validates every key and value (see study_reader.h).
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,10 @@ struct Study {
   std::optional<TransientConfig> transient;
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together
+  /// Where each analysis setting is written, by key path ("analyses.transient.duration_s").
+  std::map<std::string, SourceMark> setting_marks;
+  /// Mark of a setting, or of its analysis section when it is not written.
+  SourceMark SettingMark(const std::string& key) const;
 };
 
 }  // namespace studyrun::study

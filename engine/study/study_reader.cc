@@ -283,10 +283,12 @@ void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
   });
 }
 
-void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
+void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a, std::map<std::string, SourceMark>& marks) {
+  marks["analyses.analytic"] = MarkOf(node);
   r.ForEachEntry(node, "analyses.analytic", AnalyticKeys(),
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                    const std::string full = "analyses.analytic." + key;
+                   marks[full] = MarkOf(v);
                    if (key == "max_frequency_hz") r.NumberInto(v, full, a.max_frequency_hz, [](double x) { return x > 0; }, "> 0");
                    if (key == "curve_points") r.CountInto(v, full, a.curve_points, 1e6);
                    if (key == "speeds_rpm")
@@ -294,9 +296,12 @@ void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a) {
                  });
 }
 
-void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& has_speeds) {
+void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& has_speeds,
+                   std::map<std::string, SourceMark>& marks) {
+  marks["analyses.transient"] = MarkOf(node);
   r.ForEachEntry(node, "analyses.transient", TransientKeys(), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
     const std::string full = "analyses.transient." + key;
+    marks[full] = MarkOf(v);
     auto positive = [](double x) { return x > 0; };
     if (key == "speeds_rpm") {
       if (auto xs = r.Speeds(v, full)) t.speeds_rpm = *xs;
@@ -444,6 +449,15 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
 
 }  // namespace
 
+SourceMark Study::SettingMark(const std::string& key) const {
+  for (std::string k = key;;) {
+    if (auto it = setting_marks.find(k); it != setting_marks.end()) return it->second;
+    const auto dot = k.rfind('.');
+    if (dot == std::string::npos) return {};
+    k.erase(dot);
+  }
+}
+
 const std::vector<std::string>& TopLevelKeys() {
   static const std::vector<std::string> keys = {"study", "description", "model", "analyses", "sweep"};
   return keys;
@@ -500,10 +514,10 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      has_analyses = true;
                      r.ForEachEntry(v, "analyses", {"analytic", "transient"},
                                     [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
-                                      if (a == "analytic") ReadAnalytic(r, body, s.analytic.emplace());
+                                      if (a == "analytic") ReadAnalytic(r, body, s.analytic.emplace(), s.setting_marks);
                                       if (a == "transient") {
                                         transient_node = body;
-                                        ReadTransient(r, body, s.transient.emplace(), has_speeds);
+                                        ReadTransient(r, body, s.transient.emplace(), has_speeds, s.setting_marks);
                                       }
                                     });
                    } else if (key == "sweep") {

@@ -155,7 +155,31 @@ double FastestFrequencyHz(const model::Model& m, double speed_rad_s) {
   return f;
 }
 
+double TopSpeedRadS(const study::TransientConfig& config, double speed_rpm) {
+  return config.speed_profile ? std::max(config.speed_profile->from_rpm, config.speed_profile->to_rpm) * kRpmToRadS
+                              : speed_rpm * kRpmToRadS;
+}
+
+double MaxStep(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+  return std::min(config.duration_s / 100, 1.0 / (kStepsPerPeriod * FastestFrequencyHz(m, TopSpeedRadS(config, speed_rpm))));
+}
+
 }  // namespace
+
+RunEstimate EstimateRun(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+  RunEstimate e;
+  const double speed = TopSpeedRadS(config, speed_rpm);
+  e.fastest_hz = FastestFrequencyHz(m, speed);
+  e.expected_steps = config.duration_s / MaxStep(m, config, speed_rpm);
+  double lowest = HUGE_VAL;
+  for (const auto& mode : model::MakeModalRotor(m.rotor).modes) lowest = std::min(lowest, mode.natural_frequency / (2 * M_PI));
+  if (m.stator.mass > 0) lowest = std::min(lowest, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
+  const double rolling = speed * m.rotor.radius / m.contact.clearance / (2 * M_PI);
+  e.rolling_limits = rolling < lowest;
+  e.precession_hz = std::min(rolling, lowest);
+  e.window_s = config.duration_s * (1 - config.settle_fraction);
+  return e;
+}
 
 const char* ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio) {
   if (contact_fraction < kFullContactFraction) return kPartialRub;
@@ -177,10 +201,7 @@ study::TransientRunResult SimulateRun(const model::Model& m, const study::Transi
     IntegratorOptions options;
     options.relative_tolerance = config.relative_tolerance;
     options.absolute_scale = system.ErrorScale(config.absolute_tolerance);
-    const double top_speed =
-        config.speed_profile ? std::max(config.speed_profile->from_rpm, config.speed_profile->to_rpm) * kRpmToRadS
-                             : speed.start_rad_s;
-    options.max_step = std::min(config.duration_s / 100, 1.0 / (kStepsPerPeriod * FastestFrequencyHz(m, top_speed)));
+    options.max_step = MaxStep(m, config, speed_rpm);
     options.initial_step = options.max_step * 1e-3;
     const State y0 = system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
     WindowStatistics stats(system, config);

@@ -28,6 +28,21 @@ inline constexpr double kWhirlSlipRatio = 0.05;
 /// A motion whose contact distance exceeds this many clearances has diverged.
 inline constexpr double kDivergenceClearances = 50;
 
+/// What a run at one speed demands, estimated before it runs (for `plan`).
+struct RunEstimate {
+  double fastest_hz = 0;      ///< fastest motion the steps must resolve
+  double expected_steps = 0;  ///< at least duration / max_step
+  double precession_hz = 0;   ///< slowest expected precession: min(rolling, lowest natural frequency)
+  double window_s = 0;        ///< settled window, duration_s (1 - settle_fraction)
+  bool rolling_limits = false;  ///< the rolling precession (the speed) is the slower of the two
+  double window_periods() const { return window_s * precession_hz; }
+};
+RunEstimate EstimateRun(const model::Model& model, const study::TransientConfig& config, double speed_rpm);
+
+/// A settled window must hold at least this many periods of the expected
+/// precession for its precession, slip and regime to mean anything.
+inline constexpr double kMinWindowPeriods = 1;
+
 /// Never throws: a failure (invalid model for the transient, divergence,
 /// integrator breakdown) is returned as a failed run with its reason.
 study::TransientRunResult SimulateRun(const model::Model& model, const study::TransientConfig& config, double speed_rpm);

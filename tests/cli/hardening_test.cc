@@ -262,5 +262,35 @@ TEST_F(Hardening, SigtermExitsWith143) {
   EXPECT_EQ(Count(dir_ + "/s.db", "SELECT interrupted FROM runs"), 1);
 }
 
+TEST_F(Hardening, PlanWarnsAboutATransientThatNeedsFarMoreStepsThanUsual) {
+  WriteFile(dir_ + "/t.yaml", "study: long\n" + testing::SimpleShaftModelYaml() +
+                                  "analyses:\n  transient:\n    speeds_rpm: [120]\n    duration_s: 1e6\n");
+  const auto r = RunStudyrun("plan t.yaml", dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: analyses.transient: the longest run (120 rpm) needs at least 2.4e+09 integrator steps"),
+            std::string::npos)
+      << r.output;
+  WriteFile(dir_ + "/u.yaml", "study: usual\n" + testing::SimpleShaftModelYaml() +
+                                  "analyses:\n  transient:\n    speeds_rpm: [120]\n    duration_s: 10\n");
+  EXPECT_EQ(RunStudyrun("plan u.yaml", dir_).output.find("warning"), std::string::npos);
+}
+
+TEST_F(Hardening, AFailedTransientRunStoresNullForWhatItDidNotCompute) {
+  std::string model = testing::SimpleShaftModelYaml();
+  model += "    friction_direction: fixed\n";  // Black's constant-direction friction diverges
+  WriteFile(dir_ + "/t.yaml", "study: tnull\n" + model +
+                                  "analyses:\n  transient:\n    speeds_rpm: [180, 360]\n    duration_s: 2\n"
+                                  "    initial: {eccentricity: 1.0005, precession_hz: -5}\n");
+  const auto r = RunStudyrun("run t.yaml --db t.db", dir_);
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const std::string db = dir_ + "/t.db";
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient WHERE status = 'failed'"), 2);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient WHERE status = 'failed' AND precession_hz IS NULL AND "
+                      "slip_ratio IS NULL AND contact_fraction IS NULL AND mean_eccentricity IS NULL AND "
+                      "peak_normal_force_n IS NULL AND dominant_hz IS NULL AND end_speed_rpm IS NULL AND "
+                      "steps > 0 AND regime = 'failed'"),
+            2);
+}
+
 }  // namespace
 }  // namespace studyrun
