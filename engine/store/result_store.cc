@@ -155,8 +155,8 @@ int64_t ResultStore::BeginRun(const RunInfo& run) {
   return db_->LastInsertRowId();
 }
 
-void ResultStore::Register(const std::string& study, const std::vector<PlannedCase>& cases, int64_t run_id,
-                           std::vector<PendingCase>& pending, size_t& already_done) {
+void ResultStore::Register(const std::string& study, const std::vector<PlannedCase>& cases, const CaseValues& values_of,
+                           int64_t run_id, std::vector<PendingCase>& pending, size_t& already_done) {
   Transaction txn(*db_);
   if (!study_checked_) {
     Statement count(*db_, "SELECT EXISTS (SELECT 1 FROM study_cases WHERE study = ?)");
@@ -188,8 +188,9 @@ void ResultStore::Register(const std::string& study, const std::vector<PlannedCa
     const int64_t id = next_id++;
     insert.Bind(1, id).Bind(2, std::string_view(study)).Bind(3, std::string_view(c.hash));
     insert.Bind(4, static_cast<int64_t>(c.plan_index)).Bind(5, run_id);
+    const model::ParameterSet values = values_of(c.plan_index);
     for (size_t p = 0; p < specs.size(); ++p)
-      if (model::IsSet(c.values[p])) BindValue(insert, static_cast<int>(p) + 6, c.values[p]);  // unbound = NULL
+      if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, values[p]);  // unbound = NULL
     insert.Run();
     pending.push_back({c.plan_index, id, false});
   }

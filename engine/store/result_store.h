@@ -4,6 +4,7 @@
 // used by one thread at a time, and the only writer of its file: it holds an
 // exclusive lock on the file for its lifetime, so a second run into the same
 // database is refused (StoreError) instead of interleaving with the first.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +25,11 @@ struct RunInfo {
 /// A case of the plan, as the store registers it.
 struct PlannedCase {
   size_t plan_index;
-  std::string hash;             ///< content hash (the case's identity)
-  model::ParameterSet values;   ///< one column per model parameter
+  std::string hash;  ///< content hash (the case's identity)
 };
+/// The model parameters of a planned case (one column each), asked for only
+/// when the case is new to the database.
+using CaseValues = std::function<model::ParameterSet(size_t plan_index)>;
 
 struct PendingCase {
   size_t plan_index;
@@ -51,8 +54,8 @@ class ResultStore {
   /// reads and inserts: a case whose hash is already `done` is counted in
   /// `already_done`; the others are appended to `pending`, new ones inserted
   /// (status pending) with the next case ids, so ids follow plan order.
-  void Register(const std::string& study, const std::vector<PlannedCase>& cases, int64_t run_id,
-                std::vector<PendingCase>& pending, size_t& already_done);
+  void Register(const std::string& study, const std::vector<PlannedCase>& cases, const CaseValues& values_of,
+                int64_t run_id, std::vector<PendingCase>& pending, size_t& already_done);
   /// Writes a batch of results in one transaction (replacing any earlier
   /// partial results of those cases). A case whose results cannot be stored
   /// as given (a NaN where a value is required, ...) is recorded failed with

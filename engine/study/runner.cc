@@ -25,6 +25,15 @@ double Seconds(Clock::time_point since) { return std::chrono::duration<double>(C
 // enough to be scheduled one by one.
 constexpr size_t kAnalyticChunk = 32;
 
+// Database rows a result writes (outcome, bands, curve, synchronous points,
+// transient runs with their series and track): what it holds in memory.
+size_t RowCount(const CaseResult& r) {
+  size_t rows = 1;
+  if (r.analytic) rows += r.analytic->whirl.bands.size() + r.analytic->curve.size() + r.analytic->synchronous.size();
+  for (const auto& t : r.transient) rows += 1 + t.series.size() + t.track.size();
+  return rows;
+}
+
 // The one database connection, shared by the workers under a mutex: the
 // bounded result buffer and the registration of plan slices both go through
 // it. Workers append finished results; the worker that fills a batch (or finds
@@ -42,9 +51,13 @@ class Writer {
     bool due, full;
     {
       std::lock_guard<std::mutex> lock(buffer_mutex_);
-      for (auto& r : chunk) buffer_.push_back(std::move(r));
-      due = buffer_.size() >= options_.batch_size || Seconds(last_commit_) >= options_.batch_seconds;
-      full = buffer_.size() >= options_.buffer_capacity;
+      for (auto& r : chunk) {
+        buffered_rows_ += RowCount(r);
+        buffer_.push_back(std::move(r));
+      }
+      due = buffer_.size() >= options_.batch_size || buffered_rows_ >= options_.batch_rows ||
+            Seconds(last_commit_) >= options_.batch_seconds;
+      full = buffer_.size() >= options_.buffer_capacity || buffered_rows_ >= 4 * options_.batch_rows;
     }
     chunk.clear();
     if (!due) return;
@@ -57,13 +70,13 @@ class Writer {
   }
 
   /// Registers a slice of the plan; returns false when the database refused.
-  bool Register(const std::string& study, const std::vector<store::PlannedCase>& slice,
+  bool Register(const std::string& study, const std::vector<store::PlannedCase>& slice, const store::CaseValues& values_of,
                 std::vector<store::PendingCase>& pending, size_t& already_done) {
     std::lock_guard<std::mutex> writer(write_mutex_);
     if (failed_) return false;
     try {
       const size_t done_before = already_done;
-      db_.Register(study, slice, run_id_, pending, already_done);
+      db_.Register(study, slice, values_of, run_id_, pending, already_done);
       total_ -= already_done - done_before;
       return true;
     } catch (...) {
@@ -98,6 +111,7 @@ class Writer {
     {
       std::lock_guard<std::mutex> lock(buffer_mutex_);
       batch_.swap(buffer_);
+      buffered_rows_ = 0;
       last_commit_ = Clock::now();
     }
     if (batch_.empty()) return;
@@ -118,8 +132,9 @@ class Writer {
   int64_t run_id_;
   const RunOptions& options_;
   size_t total_;  // cases to run: the plan less those found done so far
-  std::mutex buffer_mutex_;  // guards buffer_, last_commit_
+  std::mutex buffer_mutex_;  // guards buffer_, buffered_rows_, last_commit_
   std::vector<CaseResult> buffer_;
+  size_t buffered_rows_ = 0;
   Clock::time_point last_commit_;
   std::mutex write_mutex_;   // the one database connection; guards the rest
   std::vector<CaseResult> batch_;
@@ -179,14 +194,10 @@ class WorkQueue {
     const auto t0 = Clock::now();
     std::vector<store::PlannedCase> slice;
     slice.reserve(end - begin);
-    for (size_t i = begin; i < end; ++i) {
-      model::ParameterSet values = plan_.Case(i);
-      std::string hash = plan_.Hash(values);
-      slice.push_back({i, std::move(hash), std::move(values)});
-    }
+    for (size_t i = begin; i < end; ++i) slice.push_back({i, plan_.Hash(plan_.Case(i))});
     std::vector<store::PendingCase> pending;
     size_t done = 0;
-    writer_.Register(plan_.study().name, slice, pending, done);
+    writer_.Register(plan_.study().name, slice, [&](size_t i) { return plan_.Case(i); }, pending, done);
     const double seconds = Seconds(t0);
     lock.lock();
     for (const auto& p : pending) queue_.push_back(p);

@@ -24,7 +24,12 @@ struct RunOptions {
   size_t batch_size = 512;         ///< results per transaction
   double batch_seconds = 0.5;      ///< or commit at least this often
   size_t buffer_capacity = 32768;  ///< results buffered at most before workers wait for the writer
-  size_t register_slice = 8192;    ///< plan cases hashed and registered per transaction
+  /// Or commit once the buffer holds this many database rows (long friction
+  /// curves and series), and wait at four times it: memory stays bounded.
+  size_t batch_rows = 100'000;
+  /// Plan cases hashed and registered per transaction: large, because every
+  /// transaction rewrites the pages of the (random) hash index it touches.
+  size_t register_slice = 65536;
   /// When set (by a signal), no new case starts; those in flight finish and
   /// are stored, and the run ends as interrupted.
   const std::atomic<bool>* stop = nullptr;
