@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <optional>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -159,29 +161,54 @@ void ResultStore::Register(const std::string& study, const std::vector<PlannedCa
                            int64_t run_id, std::vector<PendingCase>& pending, size_t& already_done) {
   Transaction txn(*db_);
   if (!study_checked_) {
-    Statement count(*db_, "SELECT EXISTS (SELECT 1 FROM study_cases WHERE study = ?)");
+    Statement count(*db_, "SELECT count(*) FROM study_cases WHERE study = ?");
     count.Bind(1, std::string_view(study));
-    study_known_ = count.Step() && count.Int(0) != 0;
+    study_rows_ = count.Step() ? count.Int(0) : 0;
     study_checked_ = true;
+  }
+  // The study's stored rows, read in case-id order one slice at a time: for a
+  // study registered by this same plan (the usual resume) they come in plan
+  // order, so a case is found by its plan index without a look-up in the
+  // (random) hash index. Every match is checked on the hash, and a case not
+  // found that way is looked up by hash; once every stored row has been
+  // matched, the remaining cases are new without any look-up.
+  struct Stored {
+    std::string hash;
+    int64_t case_id;
+    bool done;
+  };
+  std::unordered_map<size_t, Stored> window;
+  if (matched_ < study_rows_) {
+    Statement rows(*db_,
+                   "SELECT c.case_id, c.plan_index, c.hash, o.status FROM study_cases c"
+                   " LEFT JOIN case_results o ON o.case_id = c.case_id"
+                   " WHERE c.case_id > ? AND +c.study = ? ORDER BY c.case_id LIMIT ?");
+    rows.Bind(1, scanned_case_id_).Bind(2, std::string_view(study)).Bind(3, static_cast<int64_t>(cases.size()));
+    while (rows.Step()) {
+      scanned_case_id_ = rows.Int(0);
+      window.emplace(static_cast<size_t>(rows.Int(1)), Stored{rows.Text(2), rows.Int(0), rows.Text(3) == "done"});
+    }
   }
   int64_t next_id = db_->QueryInt("SELECT coalesce(max(case_id), 0) + 1 FROM study_cases");
   const auto& specs = model::ModelParameters();
   auto& find = statements_->find_case;
   auto& insert = statements_->insert_case;
   for (const auto& c : cases) {
-    // A study new to this database (and locked to this run) cannot know the
-    // hash: skip the look-up. Otherwise the UNIQUE (study, hash) index answers.
-    if (study_known_) {
-      find.Bind(1, std::string_view(study)).Bind(2, std::string_view(c.hash));
-      const bool found = find.Step();
-      const int64_t id = found ? find.Int(0) : 0;
-      const bool done = found && find.Text(1) == "done";
-      find.Reset();
-      if (found) {
-        if (done)
+    if (matched_ < study_rows_) {
+      std::optional<Stored> stored;
+      if (auto it = window.find(c.plan_index); it != window.end() && it->second.hash == c.hash) {
+        stored = std::move(it->second);
+      } else {
+        find.Bind(1, std::string_view(study)).Bind(2, std::string_view(c.hash));
+        if (find.Step()) stored = Stored{c.hash, find.Int(0), find.Text(1) == "done"};
+        find.Reset();
+      }
+      if (stored) {
+        ++matched_;
+        if (stored->done)
           ++already_done;
         else
-          pending.push_back({c.plan_index, id, true});
+          pending.push_back({c.plan_index, stored->case_id, true});
         continue;
       }
     }

@@ -75,8 +75,10 @@ class ResultStore {
   int lock_fd_ = -1;  // flock on the database file; closed after the connection
   std::unique_ptr<Database> db_;
   std::unique_ptr<Statements> statements_;
-  bool study_known_ = false;    // the study had cases here before this run
+  // Registration state: the study's rows stored before this run, how many of
+  // them the plan has matched so far, and how far their case-id scan went.
   bool study_checked_ = false;
+  int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
 };
 
 /// Counts of case status in a database (read-only).

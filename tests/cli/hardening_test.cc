@@ -70,6 +70,23 @@ TEST_F(Hardening, TwoRunsStartedTogetherNeverDuplicateACase) {
   RecordProperty("refused", refused);
 }
 
+TEST_F(Hardening, AReorderedAndGrownPlanFindsEveryStoredCaseByItsHash) {
+  // Plan indices shift (values reordered, one inserted, a second study in
+  // between): every stored case must still be found, none stored twice.
+  WriteFile(dir_ + "/a.yaml", AnalyticStudy("order", "    model.contact.friction: [0.2, 0.25, 0.3]\n"));
+  WriteFile(dir_ + "/other.yaml", AnalyticStudy("other", "    model.contact.friction: [0.2, 0.25]\n"));
+  WriteFile(dir_ + "/b.yaml", AnalyticStudy("order", "    model.contact.friction: [0.3, 0.22, 0.2, 0.25]\n"));
+  ASSERT_EQ(RunStudyrun("run a.yaml --db o.db --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("run other.yaml --db o.db --quiet", dir_).exit_code, 0);
+  const auto r = RunStudyrun("run b.yaml --db o.db", dir_);
+  EXPECT_NE(r.output.find("4 cases planned, 3 already done, 1 run"), std::string::npos) << r.output;
+  EXPECT_EQ(Count(dir_ + "/o.db", "SELECT count(*) FROM study_cases WHERE study = 'order'"), 4);
+  EXPECT_EQ(Count(dir_ + "/o.db", "SELECT count(*) FROM study_cases"), 6);
+  EXPECT_EQ(Count(dir_ + "/o.db", "SELECT count(*) FROM cases WHERE status = 'done'"), 6);
+  const auto again = RunStudyrun("run a.yaml --db o.db", dir_);
+  EXPECT_NE(again.output.find("3 cases planned, 3 already done, 0 run"), std::string::npos) << again.output;
+}
+
 TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
   WriteFile(dir_ + "/s.yaml", AnalyticStudy("dup", kFourCases));
   ASSERT_EQ(RunStudyrun("run s.yaml --db d.db --quiet", dir_).exit_code, 0);
