@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 
 #include "engine/store/result_store.h"
@@ -147,7 +148,9 @@ class Writer {
 // Registered cases waiting for a worker, fed slice by slice from the plan in
 // plan order (so new cases get their ids in plan order, whatever the thread
 // count). A worker that finds the queue below half a slice registers the next
-// slice itself, outside the queue's lock, while the others keep computing.
+// slice itself, outside the queue's lock, while the others keep computing;
+// workers that find nothing to compute help it hash the slice (a resume of a
+// finished study is all hashing).
 class WorkQueue {
  public:
   WorkQueue(const Plan& plan, Writer& writer, const RunOptions& options)
@@ -173,6 +176,13 @@ class WorkQueue {
         return out;
       }
       if (!registering_) return {};  // everything registered and taken
+      if (hashing_ && hashing_->next < hashing_->slice.size()) {
+        const auto job = hashing_;
+        lock.unlock();
+        Hash(*job);
+        lock.lock();
+        continue;
+      }
       registered_.wait(lock);
     }
   }
@@ -185,19 +195,45 @@ class WorkQueue {
     return writer_.failed() || (options_.stop && options_.stop->load(std::memory_order_relaxed));
   }
 
+  // A slice being hashed, shared out in chunks.
+  struct HashJob {
+    std::vector<store::PlannedCase> slice;
+    std::atomic<size_t> next{0}, done{0};
+  };
+  static constexpr size_t kHashChunk = 256;
+
+  void Hash(HashJob& job) {
+    const size_t n = job.slice.size();
+    for (size_t k; (k = job.next.fetch_add(kHashChunk)) < n;) {
+      const size_t end = std::min(n, k + kHashChunk);
+      for (size_t j = k; j < end; ++j) job.slice[j].hash = plan_.Hash(plan_.Case(job.slice[j].plan_index));
+      if (job.done.fetch_add(end - k) + (end - k) == n) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        hashed_.notify_all();
+      }
+    }
+  }
+
   // Called with the lock held; releases it while hashing and registering.
   void RegisterNext(std::unique_lock<std::mutex>& lock) {
     registering_ = true;
     const size_t begin = next_, end = std::min(plan_.size(), begin + options_.register_slice);
     next_ = end;
-    lock.unlock();
     const auto t0 = Clock::now();
-    std::vector<store::PlannedCase> slice;
-    slice.reserve(end - begin);
-    for (size_t i = begin; i < end; ++i) slice.push_back({i, plan_.Hash(plan_.Case(i))});
+    auto job = std::make_shared<HashJob>();
+    job->slice.resize(end - begin);
+    for (size_t i = begin; i < end; ++i) job->slice[i - begin].plan_index = i;
+    hashing_ = job;
+    registered_.notify_all();  // idle workers: come and help
+    lock.unlock();
+    Hash(*job);
+    lock.lock();
+    hashed_.wait(lock, [&] { return job->done == job->slice.size(); });
+    hashing_.reset();
+    lock.unlock();
     std::vector<store::PendingCase> pending;
     size_t done = 0;
-    writer_.Register(plan_.study().name, slice, [&](size_t i) { return plan_.Case(i); }, pending, done);
+    writer_.Register(plan_.study().name, job->slice, [&](size_t i) { return plan_.Case(i); }, pending, done);
     const double seconds = Seconds(t0);
     lock.lock();
     for (const auto& p : pending) queue_.push_back(p);
@@ -212,6 +248,8 @@ class WorkQueue {
   const RunOptions& options_;
   std::mutex mutex_;
   std::condition_variable registered_;
+  std::condition_variable hashed_;
+  std::shared_ptr<HashJob> hashing_;  // the slice being hashed, if any
   std::deque<store::PendingCase> queue_;
   size_t next_ = 0;  // first plan index not yet registered
   bool registering_ = false;
