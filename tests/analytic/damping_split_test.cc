@@ -10,6 +10,7 @@
 
 #include "engine/analytic/whirl_bands.h"
 #include "engine/model/modal_rotor.h"
+#include "tests/analytic/dense_reference.h"
 #include "tests/test_support.h"
 
 namespace studyrun::analytic {
@@ -18,37 +19,15 @@ namespace {
 constexpr double kTwoPi = 2 * M_PI;
 
 // Eq. (12) tested directly on a dense uniform grid over (lo, hi] Hz: Re S < 0
-// and 0 < mu* <= mu. Edges are bisected on that condition, so an edge at a
-// pole (where mu* jumps) is located like any other.
+// and 0 < mu* <= mu. An edge at a pole (where mu* jumps) is bisected like any other.
 std::vector<std::pair<double, double>> DenseBands(const Receptance& s, double mu, double lo, double hi, int n) {
-  auto in_band = [&](double hz) {
-    const auto v = s.Backward(kTwoPi * hz);
-    const double mu_star = -v.imag() / v.real();
-    return v.real() < 0 && mu_star > 0 && mu_star <= mu;
-  };
-  auto bisect = [&](double a, double b) {
-    const bool a_in = in_band(a);
-    for (int i = 0; i < 200 && b - a > 1e-15 * b; ++i) {
-      const double m = 0.5 * (a + b);
-      (in_band(m) == a_in ? a : b) = m;
-    }
-    return 0.5 * (a + b);
-  };
-  std::vector<std::pair<double, double>> bands;
-  double prev = lo, entry = lo;
-  bool inside = in_band(lo);
-  for (int i = 1; i <= n; ++i) {
-    const double x = lo + (hi - lo) * i / n;
-    const bool now = in_band(x);
-    if (now != inside) {
-      const double edge = bisect(prev, x);
-      if (now) entry = edge;
-      else bands.push_back({entry, edge});
-      inside = now;
-    }
-    prev = x;
-  }
-  return bands;
+  return reference::DenseBands(
+      [&](double hz) {
+        const auto v = s.Backward(kTwoPi * hz);
+        const double mu_star = -v.imag() / v.real();
+        return v.real() < 0 && mu_star > 0 && mu_star <= mu;
+      },
+      lo, hi, n);
 }
 
 struct Split {

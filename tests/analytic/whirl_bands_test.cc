@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/model/modal_rotor.h"
+#include "tests/analytic/dense_reference.h"
 #include "tests/test_support.h"
 
 namespace studyrun::analytic {
@@ -24,35 +25,15 @@ WhirlAnalysis Analyze(const model::Model& m, double max_hz = 50) {
   return AnalyzeWhirl(s, m.contact.friction, max_hz);
 }
 
-// Independent reference: bands of g = Im S + mu Re S on a dense uniform grid
-// over [lo, hi] Hz, edges bisected to machine precision.
+// Independent reference: bands of g = Im S + mu Re S <= 0 on a dense uniform
+// grid over [lo, hi] Hz.
 std::vector<std::pair<double, double>> DenseReference(const Receptance& s, double mu, double lo, double hi, int n) {
-  auto g = [&](double hz) {
-    const auto v = s.Backward(kTwoPi * hz);
-    return v.imag() + mu * v.real();
-  };
-  auto bisect = [&](double a, double b) {
-    for (int i = 0; i < 200 && b - a > 1e-15 * b; ++i) {
-      const double m = 0.5 * (a + b);
-      ((g(a) <= 0) == (g(m) <= 0) ? a : b) = m;
-    }
-    return 0.5 * (a + b);
-  };
-  std::vector<std::pair<double, double>> bands;
-  double prev = lo, entry = lo;
-  bool inside = g(lo) <= 0;
-  for (int i = 1; i <= n; ++i) {
-    const double x = lo + (hi - lo) * i / n;
-    const bool now = g(x) <= 0;
-    if (now != inside) {
-      const double edge = bisect(prev, x);
-      if (now) entry = edge;
-      else bands.push_back({entry, edge});
-      inside = now;
-    }
-    prev = x;
-  }
-  return bands;
+  return reference::DenseBands(
+      [&](double hz) {
+        const auto v = s.Backward(kTwoPi * hz);
+        return v.imag() + mu * v.real() <= 0;
+      },
+      lo, hi, n);
 }
 
 TEST(Table1, SimpleShaftWhipFrequenciesMatchThePaper) {

@@ -245,12 +245,16 @@ TEST_F(Hardening, JobsOutOfRangeAndUnknownCommandsGetClearMessages) {
   EXPECT_NE(unknown.output.find("unknown command 'rnu' (did you mean 'run'?)"), std::string::npos) << unknown.output;
 }
 
+// 400 short transient cases: several seconds on one job.
+std::string SlowStudy(const std::string& name) {
+  return "study: " + name + "\n" + testing::SimpleShaftModelYaml() +
+         "analyses:\n  transient:\n    speeds_rpm: [180]\n    duration_s: 2\n"
+         "    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
+         "sweep:\n  grid:\n    model.contact.friction: {linspace: [0.1, 0.3, 400]}\n";
+}
+
 TEST_F(Hardening, SigintStoresTheCasesInFlightAndTheRunResumes) {
-  std::string model = testing::SimpleShaftModelYaml();
-  WriteFile(dir_ + "/t.yaml", "study: sig\n" + model +
-                                  "analyses:\n  transient:\n    speeds_rpm: [180]\n    duration_s: 2\n"
-                                  "    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
-                                  "sweep:\n  grid:\n    model.contact.friction: {linspace: [0.1, 0.3, 400]}\n");
+  WriteFile(dir_ + "/t.yaml", SlowStudy("sig"));
   const auto r = RunShell("\"$STUDYRUN\" run t.yaml --db s.db --jobs 1 & p=$!; sleep 1.5; kill -INT $p; wait $p; "
                           "echo \"exit $?\"",
                           dir_);
@@ -269,9 +273,7 @@ TEST_F(Hardening, SigintStoresTheCasesInFlightAndTheRunResumes) {
 }
 
 TEST_F(Hardening, SigtermExitsWith143) {
-  WriteFile(dir_ + "/t.yaml", "study: term\n" + testing::SimpleShaftModelYaml() +
-                                  "analyses:\n  transient:\n    speeds_rpm: [180]\n    duration_s: 2\n"
-                                  "sweep:\n  grid:\n    model.contact.friction: {linspace: [0.1, 0.3, 400]}\n");
+  WriteFile(dir_ + "/t.yaml", SlowStudy("term"));
   const auto r = RunShell("\"$STUDYRUN\" run t.yaml --db s.db --jobs 1 --quiet & p=$!; sleep 1; kill -TERM $p; wait $p; "
                           "echo \"exit $?\"",
                           dir_);
