@@ -281,6 +281,18 @@ TEST_F(Hardening, SigtermExitsWith143) {
   EXPECT_EQ(Count(dir_ + "/s.db", "SELECT interrupted FROM runs"), 1);
 }
 
+TEST_F(Hardening, AFullDiskExitsThreeNamingTheFileAndLeavesItSound) {
+  fs::create_directories(dir_ + "/tiny");
+  if (RunShell("mount -t tmpfs -o size=600k tmpfs tiny", dir_).exit_code != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  WriteFile(dir_ + "/s.yaml", AnalyticStudy("full", "    model.rotor.contact_location: {linspace: [0.5, 11.5, 100]}\n"
+                                                    "    model.rotor.damping_ratio: {logspace: [0.001, 0.05, 100]}\n"));
+  const auto r = RunStudyrun("run s.yaml --db tiny/f.db", dir_);
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("tiny/f.db: SQL error: database or disk is full"), std::string::npos) << r.output;
+  EXPECT_EQ(Count(dir_ + "/tiny/f.db", "SELECT count(*) FROM pragma_integrity_check WHERE integrity_check = 'ok'"), 1);
+  RunShell("umount tiny", dir_);
+}
+
 TEST_F(Hardening, PlanWarnsAboutATransientThatNeedsFarMoreStepsThanUsual) {
   WriteFile(dir_ + "/t.yaml", "study: long\n" + testing::SimpleShaftModelYaml() +
                                   "analyses:\n  transient:\n    speeds_rpm: [120]\n    duration_s: 1e6\n");
