@@ -1,16 +1,21 @@
 cmake_minimum_required(VERSION 3.20)
 project(studyrun VERSION 0.1.0 LANGUAGES CXX)
 
+# Every path below is relative to this project, so that another project can
+# add_subdirectory(studyrun) as well as find_package(studyrun).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-option(STUDYRUN_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(STUDYRUN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STUDYRUN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(STUDYRUN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -28,33 +33,20 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-maybe-uninitialized)
 endif()
 
-# The engine version and git revision are recorded with every run (provenance).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE STUDYRUN_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT STUDYRUN_GIT_REVISION)
-  set(STUDYRUN_GIT_REVISION "unknown")
-endif()
+add_subdirectory(engine)
 
-# schemas/results.sql is the single source of the database schema: embed it.
-file(READ ${CMAKE_SOURCE_DIR}/schemas/results.sql STUDYRUN_RESULTS_SQL)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/schemas/results.sql)
-configure_file(engine/version.cc.in ${CMAKE_BINARY_DIR}/generated/version.cc @ONLY)
-configure_file(engine/store/schema_sql.cc.in ${CMAKE_BINARY_DIR}/generated/schema_sql.cc @ONLY)
-
-file(GLOB STUDYRUN_ENGINE_SOURCES CONFIGURE_DEPENDS
-  engine/model/*.cc engine/analytic/*.cc engine/transient/*.cc
-  engine/study/*.cc engine/store/*.cc)
-add_library(studyrun_engine STATIC ${STUDYRUN_ENGINE_SOURCES}
-  ${CMAKE_BINARY_DIR}/generated/version.cc ${CMAKE_BINARY_DIR}/generated/schema_sql.cc)
-target_include_directories(studyrun_engine PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(studyrun_engine PUBLIC Eigen3::Eigen fmt::fmt SQLite::SQLite3 yaml-cpp
-  OpenMP::OpenMP_CXX Boost::headers Threads::Threads)
-target_compile_definitions(studyrun_engine PUBLIC EIGEN_MPL2_ONLY)
-
-file(GLOB STUDYRUN_CLI_SOURCES CONFIGURE_DEPENDS engine/cli/*.cc)
-add_executable(studyrun ${STUDYRUN_CLI_SOURCES})
-target_link_libraries(studyrun PRIVATE studyrun_engine CLI11::CLI11)
+# Install: the libraries, their headers, the command, and a CMake package.
+install(TARGETS ${STUDYRUN_MODULES} studyrun_engine EXPORT studyrunTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/studyrun)
+install(TARGETS studyrun EXPORT studyrunTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/studyrun/engine FILES_MATCHING PATTERN "*.h")
+install(EXPORT studyrunTargets NAMESPACE studyrun:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/studyrun)
+configure_package_config_file(cmake/studyrunConfig.cmake.in ${PROJECT_BINARY_DIR}/studyrunConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/studyrun)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/studyrunConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/studyrunConfig.cmake ${PROJECT_BINARY_DIR}/studyrunConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/studyrun)
 
 if(STUDYRUN_BUILD_TESTS)
   enable_testing()

@@ -12,7 +12,7 @@ namespace {
 void RunTransient(benchmark::State& state, double speed_rpm) {
   auto m = studyrun::model::PaperSimpleShaft(7, 6.02);
   m.contact.stiffness = 1e9;
-  studyrun::study::TransientConfig config;
+  studyrun::transient::TransientConfig config;
   config.duration_s = 10;
   config.initial_eccentricity = 1.0005;
   config.initial_precession_hz = -5;

@@ -3,11 +3,11 @@ include(GoogleTest)
 
 file(GLOB_RECURSE STUDYRUN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 add_executable(studyrun_tests ${STUDYRUN_TEST_SOURCES} test_support.cc)
-target_include_directories(studyrun_tests PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(studyrun_tests PRIVATE studyrun_engine GTest::gtest GTest::gtest_main)
+target_include_directories(studyrun_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(studyrun_tests PRIVATE studyrun::engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(studyrun_tests PRIVATE
   STUDYRUN_BINARY="$<TARGET_FILE:studyrun>"
-  STUDYRUN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  STUDYRUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(studyrun_tests studyrun)
 gtest_discover_tests(studyrun_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -16,7 +16,7 @@
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
-#include "engine/study/runner.h"
+#include "engine/run/runner.h"
 #include "engine/study/study_reader.h"
 
 namespace studyrun::cli {
@@ -134,13 +134,14 @@ int Run(const RunArguments& args) {
     const study::Plan plan(s);
     if (!args.quiet)
       for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
-    study::RunOptions options;
-    options.database = args.database.empty() ? s.name + ".db" : args.database;
+    run::RunOptions options;
+    const std::string database = args.database.empty() ? s.name + ".db" : args.database;
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
     options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
     options.stop = &g_stop;
     InstallStopHandlers();
-    const study::RunSummary r = study::RunStudy(plan, options);
+    store::ResultStore sink(database);
+    const run::RunSummary r = run::RunStudy(plan, sink, options);
     progress.Finish();
     if (!args.quiet)
       std::cerr << fmt::format(
@@ -148,7 +149,7 @@ int Run(const RunArguments& args) {
           "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
           s.name, r.planned, r.skipped, r.run, r.failed,
           r.interrupted ? "; interrupted: run again to resume" : "", r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
-          r.register_s, r.store_s, options.database);
+          r.register_s, r.store_s, database);
     if (r.interrupted) return kExitInterrupted + g_signal.load();
     return r.failed > 0 ? kExitFailures : kExitOk;
   } catch (const study::InputError& e) {

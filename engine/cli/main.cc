@@ -9,7 +9,7 @@
 
 #include "engine/cli/commands.h"
 #include "engine/study/diagnostics.h"
-#include "engine/version.h"
+#include "engine/common/version.h"
 
 namespace {
 constexpr const char* kDescription = R"(studyrun predicts dry-friction backward whirl and whip between a rotor and a

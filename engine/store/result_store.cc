@@ -15,8 +15,8 @@
 #include <fmt/format.h>
 
 #include "engine/store/schema.h"
-#include "engine/study/sha256.h"
-#include "engine/version.h"
+#include "engine/common/sha256.h"
+#include "engine/common/version.h"
 
 namespace studyrun::store {
 
@@ -144,12 +144,12 @@ ResultStore::~ResultStore() {
   close(lock_fd_);
 }
 
-int64_t ResultStore::BeginRun(const RunInfo& run) {
+int64_t ResultStore::BeginRun(const results::RunInfo& run) {
   Statement s(*db_,
               "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
               " started_at, jobs, host, cases_planned) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   s.Bind(1, std::string_view(run.study)).Bind(2, std::string_view(run.file)).Bind(3, std::string_view(run.text));
-  s.Bind(4, std::string_view(study::Sha256Hex(run.text))).Bind(5, std::string_view(EngineVersion()));
+  s.Bind(4, std::string_view(Sha256Hex(run.text))).Bind(5, std::string_view(EngineVersion()));
   s.Bind(6, std::string_view(GitRevision())).Bind(7, std::string_view(kModelVersion));
   s.Bind(8, std::string_view(UtcNow())).Bind(9, run.jobs).Bind(10, std::string_view(HostName()));
   s.Bind(11, static_cast<int64_t>(run.cases_planned));
@@ -157,8 +157,9 @@ int64_t ResultStore::BeginRun(const RunInfo& run) {
   return db_->LastInsertRowId();
 }
 
-void ResultStore::Register(const std::string& study, const std::vector<PlannedCase>& cases, const CaseValues& values_of,
-                           int64_t run_id, std::vector<PendingCase>& pending, size_t& already_done) {
+void ResultStore::Register(const std::string& study, const std::vector<results::PlannedCase>& cases,
+                           const results::CaseValues& values_of, int64_t run_id, std::vector<results::PendingCase>& pending,
+                           size_t& already_done) {
   Transaction txn(*db_);
   if (!study_checked_) {
     Statement count(*db_, "SELECT count(*) FROM study_cases WHERE study = ?");
@@ -224,14 +225,12 @@ void ResultStore::Register(const std::string& study, const std::vector<PlannedCa
   txn.Commit();
 }
 
-void ResultStore::WriteCase(const study::CaseResult& r, int64_t run_id) {
+void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before)
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
                              &st.clear_track})
       clear->Bind(1, r.case_id).Run();
-  bool failed = r.failed;
-  std::string error = r.error;
   auto& outcome = st.outcome;
   if (r.analytic) {
     const auto& a = *r.analytic;
@@ -264,14 +263,10 @@ void ResultStore::WriteCase(const study::CaseResult& r, int64_t run_id) {
   auto& transient = st.transient;
   for (const auto& t : r.transient) {
     transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? "failed" : "done"));
-    transient.Bind(6, std::string_view(t.regime));
+    transient.Bind(6, std::string_view(transient::Name(t.regime)));
     if (t.failed) {
       // What a failed run did not compute stays NULL (columns 5, 7-15).
       transient.Bind(4, std::string_view(t.error));
-      if (!failed) {
-        failed = true;
-        error = fmt::format("transient at {:g} rpm: {}", t.speed_rpm, t.error);
-      }
     } else {
       transient.BindNull(4);
       transient.Bind(5, t.precession_hz).Bind(7, t.slip_ratio).Bind(8, t.contact_fraction);
@@ -293,15 +288,16 @@ void ResultStore::WriteCase(const study::CaseResult& r, int64_t run_id) {
       st.track.Bind(7, p.contact_fraction).Bind(8, p.mean_normal_force_n).Run();
     }
   }
+  const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
   outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? "failed" : "done"));  // analytic columns bound above
   if (failed)
-    outcome.Bind(3, std::string_view(error));
+    outcome.Bind(3, std::string_view(r.FailureReason()));
   else
     outcome.BindNull(3);
   outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
 
-void ResultStore::WriteFailure(const study::CaseResult& r, int64_t run_id) {
+void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
                            &st.clear_track})
@@ -310,7 +306,7 @@ void ResultStore::WriteFailure(const study::CaseResult& r, int64_t run_id) {
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
 
-void ResultStore::Write(std::vector<study::CaseResult>& batch, int64_t run_id) {
+void ResultStore::Write(std::vector<results::CaseResult>& batch, int64_t run_id) {
   // The common path writes the batch in one go. Should some case's data be
   // refused (a NaN where a value is required, ...), the whole transaction is
   // rolled back and the batch written again case by case, each inside a

@@ -6,11 +6,12 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/modal_rotor.h"
 #include "engine/model/model.h"
-#include "engine/study/sha256.h"
+#include "engine/common/sha256.h"
 #include "engine/transient/rub_system.h"
 #include "engine/transient/simulate.h"
-#include "engine/version.h"
+#include "engine/common/version.h"
 
 namespace studyrun::study {
 
@@ -158,8 +159,9 @@ void Plan::Validate() {
     }
     if (study_.transient && issues.empty()) {
       // Runs that cannot produce a settled window, and runs far longer than usual.
-      const TransientConfig& t = *study_.transient;
-      const model::Model m = model::BuildModel(values);
+      const transient::TransientConfig& t = *study_.transient;
+      const model::Model built = model::BuildModel(values);
+      const transient::RubModel m = transient::MakeRubModel(built, model::MakeModalRotor(built.rotor));
       const auto speeds = t.speed_profile ? std::vector<double>{t.speed_profile->from_rpm} : t.speeds_rpm;
       for (double rpm : speeds) {
         const transient::RunEstimate e = transient::EstimateRun(m, t, rpm);

@@ -283,7 +283,7 @@ void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
   });
 }
 
-void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a, std::map<std::string, SourceMark>& marks) {
+void ReadAnalytic(Reader& r, const YAML::Node& node, analytic::AnalyticConfig& a, std::map<std::string, SourceMark>& marks) {
   marks["analyses.analytic"] = MarkOf(node);
   r.ForEachEntry(node, "analyses.analytic", AnalyticKeys(),
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
@@ -296,7 +296,7 @@ void ReadAnalytic(Reader& r, const YAML::Node& node, AnalyticConfig& a, std::map
                  });
 }
 
-void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& has_speeds,
+void ReadTransient(Reader& r, const YAML::Node& node, transient::TransientConfig& t, bool& has_speeds,
                    std::map<std::string, SourceMark>& marks) {
   marks["analyses.transient"] = MarkOf(node);
   r.ForEachEntry(node, "analyses.transient", TransientKeys(), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
@@ -322,7 +322,7 @@ void ReadTransient(Reader& r, const YAML::Node& node, TransientConfig& t, bool& 
       });
     }
     if (key == "speed_profile") {
-      SpeedProfile p;
+      transient::SpeedProfile p;
       int seen = 0;
       r.ForEachEntry(v, full, {"from_rpm", "to_rpm"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
         r.NumberInto(x, full + "." + k, k == "from_rpm" ? p.from_rpm : p.to_rpm, positive, "> 0");

@@ -5,12 +5,21 @@
 
 #include <fmt/format.h>
 
+#include "engine/common/units.h"
+
 namespace studyrun::transient {
 
-RubSystem::RubSystem(const model::Model& m, const SpeedSchedule& speed)
-    : stator_(m.stator), contact_(m.contact), radius_(m.rotor.radius), imbalance_(m.rotor.imbalance),
-      polar_inertia_(m.rotor.polar_inertia), drive_torque_(m.rotor.drive_torque), speed_(speed) {
-  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+Drive DriveOf(const model::Rotor& r) { return {r.radius, r.imbalance, r.polar_inertia, r.drive_torque}; }
+
+RubModel MakeRubModel(const model::Model& m, model::ModalRotor rotor) {
+  return {std::move(rotor), m.stator, m.contact, DriveOf(m.rotor)};
+}
+
+RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
+    : stator_(m.stator), contact_(m.contact), law_(m.contact, m.stator), radius_(m.drive.radius),
+      imbalance_(m.drive.imbalance), polar_inertia_(m.drive.polar_inertia), drive_torque_(m.drive.drive_torque),
+      speed_(speed) {
+  const model::ModalRotor& rotor = m.rotor;
   if (rotor.modes.size() > static_cast<size_t>(kMaxTransientModes))
     throw std::invalid_argument(fmt::format("the transient analysis keeps at most {} modes, the rotor has {}",
                                             kMaxTransientModes, rotor.modes.size()));
@@ -31,49 +40,11 @@ State RubSystem::InitialState(double eccentricity, double precession_hz) const {
   while (first < modes_ && std::abs(terms_[first].phi_b) < 1e-9 * max_phi_b_) ++first;
   if (first == modes_) throw std::invalid_argument("no rotor mode moves the contact point");
   const double eta = eccentricity * contact_.clearance / terms_[first].phi_b;
-  const double w = 2 * M_PI * precession_hz;
+  const double w = HzToRadS(precession_hz);
   y[2 * first] = eta;                       // eta = eta0 (real)
   y[2 * modes_ + 2 * first + 1] = w * eta;  // eta' = j w eta0
   y[4 * modes_ + 5] = speed_.start_rad_s;
   return y;
-}
-
-double RubSystem::NormalForce(double delta, double rate) const {
-  if (delta <= 0) return 0;
-  const double k = contact_.stiffness, c = contact_.damping;
-  double n;
-  if (stator_.mass > 0) {
-    if (contact_.law == model::ContactLaw::kLinear) {
-      n = k * delta + c * rate;
-    } else {
-      const double dm = std::pow(delta, contact_.exponent);
-      n = k * dm + c * dm * rate;
-    }
-  } else if (contact_.law == model::ContactLaw::kLinear) {
-    // Massless stator: k_s in series with k_L (Yu et al.'s rotor-only model).
-    const double ks = stator_.stiffness;
-    n = ks * k / (ks + k) * delta + c * rate;
-  } else {
-    // Series with Hunt-Crossley: k_s x = k_NL (delta - x)^m, solved by Newton on
-    // the contact share d = delta - x (monotone, bracketed in (0, delta]).
-    const double ks = stator_.stiffness, e = contact_.exponent;
-    double d = delta * 0.5, lo = 0, hi = delta;
-    for (int i = 0; i < 60; ++i) {
-      const double g = k * std::pow(d, e) - ks * (delta - d);
-      (g > 0 ? hi : lo) = d;
-      const double dg = k * e * std::pow(d, e - 1) + ks;
-      double next = d - g / dg;
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::abs(next - d) <= 1e-15 * delta) {
-        d = next;
-        break;
-      }
-      d = next;
-    }
-    const double dm = std::pow(d, e);
-    n = k * dm + c * dm * rate;
-  }
-  return n > 0 ? n : 0;
 }
 
 ContactState RubSystem::Contact(const State& y) const {
@@ -92,7 +63,7 @@ ContactState RubSystem::Contact(const State& y) const {
   s.penetration = s.distance - contact_.clearance;
   s.penetration_rate = local.real();
   s.slip_velocity = s.speed * radius_ + local.imag();
-  s.normal_force = NormalForce(s.penetration, s.penetration_rate);
+  s.normal_force = law_.NormalForce(s.penetration, s.penetration_rate);
   const double direction = contact_.friction_direction == model::FrictionDirection::kSlip
                                ? std::tanh(s.slip_velocity / contact_.slip_velocity)
                                : 1.0;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "engine/model/modal_rotor.h"
+#include "engine/transient/contact_law.h"
 
 namespace studyrun::transient {
 
@@ -39,6 +40,26 @@ struct SpeedSchedule {
   double ramp_rad_s2 = 0;  ///< d omega / dt for an imposed ramp [rad/s^2] (0 = constant)
   bool free_spin = false;  ///< omega is a state driven by drive torque and friction torque
 };
+
+/// What drives the spin and loads the rotor besides the contact.
+struct Drive {
+  double radius = 0;         ///< r [m] at the rub
+  double imbalance = 0;      ///< m a [kg m]
+  double polar_inertia = 0;  ///< I_p [kg m^2], 0 = imposed speed
+  double drive_torque = 0;   ///< T_drive [N m]
+};
+Drive DriveOf(const model::Rotor& rotor);
+
+/// Everything the transient needs of a case: the rotor reduced to its modes
+/// (once per case, shared with the analytic model), the stator, the contact
+/// and the drive.
+struct RubModel {
+  model::ModalRotor rotor;
+  model::Stator stator;
+  model::Contact contact;
+  Drive drive;
+};
+RubModel MakeRubModel(const model::Model& model, model::ModalRotor rotor);
 
 /// Contact kinematics and forces at one state.
 struct ContactState {
@@ -57,7 +78,7 @@ struct ContactState {
 class RubSystem {
  public:
   /// Throws std::invalid_argument for a model the transient cannot run.
-  RubSystem(const model::Model& model, const SpeedSchedule& speed);
+  RubSystem(const RubModel& model, const SpeedSchedule& speed);
 
   int size() const { return 4 * modes_ + 6; }
 
@@ -78,7 +99,6 @@ class RubSystem {
   State ErrorScale(double absolute_tolerance) const;
 
  private:
-  double NormalForce(double delta, double delta_rate) const;
   /// sum_i Phi_i(b) (y[offset + 2i] + j y[offset + 2i + 1]): the contact point's
   /// position (offset 0) or velocity (offset 2n) from the modal coordinates.
   Complex AtContact(const State& y, int offset) const;
@@ -90,6 +110,7 @@ class RubSystem {
   ModeTerms terms_[kMaxTransientModes];
   model::Stator stator_;
   model::Contact contact_;
+  ContactLaw law_;
   double radius_ = 0;
   double imbalance_ = 0;      // m a [kg m]
   double polar_inertia_ = 0;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/common/units.h"
 #include "engine/transient/dormand_prince.h"
 #include "engine/transient/spectrum.h"
 
@@ -13,7 +14,6 @@ namespace studyrun::transient {
 
 namespace {
 
-constexpr double kRpmToRadS = 2 * M_PI / 60;
 // Uniform samples of e(t) over the settled window for the full spectrum.
 constexpr size_t kSpectrumSamples = 8192;
 // Precession-track windows of a run whose speed varies, when not set.
@@ -26,7 +26,7 @@ double WrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
 // Time-weighted statistics over the settled window, from the accepted steps.
 class WindowStatistics {
  public:
-  WindowStatistics(const RubSystem& system, const study::TransientConfig& config)
+  WindowStatistics(const RubSystem& system, const TransientConfig& config)
       : system_(system), start_(config.settle_fraction * config.duration_s), duration_(config.duration_s), config_(config) {
     samples_.reserve(kSpectrumSamples);
     sample_dt_ = (duration_ - start_) / kSpectrumSamples;
@@ -95,7 +95,7 @@ class WindowStatistics {
     return {};
   }
 
-  void Finish(study::TransientRunResult& r) const {
+  void Finish(TransientRunResult& r) const {
     const double window = std::max(window_, 1e-300);
     r.contact_fraction = contact_time_ / window;
     r.mean_eccentricity = eccentricity_ / window / system_.clearance();
@@ -108,7 +108,7 @@ class WindowStatistics {
     r.spectrum_backward_hz = peaks.backward_hz;
     r.dominant_hz = peaks.dominant_hz();
     r.end_speed_rpm = end_speed_ / kRpmToRadS;
-    r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : kNoContact;
+    r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : Regime::kNoContact;
     r.series = series_;
     const double window_length = duration_ / static_cast<double>(std::max<size_t>(1, track_.size()));
     for (size_t i = 0; i < track_.size(); ++i) {
@@ -131,14 +131,14 @@ class WindowStatistics {
 
   const RubSystem& system_;
   double start_, duration_;
-  const study::TransientConfig& config_;
+  const TransientConfig& config_;
   ContactState previous_;
   double previous_t_ = 0;
   double window_ = 0, contact_time_ = 0, eccentricity_ = 0, normal_force_ = 0, slip_ = 0, angle_ = 0;
   double peak_normal_force_ = 0, end_speed_ = 0;
   std::vector<std::complex<double>> samples_;
   double sample_dt_ = 0, series_dt_ = 0;
-  std::vector<study::SeriesPoint> series_;
+  std::vector<SeriesPoint> series_;
   struct TrackSums {
     double time = 0, angle = 0, speed = 0, normal_force = 0, contact = 0;
   };
@@ -147,56 +147,68 @@ class WindowStatistics {
 
 // The fastest motion to resolve [Hz]: modes, stator, the rolling precession
 // and the contact oscillation of the stiffest spring on the lightest mass.
-double FastestFrequencyHz(const model::Model& m, double speed_rad_s) {
+double FastestFrequencyHz(const RubModel& m, double speed_rad_s) {
   double f = 0;
-  for (const auto& mode : model::MakeModalRotor(m.rotor).modes) f = std::max(f, mode.natural_frequency / (2 * M_PI));
+  for (const auto& mode : m.rotor.modes) f = std::max(f, mode.natural_frequency / (2 * M_PI));
   if (m.stator.mass > 0) f = std::max(f, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
-  f = std::max(f, speed_rad_s * m.rotor.radius / m.contact.clearance / (2 * M_PI));
+  f = std::max(f, speed_rad_s * m.drive.radius / m.contact.clearance / (2 * M_PI));
   return f;
 }
 
-double TopSpeedRadS(const study::TransientConfig& config, double speed_rpm) {
+double TopSpeedRadS(const TransientConfig& config, double speed_rpm) {
   return config.speed_profile ? std::max(config.speed_profile->from_rpm, config.speed_profile->to_rpm) * kRpmToRadS
                               : speed_rpm * kRpmToRadS;
 }
 
-double MaxStep(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+double MaxStep(const RubModel& m, const TransientConfig& config, double speed_rpm) {
   return std::min(config.duration_s / 100, 1.0 / (kStepsPerPeriod * FastestFrequencyHz(m, TopSpeedRadS(config, speed_rpm))));
 }
 
 }  // namespace
 
-RunEstimate EstimateRun(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+RunEstimate EstimateRun(const RubModel& m, const TransientConfig& config, double speed_rpm) {
   RunEstimate e;
   const double speed = TopSpeedRadS(config, speed_rpm);
   e.fastest_hz = FastestFrequencyHz(m, speed);
   e.expected_steps = config.duration_s / MaxStep(m, config, speed_rpm);
   double lowest = HUGE_VAL;
-  for (const auto& mode : model::MakeModalRotor(m.rotor).modes) lowest = std::min(lowest, mode.natural_frequency / (2 * M_PI));
+  for (const auto& mode : m.rotor.modes) lowest = std::min(lowest, mode.natural_frequency / (2 * M_PI));
   if (m.stator.mass > 0) lowest = std::min(lowest, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
-  const double rolling = speed * m.rotor.radius / m.contact.clearance / (2 * M_PI);
+  const double rolling = speed * m.drive.radius / m.contact.clearance / (2 * M_PI);
   e.rolling_limits = rolling < lowest;
   e.precession_hz = std::min(rolling, lowest);
   e.window_s = config.duration_s * (1 - config.settle_fraction);
   return e;
 }
 
-const char* ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio) {
-  if (contact_fraction < kFullContactFraction) return kPartialRub;
-  if (precession_hz > 0) return kForwardRub;
-  return slip_ratio < kWhirlSlipRatio ? kBackwardWhirl : kBackwardWhip;
+Regime ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio) {
+  if (contact_fraction < kFullContactFraction) return Regime::kPartialRub;
+  if (precession_hz > 0) return Regime::kForwardRub;
+  return slip_ratio < kWhirlSlipRatio ? Regime::kBackwardWhirl : Regime::kBackwardWhip;
 }
 
-study::TransientRunResult SimulateRun(const model::Model& m, const study::TransientConfig& config, double speed_rpm) {
+TransientRunResult SimulateRun(const model::Model& m, const TransientConfig& config, double speed_rpm) {
+  try {
+    return SimulateRun(MakeRubModel(m, model::MakeModalRotor(m.rotor)), config, speed_rpm);
+  } catch (const std::exception& e) {
+    TransientRunResult r;
+    r.speed_rpm = speed_rpm;
+    r.failed = true;
+    r.error = e.what();
+    return r;
+  }
+}
+
+TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config, double speed_rpm) {
   const auto wall_start = std::chrono::steady_clock::now();
-  study::TransientRunResult r;
+  TransientRunResult r;
   r.speed_rpm = speed_rpm;
   try {
     SpeedSchedule speed;
     speed.start_rad_s = speed_rpm * kRpmToRadS;
     if (config.speed_profile)
       speed.ramp_rad_s2 = (config.speed_profile->to_rpm - config.speed_profile->from_rpm) * kRpmToRadS / config.duration_s;
-    speed.free_spin = m.rotor.polar_inertia > 0;
+    speed.free_spin = m.drive.polar_inertia > 0;
     const RubSystem system(m, speed);
     IntegratorOptions options;
     options.relative_tolerance = config.relative_tolerance;
@@ -216,14 +228,14 @@ study::TransientRunResult SimulateRun(const model::Model& m, const study::Transi
     if (!outcome.ok) {
       r.failed = true;
       r.error = outcome.error;
-      r.regime = kFailed;
+      r.regime = Regime::kFailed;
     } else {
       stats.Finish(r);
     }
   } catch (const std::exception& e) {
     r.failed = true;
     r.error = e.what();
-    r.regime = kFailed;
+    r.regime = Regime::kFailed;
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return r;

@@ -3,23 +3,16 @@
 // contract's initial state, post-processed over the settled window into the
 // observed precession, slip, contact and regime.
 #include "engine/model/model.h"
-#include "engine/study/case_result.h"
-#include "engine/study/study.h"
+#include "engine/transient/config.h"
+#include "engine/transient/rub_system.h"
+#include "engine/transient/run_result.h"
 
 namespace studyrun::transient {
-
-/// Contract regime names.
-inline constexpr const char* kNoContact = "no_contact";
-inline constexpr const char* kPartialRub = "partial_rub";
-inline constexpr const char* kForwardRub = "forward_rub";
-inline constexpr const char* kBackwardWhirl = "backward_whirl";
-inline constexpr const char* kBackwardWhip = "backward_whip";
-inline constexpr const char* kFailed = "failed";
 
 /// Contract rules: no contact in the window; contact_fraction < 0.99; full
 /// contact forward; full contact backward with slip_ratio < 0.05 (rolling) or
 /// >= 0.05 (slipping).
-const char* ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio);
+Regime ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio);
 
 /// Full-contact threshold of the regime rules, and the slip ratio that
 /// separates whirl (rolling) from whip.
@@ -37,7 +30,7 @@ struct RunEstimate {
   bool rolling_limits = false;  ///< the rolling precession (the speed) is the slower of the two
   double window_periods() const { return window_s * precession_hz; }
 };
-RunEstimate EstimateRun(const model::Model& model, const study::TransientConfig& config, double speed_rpm);
+RunEstimate EstimateRun(const RubModel& model, const TransientConfig& config, double speed_rpm);
 
 /// A settled window must hold at least this many periods of the expected
 /// precession for its precession, slip and regime to mean anything.
@@ -45,6 +38,8 @@ inline constexpr double kMinWindowPeriods = 1;
 
 /// Never throws: a failure (invalid model for the transient, divergence,
 /// integrator breakdown) is returned as a failed run with its reason.
-study::TransientRunResult SimulateRun(const model::Model& model, const study::TransientConfig& config, double speed_rpm);
+TransientRunResult SimulateRun(const RubModel& model, const TransientConfig& config, double speed_rpm);
+/// The same for a model not yet reduced to its modes (reduces it first).
+TransientRunResult SimulateRun(const model::Model& model, const TransientConfig& config, double speed_rpm);
 
 }  // namespace studyrun::transient

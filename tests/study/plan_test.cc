@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/study/sha256.h"
+#include "engine/common/sha256.h"
 #include "engine/study/study_reader.h"
 #include "tests/test_support.h"
 

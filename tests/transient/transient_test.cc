@@ -25,8 +25,8 @@ constexpr double kRollingTolerance = 0.003;
 // Converged: halving tolerances or the sgn regularisation moves precession < 0.1 %.
 constexpr double kConvergenceTolerance = 0.001;
 
-study::TransientConfig Config(double duration_s = 10, double precession_hz = -5) {
-  study::TransientConfig c;
+TransientConfig Config(double duration_s = 10, double precession_hz = -5) {
+  TransientConfig c;
   c.duration_s = duration_s;
   c.settle_fraction = duration_s > 20 ? 0.75 : 0.6;
   c.initial_eccentricity = 1.0005;
@@ -46,10 +46,10 @@ double AnalyticWhipHz(const model::Model& m) {
 
 // Whip builds up over tens of seconds (the amplitude grows until the normal
 // force settles): judge its frequency over 30-40 s.
-study::TransientConfig WhipConfig() { return Config(40); }
+TransientConfig WhipConfig() { return Config(40); }
 
 // Rolling rate at the observed mean contact distance [Hz].
-double RollingHz(const model::Model& m, double speed_rpm, const study::TransientRunResult& r) {
+double RollingHz(const model::Model& m, double speed_rpm, const TransientRunResult& r) {
   return speed_rpm / 60 * m.rotor.radius / (m.contact.clearance * r.mean_eccentricity);
 }
 
@@ -59,7 +59,7 @@ TEST(TransientTable1, SimpleShaftSevenModesWhipsAtTheAnalyticWhipFrequency) {
     const double whip = AnalyticWhipHz(m);
     const auto r = SimulateRun(m, WhipConfig(), 360);
     ASSERT_FALSE(r.failed) << r.error;
-    EXPECT_STREQ(r.regime.c_str(), kBackwardWhip) << "b=" << b;
+    EXPECT_EQ(r.regime, Regime::kBackwardWhip) << "b=" << b;
     EXPECT_NEAR(-r.precession_hz, whip, kWhipTolerance * whip) << "b=" << b;
     EXPECT_NEAR(-r.spectrum_backward_hz, whip, kWhipTolerance * whip) << "b=" << b;
     EXPECT_NEAR(r.dominant_hz, r.spectrum_backward_hz, 1e-12);
@@ -71,7 +71,7 @@ TEST(TransientTable1, SimpleShaftInsideTheFirstBandRollsWithoutSlip) {
   const auto m = Stiff(SimpleShaft(7, 6.02));
   const auto r = SimulateRun(m, Config(), 180);  // 6 Hz rolling, inside 2.53 - 7.78 Hz
   ASSERT_FALSE(r.failed) << r.error;
-  EXPECT_STREQ(r.regime.c_str(), kBackwardWhirl);
+  EXPECT_EQ(r.regime, Regime::kBackwardWhirl);
   EXPECT_NEAR(-r.precession_hz, RollingHz(m, 180, r), kRollingTolerance * RollingHz(m, 180, r));
   EXPECT_LT(std::abs(r.slip_ratio), 0.01);
   EXPECT_DOUBLE_EQ(r.contact_fraction, 1.0);
@@ -81,13 +81,13 @@ TEST(TransientJeffcott, PointMassStatorWhirlsRollsAndWhipsAsTheAnalyticModelSays
   const auto m = Stiff(SimpleJeffcott());
   const double whip = AnalyticWhipHz(m);  // 8.30 Hz, onset 249 rpm; band from 75.8 rpm
   const auto whirl = SimulateRun(m, Config(), 120);
-  EXPECT_STREQ(whirl.regime.c_str(), kBackwardWhirl);
+  EXPECT_EQ(whirl.regime, Regime::kBackwardWhirl);
   EXPECT_NEAR(-whirl.precession_hz, RollingHz(m, 120, whirl), kRollingTolerance * RollingHz(m, 120, whirl));
   const auto whipping = SimulateRun(m, WhipConfig(), 400);
-  EXPECT_STREQ(whipping.regime.c_str(), kBackwardWhip);
+  EXPECT_EQ(whipping.regime, Regime::kBackwardWhip);
   EXPECT_NEAR(-whipping.precession_hz, whip, kWhipTolerance * whip);
   const auto below = SimulateRun(m, Config(), 50);
-  EXPECT_STREQ(below.regime.c_str(), kNoContact);
+  EXPECT_EQ(below.regime, Regime::kNoContact);
   EXPECT_DOUBLE_EQ(below.contact_fraction, 0.0);
 }
 
@@ -96,7 +96,7 @@ TEST(TransientJeffcott, MasslessElasticStatorRollsInsideTheBandAndRollsOutwardAb
   m.stator.mass = 0;  // Yu et al.'s rotor-only model: k_s in series with the contact
   const auto whirl = SimulateRun(m, Config(), 100);
   ASSERT_FALSE(whirl.failed) << whirl.error;
-  EXPECT_STREQ(whirl.regime.c_str(), kBackwardWhirl);
+  EXPECT_EQ(whirl.regime, Regime::kBackwardWhirl);
   EXPECT_NEAR(-whirl.precession_hz, RollingHz(m, 100, whirl), kRollingTolerance * RollingHz(m, 100, whirl));
   // Above the band (onset 263 rpm) the rigid-contact whip cannot hold: the
   // rotor rolls on an ever larger radius, its precession climbing towards the
@@ -137,8 +137,8 @@ TEST(TransientFriction, BlacksFixedDirectionForceDoesNotSettleIntoWhirl) {
   auto m = Stiff(SimpleShaft(7, 6.02));
   m.contact.friction_direction = model::FrictionDirection::kFixed;
   const auto r = SimulateRun(m, Config(), 180);
-  EXPECT_STRNE(r.regime.c_str(), kBackwardWhirl);
-  EXPECT_TRUE(r.failed) << r.regime;  // the constant backward drive pumps the motion without bound
+  EXPECT_NE(r.regime, Regime::kBackwardWhirl);
+  EXPECT_TRUE(r.failed) << Name(r.regime);  // the constant backward drive pumps the motion without bound
   EXPECT_NE(r.error.find("diverged"), std::string::npos) << r.error;
 }
 
@@ -153,7 +153,7 @@ TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
   m.stator.mass = stator_mass;
   const auto r = SimulateRun(m, Config(), 150);
   ASSERT_FALSE(r.failed) << r.error;
-  EXPECT_STREQ(r.regime.c_str(), kBackwardWhirl);
+  EXPECT_EQ(r.regime, Regime::kBackwardWhirl);
   EXPECT_GT(r.mean_eccentricity, 1.0);
   EXPECT_NEAR(-r.precession_hz, RollingHz(m, 150, r), kRollingTolerance * RollingHz(m, 150, r));
 }
@@ -187,7 +187,7 @@ TEST(SynchronousRub, ImbalanceNearTheCriticalSpeedEndsInForwardRubWithBlacksNorm
     ASSERT_FALSE(solutions.empty()) << rpm;
     const auto r = SimulateRun(m, Config(20, rpm / 60), rpm);
     ASSERT_FALSE(r.failed) << r.error;
-    EXPECT_STREQ(r.regime.c_str(), kForwardRub) << rpm;
+    EXPECT_EQ(r.regime, Regime::kForwardRub) << rpm;
     EXPECT_NEAR(r.precession_hz, rpm / 60, 1e-3 * rpm / 60) << rpm;
     EXPECT_NEAR(r.mean_normal_force_n, solutions.front().normal_force_n, 0.02 * solutions.front().normal_force_n) << rpm;
   }
@@ -201,7 +201,7 @@ TEST(SynchronousRub, BelowTheSolutionsSpeedRangeThereIsNoContact) {
   auto config = Config(20, 2);
   config.initial_eccentricity = 0.9;
   const auto r = SimulateRun(m, config, 120);
-  EXPECT_STREQ(r.regime.c_str(), kNoContact);
+  EXPECT_EQ(r.regime, Regime::kNoContact);
 }
 
 TEST(SynchronousRub, SolutionSatisfiesEquationSix) {
@@ -217,10 +217,10 @@ TEST(SynchronousRub, SolutionSatisfiesEquationSix) {
 }
 
 TEST(Regime, FollowsTheContractRules) {
-  EXPECT_STREQ(ClassifyRegime(0.5, -7, 0.3), kPartialRub);
-  EXPECT_STREQ(ClassifyRegime(1.0, 2.5, 1.5), kForwardRub);
-  EXPECT_STREQ(ClassifyRegime(1.0, -6, 0.01), kBackwardWhirl);
-  EXPECT_STREQ(ClassifyRegime(0.995, -7.7, 0.3), kBackwardWhip);
+  EXPECT_EQ(ClassifyRegime(0.5, -7, 0.3), Regime::kPartialRub);
+  EXPECT_EQ(ClassifyRegime(1.0, 2.5, 1.5), Regime::kForwardRub);
+  EXPECT_EQ(ClassifyRegime(1.0, -6, 0.01), Regime::kBackwardWhirl);
+  EXPECT_EQ(ClassifyRegime(0.995, -7.7, 0.3), Regime::kBackwardWhip);
 }
 
 TEST(Spectrum, SeparatesForwardAndBackwardLines) {

@@ -1,6 +1,6 @@
 // What a case stores besides the headline numbers: friction curves, time
 // series, the precession track of a varying speed, and the free spin.
-#include "engine/study/evaluate_case.h"
+#include "engine/run/evaluate_case.h"
 
 #include <cmath>
 
@@ -12,8 +12,16 @@
 #include "engine/transient/simulate.h"
 #include "tests/test_support.h"
 
-namespace studyrun::study {
+namespace studyrun::run {
 namespace {
+
+using analytic::AnalyticConfig;
+using analytic::EvaluateAnalytic;
+using results::CaseResult;
+using study::Study;
+using transient::SeriesPoint;
+using transient::SpeedProfile;
+using transient::TransientConfig;
 
 using studyrun::testing::SimpleShaft;
 
@@ -111,9 +119,9 @@ TEST(EvaluateCase, TooManyModesForTheTransientFailsThatRunOnly) {
   auto m = SimpleShaft(40, 6.02);
   const auto r = transient::SimulateRun(m, *s.transient, 100);
   EXPECT_TRUE(r.failed);
-  EXPECT_STREQ(r.regime.c_str(), transient::kFailed);
+  EXPECT_STREQ(transient::Name(r.regime), "failed");
   EXPECT_NE(r.error.find("at most 32 modes"), std::string::npos) << r.error;
 }
 
 }  // namespace
-}  // namespace studyrun::study
+}  // namespace studyrun::run

@@ -1,4 +1,4 @@
-#include "engine/study/runner.h"
+#include "engine/run/runner.h"
 
 #include <omp.h>
 
@@ -10,10 +10,13 @@
 #include <memory>
 #include <mutex>
 
-#include "engine/store/result_store.h"
-#include "engine/study/evaluate_case.h"
+#include "engine/run/evaluate_case.h"
 
-namespace studyrun::study {
+namespace studyrun::run {
+
+using results::CaseResult;
+using results::PendingCase;
+using results::PlannedCase;
 
 namespace {
 
@@ -45,7 +48,7 @@ size_t RowCount(const CaseResult& r) {
 // whereas here N jobs means N busy threads.
 class Writer {
  public:
-  Writer(store::ResultStore& db, int64_t run_id, const RunOptions& options, size_t total)
+  Writer(results::ResultSink& db, int64_t run_id, const RunOptions& options, size_t total)
       : db_(db), run_id_(run_id), options_(options), total_(total), last_commit_(Clock::now()) {}
 
   void Add(std::vector<CaseResult>& chunk) {
@@ -71,8 +74,8 @@ class Writer {
   }
 
   /// Registers a slice of the plan; returns false when the database refused.
-  bool Register(const std::string& study, const std::vector<store::PlannedCase>& slice, const store::CaseValues& values_of,
-                std::vector<store::PendingCase>& pending, size_t& already_done) {
+  bool Register(const std::string& study, const std::vector<PlannedCase>& slice, const results::CaseValues& values_of,
+                std::vector<PendingCase>& pending, size_t& already_done) {
     std::lock_guard<std::mutex> writer(write_mutex_);
     if (failed_) return false;
     try {
@@ -125,11 +128,11 @@ class Writer {
       return;
     }
     written_ += batch_.size();
-    for (const auto& r : batch_) failed_cases_ += AnyFailure(r) ? 1 : 0;
+    for (const auto& r : batch_) failed_cases_ += r.Failed() ? 1 : 0;
     if (options_.progress) options_.progress(written_, total_);
   }
 
-  store::ResultStore& db_;
+  results::ResultSink& db_;
   int64_t run_id_;
   const RunOptions& options_;
   size_t total_;  // cases to run: the plan less those found done so far
@@ -153,12 +156,12 @@ class Writer {
 // finished study is all hashing).
 class WorkQueue {
  public:
-  WorkQueue(const Plan& plan, Writer& writer, const RunOptions& options)
+  WorkQueue(const study::Plan& plan, Writer& writer, const RunOptions& options)
       : plan_(plan), writer_(writer), options_(options) {}
 
   /// Up to `n` cases to compute, or none when the plan is exhausted (or the
   /// run stops).
-  std::vector<store::PendingCase> Take(size_t n) {
+  std::vector<PendingCase> Take(size_t n) {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       if (Stopping()) return {};
@@ -168,7 +171,7 @@ class WorkQueue {
         continue;
       }
       if (!queue_.empty()) {
-        std::vector<store::PendingCase> out;
+        std::vector<PendingCase> out;
         while (!queue_.empty() && out.size() < n) {
           out.push_back(queue_.front());
           queue_.pop_front();
@@ -197,7 +200,7 @@ class WorkQueue {
 
   // A slice being hashed, shared out in chunks.
   struct HashJob {
-    std::vector<store::PlannedCase> slice;
+    std::vector<PlannedCase> slice;
     std::atomic<size_t> next{0}, done{0};
   };
   static constexpr size_t kHashChunk = 256;
@@ -231,7 +234,7 @@ class WorkQueue {
     hashed_.wait(lock, [&] { return job->done == job->slice.size(); });
     hashing_.reset();
     lock.unlock();
-    std::vector<store::PendingCase> pending;
+    std::vector<PendingCase> pending;
     size_t done = 0;
     writer_.Register(plan_.study().name, job->slice, [&](size_t i) { return plan_.Case(i); }, pending, done);
     const double seconds = Seconds(t0);
@@ -243,21 +246,21 @@ class WorkQueue {
     registered_.notify_all();
   }
 
-  const Plan& plan_;
+  const study::Plan& plan_;
   Writer& writer_;
   const RunOptions& options_;
   std::mutex mutex_;
   std::condition_variable registered_;
   std::condition_variable hashed_;
   std::shared_ptr<HashJob> hashing_;  // the slice being hashed, if any
-  std::deque<store::PendingCase> queue_;
+  std::deque<PendingCase> queue_;
   size_t next_ = 0;  // first plan index not yet registered
   bool registering_ = false;
   size_t already_done_ = 0;
   double register_seconds_ = 0;
 };
 
-CaseResult Evaluate(const Plan& plan, const store::PendingCase& pending) {
+CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
   CaseResult result;
   try {
     result = EvaluateCase(plan.study(), plan.Case(pending.plan_index));
@@ -275,9 +278,8 @@ CaseResult Evaluate(const Plan& plan, const store::PendingCase& pending) {
 
 }  // namespace
 
-RunSummary RunStudy(const Plan& plan, const RunOptions& options) {
+RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunOptions& options) {
   const auto start = Clock::now();
-  store::ResultStore db(options.database);
   const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, plan.size()});
 
   Writer writer(db, run_id, options, plan.size());
@@ -307,4 +309,4 @@ RunSummary RunStudy(const Plan& plan, const RunOptions& options) {
   return summary;
 }
 
-}  // namespace studyrun::study
+}  // namespace studyrun::run

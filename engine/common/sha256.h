@@ -4,6 +4,6 @@
 #include <string>
 #include <string_view>
 
-namespace studyrun::study {
+namespace studyrun {
 std::string Sha256Hex(std::string_view data);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Runs a planned study into its database. The plan is streamed: slices of it
+// Runs a planned study into a results sink (the study database). The plan is streamed: slices of it
 // are hashed and registered (resume: `done` hashes are skipped) by whichever
 // worker finds the queue of registered cases running low, while the others
 // compute; results are committed in batches through the one database
@@ -10,12 +10,12 @@
 #include <functional>
 #include <string>
 
+#include "engine/results/result_sink.h"
 #include "engine/study/plan.h"
 
-namespace studyrun::study {
+namespace studyrun::run {
 
 struct RunOptions {
-  std::string database;
   int jobs = 1;
   /// Called after each committed batch (cases run, cases to run), from the
   /// writing thread. The second number shrinks as registration finds cases
@@ -46,6 +46,7 @@ struct RunSummary {
   double store_s = 0;     ///< time inside result transactions
 };
 
-RunSummary RunStudy(const Plan& plan, const RunOptions& options);
+/// Runs the plan's cases into `sink` (the runner knows no database).
+RunSummary RunStudy(const study::Plan& plan, results::ResultSink& sink, const RunOptions& options);
 
-}  // namespace studyrun::study
+}  // namespace studyrun::run

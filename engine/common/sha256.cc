@@ -1,9 +1,9 @@
-#include "engine/study/sha256.h"
+#include "engine/common/sha256.h"
 
 #include <array>
 #include <cstdint>
 
-namespace studyrun::study {
+namespace studyrun {
 
 namespace {
 constexpr std::array<uint32_t, 64> kRound = {
@@ -51,4 +51,4 @@ std::string Sha256Hex(std::string_view data) {
   return out;
 }
 
-}  // namespace studyrun::study
+}  // namespace studyrun

@@ -1,0 +1,55 @@
+# The engine's one-way layers, checked on every build: a module may include
+# only its own headers and those of the modules below it, and only the
+# third-party headers its CMake target links. A violation fails the build
+# with the offending line. Run as: cmake -DENGINE_DIR=<engine> -P CheckLayers.cmake
+#
+#   common <- model <- {analytic, transient} <- study <- run -> results <- store, cli on top
+cmake_minimum_required(VERSION 3.20)
+set(below_common "")
+set(below_model "common")
+set(below_analytic "common;model")
+set(below_transient "common;model")
+set(below_study "common;model;analytic;transient")
+set(below_results "common;model;analytic;transient")
+set(below_run "common;model;analytic;transient;study;results")
+set(below_store "common;model;analytic;transient;results")
+set(below_cli "common;model;analytic;transient;study;results;run;store;cli")
+# Third-party headers (an include's first path part) each module may use.
+set(external_common "")
+set(external_model "fmt")
+set(external_analytic "boost;fmt")
+set(external_transient "Eigen;fmt")
+set(external_study "yaml-cpp;fmt")
+set(external_results "fmt")
+set(external_run "omp.h")
+set(external_store "sqlite3.h;fmt")
+set(external_cli "CLI;omp.h;fmt")
+set(modules common model analytic transient study results run store cli)
+
+set(violations "")
+foreach(module ${modules})
+  file(GLOB files ${ENGINE_DIR}/${module}/*.h ${ENGINE_DIR}/${module}/*.cc ${ENGINE_DIR}/${module}/*.in)
+  foreach(file ${files})
+    file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line ${lines})
+      if(line MATCHES "#[ \t]*include[ \t]*\"engine/([a-z_]+)/")
+        set(target ${CMAKE_MATCH_1})
+        if(NOT target STREQUAL module AND NOT target IN_LIST below_${module})
+          list(APPEND violations "${file}: ${module} may not include ${target} (${line})")
+        endif()
+      elseif(line MATCHES "#[ \t]*include[ \t]*<([^>/]+)[/>]")
+        set(header ${CMAKE_MATCH_1})
+        # The C++ and C standard libraries and POSIX have no slash or dot... mostly:
+        # only the third-party roots below are checked.
+        set(third_party boost Eigen fmt yaml-cpp CLI sqlite3.h omp.h gtest benchmark)
+        if(header IN_LIST third_party AND NOT header IN_LIST external_${module})
+          list(APPEND violations "${file}: ${module} may not use ${header} (${line})")
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  list(JOIN violations "\n  " text)
+  message(FATAL_ERROR "include layering violated:\n  ${text}")
+endif()

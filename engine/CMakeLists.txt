@@ -1,0 +1,73 @@
+# One static library per module, each linking only what it uses; PUBLIC where
+# its headers expose a dependency, PRIVATE otherwise. The layering itself
+# (which module may include which, and which third-party headers) is checked
+# on every build by cmake/CheckLayers.cmake: a stray include fails the build.
+set(generated ${PROJECT_BINARY_DIR}/generated)
+
+add_custom_target(studyrun_check_layers
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake
+  COMMENT "Checking the engine's include layers" VERBATIM)
+
+# The git revision is provenance: read at build time, not configure time.
+add_custom_target(studyrun_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${generated}/git_revision.cc
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${generated}/git_revision.cc VERBATIM)
+
+configure_file(common/version.cc.in ${generated}/version.cc @ONLY)
+# schemas/results.sql is the single source of the database schema: embed it.
+file(READ ${PROJECT_SOURCE_DIR}/schemas/results.sql STUDYRUN_RESULTS_SQL)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/results.sql)
+configure_file(store/schema_sql.cc.in ${generated}/schema_sql.cc @ONLY)
+
+set(STUDYRUN_MODULES)
+function(studyrun_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(studyrun_${name} STATIC ${M_SOURCES})
+  add_library(studyrun::${name} ALIAS studyrun_${name})
+  target_include_directories(studyrun_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/studyrun>)
+  target_link_libraries(studyrun_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
+  target_compile_features(studyrun_${name} PUBLIC cxx_std_17)
+  set_target_properties(studyrun_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  add_dependencies(studyrun_${name} studyrun_check_layers)
+  set(STUDYRUN_MODULES ${STUDYRUN_MODULES} studyrun_${name} PARENT_SCOPE)
+endfunction()
+
+studyrun_module(common
+  SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
+add_dependencies(studyrun_common studyrun_git_revision)
+studyrun_module(model
+  SOURCES model/modal_rotor.cc model/model.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  PUBLIC studyrun::common PRIVATE fmt::fmt)
+studyrun_module(analytic
+  SOURCES analytic/analysis.cc analytic/receptance.cc analytic/synchronous.cc analytic/whirl_bands.cc
+  PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
+studyrun_module(transient
+  SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc
+          transient/spectrum.cc
+  PUBLIC studyrun::model Eigen3::Eigen PRIVATE fmt::fmt)
+target_compile_definitions(studyrun_transient PUBLIC EIGEN_MPL2_ONLY)
+studyrun_module(study
+  SOURCES study/diagnostics.cc study/plan.cc study/study_reader.cc study/value_forms.cc
+  PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt)
+studyrun_module(results
+  SOURCES results/case_result.cc
+  PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
+studyrun_module(run
+  SOURCES run/evaluate_case.cc run/runner.cc
+  PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
+studyrun_module(store
+  SOURCES store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
+  PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
+
+# The engine as one library for other projects: find_package(studyrun) and
+# link studyrun::engine.
+add_library(studyrun_engine INTERFACE)
+add_library(studyrun::engine ALIAS studyrun_engine)
+target_link_libraries(studyrun_engine INTERFACE ${STUDYRUN_MODULES})
+set_target_properties(studyrun_engine PROPERTIES EXPORT_NAME engine)
+set(STUDYRUN_MODULES ${STUDYRUN_MODULES} PARENT_SCOPE)
+
+add_executable(studyrun cli/main.cc cli/commands.cc cli/table_printer.cc)
+target_link_libraries(studyrun PRIVATE studyrun::engine CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)

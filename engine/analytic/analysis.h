@@ -1,0 +1,50 @@
+#pragma once
+// The analytic analysis of one case (analyses.analytic of a study): whirl
+// bands and whip of the extended Black model, their running speeds, the
+// friction curve mu*(Omega), and Black's synchronous rub.
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "engine/analytic/whirl_bands.h"
+#include "engine/model/modal_rotor.h"
+
+namespace studyrun::analytic {
+
+struct AnalyticConfig {
+  double max_frequency_hz = 50;  ///< upper end of the precession sweep [Hz], > 0
+  int curve_points = 0;          ///< samples of mu*(Omega) stored per case (0 = none)
+  std::vector<double> synchronous_speeds_rpm;  ///< speeds for Black's synchronous rub (Eqs. 4-7)
+};
+
+struct FrictionCurvePoint {
+  double frequency_hz;
+  double mu_required;  ///< NaN where Re S = 0
+  double re_s, im_s;   ///< [m/N]
+};
+
+struct SynchronousPoint {
+  double speed_rpm;
+  int branch;  ///< 1 = the (larger-N) solution, 2 = a second one where two exist; 0 = none
+  double normal_force_n;
+  double phase_rad;
+};
+
+struct AnalyticCaseResult {
+  double max_frequency_hz = 0;
+  WhirlAnalysis whirl;
+  /// Running speeds [rpm] of each band's edges (rolling without slip), and the whip onset.
+  std::vector<std::pair<double, double>> band_rpm;
+  std::optional<double> onset_rpm;
+  std::vector<FrictionCurvePoint> curve;
+  std::vector<SynchronousPoint> synchronous;
+};
+
+/// The analysis of a model whose rotor is already reduced to `rotor` (throws
+/// on an invalid model).
+AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::Model& model,
+                                    const model::ModalRotor& rotor);
+/// The same, reducing the rotor first.
+AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::Model& model);
+
+}  // namespace studyrun::analytic

@@ -1,0 +1,13 @@
+#pragma once
+// Runs the analyses a study asks for on one case. Never throws: a failure
+// (invalid model, numerical breakdown) comes back as a failed CaseResult with
+// its reason, so the study goes on. The rotor is reduced to its modal
+// description once, and that one description feeds both analyses.
+#include "engine/results/case_result.h"
+#include "engine/study/study.h"
+
+namespace studyrun::run {
+
+results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values);
+
+}  // namespace studyrun::run

@@ -1,0 +1,51 @@
+#pragma once
+// What one transient run observes: the regime of the contract and the
+// statistics of its settled window, with the optional time history and
+// precession track.
+#include <string>
+#include <vector>
+
+namespace studyrun::transient {
+
+/// The contract's regimes; Name() gives the one spelling used everywhere
+/// (the SQL `transient.regime` column, the `regimes` table, the plots).
+enum class Regime { kNoContact, kPartialRub, kForwardRub, kBackwardWhirl, kBackwardWhip, kFailed };
+
+struct RegimeInfo {
+  Regime regime;
+  const char* name;
+  const char* meaning;
+};
+/// Every regime, in the order above.
+const std::vector<RegimeInfo>& Regimes();
+const char* Name(Regime r);
+
+struct SeriesPoint {
+  double t_s, rotor_x, rotor_y, stator_x, stator_y, normal_force, slip_velocity, speed_rpm;
+};
+
+/// One window of the time-resolved precession of a run whose speed varies.
+struct TrackPoint {
+  double t_s;              ///< window centre [s]
+  double speed_rpm;        ///< mean running speed in the window
+  double precession_hz;    ///< signed mean precession rate of e in the window
+  double contact_fraction;
+  double mean_normal_force_n;
+};
+
+struct TransientRunResult {
+  double speed_rpm = 0;
+  bool failed = false;
+  std::string error;
+  Regime regime = Regime::kFailed;
+  double precession_hz = 0, slip_ratio = 0, contact_fraction = 0, mean_eccentricity = 0;
+  double peak_normal_force_n = 0, mean_normal_force_n = 0;
+  double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;
+  double end_speed_rpm = 0;
+  long steps = 0, rejected_steps = 0;
+  double wall_s = 0;
+  std::vector<SeriesPoint> series;
+  std::vector<TrackPoint> track;
+};
+
+}  // namespace studyrun::transient
