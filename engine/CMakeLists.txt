@@ -49,7 +49,7 @@ studyrun_module(transient
   PUBLIC studyrun::model Eigen3::Eigen PRIVATE fmt::fmt)
 target_compile_definitions(studyrun_transient PUBLIC EIGEN_MPL2_ONLY)
 studyrun_module(study
-  SOURCES study/diagnostics.cc study/plan.cc study/study_reader.cc study/value_forms.cc
+  SOURCES study/analysis_settings.cc study/diagnostics.cc study/plan.cc study/study_reader.cc study/value_forms.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt)
 studyrun_module(results
   SOURCES results/case_result.cc

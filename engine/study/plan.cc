@@ -8,6 +8,7 @@
 
 #include "engine/model/modal_rotor.h"
 #include "engine/model/model.h"
+#include "engine/study/analysis_settings.h"
 #include "engine/common/sha256.h"
 #include "engine/transient/rub_system.h"
 #include "engine/transient/simulate.h"
@@ -21,36 +22,12 @@ constexpr size_t kMaxReportedCaseIssues = 20;
 // usual runs take 1e4-1e5 steps, and 5e7 took a minute before failing.
 constexpr double kManyStepsWarning = 2e6;
 
-std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
-
 int SectionOf(std::string_view path) {
   if (path.rfind("rotor.", 0) == 0) return 1;
   if (path.rfind("stator.", 0) == 0) return 2;
   return 3;
 }
 }  // namespace
-
-std::string AnalysesCanonicalText(const Study& s) {
-  std::string out;
-  if (s.analytic) {
-    const auto& a = *s.analytic;
-    out += fmt::format("analytic.max_frequency_hz={:.17g}\nanalytic.curve_points={}\nanalytic.speeds_rpm={}\n",
-                       a.max_frequency_hz, a.curve_points, Numbers(a.synchronous_speeds_rpm));
-  }
-  if (s.transient) {
-    const auto& t = *s.transient;
-    out += fmt::format(
-        "transient.speeds_rpm={}\ntransient.duration_s={:.17g}\ntransient.settle_fraction={:.17g}\n"
-        "transient.initial.eccentricity={:.17g}\ntransient.initial.precession_hz={:.17g}\n"
-        "transient.relative_tolerance={:.17g}\ntransient.absolute_tolerance={:.17g}\ntransient.store_series={}\n"
-        "transient.track_windows={}\n",
-        Numbers(t.speeds_rpm), t.duration_s, t.settle_fraction, t.initial_eccentricity, t.initial_precession_hz,
-        t.relative_tolerance, t.absolute_tolerance, t.store_series, t.track_windows);
-    if (t.speed_profile)
-      out += fmt::format("transient.speed_profile={:.17g},{:.17g}\n", t.speed_profile->from_rpm, t.speed_profile->to_rpm);
-  }
-  return out;
-}
 
 Plan::Plan(const Study& study)
     : study_(study),

@@ -45,7 +45,4 @@ class Plan {
   std::string analyses_digest_;  // SHA-256 of the model version and analysis settings (part of every hash)
 };
 
-/// Canonical text of the analysis settings (what besides the model changes results).
-std::string AnalysesCanonicalText(const Study& study);
-
 }  // namespace studyrun::study

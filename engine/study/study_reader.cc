@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "engine/model/model.h"
+#include "engine/study/analysis_settings.h"
 #include "engine/study/value_forms.h"
 
 namespace studyrun::study {
@@ -283,57 +284,76 @@ void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
   });
 }
 
-void ReadAnalytic(Reader& r, const YAML::Node& node, analytic::AnalyticConfig& a, std::map<std::string, SourceMark>& marks) {
-  marks["analyses.analytic"] = MarkOf(node);
-  r.ForEachEntry(node, "analyses.analytic", AnalyticKeys(),
-                 [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
-                   const std::string full = "analyses.analytic." + key;
-                   marks[full] = MarkOf(v);
-                   if (key == "max_frequency_hz") r.NumberInto(v, full, a.max_frequency_hz, [](double x) { return x > 0; }, "> 0");
-                   if (key == "curve_points") r.CountInto(v, full, a.curve_points, 1e6);
-                   if (key == "speeds_rpm")
-                     if (auto xs = r.Speeds(v, full)) a.synchronous_speeds_rpm = *xs;
-                 });
+// The keys directly below `prefix` (e.g. "analyses.transient.") among the
+// registered settings: leaves, and groups such as "initial".
+std::vector<std::string> SettingKeysBelow(const std::string& prefix) {
+  std::vector<std::string> keys;
+  for (const auto& setting : AnalysisSettings()) {
+    const std::string path(setting.path);
+    if (path.rfind(prefix, 0) != 0) continue;
+    const std::string rest = path.substr(prefix.size());
+    const std::string first = rest.substr(0, rest.find('.'));
+    if (std::find(keys.begin(), keys.end(), first) == keys.end()) keys.push_back(first);
+  }
+  return keys;
 }
 
-void ReadTransient(Reader& r, const YAML::Node& node, transient::TransientConfig& t, bool& has_speeds,
-                   std::map<std::string, SourceMark>& marks) {
-  marks["analyses.transient"] = MarkOf(node);
-  r.ForEachEntry(node, "analyses.transient", TransientKeys(), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
-    const std::string full = "analyses.transient." + key;
-    marks[full] = MarkOf(v);
-    auto positive = [](double x) { return x > 0; };
-    if (key == "speeds_rpm") {
-      if (auto xs = r.Speeds(v, full)) t.speeds_rpm = *xs;
-      has_speeds = true;
-    }
-    if (key == "duration_s") r.NumberInto(v, full, t.duration_s, positive, "> 0");
-    if (key == "settle_fraction")
-      r.NumberInto(v, full, t.settle_fraction, [](double x) { return x >= 0 && x < 1; }, "in [0, 1)");
-    if (key == "relative_tolerance")
-      r.NumberInto(v, full, t.relative_tolerance, [](double x) { return x >= 1e-14 && x <= 1e-2; }, "in [1e-14, 1e-2]");
-    if (key == "absolute_tolerance") r.NumberInto(v, full, t.absolute_tolerance, positive, "> 0");
-    if (key == "store_series") r.CountInto(v, full, t.store_series, kMaxSeriesPoints);
-    if (key == "track_windows") r.CountInto(v, full, t.track_windows, 1e5);
-    if (key == "initial") {
-      r.ForEachEntry(v, full, TransientInitialKeys(), [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
-        if (k == "eccentricity") r.NumberInto(x, full + ".eccentricity", t.initial_eccentricity, positive, "> 0");
-        if (k == "precession_hz") r.NumberInto(x, full + ".precession_hz", t.initial_precession_hz, [](double) { return true; }, "");
-      });
-    }
-    if (key == "speed_profile") {
-      transient::SpeedProfile p;
-      int seen = 0;
-      r.ForEachEntry(v, full, {"from_rpm", "to_rpm"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
-        r.NumberInto(x, full + "." + k, k == "from_rpm" ? p.from_rpm : p.to_rpm, positive, "> 0");
-        ++seen;
-      });
-      if (seen != 2) r.Error(v, full, "needs both from_rpm and to_rpm");
-      t.speed_profile = p;
-    }
+const AnalysisSetting* FindSetting(const std::string& path) {
+  for (const auto& setting : AnalysisSettings())
+    if (setting.path == path) return &setting;
+  return nullptr;
+}
+
+// Reads one registered setting's value into its place in the study's configs.
+void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v, Study& s) {
+  const std::string full(setting.path);
+  std::visit(
+      [&](auto member) {
+        using Member = decltype(member);
+        auto& config = [&]() -> auto& {
+          if constexpr (std::is_same_v<Member, double analytic::AnalyticConfig::*> ||
+                        std::is_same_v<Member, int analytic::AnalyticConfig::*> ||
+                        std::is_same_v<Member, std::vector<double> analytic::AnalyticConfig::*>)
+            return *s.analytic;
+          else
+            return *s.transient;
+        }();
+        auto& value = config.*member;
+        using V = std::decay_t<decltype(value)>;
+        if constexpr (std::is_same_v<V, double>) {
+          r.NumberInto(v, full, value, setting.check ? setting.check : [](double) { return true; },
+                       std::string(setting.rule).c_str());
+        } else if constexpr (std::is_same_v<V, int>) {
+          r.CountInto(v, full, value, setting.max_count);
+        } else if constexpr (std::is_same_v<V, std::vector<double>>) {
+          if (auto xs = r.Speeds(v, full)) value = *xs;
+        } else {  // the speed profile
+          transient::SpeedProfile p;
+          int seen = 0;
+          r.ForEachEntry(v, full, {"from_rpm", "to_rpm"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+            r.NumberInto(x, full + "." + k, k == "from_rpm" ? p.from_rpm : p.to_rpm, [](double y) { return y > 0; }, "> 0");
+            ++seen;
+          });
+          if (seen != 2) r.Error(v, full, "needs both from_rpm and to_rpm");
+          value = p;
+        }
+      },
+      setting.member);
+}
+
+// Reads the map at `prefix` (an analysis section or a group in it), every
+// key checked against the registry.
+void ReadSettings(Reader& r, const YAML::Node& node, const std::string& prefix, Study& s) {
+  const std::string here = prefix.substr(0, prefix.size() - 1);
+  s.setting_marks[here] = MarkOf(node);
+  r.ForEachEntry(node, here, SettingKeysBelow(prefix), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+    const std::string full = prefix + key;
+    s.setting_marks[full] = MarkOf(v);
+    if (const AnalysisSetting* setting = FindSetting(full))
+      ReadSetting(r, *setting, v, s);
+    else
+      ReadSettings(r, v, full + ".", s);  // a group such as initial
   });
-  if (has_speeds && t.speed_profile)
-    r.Error(node, "analyses.transient", "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");
 }
 
 // One sweep axis: a list form of values of the parameter's kind.
@@ -462,21 +482,6 @@ const std::vector<std::string>& TopLevelKeys() {
   static const std::vector<std::string> keys = {"study", "description", "model", "analyses", "sweep"};
   return keys;
 }
-const std::vector<std::string>& AnalyticKeys() {
-  static const std::vector<std::string> keys = {"max_frequency_hz", "curve_points", "speeds_rpm"};
-  return keys;
-}
-const std::vector<std::string>& TransientKeys() {
-  static const std::vector<std::string> keys = {"speeds_rpm",         "duration_s",         "settle_fraction", "initial",
-                                                "relative_tolerance", "absolute_tolerance", "store_series",    "speed_profile",
-                                                "track_windows"};
-  return keys;
-}
-const std::vector<std::string>& TransientInitialKeys() {
-  static const std::vector<std::string> keys = {"eccentricity", "precession_hz"};
-  return keys;
-}
-
 Study ParseStudy(const std::string& text, const std::string& file) {
   Reader r(file);
   Study s;
@@ -514,11 +519,13 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      has_analyses = true;
                      r.ForEachEntry(v, "analyses", {"analytic", "transient"},
                                     [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
-                                      if (a == "analytic") ReadAnalytic(r, body, s.analytic.emplace(), s.setting_marks);
+                                      if (a == "analytic") s.analytic.emplace();
                                       if (a == "transient") {
                                         transient_node = body;
-                                        ReadTransient(r, body, s.transient.emplace(), has_speeds, s.setting_marks);
+                                        s.transient.emplace();
+                                        has_speeds = body.IsMap() && body["speeds_rpm"];
                                       }
+                                      ReadSettings(r, body, "analyses." + a + ".", s);
                                     });
                    } else if (key == "sweep") {
                      ReadSweep(r, v, s);
@@ -528,6 +535,9 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
   if (!has_analyses || (!s.analytic && !s.transient))
     r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient");
+  if (s.transient && has_speeds && s.transient->speed_profile)
+    r.Error(transient_node, "analyses.transient",
+            "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");
   if (s.transient && !has_speeds && !s.transient->speed_profile)
     r.Error(MarkOf(transient_node), "analyses.transient.speeds_rpm", "is required (the running speeds to simulate)");
   if (!r.diagnostics().empty()) throw InputError(std::move(r.diagnostics()));

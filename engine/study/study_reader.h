@@ -10,11 +10,9 @@
 
 namespace studyrun::study {
 
-/// Keys the reader accepts outside `model` (also listed in schemas/study.schema.json).
+/// Top-level keys of a study file (the analysis settings are in
+/// analysis_settings.h, the model keys in model/parameters.h).
 const std::vector<std::string>& TopLevelKeys();
-const std::vector<std::string>& AnalyticKeys();
-const std::vector<std::string>& TransientKeys();
-const std::vector<std::string>& TransientInitialKeys();
 
 /// Reads and validates a study file; throws InputError.
 Study ReadStudyFile(const std::string& path);

@@ -1,11 +1,13 @@
 // schemas/study.schema.json (for editors) must list exactly the keys the
 // reader accepts. JSON is YAML, so yaml-cpp reads it.
+#include <functional>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
 #include "engine/model/parameters.h"
+#include "engine/study/analysis_settings.h"
 #include "engine/study/study_reader.h"
 
 namespace studyrun::study {
@@ -47,12 +49,46 @@ TEST_F(StudySchema, WordParametersListTheSameWords) {
   }
 }
 
-TEST_F(StudySchema, ListsTheReadersTopLevelAndAnalysisKeys) {
-  EXPECT_EQ(Keys(schema_["properties"]), AsSet(TopLevelKeys()));
-  const auto analyses = schema_["properties"]["analyses"]["properties"];
-  EXPECT_EQ(Keys(analyses["analytic"]["properties"]), AsSet(AnalyticKeys()));
-  EXPECT_EQ(Keys(analyses["transient"]["properties"]), AsSet(TransientKeys()));
-  EXPECT_EQ(Keys(analyses["transient"]["properties"]["initial"]["properties"]), AsSet(TransientInitialKeys()));
+TEST_F(StudySchema, ListsTheTopLevelKeys) { EXPECT_EQ(Keys(schema_["properties"]), AsSet(TopLevelKeys())); }
+
+// Every analysis setting of the registry is in the schema with the JSON type
+// of its kind, and the schema has no setting the registry lacks.
+TEST_F(StudySchema, ListsEveryAnalysisSettingOfTheRegistryWithItsTypeAndNoOther) {
+  std::set<std::string> registered;
+  for (const auto& setting : AnalysisSettings()) {
+    registered.insert(std::string(setting.path));
+    YAML::Node node;
+    node.reset(schema_["properties"]);  // reset rebinds; = would overwrite the schema's node
+    std::string path(setting.path);
+    for (size_t start = 0;;) {
+      const size_t dot = path.find('.', start);
+      const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      node.reset(node[part]);
+      ASSERT_TRUE(node) << setting.path << ": no " << part << " in the schema";
+      if (dot == std::string::npos) break;
+      node.reset(node["properties"]);
+      start = dot + 1;
+    }
+    switch (setting.kind) {
+      case SettingKind::kNumber: EXPECT_EQ(node["type"].Scalar(), "number") << setting.path; break;
+      case SettingKind::kCount: EXPECT_EQ(node["type"].Scalar(), "integer") << setting.path; break;
+      case SettingKind::kSpeeds: EXPECT_EQ(node["$ref"].Scalar(), "#/$defs/list") << setting.path; break;
+      case SettingKind::kSpeedProfile: EXPECT_EQ(Keys(node["properties"]), (std::set<std::string>{"from_rpm", "to_rpm"})); break;
+    }
+  }
+  // Leaves of the schema below analyses (a group such as initial is not a leaf).
+  std::set<std::string> in_schema;
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& properties, const std::string& prefix) {
+    for (const auto& entry : properties) {
+      const std::string path = prefix + entry.first.Scalar();
+      if (entry.second["properties"] && !registered.count(path))
+        walk(entry.second["properties"], path + ".");
+      else
+        in_schema.insert(path);
+    }
+  };
+  walk(schema_["properties"]["analyses"]["properties"], "analyses.");
+  EXPECT_EQ(in_schema, registered);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/sha256.h"
+#include "engine/study/analysis_settings.h"
 #include "engine/study/study_reader.h"
 #include "tests/test_support.h"
 
@@ -125,6 +126,34 @@ TEST(Plan, NegativeZeroIsZeroInTheHash) {
   model::ParameterSet values = pb.Case(0);
   values[ParameterIndex("stator.damping")] = -0.0;
   EXPECT_EQ(pb.Hash(values), pb.Hash(pb.Case(0)));
+}
+
+// Every analysis setting enters the case hash: changing any one of them, to
+// the registry's example value, changes the hash of the same model.
+TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
+  const std::string analyses =
+      "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    speeds_rpm: [180]\n";
+  const Study base_study = ParseStudy(StudyText("", analyses), "base.yaml");
+  const Plan base(base_study);
+  const std::string base_hash = base.Hash(base.Case(0));
+  std::set<std::string> hashes = {base_hash};
+  for (const auto& setting : AnalysisSettings()) {
+    // The setting's YAML, nested under its groups: analyses.transient.initial.x -> initial: {x: v}.
+    std::string key(setting.key()), value(setting.example), yaml;
+    for (size_t dot; (dot = key.find('.')) != std::string::npos; key = key.substr(dot + 1))
+      yaml += key.substr(0, dot) + ": {", value += "}";
+    yaml += key + ": " + value;
+    std::string text = setting.analytic()
+                           ? "analyses:\n  analytic:\n    max_frequency_hz: 50\n    " + yaml + "\n  transient:\n    speeds_rpm: [180]\n"
+                           : "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    speeds_rpm: [180]\n    " + yaml + "\n";
+    if (setting.analytic() && key == "max_frequency_hz") text = "analyses:\n  analytic:\n    " + yaml + "\n  transient:\n    speeds_rpm: [180]\n";
+    if (!setting.analytic() && key == "speeds_rpm") text = "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    " + yaml + "\n";
+    if (setting.kind == SettingKind::kSpeedProfile) text = "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    " + yaml + "\n";
+    const Study changed_study = ParseStudy(StudyText("", text), "changed.yaml");
+    const Plan changed(changed_study);
+    EXPECT_TRUE(hashes.insert(changed.Hash(changed.Case(0))).second) << setting.path << " does not change the hash";
+  }
+  EXPECT_EQ(hashes.size(), AnalysisSettings().size() + 1);
 }
 
 TEST(Plan, AHugeSweepIsRefusedBeforeAnyListIsExpanded) {

@@ -1,0 +1,102 @@
+#include "engine/study/analysis_settings.h"
+
+#include <fmt/format.h>
+
+#include "engine/model/parameter_value.h"
+#include "engine/study/study.h"
+
+namespace studyrun::study {
+
+namespace {
+
+using A = analytic::AnalyticConfig;
+using T = transient::TransientConfig;
+
+bool Positive(double x) { return x > 0; }
+bool Fraction(double x) { return x >= 0 && x < 1; }
+bool Tolerance(double x) { return x >= 1e-14 && x <= 1e-2; }
+
+std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
+
+}  // namespace
+
+std::string_view AnalysisSetting::key() const {
+  const std::string_view prefix = analytic() ? "analyses.analytic." : "analyses.transient.";
+  return path.substr(prefix.size());
+}
+
+const std::vector<AnalysisSetting>& AnalysisSettings() {
+  using K = SettingKind;
+  // The order is that of the canonical text: changing it changes every hash.
+  static const std::vector<AnalysisSetting> settings = {
+      {"analyses.analytic.max_frequency_hz", K::kNumber, Positive, "> 0", 0, "Hz", "50",
+       "upper end of the backward-precession sweep", "80", &A::max_frequency_hz},
+      {"analyses.analytic.curve_points", K::kCount, nullptr, "", 1e6, "-", "0",
+       "μ\\*(Ω), Re S, Im S stored at this many evenly spaced frequencies (`friction_curve` view)", "10",
+       &A::curve_points},
+      {"analyses.analytic.speeds_rpm", K::kSpeeds, nullptr, "", 0, "rpm", "none",
+       "running speeds for Black's synchronous rub solution (`synchronous_rub` view; needs `rotor.imbalance`)",
+       "[1000, 2000]", &A::synchronous_speeds_rpm},
+      {"analyses.transient.speeds_rpm", K::kSpeeds, nullptr, "", 0, "rpm", "required*",
+       "running speeds, one run each (*or `speed_profile`)", "[150, 300]", &T::speeds_rpm},
+      {"analyses.transient.duration_s", K::kNumber, Positive, "> 0", 0, "s", "10", "simulated time per run", "3",
+       &T::duration_s},
+      {"analyses.transient.settle_fraction", K::kNumber, Fraction, "in [0, 1)", 0, "-", "0.6",
+       "leading fraction of the run discarded before the averages", "0.5", &T::settle_fraction},
+      {"analyses.transient.initial.eccentricity", K::kNumber, Positive, "> 0", 0, "-", "1.0005",
+       "\\|Z_r(b)\\|/C_r at t = 0, through the first mode that moves the contact", "1.002", &T::initial_eccentricity},
+      {"analyses.transient.initial.precession_hz", K::kNumber, nullptr, "", 0, "Hz", "0",
+       "initial precession of that displacement (negative = backward)", "-3", &T::initial_precession_hz},
+      {"analyses.transient.relative_tolerance", K::kNumber, Tolerance, "in [1e-14, 1e-2]", 0, "-", "1e-6",
+       "integrator error per step (converged: halving it moves precession by < 1e-6)", "1e-7", &T::relative_tolerance},
+      {"analyses.transient.absolute_tolerance", K::kNumber, Positive, "> 0", 0, "m, m/s", "1e-10",
+       "integrator absolute error at the contact", "1e-11", &T::absolute_tolerance},
+      {"analyses.transient.store_series", K::kCount, nullptr, "", kMaxSeriesPoints, "-", "0",
+       "evenly spaced time-history points per run, at most 100,000 (`series` view: rotor and stator x/y, N, V_t, speed)",
+       "50", &T::store_series},
+      {"analyses.transient.track_windows", K::kCount, nullptr, "", 1e5, "-", "auto",
+       "windows of the time-resolved precession (`precession_track`); auto = 100 when the speed varies", "20",
+       &T::track_windows},
+      {"analyses.transient.speed_profile", K::kSpeedProfile, nullptr, "", 0, "rpm", "none",
+       "`{from_rpm, to_rpm}`: a linear run-up or run-down over the run", "{from_rpm: 300, to_rpm: 100}",
+       &T::speed_profile},
+  };
+  return settings;
+}
+
+std::string AnalysesCanonicalText(const Study& s) {
+  std::string out;
+  for (const auto& setting : AnalysisSettings()) {
+    if (setting.analytic() ? !s.analytic : !s.transient) continue;
+    const std::string key = std::string(setting.analytic() ? "analytic." : "transient.") + std::string(setting.key());
+    std::visit(
+        [&](auto member) {
+          using Member = decltype(member);
+          if constexpr (std::is_same_v<Member, double A::*> || std::is_same_v<Member, int A::*> ||
+                        std::is_same_v<Member, std::vector<double> A::*>) {
+            const auto& value = (*s.analytic).*member;
+            if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
+              out += fmt::format("{}={:.17g}\n", key, value);
+            else if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
+              out += fmt::format("{}={}\n", key, value);
+            else
+              out += fmt::format("{}={}\n", key, Numbers(value));
+          } else {
+            const auto& value = (*s.transient).*member;
+            using V = std::decay_t<decltype(value)>;
+            if constexpr (std::is_same_v<V, double>)
+              out += fmt::format("{}={:.17g}\n", key, value);
+            else if constexpr (std::is_same_v<V, int>)
+              out += fmt::format("{}={}\n", key, value);
+            else if constexpr (std::is_same_v<V, std::vector<double>>)
+              out += fmt::format("{}={}\n", key, Numbers(value));
+            else if (value)  // an optional speed profile: a line only when given
+              out += fmt::format("{}={:.17g},{:.17g}\n", key, value->from_rpm, value->to_rpm);
+          }
+        },
+        setting.member);
+  }
+  return out;
+}
+
+}  // namespace studyrun::study

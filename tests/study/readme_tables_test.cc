@@ -1,0 +1,48 @@
+// The README's study-file reference is the registries written out: every
+// model parameter and every analysis setting has its row, with the unit, the
+// default, the rule and the meaning the engine itself uses.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/model/parameters.h"
+#include "engine/study/analysis_settings.h"
+
+namespace studyrun::study {
+namespace {
+
+std::string Readme() {
+  std::ifstream in(STUDYRUN_SOURCE_DIR "/README.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ReadmeTables, EveryAnalysisSettingHasItsRow) {
+  const std::string readme = Readme();
+  for (const auto& s : AnalysisSettings()) {
+    const std::string row = "| `" + std::string(s.key()) + "` | " + std::string(s.unit) + " | " +
+                            std::string(s.default_text) + " | " + std::string(s.doc) + " |";
+    EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row\n" << row;
+  }
+}
+
+TEST(ReadmeTables, EveryModelParameterHasItsRow) {
+  const std::string readme = Readme();
+  for (const auto& spec : model::ModelParameters()) {
+    const char* rule = spec.rule == model::Rule::kPositive ? "> 0" : spec.rule == model::Rule::kNonNegative ? ">= 0" : "";
+    const char* applies = spec.applies == model::Applies::kAll       ? "all"
+                          : spec.applies == model::Applies::kJeffcott ? "jeffcott"
+                                                                      : "uniform_beam";
+    const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
+    const std::string end = " | " + std::string(rule) + " | " + applies + " | " + std::string(spec.doc) + " |";
+    const size_t at = readme.find(start);
+    ASSERT_NE(at, std::string::npos) << "README lacks the row of model." << spec.path;
+    const std::string line = readme.substr(at, readme.find('\n', at) - at);
+    EXPECT_NE(line.find(end), std::string::npos) << "README row\n" << line << "\nshould end\n" << end;
+  }
+}
+
+}  // namespace
+}  // namespace studyrun::study
