@@ -129,6 +129,7 @@ ResultStore::ResultStore(const std::string& path) : lock_fd_(LockDatabaseFile(pa
     CheckStudyrunDatabase(*db_, /*allow_empty=*/true);
     db_->PrepareForWriting();
     EnsureSchema(*db_);
+    WriteRegistries(*db_);
     statements_ = std::make_unique<Statements>(*db_);
   } catch (...) {
     statements_.reset();

@@ -5,6 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/parameters.h"
+#include "engine/transient/run_result.h"
+
 namespace studyrun::store {
 
 namespace {
@@ -31,6 +34,29 @@ ALTER TABLE runs ADD COLUMN interrupted INTEGER;  -- 1: stopped by a signal befo
 )SQL";
 }
 
+// Version 3: the registries the data is read with. `parameters` gives every
+// model column its path, unit, rule and meaning; `regimes` the transient
+// regimes. Refreshed from the engine's registries by every run.
+const char* RegistryTablesSql() {
+  return R"SQL(
+CREATE TABLE IF NOT EXISTS parameters (
+  path        TEXT PRIMARY KEY,   -- key in a study file, e.g. model.rotor.mass
+  column_name TEXT NOT NULL,      -- its column in `cases`
+  kind        TEXT NOT NULL,      -- real, integer, word, real_or_list
+  unit        TEXT NOT NULL,      -- SI unit, '' for dimensionless
+  rule        TEXT NOT NULL,      -- '> 0', '>= 0' or ''
+  default_value TEXT,             -- NULL: required (or derived)
+  applies_to  TEXT NOT NULL,      -- all, jeffcott, uniform_beam
+  meaning     TEXT NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS regimes (
+  name    TEXT PRIMARY KEY,       -- as in transient.regime
+  i       INTEGER NOT NULL,       -- display order
+  meaning TEXT NOT NULL
+) WITHOUT ROWID;
+)SQL";
+}
+
 // Step i brings a database from user_version i to i + 1. Version 0 is an empty
 // file: the first step creates schemas/results.sql. A change to the schema
 // appends a step (ALTER TABLE / CREATE ... / data moves), bumps kSchemaVersion
@@ -39,7 +65,7 @@ struct Migration {
   const char* (*sql)();
 };
 const std::vector<Migration>& Migrations() {
-  static const std::vector<Migration> steps = {{ResultsSchemaSql}, {UniqueCaseHashSql}};
+  static const std::vector<Migration> steps = {{ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}};
   return steps;
 }
 
@@ -82,6 +108,32 @@ void EnsureSchema(Database& db) {
   for (int v = version; v < kSchemaVersion; ++v) db.Exec(Migrations()[static_cast<size_t>(v)].sql());
   db.Exec(fmt::format("PRAGMA user_version = {}", kSchemaVersion));
   db.Exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
+  txn.Commit();
+}
+
+void WriteRegistries(Database& db) {
+  Transaction txn(db);
+  db.Exec("DELETE FROM parameters; DELETE FROM regimes");
+  Statement parameter(db,
+                      "INSERT INTO parameters (path, column_name, kind, unit, rule, default_value, applies_to, meaning)"
+                      " VALUES (?,?,?,?,?,?,?,?)");
+  for (const auto& spec : model::ModelParameters()) {
+    static const char* kinds[] = {"real", "integer", "word", "real_or_list"};
+    const char* rule = spec.rule == model::Rule::kPositive ? "> 0" : spec.rule == model::Rule::kNonNegative ? ">= 0" : "";
+    const char* applies = spec.applies == model::Applies::kAll       ? "all"
+                          : spec.applies == model::Applies::kJeffcott ? "jeffcott"
+                                                                      : "uniform_beam";
+    parameter.Bind(1, std::string_view("model." + std::string(spec.path))).Bind(2, std::string_view(model::ColumnName(spec)));
+    parameter.Bind(3, std::string_view(kinds[static_cast<int>(spec.kind)])).Bind(4, spec.unit).Bind(5, std::string_view(rule));
+    if (model::IsSet(spec.fallback))
+      parameter.Bind(6, std::string_view(model::CanonicalText(spec.fallback)));
+    else
+      parameter.BindNull(6);
+    parameter.Bind(7, std::string_view(applies)).Bind(8, spec.doc).Run();
+  }
+  Statement regime(db, "INSERT INTO regimes (name, i, meaning) VALUES (?,?,?)");
+  int i = 0;
+  for (const auto& r : transient::Regimes()) regime.Bind(1, std::string_view(r.name)).Bind(2, i++).Bind(3, std::string_view(r.meaning)).Run();
   txn.Commit();
 }
 

@@ -7,7 +7,7 @@ namespace studyrun::store {
 const char* ResultsSchemaSql();
 
 /// Schema version written to PRAGMA user_version.
-inline constexpr int kSchemaVersion = 2;
+inline constexpr int kSchemaVersion = 3;
 /// PRAGMA application_id of a studyrun database ("srun"), set from version 2.
 inline constexpr int64_t kApplicationId = 0x7372756e;
 
@@ -19,5 +19,9 @@ void CheckStudyrunDatabase(Database& db, bool allow_empty);
 /// Creates the schema in an empty database, or migrates an older one step by
 /// step to kSchemaVersion; refuses a database written by a newer studyrun.
 void EnsureSchema(Database& db);
+
+/// Writes the `parameters` and `regimes` tables from the engine's registries
+/// (the model-parameter registry and the transient regimes).
+void WriteRegistries(Database& db);
 
 }  // namespace studyrun::store

@@ -101,6 +101,21 @@ class PlotTest(unittest.TestCase):
         self.check_refuses("orbit", os.path.join(self.dir, "nothing.db"), ["--case", "1"], ["no database"])
         self.check_refuses("orbit", self.db("transient"), ["--case", "99", "--speed", "360"], ["no case 99"])
 
+    def test_units_and_regimes_come_from_the_databases_registries(self):
+        # The plot labels a model column with the unit of the `parameters`
+        # table and lists the regimes of the `regimes` table: change them in a
+        # copy, and the figure follows.
+        import sqlite3
+        copy = os.path.join(self.dir, "registry.db")
+        shutil.copy(self.db("transient"), copy)
+        con = sqlite3.connect(copy)
+        con.execute("UPDATE parameters SET unit = 'furlong' WHERE column_name = 'rotor_contact_location'")
+        con.execute("UPDATE regimes SET name = 'renamed_regime' WHERE name = 'failed'")
+        con.commit()
+        con.close()
+        self.check_writes("map", copy, ["--x", "speed_rpm", "--y", "rotor_contact_location"],
+                          ["rotor_contact_location [furlong]", "renamed_regime"])
+
     def test_default_output_names_study_case_and_kind(self):
         r = self.plot("friction-curve", self.db("analytic"), "--case", "2")
         self.assertEqual(r.returncode, 0, r.stderr)

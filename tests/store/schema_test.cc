@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/model/parameters.h"
+#include "engine/transient/run_result.h"
 #include "engine/store/sqlite.h"
 #include "tests/test_support.h"
 
@@ -70,6 +71,36 @@ TEST(ReadOnlyConnection, RefusesWrites) {
   Database ro(dir + "/t.db", Database::Mode::kReadOnly);
   EXPECT_THROW(ro.Exec("DELETE FROM study_cases"), std::runtime_error);
   EXPECT_THROW(ro.Exec("CREATE TABLE evil (x)"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace studyrun::store
+
+namespace studyrun::store {
+namespace {
+
+TEST(Schema, RegistryTablesHoldEveryParameterAndEveryRegime) {
+  const std::string dir = studyrun::testing::TempDir("schema");
+  Database db(dir + "/t.db", Database::Mode::kReadWriteCreate);
+  EnsureSchema(db);
+  WriteRegistries(db);
+  WriteRegistries(db);  // refreshed, not appended
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM parameters"), static_cast<int64_t>(model::ModelParameters().size()));
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM parameters WHERE path = 'model.rotor.mass' AND column_name = 'rotor_mass'"
+                        " AND unit = 'kg' AND rule = '> 0' AND applies_to = 'jeffcott' AND default_value IS NULL"),
+            1);
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM parameters WHERE path = 'model.contact.stiffness' AND default_value = '1000000000'"), 1);
+  EXPECT_EQ(db.QueryInt("SELECT count(*) FROM regimes"), static_cast<int64_t>(transient::Regimes().size()));
+  // Every regime name the schema's views use is one of the engine's.
+  const std::string sql = ResultsSchemaSql();
+  for (const char* name : {"backward_whip", "backward_whirl"}) {
+    EXPECT_NE(sql.find(std::string("'") + name + "'"), std::string::npos);
+    Statement s(db, "SELECT count(*) FROM regimes WHERE name = ?");
+    s.Bind(1, std::string_view(name));
+    ASSERT_TRUE(s.Step());
+    EXPECT_EQ(s.Int(0), 1) << name;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,67 @@
+"""The command line of scripts/plot."""
+
+DOC = """Plots of a studyrun results database.
+
+    scripts/plot KIND DB [--case N ...] [--speed RPM] [--x COLUMN --y COLUMN] [--output FILE]
+
+KIND
+  friction-curve  required friction mu*(Omega) of one or more cases against the
+                  backward precession frequency, the specified mu, the whirl
+                  bands shaded and the whip frequency marked (the paper's Figs.
+                  4, 5, 8, 10). Needs analyses.analytic.curve_points > 0.
+  map             --x speed_rpm --y PARAMETER: the observed regime of every
+                  transient run as coloured cells, with the analytic whirl band
+                  and whip onset overlaid. With --x and --y two swept model
+                  parameters of an analytic study: a map of the whip frequency.
+  orbit           --case N --speed RPM: rotor and stator orbits at the contact,
+                  and their relative motion inside the clearance circle.
+                  Needs analyses.transient.store_series > 0.
+  cascade         --case N [--speed RPM]: full-spectrum (forward and backward)
+                  cascade of a run whose speed varies (a run-down), with the
+                  time-resolved precession and the analytic whip frequency.
+                  Needs analyses.transient.store_series > 0.
+
+Every plot has units on its axes and a title naming the study and the case;
+--output takes a .png or .svg path (default: <study>-case<N>-<kind>.png in the
+current folder). Exit 0 with the file written; 2 with a one-line message when
+the database lacks what the plot needs.
+
+Examples
+  scripts/plot friction-curve simple-shaft.db --case 1 --case 2
+  scripts/plot map transient.db --x speed_rpm --y rotor_contact_location --output map.svg
+  scripts/plot orbit transient.db --case 1 --speed 360
+  scripts/plot cascade rundown.db --case 1
+"""
+import argparse
+import sqlite3
+import sys
+
+from . import cascade, friction_curve, orbit, regime_map
+from .common import MissingData, connect
+
+KINDS = {"friction-curve": friction_curve.plot, "map": regime_map.plot, "orbit": orbit.plot, "cascade": cascade.plot}
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="scripts/plot", description=DOC.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter, epilog=DOC.split("\n\n", 1)[1])
+    parser.add_argument("kind", choices=list(KINDS))
+    parser.add_argument("db")
+    parser.add_argument("--case", type=int, action="append", help="case id (repeatable for friction-curve)")
+    parser.add_argument("--speed", type=float, help="running speed of the transient run [rpm]")
+    parser.add_argument("--x", help="column for the x axis (map)")
+    parser.add_argument("--y", help="column for the y axis (map)")
+    parser.add_argument("--output", help="output .png or .svg")
+    args = parser.parse_args(argv)
+    try:
+        con = connect(args.db)
+        KINDS[args.kind](con, args)
+    except MissingData as e:
+        print(f"scripts/plot {args.kind}: {e}", file=sys.stderr)
+        return 2
+    except sqlite3.OperationalError as e:
+        print(f"scripts/plot {args.kind}: the database lacks what the plot needs ({e})", file=sys.stderr)
+        return 2
+    return 0
+
+
