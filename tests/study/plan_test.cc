@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/common/sha256.h"
 #include "engine/study/analysis_settings.h"
 #include "engine/study/study_reader.h"
 #include "tests/test_support.h"
@@ -90,13 +89,6 @@ TEST(Plan, HashCoversAnalysisSettings) {
   const Study b = ParseStudy(StudyText("", "analyses:\n  analytic:\n    max_frequency_hz: 60\n"), "t.yaml");
   const Plan pa(a), pb(b);
   EXPECT_NE(pa.Hash(pa.Case(0)), pb.Hash(pb.Case(0)));
-}
-
-TEST(Sha256, MatchesTheFipsTestVectors) {
-  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
-            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
 }
 
 TEST(Plan, KeysOfTheOtherRotorTypeAreUnset) {

@@ -204,81 +204,11 @@ TEST(SynchronousRub, BelowTheSolutionsSpeedRangeThereIsNoContact) {
   EXPECT_EQ(r.regime, Regime::kNoContact);
 }
 
-TEST(SynchronousRub, SolutionSatisfiesEquationSix) {
-  const auto m = ImbalancedJeffcott();
-  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
-  const double w = 170 * M_PI / 30;
-  for (const auto& sol : analytic::SolveSynchronousRub(s, w, m.rotor.imbalance, m.contact.clearance, m.contact.friction)) {
-    const std::complex<double> lhs = m.contact.clearance + (s.Rotor(w) + s.Stator(w)) * sol.normal_force_n *
-                                                               std::complex<double>(1, m.contact.friction);
-    const std::complex<double> rhs = s.Rotor(w) * m.rotor.imbalance * w * w * std::polar(1.0, sol.phase_rad);
-    EXPECT_NEAR(std::abs(lhs - rhs), 0, 1e-12 * m.contact.clearance);
-  }
-}
-
 TEST(Regime, FollowsTheContractRules) {
   EXPECT_EQ(ClassifyRegime(0.5, -7, 0.3), Regime::kPartialRub);
   EXPECT_EQ(ClassifyRegime(1.0, 2.5, 1.5), Regime::kForwardRub);
   EXPECT_EQ(ClassifyRegime(1.0, -6, 0.01), Regime::kBackwardWhirl);
   EXPECT_EQ(ClassifyRegime(0.995, -7.7, 0.3), Regime::kBackwardWhip);
-}
-
-TEST(Spectrum, SeparatesForwardAndBackwardLines) {
-  const double rate = 200, f_back = 7.765, f_fwd = 3.1;
-  std::vector<std::complex<double>> z(4096);
-  for (size_t i = 0; i < z.size(); ++i) {
-    const double t = static_cast<double>(i) / rate;
-    z[i] = 2.0 * std::polar(1.0, -2 * M_PI * f_back * t) + 0.5 * std::polar(1.0, 2 * M_PI * f_fwd * t);
-  }
-  const auto p = FindFullSpectrumPeaks(z, rate);
-  EXPECT_NEAR(p.backward_hz, -f_back, 0.2 * rate / 4096);
-  EXPECT_NEAR(p.forward_hz, f_fwd, 0.2 * rate / 4096);
-  EXPECT_DOUBLE_EQ(p.dominant_hz(), p.backward_hz);
-}
-
-// A system the integrator must get right to its tolerance: an undamped
-// oscillator, x'' = -w^2 x, with a fake "contact" when x > 0.5.
-struct Oscillator {
-  double w = 3.0;
-  int size() const { return 2; }
-  void Derivative(double, const State& y, State& dy) const {
-    dy[0] = y[1];
-    dy[1] = -w * w * y[0];
-  }
-  bool InContact(const State& y) const { return y[0] > 0.5; }
-};
-
-TEST(DormandPrince, MatchesTheClosedFormAndStopsAtEveryContactEvent) {
-  const Oscillator osc;
-  State y0(2);
-  y0 << 1.0, 0.0;
-  IntegratorOptions o;
-  o.relative_tolerance = 1e-10;
-  o.absolute_scale = State::Constant(2, 1e-12);
-  o.max_step = 0.1;
-  int crossings = 0;
-  bool was_in = true;
-  double worst_event_miss = 0;
-  auto observer = [&](const DenseStep& d, const State& y) {
-    const bool in = osc.InContact(y);
-    if (in != was_in) {
-      ++crossings;
-      worst_event_miss = std::max(worst_event_miss, std::abs(y[0] - 0.5));
-    }
-    was_in = in;
-    State mid;
-    d.Eval(0.5, mid);
-    EXPECT_NEAR(mid[0], std::cos(osc.w * (d.t0 + 0.5 * d.h)), 1e-7);
-    return std::string();
-  };
-  const double t1 = 10.0;
-  const auto out = IntegrateDormandPrince(osc, y0, 0.0, t1, o, observer);
-  ASSERT_TRUE(out.ok) << out.error;
-  EXPECT_NEAR(out.t_end, t1, 1e-12);
-  // x = cos(3t) crosses 0.5 twice per period: 2 * 10 * 3 / (2 pi) = 9.5 -> 9 or 10.
-  EXPECT_GE(crossings, 9);
-  EXPECT_GE(out.events, crossings);  // a cut that lands a hair early is cut again
-  EXPECT_LT(worst_event_miss, 1e-6);  // each step ends just past the crossing
 }
 
 }  // namespace

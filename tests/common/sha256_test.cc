@@ -1,0 +1,17 @@
+// SHA-256 (FIPS 180-4) against the standard's test vectors.
+#include "engine/common/sha256.h"
+
+#include <gtest/gtest.h>
+
+namespace studyrun {
+namespace {
+
+TEST(Sha256, MatchesTheFipsTestVectors) {
+  EXPECT_EQ(Sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(Sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(Sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+}  // namespace
+}  // namespace studyrun
