@@ -1,14 +1,28 @@
 #include "engine/analytic/receptance.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace studyrun::analytic {
 
 Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator) : stator_(stator) {
+  if (rotor.modes.size() > kMaxModes)
+    throw std::invalid_argument("the analytic model keeps at most 64 modes, the rotor has " + std::to_string(rotor.modes.size()));
+  const size_t n = rotor.modes.size();
+  terms_.reserve(n);
+  w2_.reserve(n);
+  two_zeta_w_.reserve(n);
+  residue_.reserve(n);
   for (const auto& m : rotor.modes) {
     const double w = m.natural_frequency;
     terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
                       m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
+  }
+  for (const auto& t : terms_) {
+    w2_.push_back(t.w2);
+    two_zeta_w_.push_back(t.two_zeta_w);
+    residue_.push_back(t.residue);
   }
   for (const auto& t : terms_)
     if (t.two_zeta_w == 0 && t.residue > 0) poles_.push_back(t.w2);
@@ -51,30 +65,10 @@ Complex Receptance::BackwardPoleFree(double omega) const {
   return sum;
 }
 
-Complex Receptance::Rotor(double w) const {
-  double re = 0, im = 0;
-  for (const auto& t : terms_) {
-    // residue / (a + j c) = residue (a - j c) / (a^2 + c^2)
-    const double a = t.w2 - w * w;
-    const double c = t.two_zeta_w * w;
-    const double scale = t.residue / (a * a + c * c);
-    re += a * scale;
-    im -= c * scale;
-  }
-  return {re, im};
-}
-
 Complex Receptance::RotorCross(double w) const {
   Complex sum = 0;
   for (const auto& t : terms_) sum += t.cross / Complex(t.w2 - w * w, t.two_zeta_w * w);
   return sum;
-}
-
-Complex Receptance::Stator(double w) const {
-  const double a = stator_.stiffness - stator_.mass * w * w;
-  const double c = stator_.damping * w;
-  const double d = a * a + c * c;
-  return {a / d, -c / d};
 }
 
 std::vector<Receptance::Resonance> Receptance::Resonances() const {

@@ -12,6 +12,9 @@ using Complex = std::complex<double>;
 
 class Receptance {
  public:
+  /// Most modes a receptance sums (the model's limit on rotor.modes).
+  static constexpr size_t kMaxModes = 64;
+
   Receptance(const model::ModalRotor& rotor, const model::Stator& stator);
 
   /// Rotor receptance at the contact, Eq. (27) with the correct damping term:
@@ -54,10 +57,42 @@ class Receptance {
     double zeta;
   };
   std::vector<Term> terms_;
+  // The same terms as arrays (w2, 2 zeta w, residue) for Rotor()'s loop.
+  std::vector<double> w2_, two_zeta_w_, residue_;
   model::Stator stator_;
   // omega_p^2 of each undamped resonance; the stator's, if undamped, is last.
   std::vector<double> poles_;
   bool stator_pole_ = false;
 };
+
+// Rotor() and Stator() are evaluated hundreds of times per case: inline.
+inline Complex Receptance::Rotor(double w) const {
+  // residue / (a + j c) = residue (a - j c) / (a^2 + c^2). The terms are
+  // computed in a loop without dependences (vectorised), then summed in
+  // mode order.
+  const size_t n = w2_.size();  // <= kMaxModes (constructor)
+  double re_terms[kMaxModes], im_terms[kMaxModes];
+  const double w_sq = w * w;
+  for (size_t i = 0; i < n; ++i) {
+    const double a = w2_[i] - w_sq;
+    const double c = two_zeta_w_[i] * w;
+    const double scale = residue_[i] / (a * a + c * c);
+    re_terms[i] = a * scale;
+    im_terms[i] = c * scale;
+  }
+  double re = 0, im = 0;
+  for (size_t i = 0; i < n; ++i) {
+    re += re_terms[i];
+    im -= im_terms[i];
+  }
+  return {re, im};
+}
+
+inline Complex Receptance::Stator(double w) const {
+  const double a = stator_.stiffness - stator_.mass * w * w;
+  const double c = stator_.damping * w;
+  const double d = a * a + c * c;
+  return {a / d, -c / d};
+}
 
 }  // namespace studyrun::analytic

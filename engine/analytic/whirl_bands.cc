@@ -32,6 +32,20 @@ constexpr double kMinimumRelativeWidth = 1e-10;
 constexpr int kRootBits = 46;
 constexpr std::uintmax_t kMaxIterations = 200;
 
+// The anchored grid point 10^(k/16) [rad/s]: a table over +-30 decades (the
+// same pow, computed once), pow itself beyond.
+double GridPoint(long k) {
+  constexpr long kTableHalf = 30 * kSamplesPerDecade;
+  static const std::vector<double> table = [] {
+    std::vector<double> t(2 * kTableHalf + 1);
+    for (long i = -kTableHalf; i <= kTableHalf; ++i)
+      t[static_cast<size_t>(i + kTableHalf)] = std::pow(10.0, static_cast<double>(i) / kSamplesPerDecade);
+    return t;
+  }();
+  if (k >= -kTableHalf && k <= kTableHalf) return table[static_cast<size_t>(k + kTableHalf)];
+  return std::pow(10.0, static_cast<double>(k) / kSamplesPerDecade);
+}
+
 // Sample frequencies in (0, max_w], ascending: the anchored geometric grid and,
 // around each resonance, offsets growing geometrically from a fraction of its
 // peak half-width. Built as sorted runs and merged (cheaper than a sort).
@@ -43,7 +57,7 @@ void SampleFrequencies(const Receptance& s, double max_w, std::vector<double>& w
   w.clear();
   const auto first = static_cast<long>(std::floor(kSamplesPerDecade * std::log10(lo)));
   for (long k = first;; ++k) {
-    const double x = std::pow(10.0, static_cast<double>(k) / kSamplesPerDecade);
+    const double x = GridPoint(k);
     if (x >= max_w) break;
     w.push_back(x);
   }

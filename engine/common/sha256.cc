@@ -1,7 +1,14 @@
 #include "engine/common/sha256.h"
 
 #include <array>
+#include <algorithm>
 #include <cstdint>
+#include <cstring>
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#include <immintrin.h>
+#endif
 
 namespace studyrun {
 
@@ -34,21 +41,115 @@ void Compress(std::array<uint32_t, 8>& h, const unsigned char* block) {
   }
   h[0] += a; h[1] += b; h[2] += c; h[3] += d; h[4] += e; h[5] += f; h[6] += g; h[7] += k;
 }
+#if defined(__x86_64__)
+// The same compression with the x86 SHA extensions (SHA-NI): the message
+// schedule by sha256msg1/msg2, two rounds per sha256rnds2, state kept as
+// ABEF/CDGH. Chosen at run time where the CPU has them; the scalar Compress
+// above is the reference (tests compare both).
+__attribute__((target("sha,sse4.1"))) void CompressShaNi(std::array<uint32_t, 8>& h, const unsigned char* block) {
+  const __m128i byte_swap = _mm_set_epi64x(0x0c0d0e0f08090a0bULL, 0x0405060700010203ULL);
+  __m128i tmp = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[0]));
+  __m128i state1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&h[4]));
+  tmp = _mm_shuffle_epi32(tmp, 0xB1);                 // CDAB
+  state1 = _mm_shuffle_epi32(state1, 0x1B);           // EFGH
+  __m128i state0 = _mm_alignr_epi8(tmp, state1, 8);  // ABEF
+  state1 = _mm_blend_epi16(state1, tmp, 0xF0);        // CDGH
+  const __m128i abef = state0, cdgh = state1;
+  __m128i w[16];
+  for (int g = 0; g < 16; ++g) {
+    if (g < 4) {
+      w[g] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * g)), byte_swap);
+    } else {
+      // W[t] = s1(W[t-2]) + W[t-7] + s0(W[t-15]) + W[t-16], four at a time.
+      const __m128i partial = _mm_add_epi32(_mm_sha256msg1_epu32(w[g - 4], w[g - 3]), _mm_alignr_epi8(w[g - 1], w[g - 2], 4));
+      w[g] = _mm_sha256msg2_epu32(partial, w[g - 1]);
+    }
+    __m128i k = _mm_add_epi32(w[g], _mm_loadu_si128(reinterpret_cast<const __m128i*>(&kRound[static_cast<size_t>(4 * g)])));
+    state1 = _mm_sha256rnds2_epu32(state1, state0, k);
+    k = _mm_shuffle_epi32(k, 0x0E);
+    state0 = _mm_sha256rnds2_epu32(state0, state1, k);
+  }
+  state0 = _mm_add_epi32(state0, abef);
+  state1 = _mm_add_epi32(state1, cdgh);
+  tmp = _mm_shuffle_epi32(state0, 0x1B);        // FEBA
+  state1 = _mm_shuffle_epi32(state1, 0xB1);     // DCHG
+  state0 = _mm_blend_epi16(tmp, state1, 0xF0);  // DCBA
+  state1 = _mm_alignr_epi8(state1, tmp, 8);     // ABEF -> HGFE
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[0]), state0);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(&h[4]), state1);
+}
+
+bool CpuHasShaNi() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & bit_SSE4_1) || !(c & bit_SSSE3)) return false;
+  if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+  return (b & (1u << 29)) != 0;  // CPUID.(EAX=7, ECX=0):EBX.SHA
+}
+#endif
+
+using CompressFunction = void (*)(std::array<uint32_t, 8>&, const unsigned char*);
+
+CompressFunction Compressor() {
+#if defined(__x86_64__)
+  static const CompressFunction chosen = CpuHasShaNi() ? CompressShaNi : Compress;
+  return chosen;
+#else
+  return Compress;
+#endif
+}
+
 }  // namespace
 
-std::string Sha256Hex(std::string_view data) {
-  std::array<uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::string padded(data);
-  const uint64_t bits = uint64_t(data.size()) * 8;
-  padded.push_back(char(0x80));
-  while (padded.size() % 64 != 56) padded.push_back('\0');
-  for (int i = 7; i >= 0; --i) padded.push_back(char((bits >> (8 * i)) & 0xff));
-  for (size_t i = 0; i < padded.size(); i += 64) Compress(h, reinterpret_cast<const unsigned char*>(padded.data() + i));
+bool Sha256UsesShaNi() { return Compressor() != Compress; }
+
+std::string Sha256HexScalar(std::string_view data) {
+  Sha256 sha;
+  sha.scalar_ = true;
+  sha.Update(data);
+  return sha.HexDigest();
+}
+
+Sha256::Sha256() : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+
+void Sha256::Update(std::string_view data) {
+  const CompressFunction compress = scalar_ ? Compress : Compressor();
+  length_ += data.size();
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data());
+  size_t n = data.size();
+  if (buffered_ > 0) {
+    const size_t take = std::min(n, sizeof buffer_ - buffered_);
+    std::memcpy(buffer_ + buffered_, p, take);
+    buffered_ += take;
+    p += take;
+    n -= take;
+    if (buffered_ < sizeof buffer_) return;
+    compress(h_, buffer_);
+    buffered_ = 0;
+  }
+  for (; n >= 64; p += 64, n -= 64) compress(h_, p);
+  std::memcpy(buffer_, p, n);
+  buffered_ = n;
+}
+
+std::string Sha256::HexDigest() const {
+  Sha256 last = *this;  // padding goes into a copy: this one can go on
+  const uint64_t bits = length_ * 8;
+  unsigned char tail[72] = {0x80};
+  const size_t pad = (buffered_ < 56 ? 56 : 120) - buffered_;
+  for (int i = 0; i < 8; ++i) tail[pad + static_cast<size_t>(i)] = static_cast<unsigned char>((bits >> (8 * (7 - i))) & 0xff);
+  last.Update(std::string_view(reinterpret_cast<const char*>(tail), pad + 8));
   static const char* hex = "0123456789abcdef";
   std::string out;
-  for (uint32_t x : h)
+  out.reserve(64);
+  for (uint32_t x : last.h_)
     for (int i = 7; i >= 0; --i) out.push_back(hex[(x >> (4 * i)) & 0xf]);
   return out;
+}
+
+std::string Sha256Hex(std::string_view data) {
+  Sha256 sha;
+  sha.Update(data);
+  return sha.HexDigest();
 }
 
 }  // namespace studyrun

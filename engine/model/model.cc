@@ -67,8 +67,45 @@ std::string CheckValue(const ParameterSpec& spec, const ParameterValue& v) {
 
 namespace {
 
-double Real(const ParameterSet& v, std::string_view path) {
-  const auto& x = v[ParameterIndex(path)];
+// Registry indices of the parameters read here, looked up once (the
+// registry is keyed by path; a case builds its model from indices).
+struct Index {
+  size_t contact_clearance = ParameterIndex("contact.clearance");
+  size_t contact_damping = ParameterIndex("contact.damping");
+  size_t contact_exponent = ParameterIndex("contact.exponent");
+  size_t contact_friction = ParameterIndex("contact.friction");
+  size_t contact_friction_direction = ParameterIndex("contact.friction_direction");
+  size_t contact_law = ParameterIndex("contact.law");
+  size_t contact_slip_velocity = ParameterIndex("contact.slip_velocity");
+  size_t contact_stiffness = ParameterIndex("contact.stiffness");
+  size_t rotor_contact_location = ParameterIndex("rotor.contact_location");
+  size_t rotor_damping = ParameterIndex("rotor.damping");
+  size_t rotor_damping_ratio = ParameterIndex("rotor.damping_ratio");
+  size_t rotor_density = ParameterIndex("rotor.density");
+  size_t rotor_diameter = ParameterIndex("rotor.diameter");
+  size_t rotor_drive_torque = ParameterIndex("rotor.drive_torque");
+  size_t rotor_imbalance = ParameterIndex("rotor.imbalance");
+  size_t rotor_imbalance_location = ParameterIndex("rotor.imbalance_location");
+  size_t rotor_inner_diameter = ParameterIndex("rotor.inner_diameter");
+  size_t rotor_length = ParameterIndex("rotor.length");
+  size_t rotor_mass = ParameterIndex("rotor.mass");
+  size_t rotor_modes = ParameterIndex("rotor.modes");
+  size_t rotor_polar_inertia = ParameterIndex("rotor.polar_inertia");
+  size_t rotor_radius = ParameterIndex("rotor.radius");
+  size_t rotor_stiffness = ParameterIndex("rotor.stiffness");
+  size_t rotor_type = ParameterIndex("rotor.type");
+  size_t rotor_youngs_modulus = ParameterIndex("rotor.youngs_modulus");
+  size_t stator_damping = ParameterIndex("stator.damping");
+  size_t stator_mass = ParameterIndex("stator.mass");
+  size_t stator_stiffness = ParameterIndex("stator.stiffness");
+};
+const Index& I() {
+  static const Index index;
+  return index;
+}
+
+double Real(const ParameterSet& v, size_t index) {
+  const auto& x = v[index];
   return std::holds_alternative<double>(x) ? std::get<double>(x) : 0.0;
 }
 
@@ -77,7 +114,7 @@ double Real(const ParameterSet& v, std::string_view path) {
 std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   std::vector<ParameterIssue> issues;
   const auto& specs = ModelParameters();
-  const auto* rotor_type = std::get_if<std::string>(&values[ParameterIndex("rotor.type")]);
+  const auto* rotor_type = std::get_if<std::string>(&values[I().rotor_type]);
   for (size_t i = 0; i < specs.size(); ++i) {
     const auto& spec = specs[i];
     const bool set = IsSet(values[i]);
@@ -97,29 +134,29 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
 
   // Cross-parameter rules.
   if (*rotor_type == "uniform_beam") {
-    const double length = Real(values, "rotor.length");
-    const double diameter = Real(values, "rotor.diameter");
-    const double inner = Real(values, "rotor.inner_diameter");
-    const double b = Real(values, "rotor.contact_location");
-    const double modes = Real(values, "rotor.modes");
+    const double length = Real(values, I().rotor_length);
+    const double diameter = Real(values, I().rotor_diameter);
+    const double inner = Real(values, I().rotor_inner_diameter);
+    const double b = Real(values, I().rotor_contact_location);
+    const double modes = Real(values, I().rotor_modes);
     if (inner >= diameter)
-      issues.push_back({ParameterIndex("rotor.inner_diameter"),
+      issues.push_back({I().rotor_inner_diameter,
                         fmt::format("must be < rotor.diameter ({:g}), got {:g}", diameter, inner)});
     if (!(b > 0 && b < length))
-      issues.push_back({ParameterIndex("rotor.contact_location"),
+      issues.push_back({I().rotor_contact_location,
                         fmt::format("must lie on the rotor, 0 < b < length ({:g}), got {:g}", length, b)});
-    const auto& u = values[ParameterIndex("rotor.imbalance_location")];
+    const auto& u = values[I().rotor_imbalance_location];
     if (IsSet(u) && !(std::get<double>(u) < length))
-      issues.push_back({ParameterIndex("rotor.imbalance_location"),
+      issues.push_back({I().rotor_imbalance_location,
                         fmt::format("must lie on the rotor, 0 < z < length ({:g}), got {:g}", length, std::get<double>(u))});
-    if (modes > 64) issues.push_back({ParameterIndex("rotor.modes"), fmt::format("must be <= 64, got {:g}", modes)});
-    const auto& zeta = values[ParameterIndex("rotor.damping_ratio")];
+    if (modes > 64) issues.push_back({I().rotor_modes, fmt::format("must be <= 64, got {:g}", modes)});
+    const auto& zeta = values[I().rotor_damping_ratio];
     if (const auto* l = std::get_if<std::vector<double>>(&zeta); l && l->size() != static_cast<size_t>(modes))
-      issues.push_back({ParameterIndex("rotor.damping_ratio"),
+      issues.push_back({I().rotor_damping_ratio,
                         fmt::format("a list must have one value per mode: rotor.modes = {:g}, list has {}", modes, l->size())});
     auto check_zeta = [&](double z) {
       if (z >= 1)
-        issues.push_back({ParameterIndex("rotor.damping_ratio"), fmt::format("must be < 1 (underdamped modes), got {:g}", z)});
+        issues.push_back({I().rotor_damping_ratio, fmt::format("must be < 1 (underdamped modes), got {:g}", z)});
     };
     if (const auto* d = std::get_if<double>(&zeta)) check_zeta(*d);
     if (const auto* l = std::get_if<std::vector<double>>(&zeta))
@@ -133,44 +170,44 @@ Model BuildModel(const ParameterSet& values) {
     const auto& spec = ModelParameters()[issues.front().parameter];
     throw std::invalid_argument(fmt::format("model.{}: {}", spec.path, issues.front().message));
   }
-  auto word = [&](std::string_view p) { return std::get<std::string>(values[ParameterIndex(p)]); };
-  auto real = [&](std::string_view p) { return Real(values, p); };
+  auto word = [&](size_t i) -> const std::string& { return std::get<std::string>(values[i]); };
+  auto real = [&](size_t i) { return Real(values, i); };
   Model m;
   Rotor& r = m.rotor;
-  r.type = word("rotor.type") == "jeffcott" ? RotorType::kJeffcott : RotorType::kUniformBeam;
-  r.radius = real("rotor.radius");
-  r.imbalance = real("rotor.imbalance");
-  r.polar_inertia = real("rotor.polar_inertia");
-  r.drive_torque = real("rotor.drive_torque");
+  r.type = word(I().rotor_type) == "jeffcott" ? RotorType::kJeffcott : RotorType::kUniformBeam;
+  r.radius = real(I().rotor_radius);
+  r.imbalance = real(I().rotor_imbalance);
+  r.polar_inertia = real(I().rotor_polar_inertia);
+  r.drive_torque = real(I().rotor_drive_torque);
   if (r.type == RotorType::kJeffcott) {
-    r.jeffcott = {real("rotor.mass"), real("rotor.stiffness"), real("rotor.damping")};
+    r.jeffcott = {real(I().rotor_mass), real(I().rotor_stiffness), real(I().rotor_damping)};
   } else {
     UniformBeamRotor& b = r.beam;
-    b.length = real("rotor.length");
-    b.diameter = real("rotor.diameter");
-    b.inner_diameter = real("rotor.inner_diameter");
-    b.density = real("rotor.density");
-    b.youngs_modulus = real("rotor.youngs_modulus");
-    b.modes = static_cast<int>(real("rotor.modes"));
-    const auto& zeta = values[ParameterIndex("rotor.damping_ratio")];
+    b.length = real(I().rotor_length);
+    b.diameter = real(I().rotor_diameter);
+    b.inner_diameter = real(I().rotor_inner_diameter);
+    b.density = real(I().rotor_density);
+    b.youngs_modulus = real(I().rotor_youngs_modulus);
+    b.modes = static_cast<int>(real(I().rotor_modes));
+    const auto& zeta = values[I().rotor_damping_ratio];
     if (const auto* l = std::get_if<std::vector<double>>(&zeta))
       b.damping_ratio = *l;
     else
       b.damping_ratio.assign(static_cast<size_t>(b.modes), std::get<double>(zeta));
-    b.contact_location = real("rotor.contact_location");
-    const auto& u = values[ParameterIndex("rotor.imbalance_location")];
+    b.contact_location = real(I().rotor_contact_location);
+    const auto& u = values[I().rotor_imbalance_location];
     b.imbalance_location = IsSet(u) ? std::get<double>(u) : b.contact_location;
   }
-  m.stator = {real("stator.mass"), real("stator.stiffness"), real("stator.damping")};
+  m.stator = {real(I().stator_mass), real(I().stator_stiffness), real(I().stator_damping)};
   Contact& c = m.contact;
-  c.clearance = real("contact.clearance");
-  c.friction = real("contact.friction");
-  c.law = word("contact.law") == "linear" ? ContactLaw::kLinear : ContactLaw::kHuntCrossley;
-  c.stiffness = real("contact.stiffness");
-  c.damping = real("contact.damping");
-  c.exponent = real("contact.exponent");
-  c.friction_direction = word("contact.friction_direction") == "slip" ? FrictionDirection::kSlip : FrictionDirection::kFixed;
-  c.slip_velocity = real("contact.slip_velocity");
+  c.clearance = real(I().contact_clearance);
+  c.friction = real(I().contact_friction);
+  c.law = word(I().contact_law) == "linear" ? ContactLaw::kLinear : ContactLaw::kHuntCrossley;
+  c.stiffness = real(I().contact_stiffness);
+  c.damping = real(I().contact_damping);
+  c.exponent = real(I().contact_exponent);
+  c.friction_direction = word(I().contact_friction_direction) == "slip" ? FrictionDirection::kSlip : FrictionDirection::kFixed;
+  c.slip_velocity = real(I().contact_slip_velocity);
   return m;
 }
 

@@ -165,7 +165,7 @@ class WorkQueue {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       if (Stopping()) return {};
-      const bool low = queue_.size() < options_.register_slice / 2;
+      const bool low = queue_.size() < std::max<size_t>(1, options_.register_slice / 2);
       if (low && !registering_ && next_ < plan_.size()) {
         RegisterNext(lock);
         continue;
@@ -204,6 +204,7 @@ class WorkQueue {
     std::atomic<size_t> next{0}, done{0};
   };
   static constexpr size_t kHashChunk = 256;
+  static constexpr size_t kFirstSlice = 2048;
 
   void Hash(HashJob& job) {
     const size_t n = job.slice.size();
@@ -220,7 +221,11 @@ class WorkQueue {
   // Called with the lock held; releases it while hashing and registering.
   void RegisterNext(std::unique_lock<std::mutex>& lock) {
     registering_ = true;
-    const size_t begin = next_, end = std::min(plan_.size(), begin + options_.register_slice);
+    // The first slices are small, so that computing starts at once; they
+    // double up to register_slice, which amortises the index's page writes.
+    const size_t slice = std::min(options_.register_slice, kFirstSlice << std::min<size_t>(slices_, 20));
+    ++slices_;
+    const size_t begin = next_, end = std::min(plan_.size(), begin + slice);
     next_ = end;
     const auto t0 = Clock::now();
     auto job = std::make_shared<HashJob>();
@@ -255,6 +260,7 @@ class WorkQueue {
   std::shared_ptr<HashJob> hashing_;  // the slice being hashed, if any
   std::deque<PendingCase> queue_;
   size_t next_ = 0;  // first plan index not yet registered
+  size_t slices_ = 0;  // slices registered so far
   bool registering_ = false;
   size_t already_done_ = 0;
   double register_seconds_ = 0;

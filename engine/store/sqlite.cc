@@ -93,6 +93,9 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
 void Database::PrepareForWriting() {
   Exec("PRAGMA journal_mode = WAL");
   Exec("PRAGMA synchronous = NORMAL");
+  // Checkpoint every 10,000 pages (40 MB of log) rather than 1,000: fewer
+  // syncs, and each index page rewritten once per checkpoint, not per commit.
+  Exec("PRAGMA wal_autocheckpoint = 10000");
   // Large transactions (a chunk of the plan) stay in memory until commit.
   Exec("PRAGMA cache_size = -65536");
   // REFERENCES clauses document the schema; the single writer keeps them

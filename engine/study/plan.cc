@@ -32,6 +32,7 @@ int SectionOf(std::string_view path) {
 Plan::Plan(const Study& study)
     : study_(study),
       analyses_digest_(Sha256Hex(std::string(kModelVersion) + "\n" + AnalysesCanonicalText(study))) {
+  prefix_.Update(analyses_digest_);
   for (const auto& axis : study.grid) {
     grid_size_ *= axis.values.size();
     swept_.push_back(axis.parameter);
@@ -66,7 +67,8 @@ model::ParameterSet Plan::Case(size_t i) const {
   model::ParameterSet v = RawCase(i);
   // Keys of the other rotor type carry only their defaults here (validation
   // refused any other value): unset them so they hash and store as NULL.
-  const bool jeffcott = std::get<std::string>(v[model::ParameterIndex("rotor.type")]) == "jeffcott";
+  static const size_t rotor_type = model::ParameterIndex("rotor.type");
+  const bool jeffcott = std::get<std::string>(v[rotor_type]) == "jeffcott";
   const auto& specs = model::ModelParameters();
   for (size_t p = 0; p < specs.size(); ++p) {
     if (specs[p].applies == model::Applies::kAll) continue;
@@ -80,8 +82,8 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
   // bits of numbers, length-prefixed words) in registry order, behind the model
   // version and the digest of the analysis settings. Reordering the registry
   // changes hashes: bump kModelVersion with it.
-  std::string bytes = analyses_digest_;
-  bytes.reserve(bytes.size() + 16 * values.size());
+  thread_local std::string bytes;
+  bytes.clear();
   auto put_double = [&](double x) {
     if (x == 0) x = 0;  // -0 and 0 are one value
     uint64_t bits;
@@ -100,7 +102,9 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
       for (double x : *l) put_double(x);
     }
   }
-  return Sha256Hex(bytes).substr(0, kHashHexDigits);
+  Sha256 sha = prefix_;  // the digest of the analysis settings, absorbed once
+  sha.Update(bytes);
+  return sha.HexDigest().substr(0, kHashHexDigits);
 }
 
 void Plan::Validate() {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/sha256.h"
 #include "engine/study/study.h"
 
 namespace studyrun::study {
@@ -42,7 +43,8 @@ class Plan {
   size_t grid_size_ = 1;
   std::vector<size_t> swept_;
   std::vector<std::string> warnings_;
-  std::string analyses_digest_;  // SHA-256 of the model version and analysis settings (part of every hash)
+  std::string analyses_digest_;
+  Sha256 prefix_;  // SHA-256 state after the digest: every case hash starts from it  // SHA-256 of the model version and analysis settings (part of every hash)
 };
 
 }  // namespace studyrun::study

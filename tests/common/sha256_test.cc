@@ -15,3 +15,24 @@ TEST(Sha256, MatchesTheFipsTestVectors) {
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+TEST(Sha256, TheCpuExtensionsAndThePortableCodeAgreeOnEveryLength) {
+  std::string data;
+  uint32_t x = 12345;
+  for (int n = 0; n < 600; ++n) {
+    EXPECT_EQ(Sha256Hex(data), Sha256HexScalar(data)) << "length " << n;
+    x = x * 1664525u + 1013904223u;
+    data.push_back(static_cast<char>(x >> 24));
+  }
+  // Incremental updates in odd pieces give the digest of the whole.
+  Sha256 pieces;
+  for (size_t i = 0; i < data.size(); i += 37) pieces.Update(std::string_view(data).substr(i, 37));
+  EXPECT_EQ(pieces.HexDigest(), Sha256Hex(data));
+  RecordProperty("sha_ni", Sha256UsesShaNi() ? "yes" : "no");
+}
+
+}  // namespace
+}  // namespace studyrun
