@@ -50,7 +50,7 @@ studyrun_module(transient
 target_compile_definitions(studyrun_transient PUBLIC EIGEN_MPL2_ONLY)
 studyrun_module(study
   SOURCES study/analysis_settings.cc study/diagnostics.cc study/plan.cc study/study_reader.cc study/value_forms.cc
-  PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt)
+  PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt Threads::Threads)
 studyrun_module(results
   SOURCES results/case_result.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)

@@ -1,28 +1,15 @@
 #include "engine/analytic/receptance.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace studyrun::analytic {
 
 Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator) : stator_(stator) {
-  if (rotor.modes.size() > kMaxModes)
-    throw std::invalid_argument("the analytic model keeps at most 64 modes, the rotor has " + std::to_string(rotor.modes.size()));
-  const size_t n = rotor.modes.size();
-  terms_.reserve(n);
-  w2_.reserve(n);
-  two_zeta_w_.reserve(n);
-  residue_.reserve(n);
+  terms_.reserve(rotor.modes.size());
   for (const auto& m : rotor.modes) {
     const double w = m.natural_frequency;
     terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
                       m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
-  }
-  for (const auto& t : terms_) {
-    w2_.push_back(t.w2);
-    two_zeta_w_.push_back(t.two_zeta_w);
-    residue_.push_back(t.residue);
   }
   for (const auto& t : terms_)
     if (t.two_zeta_w == 0 && t.residue > 0) poles_.push_back(t.w2);
@@ -30,8 +17,7 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
   if (stator_pole_) poles_.push_back(stator_.stiffness / stator_.mass);
 }
 
-Complex Receptance::BackwardPoleFree(double omega) const {
-  if (poles_.empty()) return Backward(omega);
+Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
   const double o2 = omega * omega;
   thread_local std::vector<double> d;
   d.resize(poles_.size());

@@ -12,8 +12,6 @@ using Complex = std::complex<double>;
 
 class Receptance {
  public:
-  /// Most modes a receptance sums (the model's limit on rotor.modes).
-  static constexpr size_t kMaxModes = 64;
 
   Receptance(const model::ModalRotor& rotor, const model::Stator& stator);
 
@@ -33,7 +31,9 @@ class Receptance {
   /// W > 0 away from the poles, so W S has the signs of S (and the same
   /// mu* = -Im S / Re S); at a pole it is continuous and crosses zero where S
   /// jumps through infinity. Equals Backward() when there is no undamped pole.
-  Complex BackwardPoleFree(double omega) const;
+  Complex BackwardPoleFree(double omega) const {
+    return poles_.empty() ? Backward(omega) : BackwardPoleFreeWithPoles(omega);
+  }
 
   /// Frequencies [rad/s] near which S varies fast (the rotor modes and, for a
   /// massive stator, sqrt(k_s/m_s)), each with the relative half-width (damping
@@ -48,6 +48,8 @@ class Receptance {
   bool IsDamped() const;
 
  private:
+  Complex BackwardPoleFreeWithPoles(double omega) const;
+
   struct Term {
     double w2;        // omega_ni^2
     double two_zeta_w;  // 2 zeta_i omega_ni
@@ -57,8 +59,6 @@ class Receptance {
     double zeta;
   };
   std::vector<Term> terms_;
-  // The same terms as arrays (w2, 2 zeta w, residue) for Rotor()'s loop.
-  std::vector<double> w2_, two_zeta_w_, residue_;
   model::Stator stator_;
   // omega_p^2 of each undamped resonance; the stator's, if undamped, is last.
   std::vector<double> poles_;
@@ -67,23 +67,15 @@ class Receptance {
 
 // Rotor() and Stator() are evaluated hundreds of times per case: inline.
 inline Complex Receptance::Rotor(double w) const {
-  // residue / (a + j c) = residue (a - j c) / (a^2 + c^2). The terms are
-  // computed in a loop without dependences (vectorised), then summed in
-  // mode order.
-  const size_t n = w2_.size();  // <= kMaxModes (constructor)
-  double re_terms[kMaxModes], im_terms[kMaxModes];
-  const double w_sq = w * w;
-  for (size_t i = 0; i < n; ++i) {
-    const double a = w2_[i] - w_sq;
-    const double c = two_zeta_w_[i] * w;
-    const double scale = residue_[i] / (a * a + c * c);
-    re_terms[i] = a * scale;
-    im_terms[i] = c * scale;
-  }
+  // residue / (a + j c) = residue (a - j c) / (a^2 + c^2), summed in mode order.
   double re = 0, im = 0;
-  for (size_t i = 0; i < n; ++i) {
-    re += re_terms[i];
-    im -= im_terms[i];
+  const double w_sq = w * w;
+  for (const auto& t : terms_) {
+    const double a = t.w2 - w_sq;
+    const double c = t.two_zeta_w * w;
+    const double scale = t.residue / (a * a + c * c);
+    re += a * scale;
+    im -= c * scale;
   }
   return {re, im};
 }

@@ -170,6 +170,10 @@ Model BuildModel(const ParameterSet& values) {
     const auto& spec = ModelParameters()[issues.front().parameter];
     throw std::invalid_argument(fmt::format("model.{}: {}", spec.path, issues.front().message));
   }
+  return BuildValidModel(values);
+}
+
+Model BuildValidModel(const ParameterSet& values) {
   auto word = [&](size_t i) -> const std::string& { return std::get<std::string>(values[i]); };
   auto real = [&](size_t i) { return Real(values, i); };
   Model m;

@@ -86,6 +86,9 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values);
 /// Builds the typed model; throws std::invalid_argument naming the key and
 /// value when ValidateParameters would report an issue.
 Model BuildModel(const ParameterSet& values);
+/// The same for a set already known valid (a planned case: the plan checked
+/// every one before the run), without checking it again.
+Model BuildValidModel(const ParameterSet& values);
 
 /// Default assignment: every parameter at its registry default (or unset).
 ParameterSet DefaultParameters();

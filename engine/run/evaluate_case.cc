@@ -9,11 +9,11 @@
 
 namespace studyrun::run {
 
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values) {
+results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated) {
   const auto start = std::chrono::steady_clock::now();
   results::CaseResult r;
   try {
-    const model::Model m = model::BuildModel(values);
+    const model::Model m = validated ? model::BuildValidModel(values) : model::BuildModel(values);
     model::ModalRotor modes = model::MakeModalRotor(m.rotor);
     if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);
     if (study.transient) {

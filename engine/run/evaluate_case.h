@@ -8,6 +8,7 @@
 
 namespace studyrun::run {
 
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values);
+/// `validated`: the values passed ValidateParameters already (a planned case).
+results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false);
 
 }  // namespace studyrun::run

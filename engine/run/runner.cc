@@ -269,7 +269,8 @@ class WorkQueue {
 CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
   CaseResult result;
   try {
-    result = EvaluateCase(plan.study(), plan.Case(pending.plan_index));
+    // The plan validated every case when it was built.
+    result = EvaluateCase(plan.study(), plan.Case(pending.plan_index), /*validated=*/true);
   } catch (const std::exception& e) {
     result.failed = true;
     result.error = e.what();

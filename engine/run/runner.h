@@ -21,7 +21,7 @@ struct RunOptions {
   /// writing thread. The second number shrinks as registration finds cases
   /// that are already done.
   std::function<void(size_t done, size_t total)> progress;
-  size_t batch_size = 512;         ///< results per transaction
+  size_t batch_size = 4096;         ///< results per transaction
   double batch_seconds = 0.5;      ///< or commit at least this often
   size_t buffer_capacity = 32768;  ///< results buffered at most before workers wait for the writer
   /// Or commit once the buffer holds this many database rows (long friction

@@ -91,11 +91,17 @@ Database::Database(const std::string& path, Mode mode) : path_(path) {
 }
 
 void Database::PrepareForWriting() {
+  // 16 KiB pages for a new database (an existing one keeps its own): fewer,
+  // fuller pages for the appended rows; measured against 4 and 64 KiB, the
+  // best at 1e5 cases (1.15 s against 1.23 s) and at 1e7 (280 s against 325
+  // and 365 s), where every slice rewrites the pages of the random hash index.
+  Exec("PRAGMA page_size = 16384");
   Exec("PRAGMA journal_mode = WAL");
   Exec("PRAGMA synchronous = NORMAL");
-  // Checkpoint every 10,000 pages (40 MB of log) rather than 1,000: fewer
-  // syncs, and each index page rewritten once per checkpoint, not per commit.
-  Exec("PRAGMA wal_autocheckpoint = 10000");
+  // Checkpoint every 2,500 pages (40 MB of log at 16 KiB) rather than 1,000:
+  // fewer syncs, and each index page rewritten once per checkpoint, not per
+  // commit; the checkpoints run while the other workers compute.
+  Exec("PRAGMA wal_autocheckpoint = 2500");
   // Large transactions (a chunk of the plan) stay in memory until commit.
   Exec("PRAGMA cache_size = -65536");
   // REFERENCES clauses document the schema; the single writer keeps them

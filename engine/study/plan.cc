@@ -1,6 +1,8 @@
 #include "engine/study/plan.h"
 
+#include <atomic>
 #include <cstring>
+#include <thread>
 #include <map>
 #include <set>
 
@@ -50,6 +52,11 @@ Plan::Plan(const Study& study)
 
 model::ParameterSet Plan::RawCase(size_t i) const {
   model::ParameterSet v = study_.base;
+  AssignAxes(i, v);
+  return v;
+}
+
+void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
   size_t grid_index = i % grid_size_;
   if (!study_.zip.empty()) {
     const size_t z = i / grid_size_;
@@ -60,7 +67,6 @@ model::ParameterSet Plan::RawCase(size_t i) const {
     v[axis.parameter] = axis.values[grid_index % axis.values.size()];
     grid_index /= axis.values.size();
   }
-  return v;
 }
 
 model::ParameterSet Plan::Case(size_t i) const {
@@ -107,7 +113,30 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
   return sha.HexDigest().substr(0, kHashHexDigits);
 }
 
+// Whether every case passes the model's rules, checked on all cores: each
+// thread reuses one parameter set and rewrites only the swept values.
+bool Plan::AllCasesValid() const {
+  const size_t threads = std::max<size_t>(1, std::min<size_t>(8, std::thread::hardware_concurrency()));
+  std::atomic<bool> valid{true};
+  auto check = [&](size_t first) {
+    model::ParameterSet values = study_.base;
+    for (size_t i = first; i < size_ && valid.load(std::memory_order_relaxed); i += threads) {
+      AssignAxes(i, values);
+      if (!model::ValidateParameters(values).empty()) valid = false;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(check, t);
+  check(0);
+  for (auto& thread : pool) thread.join();
+  return valid;
+}
+
 void Plan::Validate() {
+  // The common case, a valid analytic study, is confirmed in parallel; the
+  // diagnostics of an invalid one (and the transient estimates) come from the
+  // sequential pass below, in plan order.
+  if (!study_.transient && size_ > 1 && AllCasesValid()) return;
   // Where a parameter's value in a case came from: its sweep axis, its base
   // key, or (missing) its model section.
   std::map<size_t, SourceMark> axis_marks;

@@ -36,6 +36,9 @@ class Plan {
 
  private:
   model::ParameterSet RawCase(size_t i) const;
+  /// Writes the swept values of case i into `values` (which holds the base).
+  void AssignAxes(size_t i, model::ParameterSet& values) const;
+  bool AllCasesValid() const;
   void Validate();
 
   const Study& study_;
