@@ -17,6 +17,39 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
   if (stator_pole_) poles_.push_back(stator_.stiffness / stator_.mass);
 }
 
+// Modes outer, samples inner: each sample's sums are built in mode order,
+// exactly as Rotor() and Stator() do one sample at a time.
+__attribute__((target_clones("avx2", "default"))) void Receptance::BackwardPoleFree(const double* omega, size_t n,
+                                                                                   double* re, double* im) const {
+  if (!poles_.empty()) {
+    for (size_t i = 0; i < n; ++i) {
+      const Complex v = BackwardPoleFreeWithPoles(omega[i]);
+      re[i] = v.real();
+      im[i] = v.imag();
+    }
+    return;
+  }
+  for (size_t i = 0; i < n; ++i) re[i] = im[i] = 0;
+  for (const auto& t : terms_) {
+    for (size_t i = 0; i < n; ++i) {
+      const double w = -omega[i];
+      const double a = t.w2 - w * w;
+      const double c = t.two_zeta_w * w;
+      const double scale = t.residue / (a * a + c * c);
+      re[i] += a * scale;
+      im[i] -= c * scale;
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const double w = -omega[i];
+    const double a = stator_.stiffness - stator_.mass * w * w;
+    const double c = stator_.damping * w;
+    const double d = a * a + c * c;
+    re[i] += a / d;
+    im[i] += -c / d;
+  }
+}
+
 Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
   const double o2 = omega * omega;
   thread_local std::vector<double> d;

@@ -34,6 +34,11 @@ class Receptance {
   Complex BackwardPoleFree(double omega) const {
     return poles_.empty() ? Backward(omega) : BackwardPoleFreeWithPoles(omega);
   }
+  /// BackwardPoleFree at n frequencies at once, into re[] and im[]: the same
+  /// operations in the same order for each sample (the results are those of
+  /// the one-at-a-time call, bit for bit), arranged so that the compiler
+  /// vectorises over the samples.
+  void BackwardPoleFree(const double* omega, size_t n, double* re, double* im) const;
 
   /// Frequencies [rad/s] near which S varies fast (the rotor modes and, for a
   /// massive stator, sqrt(k_s/m_s)), each with the relative half-width (damping

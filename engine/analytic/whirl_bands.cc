@@ -137,12 +137,8 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   im.resize(n);
   // W S (Receptance::BackwardPoleFree): finite at undamped resonances, with
   // the signs of S, so g = Im + mu Re keeps its roots and loses its poles.
-  for (size_t i = 0; i < n; ++i) {
-    const Complex v = s.BackwardPoleFree(w[i]);
-    re[i] = v.real();
-    im[i] = v.imag();
-    g[i] = im[i] + mu * re[i];
-  }
+  s.BackwardPoleFree(w.data(), n, re.data(), im.data());
+  for (size_t i = 0; i < n; ++i) g[i] = im[i] + mu * re[i];
   auto gf = [&](double x) {
     const Complex v = s.BackwardPoleFree(x);
     return v.imag() + mu * v.real();

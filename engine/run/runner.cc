@@ -210,7 +210,11 @@ class WorkQueue {
     const size_t n = job.slice.size();
     for (size_t k; (k = job.next.fetch_add(kHashChunk)) < n;) {
       const size_t end = std::min(n, k + kHashChunk);
-      for (size_t j = k; j < end; ++j) job.slice[j].hash = plan_.Hash(plan_.Case(job.slice[j].plan_index));
+      thread_local model::ParameterSet values;
+      for (size_t j = k; j < end; ++j) {
+        plan_.CaseInto(job.slice[j].plan_index, values);
+        job.slice[j].hash = plan_.Hash(values);
+      }
       if (job.done.fetch_add(end - k) + (end - k) == n) {
         std::lock_guard<std::mutex> lock(mutex_);
         hashed_.notify_all();
@@ -270,7 +274,9 @@ CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
   CaseResult result;
   try {
     // The plan validated every case when it was built.
-    result = EvaluateCase(plan.study(), plan.Case(pending.plan_index), /*validated=*/true);
+    thread_local model::ParameterSet values;
+    plan.CaseInto(pending.plan_index, values);
+    result = EvaluateCase(plan.study(), values, /*validated=*/true);
   } catch (const std::exception& e) {
     result.failed = true;
     result.error = e.what();

@@ -70,7 +70,14 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
 }
 
 model::ParameterSet Plan::Case(size_t i) const {
-  model::ParameterSet v = RawCase(i);
+  model::ParameterSet v;
+  CaseInto(i, v);
+  return v;
+}
+
+void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
+  v = study_.base;  // element-wise: a reused set keeps its storage
+  AssignAxes(i, v);
   // Keys of the other rotor type carry only their defaults here (validation
   // refused any other value): unset them so they hash and store as NULL.
   static const size_t rotor_type = model::ParameterIndex("rotor.type");
@@ -80,7 +87,6 @@ model::ParameterSet Plan::Case(size_t i) const {
     if (specs[p].applies == model::Applies::kAll) continue;
     if ((specs[p].applies == model::Applies::kJeffcott) != jeffcott) v[p] = std::monostate{};
   }
-  return v;
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {

@@ -25,6 +25,8 @@ class Plan {
   size_t size() const { return size_; }
   /// Full, normalised parameter set of case i (keys of the other rotor type unset).
   model::ParameterSet Case(size_t i) const;
+  /// The same into `values`, reusing its storage (the hot paths: hashing, evaluating).
+  void CaseInto(size_t i, model::ParameterSet& values) const;
   /// Content hash of a case's parameter set (kHashHexDigits hex digits).
   std::string Hash(const model::ParameterSet& values) const;
   /// Parameters that vary across the plan, in axis order.

@@ -141,3 +141,24 @@ TEST(WideSweep, BandsBelowFiftyHertzDoNotDependOnWhereTheSweepEnds) {
 
 }  // namespace
 }  // namespace studyrun::analytic
+
+namespace studyrun::analytic {
+namespace {
+
+TEST(PoleFreeReceptance, TheBatchEvaluationIsTheOneAtATimeEvaluationBitForBit) {
+  model::Model undamped = testing::SimpleShaft(7, 3.01, 0.0);  // poles: the scalar path inside
+  for (const model::Model& m : {testing::SimpleShaft(7, 3.01), testing::SimpleJeffcott(), undamped}) {
+    const Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+    std::vector<double> w, re(1001), im(1001);
+    for (int i = 0; i < 1001; ++i) w.push_back(0.01 * std::pow(1.013, i));
+    s.BackwardPoleFree(w.data(), w.size(), re.data(), im.data());
+    for (size_t i = 0; i < w.size(); ++i) {
+      const Complex one = s.BackwardPoleFree(w[i]);
+      ASSERT_EQ(re[i], one.real()) << w[i];
+      ASSERT_EQ(im[i], one.imag()) << w[i];
+    }
+  }
+}
+
+}  // namespace
+}  // namespace studyrun::analytic
