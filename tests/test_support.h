@@ -11,6 +11,15 @@ inline model::Model SimpleShaft(int modes, double contact_location, double dampi
   return model::PaperSimpleShaft(modes, contact_location, damping_ratio);
 }
 inline model::Model SimpleJeffcott() { return model::PaperSimpleJeffcott(); }
+/// Black's Jeffcott rotor with friction below min mu* (no backward whirl
+/// possible) and an imbalance driving it through its critical speed (148.6 rpm).
+inline model::Model ImbalancedJeffcott() {
+  auto m = SimpleJeffcott();
+  m.rotor.jeffcott.damping = 910;  // zeta = 0.025: settles within the run
+  m.rotor.imbalance = 5;           // kg m
+  m.contact.friction = 0.005;
+  return m;
+}
 
 /// A fresh empty folder under the system temp dir.
 std::string TempDir(const std::string& tag);

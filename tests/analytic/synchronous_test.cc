@@ -13,15 +13,7 @@
 namespace studyrun::analytic {
 namespace {
 
-using studyrun::testing::SimpleJeffcott;
-
-model::Model ImbalancedJeffcott() {
-  auto m = SimpleJeffcott();  // the contact stiffness plays no part in Eqs. (4)-(7)
-  m.rotor.jeffcott.damping = 910;  // zeta = 0.025: settles within the run
-  m.rotor.imbalance = 5;           // kg m
-  m.contact.friction = 0.005;
-  return m;
-}
+using studyrun::testing::ImbalancedJeffcott;
 
 TEST(SynchronousRub, SolutionSatisfiesEquationSix) {
   const auto m = ImbalancedJeffcott();

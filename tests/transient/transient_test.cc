@@ -166,15 +166,8 @@ INSTANTIATE_TEST_SUITE_P(All, ContactLaws,
                                   (std::get<1>(param_info.param) > 0 ? "_point_mass_stator" : "_massless_stator");
                          });
 
-// Jeffcott rotor with friction below min mu* (no backward whirl possible) and
-// an imbalance driving it through its critical speed (148.6 rpm).
-model::Model ImbalancedJeffcott() {
-  auto m = Stiff(SimpleJeffcott());
-  m.rotor.jeffcott.damping = 910;  // zeta = 0.025: settles within the run
-  m.rotor.imbalance = 5;           // kg m
-  m.contact.friction = 0.005;
-  return m;
-}
+// Black's imbalanced Jeffcott rotor (tests/test_support.h) with a stiff contact.
+model::Model ImbalancedJeffcott() { return Stiff(testing::ImbalancedJeffcott()); }
 
 TEST(SynchronousRub, ImbalanceNearTheCriticalSpeedEndsInForwardRubWithBlacksNormalForce) {
   const auto m = ImbalancedJeffcott();
