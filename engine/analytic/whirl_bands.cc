@@ -7,11 +7,12 @@
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/roots.hpp>
 
+#include "engine/common/units.h"
+
 namespace studyrun::analytic {
 
 namespace {
 
-constexpr double kTwoPi = 6.28318530717958647692;
 // Samples per decade of the background geometric grid. The grid is anchored
 // at fixed frequencies (10^(k/16) rad/s), so the samples below any frequency,
 // and hence the bands found there, do not depend on where the sweep ends.

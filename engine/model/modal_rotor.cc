@@ -2,11 +2,9 @@
 
 #include <cmath>
 
-namespace studyrun::model {
+#include "engine/common/units.h"
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace studyrun::model {
 
 double SectionArea(const UniformBeamRotor& b) {
   return kPi / 4.0 * (b.diameter * b.diameter - b.inner_diameter * b.inner_diameter);

@@ -7,7 +7,7 @@
 
 namespace studyrun::model {
 
-const char* ToString(RotorType t) { return t == RotorType::kJeffcott ? "jeffcott" : "uniform_beam"; }
+const char* ToString(RotorType t) { return ToString(t == RotorType::kJeffcott ? Applies::kJeffcott : Applies::kUniformBeam); }
 const char* ToString(ContactLaw l) { return l == ContactLaw::kLinear ? "linear" : "hunt_crossley"; }
 const char* ToString(FrictionDirection d) { return d == FrictionDirection::kSlip ? "slip" : "fixed"; }
 
@@ -21,7 +21,7 @@ namespace {
 
 bool Applicable(const ParameterSpec& spec, const std::string* rotor_type) {
   if (spec.applies == Applies::kAll || rotor_type == nullptr) return true;
-  return (spec.applies == Applies::kJeffcott) == (*rotor_type == "jeffcott");
+  return spec.applies == (*rotor_type == ToString(RotorType::kJeffcott) ? Applies::kJeffcott : Applies::kUniformBeam);
 }
 
 std::string CheckNumber(const ParameterSpec& spec, double x) {
@@ -121,7 +121,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
     if (!Applicable(spec, rotor_type)) {
       if (set && !(values[i] == spec.fallback))
         issues.push_back({i, fmt::format("applies to rotor type {}, not {}",
-                                         spec.applies == Applies::kJeffcott ? "jeffcott" : "uniform_beam", *rotor_type)});
+                                         ToString(spec.applies), *rotor_type)});
       continue;
     }
     if (!set) {
@@ -133,7 +133,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   if (!issues.empty()) return issues;
 
   // Cross-parameter rules.
-  if (*rotor_type == "uniform_beam") {
+  if (*rotor_type == ToString(RotorType::kUniformBeam)) {
     const double length = Real(values, I().rotor_length);
     const double diameter = Real(values, I().rotor_diameter);
     const double inner = Real(values, I().rotor_inner_diameter);
@@ -178,7 +178,7 @@ Model BuildValidModel(const ParameterSet& values) {
   auto real = [&](size_t i) { return Real(values, i); };
   Model m;
   Rotor& r = m.rotor;
-  r.type = word(I().rotor_type) == "jeffcott" ? RotorType::kJeffcott : RotorType::kUniformBeam;
+  r.type = word(I().rotor_type) == ToString(RotorType::kJeffcott) ? RotorType::kJeffcott : RotorType::kUniformBeam;
   r.radius = real(I().rotor_radius);
   r.imbalance = real(I().rotor_imbalance);
   r.polar_inertia = real(I().rotor_polar_inertia);

@@ -52,6 +52,18 @@ const std::vector<ParameterSpec>& ModelParameters() {
   return specs;
 }
 
+const char* ToString(Applies applies) {
+  switch (applies) {
+    case Applies::kJeffcott: return "jeffcott";
+    case Applies::kUniformBeam: return "uniform_beam";
+    default: return "all";
+  }
+}
+
+const char* ToString(Rule rule) {
+  return rule == Rule::kPositive ? "> 0" : rule == Rule::kNonNegative ? ">= 0" : "";
+}
+
 std::optional<size_t> FindParameter(std::string_view path) {
   // Looked up once per parameter per case when a model is built: hashed.
   static const std::unordered_map<std::string_view, size_t> index = [] {

@@ -27,6 +27,10 @@ enum class Rule {
 
 /// Which rotor type a key belongs to (keys of the other type are refused).
 enum class Applies { kAll, kJeffcott, kUniformBeam };
+/// "all", or the rotor type's word ("jeffcott", "uniform_beam").
+const char* ToString(Applies applies);
+/// The rule as text: "> 0", ">= 0" or "".
+const char* ToString(Rule rule);
 
 struct ParameterSpec {
   std::string_view path;     ///< below `model`, e.g. "rotor.contact_location"

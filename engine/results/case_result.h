@@ -11,6 +11,10 @@
 
 namespace studyrun::results {
 
+/// The stored status of a case or a run (the `status` columns).
+inline constexpr const char* kStatusDone = "done";
+inline constexpr const char* kStatusFailed = "failed";
+
 struct CaseResult {
   int64_t case_id = 0;
   bool seen_before = false;  ///< stored earlier (pending or failed): replace its partial results

@@ -188,7 +188,7 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     rows.Bind(1, scanned_case_id_).Bind(2, std::string_view(study)).Bind(3, static_cast<int64_t>(cases.size()));
     while (rows.Step()) {
       scanned_case_id_ = rows.Int(0);
-      window.emplace(static_cast<size_t>(rows.Int(1)), Stored{rows.Text(2), rows.Int(0), rows.Text(3) == "done"});
+      window.emplace(static_cast<size_t>(rows.Int(1)), Stored{rows.Text(2), rows.Int(0), rows.Text(3) == results::kStatusDone});
     }
   }
   int64_t next_id = db_->QueryInt("SELECT coalesce(max(case_id), 0) + 1 FROM study_cases");
@@ -202,7 +202,7 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
         stored = std::move(it->second);
       } else {
         find.Bind(1, std::string_view(study)).Bind(2, std::string_view(c.hash));
-        if (find.Step()) stored = Stored{c.hash, find.Int(0), find.Text(1) == "done"};
+        if (find.Step()) stored = Stored{c.hash, find.Int(0), find.Text(1) == results::kStatusDone};
         find.Reset();
       }
       if (stored) {
@@ -263,7 +263,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   }
   auto& transient = st.transient;
   for (const auto& t : r.transient) {
-    transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? "failed" : "done"));
+    transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? results::kStatusFailed : results::kStatusDone));
     transient.Bind(6, std::string_view(transient::Name(t.regime)));
     if (t.failed) {
       // What a failed run did not compute stays NULL (columns 5, 7-15).
@@ -290,7 +290,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
     }
   }
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
-  outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? "failed" : "done"));  // analytic columns bound above
+  outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? results::kStatusFailed : results::kStatusDone));  // analytic columns bound above
   if (failed)
     outcome.Bind(3, std::string_view(r.FailureReason()));
   else
@@ -303,7 +303,7 @@ void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
   for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
                            &st.clear_track})
     clear->Bind(1, r.case_id).Run();
-  st.outcome.Bind(1, r.case_id).Bind(2, std::string_view("failed")).Bind(3, std::string_view(r.error));
+  st.outcome.Bind(1, r.case_id).Bind(2, std::string_view(results::kStatusFailed)).Bind(3, std::string_view(r.error));
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
 
@@ -371,7 +371,7 @@ StatusCounts ReadStatus(const std::string& path) {
   Statement s(db, "SELECT status, count(*) FROM cases GROUP BY status");
   while (s.Step()) {
     const std::string st = s.Text(0);
-    (st == "done" ? c.done : st == "failed" ? c.failed : c.pending) = s.Int(1);
+    (st == results::kStatusDone ? c.done : st == results::kStatusFailed ? c.failed : c.pending) = s.Int(1);
   }
   return c;
 }

@@ -119,10 +119,8 @@ void WriteRegistries(Database& db) {
                       " VALUES (?,?,?,?,?,?,?,?)");
   for (const auto& spec : model::ModelParameters()) {
     static const char* kinds[] = {"real", "integer", "word", "real_or_list"};
-    const char* rule = spec.rule == model::Rule::kPositive ? "> 0" : spec.rule == model::Rule::kNonNegative ? ">= 0" : "";
-    const char* applies = spec.applies == model::Applies::kAll       ? "all"
-                          : spec.applies == model::Applies::kJeffcott ? "jeffcott"
-                                                                      : "uniform_beam";
+    const char* rule = model::ToString(spec.rule);
+    const char* applies = model::ToString(spec.applies);
     parameter.Bind(1, std::string_view("model." + std::string(spec.path))).Bind(2, std::string_view(model::ColumnName(spec)));
     parameter.Bind(3, std::string_view(kinds[static_cast<int>(spec.kind)])).Bind(4, spec.unit).Bind(5, std::string_view(rule));
     if (model::IsSet(spec.fallback))

@@ -81,7 +81,7 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
   // Keys of the other rotor type carry only their defaults here (validation
   // refused any other value): unset them so they hash and store as NULL.
   static const size_t rotor_type = model::ParameterIndex("rotor.type");
-  const bool jeffcott = std::get<std::string>(v[rotor_type]) == "jeffcott";
+  const bool jeffcott = std::get<std::string>(v[rotor_type]) == model::ToString(model::RotorType::kJeffcott);
   const auto& specs = model::ModelParameters();
   for (size_t p = 0; p < specs.size(); ++p) {
     if (specs[p].applies == model::Applies::kAll) continue;

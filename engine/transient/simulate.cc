@@ -21,7 +21,7 @@ constexpr int kAutomaticTrackWindows = 100;
 // Steps resolve the fastest motion: at most this fraction of its period.
 constexpr double kStepsPerPeriod = 20;
 
-double WrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
+double WrapAngle(double a) { return std::remainder(a, kTwoPi); }
 
 // Time-weighted statistics over the settled window, from the accepted steps.
 class WindowStatistics {
@@ -102,7 +102,7 @@ class WindowStatistics {
     r.mean_normal_force_n = normal_force_ / window;
     r.peak_normal_force_n = peak_normal_force_;
     r.slip_ratio = slip_ / window;
-    r.precession_hz = angle_ / (2 * M_PI * window);
+    r.precession_hz = angle_ / (kTwoPi * window);
     const auto peaks = FindFullSpectrumPeaks(samples_, 1.0 / sample_dt_);
     r.spectrum_forward_hz = peaks.forward_hz;
     r.spectrum_backward_hz = peaks.backward_hz;
@@ -115,7 +115,7 @@ class WindowStatistics {
       const auto& w = track_[i];
       if (w.time <= 0) continue;
       r.track.push_back({(static_cast<double>(i) + 0.5) * window_length, w.speed / w.time / kRpmToRadS,
-                         w.angle / (2 * M_PI * w.time), w.contact / w.time, w.normal_force / w.time});
+                         w.angle / (kTwoPi * w.time), w.contact / w.time, w.normal_force / w.time});
     }
   }
 
@@ -149,9 +149,9 @@ class WindowStatistics {
 // and the contact oscillation of the stiffest spring on the lightest mass.
 double FastestFrequencyHz(const RubModel& m, double speed_rad_s) {
   double f = 0;
-  for (const auto& mode : m.rotor.modes) f = std::max(f, mode.natural_frequency / (2 * M_PI));
-  if (m.stator.mass > 0) f = std::max(f, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
-  f = std::max(f, speed_rad_s * m.drive.radius / m.contact.clearance / (2 * M_PI));
+  for (const auto& mode : m.rotor.modes) f = std::max(f, mode.natural_frequency / (kTwoPi));
+  if (m.stator.mass > 0) f = std::max(f, std::sqrt(m.stator.stiffness / m.stator.mass) / (kTwoPi));
+  f = std::max(f, speed_rad_s * m.drive.radius / m.contact.clearance / (kTwoPi));
   return f;
 }
 
@@ -172,9 +172,9 @@ RunEstimate EstimateRun(const RubModel& m, const TransientConfig& config, double
   e.fastest_hz = FastestFrequencyHz(m, speed);
   e.expected_steps = config.duration_s / MaxStep(m, config, speed_rpm);
   double lowest = HUGE_VAL;
-  for (const auto& mode : m.rotor.modes) lowest = std::min(lowest, mode.natural_frequency / (2 * M_PI));
-  if (m.stator.mass > 0) lowest = std::min(lowest, std::sqrt(m.stator.stiffness / m.stator.mass) / (2 * M_PI));
-  const double rolling = speed * m.drive.radius / m.contact.clearance / (2 * M_PI);
+  for (const auto& mode : m.rotor.modes) lowest = std::min(lowest, mode.natural_frequency / (kTwoPi));
+  if (m.stator.mass > 0) lowest = std::min(lowest, std::sqrt(m.stator.stiffness / m.stator.mass) / (kTwoPi));
+  const double rolling = speed * m.drive.radius / m.contact.clearance / (kTwoPi);
   e.rolling_limits = rolling < lowest;
   e.precession_hz = std::min(rolling, lowest);
   e.window_s = config.duration_s * (1 - config.settle_fraction);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/common/units.h"
+
 namespace studyrun::transient {
 
 void Fft(std::vector<std::complex<double>>& x) {
@@ -14,7 +16,7 @@ void Fft(std::vector<std::complex<double>>& x) {
     if (i < j) std::swap(x[i], x[j]);
   }
   for (size_t len = 2; len <= n; len <<= 1) {
-    const std::complex<double> w = std::polar(1.0, -2 * M_PI / static_cast<double>(len));
+    const std::complex<double> w = std::polar(1.0, -kTwoPi / static_cast<double>(len));
     for (size_t i = 0; i < n; i += len) {
       std::complex<double> wk = 1;
       for (size_t k = 0; k < len / 2; ++k, wk *= w) {
@@ -33,7 +35,7 @@ FullSpectrumPeaks FindFullSpectrumPeaks(std::vector<std::complex<double>> z, dou
   std::complex<double> mean = 0;
   for (const auto& v : z) mean += v;
   mean /= static_cast<double>(n);
-  for (size_t i = 0; i < n; ++i) z[i] = (z[i] - mean) * (0.5 - 0.5 * std::cos(2 * M_PI * static_cast<double>(i) / static_cast<double>(n)));
+  for (size_t i = 0; i < n; ++i) z[i] = (z[i] - mean) * (0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(i) / static_cast<double>(n)));
   Fft(z);
   auto magnitude = [&](long k) { return std::abs(z[static_cast<size_t>((k % static_cast<long>(n) + n) % n)]); };
   auto refine = [&](long k) {

@@ -31,10 +31,8 @@ TEST(ReadmeTables, EveryAnalysisSettingHasItsRow) {
 TEST(ReadmeTables, EveryModelParameterHasItsRow) {
   const std::string readme = Readme();
   for (const auto& spec : model::ModelParameters()) {
-    const char* rule = spec.rule == model::Rule::kPositive ? "> 0" : spec.rule == model::Rule::kNonNegative ? ">= 0" : "";
-    const char* applies = spec.applies == model::Applies::kAll       ? "all"
-                          : spec.applies == model::Applies::kJeffcott ? "jeffcott"
-                                                                      : "uniform_beam";
+    const char* rule = model::ToString(spec.rule);
+    const char* applies = model::ToString(spec.applies);
     const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
     const std::string end = " | " + std::string(rule) + " | " + applies + " | " + std::string(spec.doc) + " |";
     const size_t at = readme.find(start);
