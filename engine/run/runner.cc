@@ -314,7 +314,8 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   summary.skipped = work.already_done();
   summary.run = writer.written();
   summary.failed = writer.failed_cases();
-  summary.interrupted = options.stop && options.stop->load();
+  // Stopped with cases left: a signal after the last case changes nothing.
+  summary.interrupted = options.stop && options.stop->load() && summary.skipped + summary.run < plan.size();
   summary.register_s = work.register_seconds();
   summary.store_s = writer.store_seconds();
   db.FinishRun(run_id, summary.run, summary.failed, summary.interrupted);
