@@ -58,7 +58,7 @@ studyrun_module(run
   SOURCES run/evaluate_case.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
 studyrun_module(store
-  SOURCES store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
+  SOURCES store/merge.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The engine as one library for other projects: find_package(studyrun) and
@@ -69,5 +69,5 @@ target_link_libraries(studyrun_engine INTERFACE ${STUDYRUN_MODULES})
 set_target_properties(studyrun_engine PROPERTIES EXPORT_NAME engine)
 set(STUDYRUN_MODULES ${STUDYRUN_MODULES} PARENT_SCOPE)
 
-add_executable(studyrun cli/main.cc cli/commands.cc cli/table_printer.cc)
+add_executable(studyrun cli/main.cc cli/commands.cc cli/submit.cc cli/table_printer.cc)
 target_link_libraries(studyrun PRIVATE studyrun::engine CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)

@@ -7,11 +7,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include <fmt/format.h>
 
 #include "engine/cli/table_printer.h"
+#include "engine/store/merge.h"
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
@@ -127,15 +129,39 @@ std::string ParseJobs(const std::string& text, int& jobs) {
   return {};
 }
 
+std::string ParseShard(const std::string& text, size_t& index, size_t& count) {
+  unsigned long k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lu/%lu%c", &k, &n, &tail) != 2 || text.find('-') != std::string::npos || k < 1 ||
+      n < 1 || k > n || n > 1'000'000)
+    return fmt::format("--shard takes K/N with 1 <= K <= N <= 1000000 (shard K of N), got '{}'", text);
+  index = k - 1;
+  count = n;
+  return {};
+}
+
 int Run(const RunArguments& args) {
   Progress progress(!args.quiet && isatty(STDERR_FILENO));
+  size_t shard_index = 0, shard_count = 1;
+  if (!args.shard.empty()) {
+    if (const std::string error = ParseShard(args.shard, shard_index, shard_count); !error.empty()) {
+      std::cerr << "error: " << error << "\n";
+      return kExitInvalidInput;
+    }
+  }
   try {
     const study::Study s = study::ReadStudyFile(args.study_file);
     const study::Plan plan(s);
     if (!args.quiet)
       for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     run::RunOptions options;
-    const std::string database = args.database.empty() ? s.name + ".db" : args.database;
+    // Each shard has its own database: <study>-shard-K-of-N.db by default.
+    const std::string database =
+        !args.database.empty() ? args.database
+        : shard_count > 1      ? fmt::format("{}-shard-{}-of-{}.db", s.name, shard_index + 1, shard_count)
+                               : s.name + ".db";
+    options.shard_index = shard_index;
+    options.shard_count = shard_count;
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
     options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
     options.stop = &g_stop;
@@ -145,9 +171,10 @@ int Run(const RunArguments& args) {
     progress.Finish();
     if (!args.quiet)
       std::cerr << fmt::format(
-          "{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{} "
+          "{}{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{} "
           "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
-          s.name, r.planned, r.skipped, r.run, r.failed,
+          s.name, shard_count > 1 ? fmt::format(" shard {}/{} of {} cases", shard_index + 1, shard_count, plan.size()) : "",
+          r.planned, r.skipped, r.run, r.failed,
           r.interrupted ? "; interrupted: run again to resume" : "", r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
           r.register_s, r.store_s, database);
     if (r.interrupted) return kExitInterrupted + g_signal.load();
@@ -189,12 +216,40 @@ int PlanCommand(const std::string& study_file, int rows) {
   }
 }
 
-int Status(const std::string& database) {
+int Status(const std::vector<std::string>& databases) {
+  // One database: its counts. Several (the shards of a study): a line each, then the total.
   try {
-    if (!RequireDatabase(database)) return kExitInvalidInput;
-    const auto c = store::ReadStatus(database);
-    std::cout << fmt::format("done {}\nfailed {}\npending {}\n", c.done, c.failed, c.pending);
-    return c.failed > 0 ? kExitFailures : kExitOk;
+    store::StatusCounts total;
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& database : databases) {
+      if (!RequireDatabase(database)) return kExitInvalidInput;
+      const auto c = store::ReadStatus(database);
+      total.done += c.done;
+      total.failed += c.failed;
+      total.pending += c.pending;
+      rows.push_back({database, std::to_string(c.done), std::to_string(c.failed), std::to_string(c.pending)});
+    }
+    if (databases.size() == 1) {
+      std::cout << fmt::format("done {}\nfailed {}\npending {}\n", total.done, total.failed, total.pending);
+    } else {
+      rows.push_back({"total", std::to_string(total.done), std::to_string(total.failed), std::to_string(total.pending)});
+      PrintTable(std::cout, {"database", "done", "failed", "pending"}, rows, false);
+    }
+    return total.failed > 0 ? kExitFailures : kExitOk;
+  } catch (const std::exception& e) {
+    return ReportEnvironmentError(e);
+  }
+}
+
+int MergeCommand(const std::string& output, const std::vector<std::string>& shards) {
+  try {
+    const auto m = store::Merge(output, shards);
+    std::cerr << fmt::format("merged {} shard database{}: {} cases, {} new -> {}\n", m.inputs, m.inputs == 1 ? "" : "s",
+                             m.cases, m.added, output);
+    return kExitOk;
+  } catch (const store::MergeRefused& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInvalidInput;
   } catch (const std::exception& e) {
     return ReportEnvironmentError(e);
   }

@@ -6,6 +6,7 @@
 // message names the file), 130 / 143 interrupted by SIGINT / SIGTERM after
 // storing the cases in flight.
 #include <string>
+#include <vector>
 
 namespace studyrun::cli {
 
@@ -20,7 +21,11 @@ struct RunArguments {
   std::string database;  ///< "" = <study>.db in the current directory
   int jobs = 0;          ///< 0 = number of cores
   bool quiet = false;
+  std::string shard;     ///< "K/N": run the cases whose plan index is K-1 mod N ("" = all)
 };
+
+/// Parses --shard K/N (1 <= K <= N); "" on success, else the message.
+std::string ParseShard(const std::string& text, size_t& index, size_t& count);
 
 /// Largest --jobs accepted: more threads than 4 per core only compete for them.
 int MaxJobs();
@@ -29,7 +34,8 @@ std::string ParseJobs(const std::string& text, int& jobs);
 
 int Run(const RunArguments& args);
 int PlanCommand(const std::string& study_file, int rows);
-int Status(const std::string& database);
+int Status(const std::vector<std::string>& databases);
+int MergeCommand(const std::string& output, const std::vector<std::string>& shards);
 int Query(const std::string& database, const std::string& sql, bool csv);
 
 }  // namespace studyrun::cli

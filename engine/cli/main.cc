@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/cli/commands.h"
+#include "engine/cli/submit.h"
 #include "engine/study/diagnostics.h"
 #include "engine/common/version.h"
 
@@ -26,6 +27,9 @@ Examples:
   studyrun query results.db "SELECT c.rotor_modes, c.rotor_contact_location, w.whip_hz, w.onset_rpm
                              FROM whip w JOIN cases c USING (case_id)"
   studyrun query results.db "SELECT * FROM whirl_ranges" --csv > bands.csv
+  studyrun run study.yaml --shard 2/4                     # the cases whose plan index is 1 mod 4
+  studyrun merge study.db study-shard-*-of-4.db           # one database, as if one machine ran them
+  studyrun submit study.yaml --tasks 8 --time 02:00:00    # the same as a Slurm job array + merge job
 
 Views: cases, whirl_ranges, whip, analytic, friction_curve, synchronous_rub,
 transient, series, precession_track, whirl_whip_map.
@@ -39,7 +43,7 @@ Exit status:
   130  interrupted by Ctrl-C (143: SIGTERM) after storing the cases in flight;
        run again to resume)EX";
 
-const std::vector<std::string> kCommands = {"run", "plan", "status", "query"};
+const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit"};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,7 +59,7 @@ int main(int argc, char** argv) {
       std::find(kCommands.begin(), kCommands.end(), std::string(argv[1])) == kCommands.end()) {
     const std::string near = studyrun::study::NearestWord(argv[1], kCommands);
     std::cerr << "error: unknown command '" << argv[1] << "'"
-              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; commands: run, plan, status, query"
+              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; commands: run, plan, status, query, merge, submit"
               << " (studyrun --help)\n";
     return studyrun::cli::kExitInvalidInput;
   }
@@ -68,6 +72,9 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", jobs_text,
                   "worker threads, 1 to 4 per core (default: one per core); results do not depend on it");
   run->add_flag("--quiet,-q", run_args.quiet, "no progress or summary");
+  run->add_option("--shard", run_args.shard,
+                  "K/N: only the cases whose plan index is K-1 mod N, into their own database "
+                  "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards");
 
   std::string plan_file;
   int plan_rows = 10;
@@ -75,9 +82,25 @@ int main(int argc, char** argv) {
   plan->add_option("STUDY", plan_file, "study file (YAML)")->required()->check(CLI::ExistingFile);
   plan->add_option("--rows", plan_rows, "cases to list (default 10)")->check(CLI::NonNegativeNumber);
 
-  std::string status_db;
-  auto* status = app.add_subcommand("status", "Count done / failed / pending cases in a database");
-  status->add_option("FILE", status_db, "results database")->required();
+  std::vector<std::string> status_dbs;
+  auto* status = app.add_subcommand("status", "Count done / failed / pending cases (a line per database, then the total)");
+  status->add_option("FILE", status_dbs, "results database(s), e.g. the shards of a study")->required();
+
+  studyrun::cli::SubmitArguments submit_args;
+  auto* submit = app.add_subcommand("submit", "Submit a study to Slurm: a job array of shards and a merge job after them");
+  submit->add_option("STUDY", submit_args.study_file, "study file (YAML)")->required()->check(CLI::ExistingFile);
+  submit->add_option("--tasks", submit_args.tasks, "number N of shard tasks (array tasks)")->required();
+  submit->add_option("--cpus-per-task", submit_args.cpus_per_task, "cores per task, its --jobs (default: the cores here)");
+  submit->add_option("--partition", submit_args.partition, "Slurm partition (default: the cluster's)");
+  submit->add_option("--time", submit_args.time_limit, "time limit per task, as sbatch --time");
+  submit->add_option("--dir", submit_args.dir, "job folder: scripts, shards/, logs/, <study>.db (default slurm-<study>)");
+  submit->add_flag("--dry-run", submit_args.dry_run, "write and print the scripts, submit nothing");
+
+  std::string merge_out;
+  std::vector<std::string> merge_in;
+  auto* merge = app.add_subcommand("merge", "Join shard databases into one, as if one machine had run the study");
+  merge->add_option("OUT", merge_out, "the merged database (created, or extended: merging again adds late shards)")->required();
+  merge->add_option("SHARD", merge_in, "shard databases (studyrun run --shard K/N)")->required();
 
   std::string query_db, query_sql;
   bool csv = false;
@@ -102,6 +125,8 @@ int main(int argc, char** argv) {
     return studyrun::cli::Run(run_args);
   }
   if (*plan) return studyrun::cli::PlanCommand(plan_file, plan_rows);
-  if (*status) return studyrun::cli::Status(status_db);
+  if (*status) return studyrun::cli::Status(status_dbs);
+  if (*submit) return studyrun::cli::Submit(submit_args);
+  if (*merge) return studyrun::cli::MergeCommand(merge_out, merge_in);
   return studyrun::cli::Query(query_db, query_sql, csv);
 }

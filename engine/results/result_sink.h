@@ -18,6 +18,7 @@ struct RunInfo {
   std::string study, file, text;
   int jobs = 1;
   size_t cases_planned = 0;
+  size_t shard_index = 0, shard_count = 1;  ///< which shard of the plan the run holds (0 of 1: all)
 };
 
 /// A case of the plan as it is registered: its place and its content hash.

@@ -9,6 +9,7 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 
 #include "engine/run/evaluate_case.h"
 
@@ -157,7 +158,12 @@ class Writer {
 class WorkQueue {
  public:
   WorkQueue(const study::Plan& plan, Writer& writer, const RunOptions& options)
-      : plan_(plan), writer_(writer), options_(options) {}
+      : plan_(plan), writer_(writer), options_(options), count_(ShardSize(plan.size(), options)) {}
+
+  /// Cases of the plan in this run's shard.
+  static size_t ShardSize(size_t plan_size, const RunOptions& o) {
+    return plan_size > o.shard_index ? (plan_size - o.shard_index + o.shard_count - 1) / o.shard_count : 0;
+  }
 
   /// Up to `n` cases to compute, or none when the plan is exhausted (or the
   /// run stops).
@@ -166,7 +172,7 @@ class WorkQueue {
     for (;;) {
       if (Stopping()) return {};
       const bool low = queue_.size() < std::max<size_t>(1, options_.register_slice / 2);
-      if (low && !registering_ && next_ < plan_.size()) {
+      if (low && !registering_ && next_ < count_) {
         RegisterNext(lock);
         continue;
       }
@@ -229,12 +235,13 @@ class WorkQueue {
     // double up to register_slice, which amortises the index's page writes.
     const size_t slice = std::min(options_.register_slice, kFirstSlice << std::min<size_t>(slices_, 20));
     ++slices_;
-    const size_t begin = next_, end = std::min(plan_.size(), begin + slice);
+    const size_t begin = next_, end = std::min(count_, begin + slice);
     next_ = end;
     const auto t0 = Clock::now();
     auto job = std::make_shared<HashJob>();
     job->slice.resize(end - begin);
-    for (size_t i = begin; i < end; ++i) job->slice[i - begin].plan_index = i;
+    for (size_t m = begin; m < end; ++m)
+      job->slice[m - begin].plan_index = options_.shard_index + m * options_.shard_count;
     hashing_ = job;
     registered_.notify_all();  // idle workers: come and help
     lock.unlock();
@@ -263,7 +270,8 @@ class WorkQueue {
   std::condition_variable hashed_;
   std::shared_ptr<HashJob> hashing_;  // the slice being hashed, if any
   std::deque<PendingCase> queue_;
-  size_t next_ = 0;  // first plan index not yet registered
+  const size_t count_;  // cases of the shard (of the plan when not sharded)
+  size_t next_ = 0;     // first shard position not yet registered
   size_t slices_ = 0;  // slices registered so far
   bool registering_ = false;
   size_t already_done_ = 0;
@@ -293,9 +301,13 @@ CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
 
 RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunOptions& options) {
   const auto start = Clock::now();
-  const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, plan.size()});
+  if (options.shard_count < 1 || options.shard_index >= options.shard_count)
+    throw std::invalid_argument("shard index must be below the shard count");
+  const size_t cases = WorkQueue::ShardSize(plan.size(), options);
+  const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, cases,
+                                      options.shard_index, options.shard_count});
 
-  Writer writer(db, run_id, options, plan.size());
+  Writer writer(db, run_id, options, cases);
   WorkQueue work(plan, writer, options);
   const size_t chunk = plan.study().transient ? 1 : kAnalyticChunk;
 #pragma omp parallel num_threads(std::max(1, options.jobs))
@@ -310,12 +322,12 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   if (writer.error()) std::rethrow_exception(writer.error());
 
   RunSummary summary;
-  summary.planned = plan.size();
+  summary.planned = cases;
   summary.skipped = work.already_done();
   summary.run = writer.written();
   summary.failed = writer.failed_cases();
   // Stopped with cases left: a signal after the last case changes nothing.
-  summary.interrupted = options.stop && options.stop->load() && summary.skipped + summary.run < plan.size();
+  summary.interrupted = options.stop && options.stop->load() && summary.skipped + summary.run < cases;
   summary.register_s = work.register_seconds();
   summary.store_s = writer.store_seconds();
   db.FinishRun(run_id, summary.run, summary.failed, summary.interrupted);

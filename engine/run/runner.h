@@ -30,13 +30,17 @@ struct RunOptions {
   /// Plan cases hashed and registered per transaction: large, because every
   /// transaction rewrites the pages of the (random) hash index it touches.
   size_t register_slice = 65536;
+  /// Run only shard `shard_index` of `shard_count`: the cases whose plan
+  /// index is shard_index mod shard_count (interleaved, so that the costly
+  /// corners of a grid spread over the shards).
+  size_t shard_index = 0, shard_count = 1;
   /// When set (by a signal), no new case starts; those in flight finish and
   /// are stored, and the run ends as interrupted.
   const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunSummary {
-  size_t planned = 0;
+  size_t planned = 0;  ///< cases of the plan (of the shard, when sharded)
   size_t skipped = 0;  ///< already done in the database
   size_t run = 0;
   size_t failed = 0;

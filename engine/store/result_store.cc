@@ -148,12 +148,15 @@ ResultStore::~ResultStore() {
 int64_t ResultStore::BeginRun(const results::RunInfo& run) {
   Statement s(*db_,
               "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
-              " started_at, jobs, host, cases_planned) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
+              " started_at, jobs, host, cases_planned, shard_index, shard_count) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
   s.Bind(1, std::string_view(run.study)).Bind(2, std::string_view(run.file)).Bind(3, std::string_view(run.text));
   s.Bind(4, std::string_view(Sha256Hex(run.text))).Bind(5, std::string_view(EngineVersion()));
   s.Bind(6, std::string_view(GitRevision())).Bind(7, std::string_view(kModelVersion));
   s.Bind(8, std::string_view(UtcNow())).Bind(9, run.jobs).Bind(10, std::string_view(HostName()));
   s.Bind(11, static_cast<int64_t>(run.cases_planned));
+  if (run.shard_count > 1) {  // a whole-plan run leaves both NULL
+    s.Bind(12, static_cast<int64_t>(run.shard_index + 1)).Bind(13, static_cast<int64_t>(run.shard_count));
+  }
   s.Run();
   return db_->LastInsertRowId();
 }

@@ -57,6 +57,15 @@ CREATE TABLE IF NOT EXISTS regimes (
 )SQL";
 }
 
+// Version 4: a run records which shard of its plan it ran (NULL: the whole
+// plan), so that merge can tell the shards of one plan apart.
+const char* ShardColumnsSql() {
+  return R"SQL(
+ALTER TABLE runs ADD COLUMN shard_index INTEGER;  -- K of --shard K/N (1-based)
+ALTER TABLE runs ADD COLUMN shard_count INTEGER;  -- N
+)SQL";
+}
+
 // Step i brings a database from user_version i to i + 1. Version 0 is an empty
 // file: the first step creates schemas/results.sql. A change to the schema
 // appends a step (ALTER TABLE / CREATE ... / data moves), bumps kSchemaVersion
@@ -65,7 +74,7 @@ struct Migration {
   const char* (*sql)();
 };
 const std::vector<Migration>& Migrations() {
-  static const std::vector<Migration> steps = {{ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}};
+  static const std::vector<Migration> steps = {{ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}, {ShardColumnsSql}};
   return steps;
 }
 

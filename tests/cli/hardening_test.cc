@@ -92,7 +92,8 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
   ASSERT_EQ(RunStudyrun("run s.yaml --db d.db --quiet", dir_).exit_code, 0);
   {  // What the old race left: a version-1 file with every case twice.
     store::Database db(dir_ + "/d.db", store::Database::Mode::kReadWriteCreate);
-    db.Exec("DROP INDEX study_cases_by_hash; ALTER TABLE runs DROP COLUMN interrupted; PRAGMA user_version = 1;"
+    db.Exec("DROP INDEX study_cases_by_hash; ALTER TABLE runs DROP COLUMN interrupted; ALTER TABLE runs DROP COLUMN shard_index;"
+            "ALTER TABLE runs DROP COLUMN shard_count; PRAGMA user_version = 1;"
             "PRAGMA application_id = 0;"
             "INSERT INTO study_cases SELECT case_id + 4, study, hash, plan_index, planned_by, rotor_type, rotor_mass,"
             " rotor_stiffness, rotor_damping, rotor_length, rotor_diameter, rotor_inner_diameter, rotor_density,"
