@@ -8,6 +8,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 bin="${1:-$root/build/bin/studyrun}"
+bin="$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")"  # the test works in its own folder
 skip() { echo "slurm test: skipped ($*)"; exit 0; }
 [ "$(id -u)" = 0 ] || skip "needs root to start munged, slurmctld and slurmd"
 work="$(mktemp -d)"
