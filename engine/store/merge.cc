@@ -107,28 +107,32 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
     db.Exec("PRAGMA journal_mode = OFF");
     db.Exec("PRAGMA synchronous = OFF");
     db.Exec("DROP INDEX study_cases_by_hash");
-    db.Exec("CREATE TEMP TABLE merge_cases (hash TEXT PRIMARY KEY, plan_index INTEGER, source INTEGER, old_id INTEGER,"
-            " rank INTEGER) WITHOUT ROWID");
-    // Pass 1: which copy of each case is kept: done before failed before pending, the first source on a tie.
+    db.Exec("PRAGMA temp.cache_size = -65536");
+    db.Exec("CREATE TEMP TABLE merge_cases (plan_index INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
+    // Pass 1: every stored copy of every case, appended (the choice is one sort below).
     for (size_t source = 0; source < sources.size(); ++source) {
       Statement attach(db, "ATTACH ? AS src");
       attach.Bind(1, std::string_view(sources[source].rfind("file:", 0) == 0 ? "./" + sources[source] : sources[source]));
       attach.Run();
       Transaction txn(db);
       db.Exec(fmt::format(
-          "INSERT INTO temp.merge_cases SELECT c.hash, c.plan_index, {}, c.case_id,"
+          "INSERT INTO temp.merge_cases SELECT c.plan_index, {}, c.case_id,"
           " CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END"
-          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id WHERE true"
-          " ON CONFLICT (hash) DO UPDATE SET source = excluded.source, old_id = excluded.old_id, rank = excluded.rank"
-          " WHERE excluded.rank < merge_cases.rank",
+          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
           source));
       txn.Commit();
       db.Exec("DETACH src");
     }
-    // Case ids in plan order, as one machine numbers them.
-    db.Exec("CREATE TEMP TABLE merge_ids AS SELECT source, old_id, row_number() OVER (ORDER BY plan_index) AS new_id"
-            " FROM temp.merge_cases");
-    db.Exec("CREATE INDEX temp.merge_ids_by_source ON merge_ids (source, old_id)");
+    // One copy of each case is kept: done before failed before pending, the
+    // first source on a tie. One study text is one plan, so the plan index
+    // stands for the content hash. Case ids follow plan order, as one machine
+    // numbers them; the map is keyed by (source, old id), filled in key order.
+    db.Exec("CREATE TEMP TABLE merge_ids (source INTEGER, old_id INTEGER, new_id INTEGER, PRIMARY KEY (source, old_id))"
+            " WITHOUT ROWID");
+    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY plan_index) FROM"
+            " (SELECT plan_index, source, old_id, row_number() OVER (PARTITION BY plan_index ORDER BY rank, source) AS copy"
+            "  FROM temp.merge_cases) WHERE copy = 1 ORDER BY source, old_id");
+    db.Exec("DROP TABLE temp.merge_cases");
     summary.cases = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids"));
     if (Exists(output))
       summary.added = summary.cases - static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids WHERE source = 0"));
