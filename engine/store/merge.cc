@@ -44,6 +44,13 @@ Identity ReadIdentity(const std::string& path) {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
+// ATTACH a source as `src`, by a plain file name (never a URI).
+void AttachAsSrc(Database& db, const std::string& path) {
+  Statement attach(db, "ATTACH ? AS src");
+  attach.Bind(1, std::string_view(path.rfind("file:", 0) == 0 ? "./" + path : path));
+  attach.Run();
+}
+
 // Columns of a table, but the first (the case id, or the run id).
 std::vector<std::string> ColumnsAfterFirst(Database& db, const std::string& table) {
   std::vector<std::string> out;
@@ -111,9 +118,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
     db.Exec("CREATE TEMP TABLE merge_cases (plan_index INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
     // Pass 1: every stored copy of every case, appended (the choice is one sort below).
     for (size_t source = 0; source < sources.size(); ++source) {
-      Statement attach(db, "ATTACH ? AS src");
-      attach.Bind(1, std::string_view(sources[source].rfind("file:", 0) == 0 ? "./" + sources[source] : sources[source]));
-      attach.Run();
+      AttachAsSrc(db, sources[source]);
       Transaction txn(db);
       db.Exec(fmt::format(
           "INSERT INTO temp.merge_cases SELECT c.plan_index, {}, c.case_id,"
@@ -146,9 +151,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
                                                     "track_points"};
     // Pass 2: every source's runs (once each, however often it is merged) and its kept cases.
     for (size_t source = 0; source < sources.size(); ++source) {
-      Statement attach(db, "ATTACH ? AS src");
-      attach.Bind(1, std::string_view(sources[source].rfind("file:", 0) == 0 ? "./" + sources[source] : sources[source]));
-      attach.Run();
+      AttachAsSrc(db, sources[source]);
       Transaction txn(db);
       const std::string same_run =
           "m.started_at = r.started_at AND m.host IS r.host AND m.study_hash = r.study_hash AND m.jobs IS r.jobs"
