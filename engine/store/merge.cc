@@ -63,18 +63,19 @@ std::vector<std::string> ColumnsAfterFirst(Database& db, const std::string& tabl
   return out;
 }
 
-// SELECT list copying `columns` of alias `a`, with run ids mapped to the
-// output's (run_id / planned_by) through temp.merge_runs.
+// SELECT list copying `columns` of alias `a`, with a run id (run_id /
+// planned_by) mapped to the output's through temp.merge_runs (alias mr).
 std::string CopyList(const std::vector<std::string>& columns, const std::string& a) {
   std::string list;
-  for (const auto& c : columns) {
-    list += ", ";
-    if (c == "run_id" || c == "planned_by")
-      list += fmt::format("(SELECT r.new_id FROM temp.merge_runs r WHERE r.old_id = {}.{})", a, c);
-    else
-      list += a + "." + c;
-  }
+  for (const auto& c : columns) list += ", " + ((c == "run_id" || c == "planned_by") ? std::string("mr.new_id") : a + "." + c);
   return list;
+}
+
+// The join that CopyList's mapped run id needs ("" when the table has none).
+std::string RunJoin(const std::vector<std::string>& columns, const std::string& a) {
+  for (const auto& c : columns)
+    if (c == "run_id" || c == "planned_by") return fmt::format(" LEFT JOIN temp.merge_runs mr ON mr.old_id = {}.{}", a, c);
+  return "";
 }
 
 std::string Joined(const std::vector<std::string>& columns) {
@@ -165,13 +166,15 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
                           " FROM src.runs r",
                           same_run));
       db.Exec(fmt::format("INSERT INTO main.study_cases (case_id{0}) SELECT i.new_id{1} FROM src.study_cases c"
-                          " JOIN temp.merge_ids i ON i.source = {2} AND i.old_id = c.case_id",
-                          Joined(case_columns), CopyList(case_columns, "c"), source));
+                          " JOIN temp.merge_ids i ON i.source = {2} AND i.old_id = c.case_id{3}",
+                          Joined(case_columns), CopyList(case_columns, "c"), source, RunJoin(case_columns, "c")));
       for (const auto& table : result_tables) {
+        // An empty table costs a probe per kept case otherwise (the join runs from the id map).
+        if (db.QueryInt("SELECT EXISTS (SELECT 1 FROM src." + table + ")") == 0) continue;
         const auto columns = ColumnsAfterFirst(db, table);
         db.Exec(fmt::format("INSERT INTO main.{0} (case_id{1}) SELECT i.new_id{2} FROM src.{0} t"
-                            " JOIN temp.merge_ids i ON i.source = {3} AND i.old_id = t.case_id",
-                            table, Joined(columns), CopyList(columns, "t"), source));
+                            " JOIN temp.merge_ids i ON i.source = {3} AND i.old_id = t.case_id{4}",
+                            table, Joined(columns), CopyList(columns, "t"), source, RunJoin(columns, "t")));
       }
       txn.Commit();
       db.Exec("DETACH src");
