@@ -17,6 +17,6 @@ set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE
 
 # The build's own guarantees: the layer check refuses violations, and the
 # installed engine serves another CMake project.
-add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/layers_test.sh ${PROJECT_SOURCE_DIR})
-add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build/consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/layers_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(consumer PROPERTIES TIMEOUT 600)

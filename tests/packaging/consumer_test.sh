@@ -9,7 +9,7 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
 generator=()
 command -v ninja >/dev/null && generator=(-G Ninja)
-cmake -S "$source_dir/tests/build/consumer" -B "$work/consumer" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" \
+cmake -S "$source_dir/tests/packaging/consumer" -B "$work/consumer" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/consumer" >/dev/null
 output="$("$work/consumer/consumer" "$work/c.db")"
@@ -24,7 +24,7 @@ cat > "$work/parent/CMakeLists.txt" <<CMAKE
 cmake_minimum_required(VERSION 3.20)
 project(parent LANGUAGES CXX)
 add_subdirectory("$source_dir" studyrun)
-add_executable(uses_engine "$source_dir/tests/build/consumer/main.cc")
+add_executable(uses_engine "$source_dir/tests/packaging/consumer/main.cc")
 target_link_libraries(uses_engine PRIVATE studyrun::engine)
 CMAKE
 cmake -S "$work/parent" -B "$work/parent/build" "${generator[@]}" >/dev/null
