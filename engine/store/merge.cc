@@ -92,9 +92,11 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
   if (Exists(output)) sources.push_back(output);
   for (const auto& s : shards) sources.push_back(s);
   if (shards.empty()) throw MergeRefused("merge needs at least one shard database");
-  const Identity identity = ReadIdentity(sources.front());
-  for (const auto& s : sources) {
+  for (const auto& s : sources)
     if (!Exists(s)) throw MergeRefused(fmt::format("{}: no such database", s));
+  const Identity identity = ReadIdentity(sources.front());
+  for (size_t k = 1; k < sources.size(); ++k) {
+    const std::string& s = sources[k];
     const Identity other = ReadIdentity(s);
     if (!(other == identity))
       throw MergeRefused(fmt::format("{}: holds study '{}' of another study text or model version than {} ({}, {})", s,

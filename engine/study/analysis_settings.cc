@@ -18,6 +18,17 @@ bool Tolerance(double x) { return x >= 1e-14 && x <= 1e-2; }
 
 std::string Numbers(const std::vector<double>& xs) { return model::CanonicalText(model::ParameterValue(xs)); }
 
+// One canonical line per setting: numbers round-trip exactly; an absent
+// speed profile writes no line (so hashes of studies without one are as before).
+void AppendLine(std::string& out, const std::string& key, double v) { out += fmt::format("{}={:.17g}\n", key, v); }
+void AppendLine(std::string& out, const std::string& key, int v) { out += fmt::format("{}={}\n", key, v); }
+void AppendLine(std::string& out, const std::string& key, const std::vector<double>& v) {
+  out += fmt::format("{}={}\n", key, Numbers(v));
+}
+void AppendLine(std::string& out, const std::string& key, const std::optional<transient::SpeedProfile>& v) {
+  if (v) out += fmt::format("{}={:.17g},{:.17g}\n", key, v->from_rpm, v->to_rpm);
+}
+
 }  // namespace
 
 std::string_view AnalysisSetting::key() const {
@@ -71,28 +82,10 @@ std::string AnalysesCanonicalText(const Study& s) {
     const std::string key = std::string(setting.analytic() ? "analytic." : "transient.") + std::string(setting.key());
     std::visit(
         [&](auto member) {
-          using Member = decltype(member);
-          if constexpr (std::is_same_v<Member, double A::*> || std::is_same_v<Member, int A::*> ||
-                        std::is_same_v<Member, std::vector<double> A::*>) {
-            const auto& value = (*s.analytic).*member;
-            if constexpr (std::is_same_v<std::decay_t<decltype(value)>, double>)
-              out += fmt::format("{}={:.17g}\n", key, value);
-            else if constexpr (std::is_same_v<std::decay_t<decltype(value)>, int>)
-              out += fmt::format("{}={}\n", key, value);
-            else
-              out += fmt::format("{}={}\n", key, Numbers(value));
-          } else {
-            const auto& value = (*s.transient).*member;
-            using V = std::decay_t<decltype(value)>;
-            if constexpr (std::is_same_v<V, double>)
-              out += fmt::format("{}={:.17g}\n", key, value);
-            else if constexpr (std::is_same_v<V, int>)
-              out += fmt::format("{}={}\n", key, value);
-            else if constexpr (std::is_same_v<V, std::vector<double>>)
-              out += fmt::format("{}={}\n", key, Numbers(value));
-            else if (value)  // an optional speed profile: a line only when given
-              out += fmt::format("{}={:.17g},{:.17g}\n", key, value->from_rpm, value->to_rpm);
-          }
+          if constexpr (kAnalyticMember<decltype(member)>)
+            AppendLine(out, key, (*s.analytic).*member);
+          else
+            AppendLine(out, key, (*s.transient).*member);
         },
         setting.member);
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -30,6 +31,12 @@ using SettingMember =
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
                  std::optional<transient::SpeedProfile> transient::TransientConfig::*>;
+
+/// Whether a SettingMember points into the analytic config (else the transient one).
+template <class Member>
+inline constexpr bool kAnalyticMember = std::is_same_v<Member, double analytic::AnalyticConfig::*> ||
+                                        std::is_same_v<Member, int analytic::AnalyticConfig::*> ||
+                                        std::is_same_v<Member, std::vector<double> analytic::AnalyticConfig::*>;
 
 struct AnalysisSetting {
   std::string_view path;  ///< e.g. "analyses.transient.initial.eccentricity"

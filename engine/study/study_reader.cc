@@ -309,11 +309,8 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
   const std::string full(setting.path);
   std::visit(
       [&](auto member) {
-        using Member = decltype(member);
         auto& config = [&]() -> auto& {
-          if constexpr (std::is_same_v<Member, double analytic::AnalyticConfig::*> ||
-                        std::is_same_v<Member, int analytic::AnalyticConfig::*> ||
-                        std::is_same_v<Member, std::vector<double> analytic::AnalyticConfig::*>)
+          if constexpr (kAnalyticMember<decltype(member)>)
             return *s.analytic;
           else
             return *s.transient;

@@ -57,7 +57,7 @@ TEST_F(Hardening, TwoRunsStartedTogetherNeverDuplicateACase) {
     EXPECT_TRUE(r.output.find("exit 0 0") != std::string::npos || r.output.find("exit 0 3") != std::string::npos ||
                 r.output.find("exit 3 0") != std::string::npos)
         << r.output;
-    if (r.output.find(" 3") != std::string::npos) {
+    if (r.output.find("exit 0 3") != std::string::npos || r.output.find("exit 3 0") != std::string::npos) {
       ++refused;
       EXPECT_NE(r.output.find("another studyrun run is writing this database"), std::string::npos) << r.output;
     }
