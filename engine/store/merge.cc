@@ -103,6 +103,13 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
                                      other.study, sources.front(), other.study_hash.substr(0, 12), other.model_version));
   }
 
+  // OUT must not change under a run writing it while it is replaced.
+  struct Lock {
+    int fd;
+    ~Lock() {
+      if (fd >= 0) close(fd);
+    }
+  } out_lock{Exists(output) ? LockDatabaseFile(output) : -1};
   const std::string temp = output + ".merging";
   for (const char* suffix : {"", "-wal", "-shm"}) std::remove((temp + suffix).c_str());
   MergeSummary summary;
@@ -184,8 +191,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
     db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
     db.Exec("PRAGMA journal_mode = WAL");  // as every study database
   }  // closed
-  if (std::rename(temp.c_str(), output.c_str()) != 0)
-    throw StoreError(fmt::format("{}: cannot replace it with the merged database {}", output, temp));
+  if (std::rename(temp.c_str(), output.c_str()) != 0) throw StoreError(fmt::format("{}: cannot replace it with the merged database {}", output, temp));
   return summary;
 }
 

@@ -55,6 +55,8 @@ void BindOptional(Statement& s, int index, const std::optional<double>& v) {
     s.BindNull(index);
 }
 
+}  // namespace
+
 // The exclusive writer's lock: flock(2) on the database file itself, taken
 // before SQLite opens it and released after SQLite has closed it (flock locks
 // are independent of SQLite's POSIX locks, and the descriptor stays open for
@@ -75,7 +77,6 @@ int LockDatabaseFile(const std::string& path) {
   return fd;
 }
 
-}  // namespace
 
 // Every statement of the writer, prepared once per store.
 struct ResultStore::Statements {

@@ -59,6 +59,11 @@ class ResultStore final : public results::ResultSink {
   int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
 };
 
+/// Takes the exclusive writer's lock on a database file (creating the file
+/// if needed) and returns its descriptor; close it to release. StoreError
+/// "another studyrun run is writing this database" when it is held.
+int LockDatabaseFile(const std::string& path);
+
 /// Counts of case status in a database (read-only).
 StatusCounts ReadStatus(const std::string& path);
 

@@ -108,6 +108,19 @@ TEST_F(ShardMerge, RefusesAShardOfAChangedStudyFileAndFilesThatAreNotOursLeaving
   EXPECT_FALSE(fs::exists(dir_ + "/out.db.merging"));
 }
 
+TEST_F(ShardMerge, AMergeIntoADatabaseARunIsWritingIsRefused) {
+  WriteFile(dir_ + "/s.yaml", Study(kAnalytic, "    model.contact.friction: [0.2, 0.25]\n"));
+  ASSERT_EQ(RunStudyrun("run s.yaml --shard 1/2 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("merge out.db sharded-shard-1-of-2.db", dir_).exit_code, 0);
+  // Hold the writer's lock on out.db as a run does, and merge into it.
+  const auto r = RunShell("flock -x out.db sleep 2 & sleep 0.3; \"$STUDYRUN\" merge out.db sharded-shard-1-of-2.db; "
+                          "echo \"exit $?\"; wait",
+                          dir_);
+  EXPECT_NE(r.output.find("exit 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("out.db: another studyrun run is writing this database"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/out.db.merging"));
+}
+
 TEST_F(ShardMerge, AShardSpecificationOutOfRangeIsRefused) {
   WriteFile(dir_ + "/s.yaml", Study(kAnalytic, "    model.contact.friction: [0.2, 0.25]\n"));
   for (const char* bad : {"0/4", "5/4", "2", "a/b", "-1/4", "1/0"}) {
