@@ -19,12 +19,32 @@ struct Mode {
 
 struct ModalRotor {
   std::vector<Mode> modes;
+  /// Velocity coupling of the modes, n x n row-major, empty when zero:
+  /// damping_coupling = Phi^T C Phi (non-proportional bearing damping, on top
+  /// of each mode's own 2 zeta_i omega_ni), gyroscopic = Phi^T G Phi (enters
+  /// as -j omega G eta' at spin omega). The modal equations are
+  ///   eta'' + (diag(2 zeta omega_n) + C_m - j omega G_m) eta' + diag(omega_n^2) eta = Phi(b) F.
+  std::vector<double> damping_coupling;
+  std::vector<double> gyroscopic;
+  /// The modes are independent (no coupling matrix): the sum of Eq. (27) holds.
+  bool Uncoupled() const { return damping_coupling.empty() && gyroscopic.empty(); }
+  /// Entry (i, j) of the full modal damping matrix diag(2 zeta omega_n) + C_m.
+  double Damping(size_t i, size_t j) const;
+  /// Entry (i, j) of G_m (0 when there is none).
+  double Gyroscopic(size_t i, size_t j) const {
+    return gyroscopic.empty() ? 0.0 : gyroscopic[i * modes.size() + j];
+  }
 };
 
 /// Jeffcott: one mode, omega_n = sqrt(k/m), Phi = 1/sqrt(m), zeta = c / (2 sqrt(k m)).
 /// Uniform pinned-pinned beam, Eq. (20): Phi_i(z) = sqrt(2/(rho A L)) sin(i pi z/L),
 /// omega_ni = sqrt(EI/(rho A)) (i pi/L)^2.
+/// A finite-element rotor: ReduceFiniteElementRotor (fe_rotor.h).
 ModalRotor MakeModalRotor(const Rotor& rotor);
+/// The rotor's full modal model for the modal analysis: every mode of a
+/// finite-element mesh, at least `modes` modes of a uniform beam (the
+/// closed form has as many as asked), the one mode of a Jeffcott rotor.
+ModalRotor MakeFullModalRotor(const Rotor& rotor, int modes);
 
 /// Cross-section area and second moment of area of a hollow circular shaft.
 double SectionArea(const UniformBeamRotor& beam);

@@ -10,7 +10,8 @@
 
 namespace studyrun::model {
 
-enum class RotorType { kJeffcott, kUniformBeam };
+enum class RotorType { kJeffcott, kUniformBeam, kFiniteElement };
+enum class BeamTheory { kTimoshenko, kEulerBernoulli };
 enum class ContactLaw { kLinear, kHuntCrossley };
 enum class FrictionDirection { kSlip, kFixed };
 
@@ -36,10 +37,46 @@ struct UniformBeamRotor {
   double imbalance_location = 0;  ///< [m], 0 < z < L
 };
 
+/// A finite-element rotor (contract section "Finite-element rotor"): shaft
+/// sections of Nelson elements, rigid disks and isotropic bearings to ground.
+struct ShaftSection {
+  double length = 0;          ///< [m], > 0
+  double diameter = 0;        ///< outer [m], > 0
+  double inner_diameter = 0;  ///< [m], 0 <= d_i < d
+  int elements = 1;           ///< equal elements in the section, >= 1
+};
+struct Disk {
+  double location = 0;           ///< z [m] on the shaft
+  double mass = 0;               ///< [kg]
+  double polar_inertia = 0;      ///< I_p [kg m^2]
+  double diametral_inertia = 0;  ///< I_d [kg m^2]
+};
+struct Bearing {
+  double location = 0;   ///< z [m] on the shaft
+  double stiffness = 0;  ///< [N/m]
+  double damping = 0;    ///< [N s/m]
+};
+struct FiniteElementRotor {
+  BeamTheory beam = BeamTheory::kTimoshenko;
+  double density = 0;         ///< rho [kg/m^3]
+  double youngs_modulus = 0;  ///< E [Pa]
+  double shear_modulus = 0;   ///< G [Pa] (from the Poisson ratio when that is given)
+  std::vector<ShaftSection> sections;
+  std::vector<Disk> disks;
+  std::vector<Bearing> bearings;
+  int modes = 1;                       ///< n lowest bending modes kept
+  std::vector<double> damping_ratio;   ///< modal zeta_i, one per kept mode
+  bool gyroscopic = false;             ///< disks' and shaft's gyroscopic moments at the running speed
+  double contact_location = 0;         ///< b [m]
+  double imbalance_location = 0;       ///< [m]
+  double Length() const;
+};
+
 struct Rotor {
   RotorType type = RotorType::kJeffcott;
   JeffcottRotor jeffcott;
   UniformBeamRotor beam;
+  FiniteElementRotor fe;
   double radius = 0;         ///< r [m] at the rub, > 0
   double imbalance = 0;      ///< m*a [kg m], >= 0
   double polar_inertia = 0;  ///< [kg m^2], 0 = imposed speed

@@ -19,6 +19,22 @@ Model PaperSimpleShaft(int modes, double b, double zeta) {
   return WithPaperStatorAndContact(m);
 }
 
+Model PaperSimpleShaftFe(int modes, double b, int elements, BeamTheory beam, double zeta) {
+  Model m;
+  m.rotor.type = RotorType::kFiniteElement;
+  FiniteElementRotor& fe = m.rotor.fe;
+  fe.beam = beam;
+  fe.density = 7833;
+  fe.youngs_modulus = 2.068e11;
+  fe.shear_modulus = 2.068e11 / (2 * 1.3);  // steel, Poisson ratio 0.3
+  fe.sections = {{12.04, 0.1778, 0, elements}};
+  fe.bearings = {{0, 1e12, 0}, {12.04, 1e12, 0}};  // pinned ends
+  fe.modes = modes;
+  fe.damping_ratio.assign(static_cast<size_t>(modes), zeta);
+  fe.contact_location = fe.imbalance_location = b;
+  return WithPaperStatorAndContact(m);
+}
+
 Model PaperSimpleJeffcott() {
   Model m;
   m.rotor.type = RotorType::kJeffcott;

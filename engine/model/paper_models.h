@@ -12,6 +12,11 @@ namespace studyrun::model {
 /// The simple shaft with n modes of damping ratio zeta, contact at b [m].
 Model PaperSimpleShaft(int modes, double contact_location, double damping_ratio = 0.005);
 
+/// The same shaft as a finite-element rotor: `elements` equal elements,
+/// bearings of 1e12 N/m at both ends (pinned), Poisson ratio 0.3.
+Model PaperSimpleShaftFe(int modes, double contact_location, int elements, BeamTheory beam = BeamTheory::kEulerBernoulli,
+                         double damping_ratio = 0.005);
+
 /// Black's Jeffcott rotor and point-mass stator with the simple shaft's values.
 Model PaperSimpleJeffcott();
 

@@ -1,0 +1,158 @@
+#include "engine/model/fe_rotor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "engine/model/fe_eigen.h"
+#include "engine/model/shaft_element.h"
+
+namespace studyrun::model {
+
+double FiniteElementRotor::Length() const {
+  double z = 0;
+  for (const auto& s : sections) z += s.length;
+  return z;
+}
+
+int FeMesh::NodeAt(double z) const {
+  const auto it = std::lower_bound(nodes.begin(), nodes.end(), z);
+  if (it == nodes.end()) return static_cast<int>(nodes.size()) - 1;
+  if (it != nodes.begin() && std::abs(*(it - 1) - z) < std::abs(*it - z)) return static_cast<int>(it - nodes.begin()) - 1;
+  return static_cast<int>(it - nodes.begin());
+}
+
+FeMesh BuildMesh(const FiniteElementRotor& rotor) {
+  FeMesh mesh;
+  mesh.nodes.push_back(0);
+  std::vector<double> section_end;
+  double z = 0;
+  for (const auto& s : rotor.sections) {
+    for (int e = 1; e < s.elements; ++e) mesh.nodes.push_back(z + s.length * e / s.elements);
+    z += s.length;
+    mesh.nodes.push_back(z);
+    section_end.push_back(z);
+  }
+  mesh.length = z;
+  const double tolerance = 1e-9 * mesh.length;
+  std::vector<double> extra = {rotor.contact_location, rotor.imbalance_location};
+  for (const auto& d : rotor.disks) extra.push_back(d.location);
+  for (const auto& b : rotor.bearings) extra.push_back(b.location);
+  for (double x : extra) {
+    const auto it = std::lower_bound(mesh.nodes.begin(), mesh.nodes.end(), x);
+    const bool near_next = it != mesh.nodes.end() && std::abs(*it - x) <= tolerance;
+    const bool near_previous = it != mesh.nodes.begin() && std::abs(*(it - 1) - x) <= tolerance;
+    if (!near_next && !near_previous && x > 0 && x < mesh.length) mesh.nodes.insert(it, x);
+  }
+  for (size_t e = 0; e + 1 < mesh.nodes.size(); ++e) {
+    const double middle = 0.5 * (mesh.nodes[e] + mesh.nodes[e + 1]);
+    const auto s = std::lower_bound(section_end.begin(), section_end.end(), middle) - section_end.begin();
+    mesh.section_of.push_back(static_cast<int>(std::min<ptrdiff_t>(s, static_cast<ptrdiff_t>(section_end.size()) - 1)));
+  }
+  return mesh;
+}
+
+FeMatrices Assemble(const FiniteElementRotor& rotor) {
+  FeMatrices out;
+  out.mesh = BuildMesh(rotor);
+  const int n = 2 * static_cast<int>(out.mesh.nodes.size());
+  out.mass = out.stiffness = out.damping = out.gyroscopic = BandMatrix(n);
+  for (size_t e = 0; e + 1 < out.mesh.nodes.size(); ++e) {
+    const ShaftSection& s = rotor.sections[static_cast<size_t>(out.mesh.section_of[e])];
+    const ShaftElementMatrices m =
+        ShaftElement({out.mesh.nodes[e + 1] - out.mesh.nodes[e], s.diameter, s.inner_diameter, rotor.density,
+                      rotor.youngs_modulus, rotor.shear_modulus, rotor.beam == BeamTheory::kTimoshenko});
+    const int first = 2 * static_cast<int>(e);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j <= i; ++j) {
+        out.mass.At(first + i, first + j) += m.mass(i, j);
+        out.stiffness.At(first + i, first + j) += m.stiffness(i, j);
+        out.gyroscopic.At(first + i, first + j) += m.gyroscopic(i, j);
+      }
+  }
+  for (const auto& d : rotor.disks) {  // rigid disk lumped at its node
+    const int u = 2 * out.mesh.NodeAt(d.location);
+    out.mass.At(u, u) += d.mass;
+    out.mass.At(u + 1, u + 1) += d.diametral_inertia;
+    out.gyroscopic.At(u + 1, u + 1) += d.polar_inertia;
+  }
+  for (const auto& b : rotor.bearings) {  // isotropic spring and damper to ground
+    const int u = 2 * out.mesh.NodeAt(b.location);
+    out.stiffness.At(u, u) += b.stiffness;
+    out.damping.At(u, u) += b.damping;
+  }
+  return out;
+}
+
+namespace {
+
+// Phi^T A Phi, row-major, or empty when A is zero.
+std::vector<double> Project(const BandMatrix& a, const Eigen::MatrixXd& phi) {
+  if (a.IsZero()) return {};
+  const Eigen::MatrixXd p = phi.transpose() * a.TimesColumns(phi);
+  std::vector<double> out(static_cast<size_t>(p.size()));
+  for (Eigen::Index i = 0; i < p.rows(); ++i)
+    for (Eigen::Index j = 0; j < p.cols(); ++j) out[static_cast<size_t>(i * p.cols() + j)] = 0.5 * (p(i, j) + p(j, i));
+  return out;
+}
+
+}  // namespace
+
+std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh) {
+  // The free beam's stiffness vanishes on its two rigid motions (translation
+  // and tilt); point springs at two different nodes remove both, one cannot.
+  std::vector<int> nodes;
+  for (const auto& b : rotor.bearings)
+    if (b.stiffness > 0) nodes.push_back(mesh.NodeAt(b.location));
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  if (nodes.size() >= 2) return {};
+  return fmt::format("the rotor is free to move as a rigid body ({}): support it on bearings of stiffness > 0 at two "
+                     "or more locations",
+                     nodes.empty() ? "no bearing holds it" : "one bearing location lets it tilt");
+}
+
+ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes) {
+  const FeMatrices fe = Assemble(rotor);
+  const int dofs = fe.dofs();
+  const int kept = all_modes ? dofs : rotor.modes;
+  if (kept > dofs)
+    throw std::invalid_argument(fmt::format("model.rotor.modes: the mesh has {} degrees of freedom, fewer than {} modes", dofs, kept));
+  if (auto rule = CheckSupports(rotor, fe.mesh); !rule.empty()) throw std::invalid_argument("model.rotor.bearings: " + rule);
+  const LowestModes solved = SolveLowestModes(fe.stiffness, fe.mass, kept);
+  const Eigen::VectorXd& lambda = solved.lambda;
+  Eigen::MatrixXd phi = solved.shapes;
+  const int b = 2 * fe.mesh.NodeAt(rotor.contact_location);
+  const int u = 2 * fe.mesh.NodeAt(rotor.imbalance_location);
+  ModalRotor out;
+  for (int i = 0; i < kept; ++i) {
+    // A deterministic sign: Phi_i(b) >= 0, or (a node of mode i at b) the
+    // largest displacement positive.
+    double reference = phi(b, i);
+    if (std::abs(reference) <= 1e-12 * phi.col(i).cwiseAbs().maxCoeff()) {
+      Eigen::Index largest = 0;
+      for (Eigen::Index r = 0; r < dofs; r += 2)
+        if (std::abs(phi(r, i)) > std::abs(phi(largest, i))) largest = r;
+      reference = phi(largest, i);
+    }
+    if (reference < 0) phi.col(i) = -phi.col(i);
+    const size_t zeta_index = std::min(static_cast<size_t>(i), rotor.damping_ratio.size() - 1);
+    out.modes.push_back({std::sqrt(lambda(i)), phi(b, i), phi(u, i), rotor.damping_ratio[zeta_index]});
+  }
+  out.damping_coupling = Project(fe.damping, phi);
+  if (rotor.gyroscopic) out.gyroscopic = Project(fe.gyroscopic, phi);
+  return out;
+}
+
+std::string CheckMeshedRotor(const FiniteElementRotor& rotor) {
+  const FeMesh mesh = BuildMesh(rotor);
+  const int dofs = 2 * static_cast<int>(mesh.nodes.size());
+  if (rotor.modes > dofs)
+    return fmt::format("must be <= the mesh's {} degrees of freedom ({} nodes x 2), got {}: add elements or keep fewer modes",
+                       dofs, mesh.nodes.size(), rotor.modes);
+  return {};
+}
+
+}  // namespace studyrun::model

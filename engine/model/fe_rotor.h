@@ -1,0 +1,54 @@
+#pragma once
+// The finite-element rotor: its mesh, its assembled matrices (one plane; the
+// rotor is axisymmetric, so Z = x + j y carries both) and its reduction to the
+// modal description the analyses read (contract: "Finite-element rotor").
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/model/band_matrix.h"
+#include "engine/model/modal_rotor.h"
+#include "engine/model/model.h"
+
+namespace studyrun::model {
+
+/// Nodes at z = 0, at every section end and `elements` equal elements inside
+/// each section, plus one wherever a disk, bearing, contact or imbalance
+/// location falls between nodes (within 1e-9 of the rotor length of a node
+/// is that node).
+struct FeMesh {
+  std::vector<double> nodes;     ///< z of each node [m], ascending
+  std::vector<int> section_of;   ///< section of element e (between nodes e and e + 1)
+  double length = 0;
+  /// The node at z (the mesh has one there by construction).
+  int NodeAt(double z) const;
+};
+FeMesh BuildMesh(const FiniteElementRotor& rotor);
+
+/// The assembled model of one plane: degree of freedom 2i is the displacement
+/// of node i, 2i + 1 its slope. M q'' + (C - j Omega G) q' + K q = F.
+struct FeMatrices {
+  FeMesh mesh;
+  BandMatrix mass, stiffness, damping, gyroscopic;
+  int dofs() const { return mass.size(); }
+};
+FeMatrices Assemble(const FiniteElementRotor& rotor);
+
+/// Reduces the rotor to its `rotor.modes` lowest undamped, non-rotating
+/// bending modes (mass-normalised; Phi_i(b) >= 0), with the bearings' damping
+/// and (gyroscopic: true) the gyroscopic matrix projected on them as full
+/// matrices. `all_modes` keeps every mode of the mesh instead (the modal
+/// analysis's full model). Throws std::invalid_argument for a rotor that is
+/// free to move as a rigid body.
+ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes = false);
+
+/// "" when the bearings hold the rotor (springs of stiffness > 0 at two or
+/// more nodes, which makes K positive definite), else why not.
+std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh);
+
+/// Structural checks of a finite-element rotor that need its mesh: "" when it
+/// holds, else the violated rule (e.g. more modes than degrees of freedom).
+std::string CheckMeshedRotor(const FiniteElementRotor& rotor);
+
+}  // namespace studyrun::model

@@ -1,0 +1,24 @@
+#pragma once
+// The whirl modes of a rotor spinning at a constant speed: the complex
+// eigenvalues of its modal equations (modal_rotor.h) with the gyroscopic
+// matrix at that speed. What the modal analysis (analyses.modal, the `modes`
+// view) and the Campbell diagram show.
+#include <vector>
+
+#include "engine/model/modal_rotor.h"
+
+namespace studyrun::model {
+
+struct WhirlMode {
+  double frequency_hz = 0;   ///< |Im s| / 2 pi of the eigenvalue s
+  double damping_ratio = 0;  ///< -Re s / |s|
+  bool forward = true;       ///< Im s > 0: whirling with the spin
+};
+
+/// The whirl modes at spin `spin_rad_s`, the `count` lowest of each
+/// direction, forward first, each ascending in frequency. Eigenvalues s of
+///   s^2 eta + s (D - j spin G) eta + Lambda eta = 0,
+/// with eta ~ e^{s t}; overdamped (real) eigenvalues have no whirl and are left out.
+std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin_rad_s, int count);
+
+}  // namespace studyrun::model

@@ -1,0 +1,176 @@
+// The finite-element rotor against closed forms: the pinned Euler beam of
+// Eqs. (18)-(27) and the pinned Timoshenko beam as the mesh is refined, the
+// Jeffcott limit of a heavy disk on a light shaft, and gyroscopic splitting.
+#include "engine/model/fe_rotor.h"
+
+#include "engine/model/fe_eigen.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/common/units.h"
+#include "engine/model/paper_models.h"
+#include "engine/model/shaft_element.h"
+#include "engine/model/whirl_modes.h"
+
+namespace studyrun::model {
+namespace {
+
+constexpr double kLength = 12.04, kDiameter = 0.1778, kDensity = 7833, kModulus = 2.068e11, kShear = 2.068e11 / 2.6;
+
+double Area() { return kPi / 4 * kDiameter * kDiameter; }
+double Inertia() { return kPi / 64 * std::pow(kDiameter, 4); }
+
+// The simple shaft as a finite-element rotor pinned by bearings stiff enough
+// (1e15 N/m) that their compliance stays below the discretisation error of
+// the finest mesh here; 1e12 N/m (the shipped study) moves omega_1 by ~1e-6.
+Model PinnedShaft(int modes, double b, int elements, BeamTheory beam = BeamTheory::kEulerBernoulli) {
+  Model m = PaperSimpleShaftFe(modes, b, elements, beam);
+  for (auto& bearing : m.rotor.fe.bearings) bearing.stiffness = 1e15;
+  return m;
+}
+
+// Eq. (20): the pinned-pinned Euler beam.
+double EulerFrequency(int i) { return std::pow(i * kPi / kLength, 2) * std::sqrt(kModulus * Inertia() / (kDensity * Area())); }
+double EulerShape(int i, double z) { return std::sqrt(2 / (kDensity * Area() * kLength)) * std::sin(i * kPi * z / kLength); }
+
+// The pinned-pinned Timoshenko beam: w = W sin kz, psi = Psi cos kz gives
+// rho^2 I/(kappa G) w^4 - (rho A + rho I k^2 + rho E I k^2/(kappa G)) w^2 + E I k^4 = 0; the lower root.
+double TimoshenkoFrequency(int i) {
+  const double k = i * kPi / kLength, kappa = CowperShearCoefficient(0.3, 0);
+  const double a = kDensity * kDensity * Inertia() / (kappa * kShear);
+  const double b = kDensity * Area() + kDensity * Inertia() * k * k * (1 + kModulus / (kappa * kShear));
+  const double c = kModulus * Inertia() * std::pow(k, 4);
+  return std::sqrt((b - std::sqrt(b * b - 4 * a * c)) / (2 * a));
+}
+
+TEST(FiniteElementRotor, EulerMeshConvergesToThePinnedBeamAtTheRateOfCubicElements) {
+  // Frequencies of the cubic Hermite element converge as h^4: each halving of
+  // the element length divides the error by about 16.
+  double previous_error = 0;
+  for (int elements : {4, 8, 16, 32}) {
+    const ModalRotor r = MakeModalRotor(PinnedShaft(3, 6.02, elements).rotor);
+    double error = 0;
+    for (int i = 1; i <= 3; ++i)
+      error = std::max(error, std::abs(r.modes[static_cast<size_t>(i - 1)].natural_frequency / EulerFrequency(i) - 1));
+    if (previous_error > 0) {
+      EXPECT_GT(previous_error / error, 12) << elements << " elements";
+      EXPECT_LT(previous_error / error, 20) << elements << " elements";
+    }
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-5);
+  // Mode shapes at the contact (mass-normalised, the sign of the sine).
+  const ModalRotor fine = MakeModalRotor(PinnedShaft(5, 3.01, 64).rotor);
+  for (int i = 1; i <= 5; ++i)
+    EXPECT_NEAR(fine.modes[static_cast<size_t>(i - 1)].shape_at_contact, std::abs(EulerShape(i, 3.01)),
+                1e-5 * EulerShape(1, kLength / 2))
+        << "mode " << i;
+}
+
+TEST(FiniteElementRotor, TimoshenkoMeshConvergesToThePinnedTimoshenkoBeam) {
+  double previous_error = 0;
+  for (int elements : {8, 16, 32, 64, 128, 256}) {
+    const ModalRotor r = MakeModalRotor(PinnedShaft(4, 6.02, elements, BeamTheory::kTimoshenko).rotor);
+    double error = 0;
+    for (int i = 1; i <= 4; ++i)
+      error = std::max(error, std::abs(r.modes[static_cast<size_t>(i - 1)].natural_frequency / TimoshenkoFrequency(i) - 1));
+    // Measured: 11, 7.4, 5.1, 4.3, 4.1: h^4 on coarse meshes, tending to h^2
+    // as phi = 12 E I / (kappa G A l^2) grows on short elements.
+    if (previous_error > 0) {
+      EXPECT_GT(previous_error / error, 3.5) << elements << " elements";
+    }
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-6);
+  // Shear and rotary inertia lower every frequency below Euler's.
+  for (int i = 1; i <= 4; ++i) EXPECT_LT(TimoshenkoFrequency(i), EulerFrequency(i));
+}
+
+TEST(FiniteElementRotor, HeavyDiskOnALightShaftIsAJeffcottRotor) {
+  // Pinned light shaft, disk at midspan: k = 48 E I / L^3, m = disk mass.
+  Model m = PaperSimpleShaftFe(1, 6.02, 8);
+  FiniteElementRotor& fe = m.rotor.fe;
+  fe.sections[0].diameter = 0.02;
+  const double shaft_mass = kDensity * kPi / 4 * 0.02 * 0.02 * kLength;
+  fe.disks = {{6.02, 1e4 * shaft_mass, 0, 0}};
+  const ModalRotor r = MakeModalRotor(m.rotor);
+  const double k = 48 * kModulus * kPi / 64 * std::pow(0.02, 4) / std::pow(kLength, 3);
+  EXPECT_NEAR(r.modes[0].natural_frequency / std::sqrt(k / fe.disks[0].mass), 1, 1e-4);
+  EXPECT_NEAR(r.modes[0].shape_at_contact * std::sqrt(fe.disks[0].mass), 1, 1e-4);
+}
+
+TEST(FiniteElementRotor, GyroscopicsSplitTheSecondModeButNotTheFirstOfASymmetricRotor) {
+  // A disk at midspan has no slope in mode 1 (no disk splitting there: what
+  // remains is the shaft's own rotary inertia) and the largest slope in mode 2.
+  Model m = PaperSimpleShaftFe(4, 6.02, 16, BeamTheory::kTimoshenko);
+  m.rotor.fe.disks = {{6.02, 500, 60, 30}};
+  m.rotor.fe.gyroscopic = true;
+  const ModalRotor full = MakeFullModalRotor(m.rotor, 4);
+  Model bare = m;
+  bare.rotor.fe.disks[0].polar_inertia = 0;
+  const ModalRotor bare_full = MakeFullModalRotor(bare.rotor, 4);
+  const double spin = RpmToRadS(3000);
+  auto split = [&](const ModalRotor& r, int k, double w) {
+    const auto modes = WhirlModes(r, w, 4);
+    return modes[static_cast<size_t>(k)].frequency_hz - modes[static_cast<size_t>(4 + k)].frequency_hz;
+  };
+  EXPECT_NEAR(split(full, 0, spin), split(bare_full, 0, spin), 1e-7 * WhirlModes(full, spin, 4)[0].frequency_hz);
+  EXPECT_GT(split(full, 1, spin), 10 * split(bare_full, 1, spin));
+  EXPECT_GT(split(full, 1, spin), 0);  // forward above backward
+  EXPECT_LT(split(full, 1, -spin), 0);  // the sign of the spin
+  EXPECT_NEAR(split(full, 1, -spin), -split(full, 1, spin), 1e-9);
+  // At rest each frequency appears once per direction.
+  const auto rest = WhirlModes(full, 0, 4);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(rest[static_cast<size_t>(k)].frequency_hz, rest[static_cast<size_t>(4 + k)].frequency_hz,
+                1e-9 * rest[static_cast<size_t>(k)].frequency_hz);
+}
+
+TEST(FiniteElementRotor, AFreeRotorIsRefusedWithAMessage) {
+  Model m = PaperSimpleShaftFe(2, 6.02, 8);
+  m.rotor.fe.bearings = {{6.02, 1e8, 0}};  // one bearing: the rotor can tilt about it
+  try {
+    MakeModalRotor(m.rotor);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rigid body"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FiniteElementRotor, IterativeModesAreTheDenseSolversToRoundOff) {
+  // 100 elements (202 degrees of freedom): the Lanczos path, checked against
+  // the dense generalised solver on a rotor with disks and soft bearings.
+  Model m = PaperSimpleShaftFe(10, 6.02, 100, BeamTheory::kTimoshenko);
+  m.rotor.fe.disks = {{3.0, 300, 20, 10}, {9.0, 150, 8, 4}};
+  m.rotor.fe.bearings = {{0.5, 2e7, 0}, {11.5, 5e7, 0}};
+  const FeMatrices fe = Assemble(m.rotor.fe);
+  ASSERT_GE(fe.dofs(), 200);
+  const LowestModes fast = SolveLowestModes(fe.stiffness, fe.mass, 10);
+  const LowestModes dense = SolveLowestModesDense(fe.stiffness, fe.mass, 10);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(fast.lambda(i) / dense.lambda(i), 1, 1e-11) << i;
+    const double sign = fast.shapes.col(i).dot(dense.shapes.col(i)) > 0 ? 1 : -1;
+    EXPECT_LT((fast.shapes.col(i) - sign * dense.shapes.col(i)).norm(), 1e-7 * dense.shapes.col(i).norm()) << i;
+  }
+}
+
+TEST(FiniteElementRotor, MeshHasNodesAtSectionEndsAndEveryLocation) {
+  FiniteElementRotor fe;
+  fe.sections = {{0.2, 0.01, 0, 2}, {0.36, 0.01, 0, 3}};
+  fe.disks = {{0.24, 0.8, 0, 0}};
+  fe.bearings = {{0, 1e8, 0}, {0.56, 1e8, 0}};
+  fe.contact_location = 0.366;
+  fe.imbalance_location = 0.1 + 1e-12;  // within 1e-9 L of a node: that node
+  const FeMesh mesh = BuildMesh(fe);
+  const std::vector<double> expected = {0, 0.1, 0.2, 0.24, 0.32, 0.366, 0.44, 0.56};
+  ASSERT_EQ(mesh.nodes.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(mesh.nodes[i], expected[i], 1e-15) << i;
+  EXPECT_EQ(mesh.section_of, (std::vector<int>{0, 0, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(mesh.NodeAt(0.366), 5);
+}
+
+}  // namespace
+}  // namespace studyrun::model
