@@ -200,12 +200,12 @@ int PlanCommand(const std::string& study_file, int rows) {
                                s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s);
     std::cout << "\n";
     std::vector<std::string> header = {"case", "hash"};
-    for (size_t p : plan.swept()) header.push_back(model::ColumnName(model::ModelParameters()[p]));
+    for (const study::SweepAxis* axis : plan.swept()) header.push_back(model::ColumnName(axis->path));
     std::vector<std::vector<std::string>> table;
     for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
       const auto values = plan.Case(i);
       std::vector<std::string> row = {std::to_string(i + 1), plan.Hash(values).substr(0, 12)};
-      for (size_t p : plan.swept()) row.push_back(model::DisplayText(values[p]));
+      for (const study::SweepAxis* axis : plan.swept()) row.push_back(model::DisplayText(axis->ValueIn(values)));
       table.push_back(row);
     }
     PrintTable(std::cout, header, table, false);

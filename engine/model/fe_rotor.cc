@@ -146,8 +146,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   return out;
 }
 
-std::string CheckMeshedRotor(const FiniteElementRotor& rotor) {
-  const FeMesh mesh = BuildMesh(rotor);
+std::string CheckModeCount(const FiniteElementRotor& rotor, const FeMesh& mesh) {
   const int dofs = 2 * static_cast<int>(mesh.nodes.size());
   if (rotor.modes > dofs)
     return fmt::format("must be <= the mesh's {} degrees of freedom ({} nodes x 2), got {}: add elements or keep fewer modes",

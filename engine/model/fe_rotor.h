@@ -47,8 +47,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
 /// more nodes, which makes K positive definite), else why not.
 std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh);
 
-/// Structural checks of a finite-element rotor that need its mesh: "" when it
-/// holds, else the violated rule (e.g. more modes than degrees of freedom).
-std::string CheckMeshedRotor(const FiniteElementRotor& rotor);
+/// "" when the mesh has at least `rotor.modes` degrees of freedom, else the rule.
+std::string CheckModeCount(const FiniteElementRotor& rotor, const FeMesh& mesh);
 
 }  // namespace studyrun::model

@@ -16,6 +16,7 @@ enum class ContactLaw { kLinear, kHuntCrossley };
 enum class FrictionDirection { kSlip, kFixed };
 
 const char* ToString(RotorType t);
+const char* ToString(BeamTheory b);
 const char* ToString(ContactLaw l);
 const char* ToString(FrictionDirection d);
 
@@ -115,6 +116,9 @@ struct ParameterIssue {
 /// Kind and sign rule of one value of one parameter, independent of the
 /// others: "" when it holds, else the violated rule ("must be > 0, got -1").
 std::string CheckValue(const ParameterSpec& spec, const ParameterValue& value);
+
+/// The kind and sign rule of one field value of a list of records.
+std::string CheckField(const RecordField& field, double x);
 
 /// Checks every rule (kind, sign, required, cross-parameter) of a full
 /// assignment. Empty result = valid.

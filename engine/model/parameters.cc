@@ -4,6 +4,8 @@
 #include <string>
 #include <unordered_map>
 
+#include <fmt/format.h>
+
 namespace studyrun::model {
 
 const std::vector<ParameterSpec>& ModelParameters() {
@@ -11,8 +13,10 @@ const std::vector<ParameterSpec>& ModelParameters() {
   using R = Rule;
   using A = Applies;
   static const std::vector<ParameterSpec> specs = {
-      {"rotor.type", K::kWord, R::kAny, A::kAll, "", "rotor model: jeffcott (point mass) or uniform_beam (pinned-pinned Euler beam)",
-       {}, false, {"jeffcott", "uniform_beam"}},
+      {"rotor.type", K::kWord, R::kAny, A::kAll, "",
+       "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft sections, "
+       "disks, bearings)",
+       {}, false, {"jeffcott", "uniform_beam", "finite_element"}},
       {"rotor.mass", K::kReal, R::kPositive, A::kJeffcott, "kg", "Jeffcott rotor mass m_r", {}},
       {"rotor.stiffness", K::kReal, R::kPositive, A::kJeffcott, "N/m", "Jeffcott rotor stiffness k_r", {}},
       {"rotor.damping", K::kReal, R::kNonNegative, A::kJeffcott, "N s/m", "Jeffcott rotor damping c_r", 0.0},
@@ -21,13 +25,13 @@ const std::vector<ParameterSpec>& ModelParameters() {
       {"rotor.inner_diameter", K::kReal, R::kNonNegative, A::kUniformBeam, "m", "inner diameter, 0 = solid", 0.0},
       {"rotor.density", K::kReal, R::kPositive, A::kUniformBeam, "kg/m^3", "density rho", {}},
       {"rotor.youngs_modulus", K::kReal, R::kPositive, A::kUniformBeam, "Pa", "Young's modulus E", {}},
-      {"rotor.modes", K::kInteger, R::kPositive, A::kUniformBeam, "", "number n of bending modes kept", {}},
-      {"rotor.damping_ratio", K::kRealOrList, R::kNonNegative, A::kUniformBeam, "",
+      {"rotor.modes", K::kInteger, R::kPositive, A::kBeams, "", "number n of bending modes kept", {}},
+      {"rotor.damping_ratio", K::kRealOrList, R::kNonNegative, A::kBeams, "",
        "modal damping ratio zeta_i: one value for every mode, or a list of n", 0.0},
-      {"rotor.contact_location", K::kReal, R::kPositive, A::kUniformBeam, "m", "contact location b, from one end, 0 < b < L", {}},
+      {"rotor.contact_location", K::kReal, R::kPositive, A::kBeams, "m", "contact location b, from one end (z = 0), on the rotor", {}},
       {"rotor.radius", K::kReal, R::kPositive, A::kAll, "m", "rotor radius r at the rub", {}},
       {"rotor.imbalance", K::kReal, R::kNonNegative, A::kAll, "kg m", "imbalance m*a (0 = balanced)", 0.0},
-      {"rotor.imbalance_location", K::kReal, R::kPositive, A::kUniformBeam, "m",
+      {"rotor.imbalance_location", K::kReal, R::kPositive, A::kBeams, "m",
        "axial location of the imbalance (default: the contact location)", {}, true},
       {"rotor.polar_inertia", K::kReal, R::kNonNegative, A::kAll, "kg m^2",
        "polar moment of inertia for a free spin (0 = speed imposed)", 0.0},
@@ -48,6 +52,35 @@ const std::vector<ParameterSpec>& ModelParameters() {
        "slip: f = mu N sgn(V_t); fixed: Black's constant-direction f = mu N", std::string("slip"), false, {"slip", "fixed"}},
       {"contact.slip_velocity", K::kReal, R::kPositive, A::kAll, "m/s",
        "regularisation of sgn(V_t): f = mu N tanh(V_t / slip_velocity)", 5.0e-3},
+      // Added after the first release (kFirstReleaseParameters): the finite-element rotor.
+      {"rotor.beam", K::kWord, R::kAny, A::kFiniteElement, "",
+       "shaft element: timoshenko (Nelson 1980: shear and rotary inertia) or euler_bernoulli", std::string("timoshenko"),
+       false, {"timoshenko", "euler_bernoulli"}},
+      {"rotor.material.density", K::kReal, R::kPositive, A::kFiniteElement, "kg/m^3", "shaft density rho", {}},
+      {"rotor.material.youngs_modulus", K::kReal, R::kPositive, A::kFiniteElement, "Pa", "shaft Young's modulus E", {}},
+      {"rotor.material.shear_modulus", K::kReal, R::kPositive, A::kFiniteElement, "Pa",
+       "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true},
+      {"rotor.material.poisson_ratio", K::kReal, R::kAny, A::kFiniteElement, "",
+       "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true},
+      {"rotor.sections", K::kRecords, R::kAny, A::kFiniteElement, "",
+       "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}", {}, false, {},
+       {{"length", R::kPositive, false, "m", "segment length", std::nullopt},
+        {"diameter", R::kPositive, false, "m", "outer diameter", std::nullopt},
+        {"inner_diameter", R::kNonNegative, false, "m", "inner diameter, 0 = solid", 0.0},
+        {"elements", R::kPositive, true, "", "equal shaft elements in the segment", 1.0}}},
+      {"rotor.disks", K::kRecords, R::kAny, A::kFiniteElement, "",
+       "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}", std::vector<double>{}, false, {},
+       {{"location", R::kNonNegative, false, "m", "axial position z", std::nullopt},
+        {"mass", R::kNonNegative, false, "kg", "disk mass", std::nullopt},
+        {"polar_inertia", R::kNonNegative, false, "kg m^2", "polar moment of inertia I_p", 0.0},
+        {"diametral_inertia", R::kNonNegative, false, "kg m^2", "diametral moment of inertia I_d", 0.0}}},
+      {"rotor.bearings", K::kRecords, R::kAny, A::kFiniteElement, "",
+       "isotropic spring and damper to ground: {location, stiffness, damping}", {}, false, {},
+       {{"location", R::kNonNegative, false, "m", "axial position z", std::nullopt},
+        {"stiffness", R::kNonNegative, false, "N/m", "bearing stiffness", std::nullopt},
+        {"damping", R::kNonNegative, false, "N s/m", "bearing damping", 0.0}}},
+      {"rotor.gyroscopic", K::kBoolean, R::kAny, A::kFiniteElement, "",
+       "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0},
   };
   return specs;
 }
@@ -56,8 +89,37 @@ const char* ToString(Applies applies) {
   switch (applies) {
     case Applies::kJeffcott: return "jeffcott";
     case Applies::kUniformBeam: return "uniform_beam";
+    case Applies::kFiniteElement: return "finite_element";
+    case Applies::kBeams: return "uniform_beam, finite_element";
     default: return "all";
   }
+}
+
+bool AppliesTo(Applies applies, std::string_view rotor_type) {
+  for (Applies one : {Applies::kJeffcott, Applies::kUniformBeam, Applies::kFiniteElement})
+    if (rotor_type == ToString(one))
+      return (static_cast<unsigned>(applies) & static_cast<unsigned>(one)) != 0;
+  return true;  // an unknown type is refused by rotor.type's own rule
+}
+
+std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bool display) {
+  const auto* flat = std::get_if<std::vector<double>>(&value);
+  if (spec.kind != ParameterKind::kRecords || !flat) return display ? DisplayText(value) : CanonicalText(value);
+  const size_t fields = spec.fields.size();
+  std::string out = "[";
+  for (size_t r = 0; r * fields < flat->size(); ++r) {
+    out += r ? ",{" : "{";
+    for (size_t f = 0; f < fields; ++f)
+      out += fmt::format(display ? "{}\"{}\":{:g}" : "{}\"{}\":{}", f ? "," : "", spec.fields[f].name, (*flat)[r * fields + f]);
+    out += "}";
+  }
+  return out + "]";
+}
+
+int ParameterSpec::FieldIndex(std::string_view name) const {
+  for (size_t f = 0; f < fields.size(); ++f)
+    if (fields[f].name == name) return static_cast<int>(f);
+  return -1;
 }
 
 const char* ToString(Rule rule) {
@@ -81,10 +143,14 @@ size_t ParameterIndex(std::string_view path) {
   throw std::logic_error("no model parameter " + std::string(path));
 }
 
-std::string ColumnName(const ParameterSpec& spec) {
-  std::string name(spec.path);
-  for (char& c : name)
-    if (c == '.') c = '_';
+std::string ColumnName(const ParameterSpec& spec) { return ColumnName(spec.path); }
+
+std::string ColumnName(std::string_view path) {
+  std::string name;
+  for (char c : path) {
+    if (c == ']') continue;
+    name += c == '.' || c == '[' ? '_' : c;
+  }
   return name;
 }
 

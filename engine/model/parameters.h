@@ -5,6 +5,7 @@
 // the `cases` view are all driven by this one table.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -17,6 +18,9 @@ enum class ParameterKind {
   kInteger,     ///< a whole number (stored as double)
   kWord,        ///< one of a fixed set of words
   kRealOrList,  ///< a finite double, or a list of them (e.g. one damping ratio per mode)
+  kBoolean,     ///< true or false (stored as 1 or 0)
+  kRecords,     ///< a list of maps with fixed numeric fields (shaft sections, disks, bearings),
+                ///< held flat: record r's field f at [r * fields.size() + f]
 };
 
 enum class Rule {
@@ -25,12 +29,30 @@ enum class Rule {
   kNonNegative,  ///< >= 0
 };
 
-/// Which rotor type a key belongs to (keys of the other type are refused).
-enum class Applies { kAll, kJeffcott, kUniformBeam };
-/// "all", or the rotor type's word ("jeffcott", "uniform_beam").
+/// Which rotor types a key belongs to, a set of bits (keys of other types are refused).
+enum class Applies : unsigned {
+  kJeffcott = 1,
+  kUniformBeam = 2,
+  kFiniteElement = 4,
+  kBeams = kUniformBeam | kFiniteElement,
+  kAll = kJeffcott | kUniformBeam | kFiniteElement,
+};
+/// "all", or the rotor types' words ("jeffcott", "uniform_beam, finite_element").
 const char* ToString(Applies applies);
+/// Whether the key applies to the rotor type named `rotor_type` ("jeffcott", ...).
+bool AppliesTo(Applies applies, std::string_view rotor_type);
 /// The rule as text: "> 0", ">= 0" or "".
 const char* ToString(Rule rule);
+
+/// One numeric field of a kRecords parameter (e.g. a disk's mass).
+struct RecordField {
+  std::string_view name;
+  Rule rule;
+  bool integer;                 ///< a whole number >= 1 (a count of elements)
+  std::string_view unit;
+  std::string_view doc;
+  std::optional<double> fallback;  ///< default when absent; nullopt = required
+};
 
 struct ParameterSpec {
   std::string_view path;     ///< below `model`, e.g. "rotor.contact_location"
@@ -42,10 +64,18 @@ struct ParameterSpec {
   ParameterValue fallback;   ///< default when absent; monostate = required (or optional, see below)
   bool optional = false;     ///< may stay unset without a default (e.g. imbalance location)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
+  std::vector<RecordField> fields = {};      ///< the fields of kRecords
+  /// Index of a field by name, or -1.
+  int FieldIndex(std::string_view name) const;
 };
 
 /// All model parameters in their canonical order (the order of `cases` columns).
 const std::vector<ParameterSpec>& ModelParameters();
+
+/// The parameters of the first release come first; a later one that a case
+/// leaves unset does not enter its content hash, so adding parameters keeps
+/// every earlier case's hash.
+inline constexpr size_t kFirstReleaseParameters = 28;
 
 /// Index of a parameter by path below `model`, or nullopt.
 std::optional<size_t> FindParameter(std::string_view path);
@@ -54,8 +84,17 @@ std::optional<size_t> FindParameter(std::string_view path);
 /// (a programming error, not an input error).
 size_t ParameterIndex(std::string_view path);
 
-/// SQL column name of a parameter: path with '.' replaced by '_'.
+/// SQL column name of a parameter: path with '.' replaced by '_'
+/// (rotor.material.density -> rotor_material_density).
 std::string ColumnName(const ParameterSpec& spec);
+/// The same for any path below `model`, '[' and ']' included:
+/// rotor.disks[1].mass -> rotor_disks_1_mass.
+std::string ColumnName(std::string_view path);
+
+/// A value as stored in its `cases` column and shown in messages: records
+/// as a JSON list of objects ([{"length":0.56,"diameter":0.01,...}]), booleans
+/// as 1 / 0, the rest as CanonicalText (`display`: DisplayText).
+std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bool display = false);
 
 /// A full assignment of every parameter, indexed like ModelParameters().
 using ParameterSet = std::vector<ParameterValue>;

@@ -19,6 +19,7 @@ struct RunInfo {
   int jobs = 1;
   size_t cases_planned = 0;
   size_t shard_index = 0, shard_count = 1;  ///< which shard of the plan the run holds (0 of 1: all)
+  std::vector<std::string> axis_paths;       ///< the sweep axes below `model` ("rotor.disks[0].mass")
 };
 
 /// A case of the plan as it is registered: its place and its content hash.

@@ -304,8 +304,10 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   if (options.shard_count < 1 || options.shard_index >= options.shard_count)
     throw std::invalid_argument("shard index must be below the shard count");
   const size_t cases = WorkQueue::ShardSize(plan.size(), options);
+  std::vector<std::string> axis_paths;
+  for (const study::SweepAxis* axis : plan.swept()) axis_paths.push_back(axis->path);
   const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, cases,
-                                      options.shard_index, options.shard_count});
+                                      options.shard_index, options.shard_count, axis_paths});
 
   Writer writer(db, run_id, options, cases);
   WorkQueue work(plan, writer, options);

@@ -135,9 +135,11 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
           " CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END"
           " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
           source));
+      db.Exec("INSERT OR IGNORE INTO main.record_axes SELECT * FROM src.record_axes");
       txn.Commit();
       db.Exec("DETACH src");
     }
+    RebuildCasesView(db);
     // One copy of each case is kept: done before failed before pending, the
     // first source on a tie. One study text is one plan, so the plan index
     // stands for the content hash. Case ids follow plan order, as one machine
@@ -185,9 +187,11 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
                             " JOIN temp.merge_ids i ON i.source = {3} AND i.old_id = t.case_id{4}",
                             table, Joined(columns), CopyList(columns, "t"), source, RunJoin(columns, "t")));
       }
+      db.Exec("INSERT OR IGNORE INTO main.record_axes SELECT * FROM src.record_axes");
       txn.Commit();
       db.Exec("DETACH src");
     }
+    RebuildCasesView(db);
     db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
     db.Exec("PRAGMA journal_mode = WAL");  // as every study database
   }  // closed

@@ -37,15 +37,19 @@ std::string HostName() {
   return buffer;
 }
 
-void BindValue(Statement& s, int index, const model::ParameterValue& v) {
-  if (const auto* d = std::get_if<double>(&v))
-    s.Bind(index, *d);
-  else if (const auto* w = std::get_if<std::string>(&v))
+void BindValue(Statement& s, int index, const model::ParameterSpec& spec, const model::ParameterValue& v) {
+  if (const auto* d = std::get_if<double>(&v)) {
+    if (spec.kind == model::ParameterKind::kBoolean)
+      s.Bind(index, static_cast<int64_t>(*d));
+    else
+      s.Bind(index, *d);
+  } else if (const auto* w = std::get_if<std::string>(&v)) {
     s.Bind(index, std::string_view(*w));
-  else if (std::holds_alternative<std::vector<double>>(v))
-    s.Bind(index, std::string_view(model::CanonicalText(v)));
-  else
+  } else if (std::holds_alternative<std::vector<double>>(v)) {
+    s.Bind(index, std::string_view(model::ValueText(spec, v)));
+  } else {
     s.BindNull(index);
+  }
 }
 
 void BindOptional(Statement& s, int index, const std::optional<double>& v) {
@@ -147,6 +151,7 @@ ResultStore::~ResultStore() {
 }
 
 int64_t ResultStore::BeginRun(const results::RunInfo& run) {
+  AddRecordAxes(*db_, run.axis_paths);
   Statement s(*db_,
               "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
               " started_at, jobs, host, cases_planned, shard_index, shard_count) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -223,7 +228,7 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     insert.Bind(4, static_cast<int64_t>(c.plan_index)).Bind(5, run_id);
     const model::ParameterSet values = values_of(c.plan_index);
     for (size_t p = 0; p < specs.size(); ++p)
-      if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, values[p]);  // unbound = NULL
+      if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, specs[p], values[p]);  // unbound = NULL
     insert.Run();
     pending.push_back({c.plan_index, id, false});
   }

@@ -1,6 +1,9 @@
 #include "engine/store/schema.h"
 
 #include <algorithm>
+#include <optional>
+#include <regex>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -9,6 +12,48 @@
 #include "engine/transient/run_result.h"
 
 namespace studyrun::store {
+
+std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes) {
+  std::string columns;
+  for (const auto& spec : model::ModelParameters()) columns += ", c." + model::ColumnName(spec);
+  for (const auto& axis : record_axes)
+    columns += fmt::format(", json_extract(c.{}, '{}') AS {}", axis.list_column, axis.json_path, axis.column_name);
+  return fmt::format(
+      "DROP VIEW IF EXISTS cases;\n"
+      "CREATE VIEW cases AS\n"
+      "  SELECT c.case_id, c.study, coalesce(o.status, 'pending') AS status, o.error{},\n"
+      "         c.hash, c.plan_index, o.run_id, o.elapsed_s\n"
+      "  FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id;\n",
+      columns);
+}
+
+std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
+  static const std::regex form(R"(([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");
+  std::smatch m;
+  if (!std::regex_match(path, m, form)) return std::nullopt;
+  return RecordAxisColumn{model::ColumnName(path), "model." + path, model::ColumnName(m[1].str()),
+                          fmt::format("$[{}].{}", m[2].str(), m[3].str())};
+}
+
+void AddRecordAxes(Database& db, const std::vector<std::string>& paths) {
+  bool added = false;
+  for (const auto& path : paths) {
+    const auto axis = RecordAxisOf(path);
+    if (!axis) continue;
+    Statement insert(db, "INSERT OR IGNORE INTO record_axes (column_name, path, list_column, json_path) VALUES (?,?,?,?)");
+    insert.Bind(1, std::string_view(axis->column_name)).Bind(2, std::string_view(axis->path));
+    insert.Bind(3, std::string_view(axis->list_column)).Bind(4, std::string_view(axis->json_path)).Run();
+    added = added || db.Changes() > 0;
+  }
+  if (added) RebuildCasesView(db);
+}
+
+void RebuildCasesView(Database& db) {
+  std::vector<RecordAxisColumn> axes;
+  Statement s(db, "SELECT column_name, path, list_column, json_path FROM record_axes ORDER BY column_name");
+  while (s.Step()) axes.push_back({s.Text(0), s.Text(1), s.Text(2), s.Text(3)});
+  db.Exec(CasesViewSql(axes));
+}
 
 namespace {
 
@@ -66,6 +111,59 @@ ALTER TABLE runs ADD COLUMN shard_count INTEGER;  -- N
 )SQL";
 }
 
+// Version 5: finite-element rotors and the modal analysis. The model
+// parameters added after the first release get their `study_cases` columns;
+// the modes each case used (`rotor_modes`) and the whirl modes of the modal
+// analysis (`modes`) get their tables; `record_axes` lists the swept fields of
+// lists of records (model.rotor.disks[0].mass), which the `cases` view shows
+// as columns of their own (rotor_disks_0_mass).
+const char* FiniteElementSql() {
+  static const std::string sql = [] {
+    std::string out;
+    const auto& specs = model::ModelParameters();
+    for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p) {
+      const auto kind = specs[p].kind;
+      const char* type = kind == model::ParameterKind::kWord || kind == model::ParameterKind::kRecords ? "TEXT"
+                         : kind == model::ParameterKind::kBoolean || kind == model::ParameterKind::kInteger ? "INTEGER"
+                                                                                                           : "REAL";
+      out += fmt::format("ALTER TABLE study_cases ADD COLUMN {} {};\n", model::ColumnName(specs[p]), type);
+    }
+    out += R"SQL(
+CREATE TABLE IF NOT EXISTS record_axes (
+  column_name TEXT PRIMARY KEY,   -- its column in `cases`, e.g. rotor_disks_0_mass
+  path        TEXT NOT NULL,      -- the sweep axis, e.g. model.rotor.disks[0].mass
+  list_column TEXT NOT NULL,      -- the JSON list it reads, e.g. rotor_disks
+  json_path   TEXT NOT NULL       -- e.g. $[0].mass
+) WITHOUT ROWID;
+-- The modes the analytic and transient analyses of a case used.
+CREATE TABLE IF NOT EXISTS rotor_mode_rows (
+  case_id          INTEGER NOT NULL REFERENCES study_cases(case_id),
+  k                INTEGER NOT NULL,   -- 1 = the lowest
+  frequency_hz     REAL NOT NULL,      -- undamped, at rest
+  damping_ratio    REAL NOT NULL,      -- D_kk / (2 omega_k): modal plus the bearings' diagonal share
+  shape_at_contact REAL NOT NULL,      -- mass-normalised Phi_k(b) [1/sqrt(kg)]
+  PRIMARY KEY (case_id, k)
+) WITHOUT ROWID;
+-- The modal analysis (analyses.modal): whirl modes of the full model per speed.
+CREATE TABLE IF NOT EXISTS whirl_mode_rows (
+  case_id       INTEGER NOT NULL REFERENCES study_cases(case_id),
+  speed_rpm     REAL NOT NULL,
+  whirl         TEXT NOT NULL CHECK (whirl IN ('forward', 'backward')),
+  k             INTEGER NOT NULL,      -- 1 = the lowest of that direction at that speed
+  frequency_hz  REAL NOT NULL,
+  damping_ratio REAL NOT NULL,
+  PRIMARY KEY (case_id, speed_rpm, whirl, k)
+) WITHOUT ROWID;
+CREATE VIEW IF NOT EXISTS rotor_modes AS
+  SELECT case_id, k, frequency_hz, damping_ratio, shape_at_contact FROM rotor_mode_rows;
+CREATE VIEW IF NOT EXISTS modes AS
+  SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl FROM whirl_mode_rows;
+)SQL";
+    return out + CasesViewSql({});
+  }();
+  return sql.c_str();
+}
+
 // Step i brings a database from user_version i to i + 1. Version 0 is an empty
 // file: the first step creates schemas/results.sql. A change to the schema
 // appends a step (ALTER TABLE / CREATE ... / data moves), bumps kSchemaVersion
@@ -74,7 +172,8 @@ struct Migration {
   const char* (*sql)();
 };
 const std::vector<Migration>& Migrations() {
-  static const std::vector<Migration> steps = {{ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}, {ShardColumnsSql}};
+  static const std::vector<Migration> steps = {
+      {ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}, {ShardColumnsSql}, {FiniteElementSql}};
   return steps;
 }
 
@@ -127,13 +226,13 @@ void WriteRegistries(Database& db) {
                       "INSERT INTO parameters (path, column_name, kind, unit, rule, default_value, applies_to, meaning)"
                       " VALUES (?,?,?,?,?,?,?,?)");
   for (const auto& spec : model::ModelParameters()) {
-    static const char* kinds[] = {"real", "integer", "word", "real_or_list"};
+    static const char* kinds[] = {"real", "integer", "word", "real_or_list", "boolean", "records"};
     const char* rule = model::ToString(spec.rule);
     const char* applies = model::ToString(spec.applies);
     parameter.Bind(1, std::string_view("model." + std::string(spec.path))).Bind(2, std::string_view(model::ColumnName(spec)));
     parameter.Bind(3, std::string_view(kinds[static_cast<int>(spec.kind)])).Bind(4, spec.unit).Bind(5, std::string_view(rule));
     if (model::IsSet(spec.fallback))
-      parameter.Bind(6, std::string_view(model::CanonicalText(spec.fallback)));
+      parameter.Bind(6, std::string_view(model::ValueText(spec, spec.fallback)));
     else
       parameter.BindNull(6);
     parameter.Bind(7, std::string_view(applies)).Bind(8, spec.doc).Run();

@@ -1,4 +1,8 @@
 #pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "engine/store/sqlite.h"
 
 namespace studyrun::store {
@@ -7,7 +11,7 @@ namespace studyrun::store {
 const char* ResultsSchemaSql();
 
 /// Schema version written to PRAGMA user_version.
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 /// PRAGMA application_id of a studyrun database ("srun"), set from version 2.
 inline constexpr int64_t kApplicationId = 0x7372756e;
 
@@ -19,6 +23,24 @@ void CheckStudyrunDatabase(Database& db, bool allow_empty);
 /// Creates the schema in an empty database, or migrates an older one step by
 /// step to kSchemaVersion; refuses a database written by a newer studyrun.
 void EnsureSchema(Database& db);
+
+/// A swept field of a list of records, as a column of the `cases` view.
+struct RecordAxisColumn {
+  std::string column_name;  ///< rotor_disks_0_mass
+  std::string path;         ///< model.rotor.disks[0].mass
+  std::string list_column;  ///< rotor_disks
+  std::string json_path;    ///< $[0].mass
+};
+/// The column of a sweep path below `model` ("rotor.disks[0].mass"), or
+/// nullopt when the path is not a field of a record.
+std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path);
+/// The `cases` view: every parameter column, then one per record axis.
+std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes);
+/// Records the record axes among `paths` (sweep paths below `model`) and
+/// rebuilds the `cases` view when one is new.
+void AddRecordAxes(Database& db, const std::vector<std::string>& paths);
+/// Recreates the `cases` view from the registry and `record_axes`.
+void RebuildCasesView(Database& db);
 
 /// Writes the `parameters` and `regimes` tables from the engine's registries
 /// (the model-parameter registry and the transient regimes).

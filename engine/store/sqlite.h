@@ -58,6 +58,8 @@ class Database {
   void Exec(const std::string& sql);
   int64_t QueryInt(const std::string& sql);
   int64_t LastInsertRowId() const;
+  /// Rows changed by the last INSERT, UPDATE or DELETE.
+  int64_t Changes() const;
   sqlite3* handle() { return db_; }
   const std::string& path() const { return path_; }
   /// Throws StoreError "<path>: <what>: <SQLite's message>".

@@ -37,7 +37,7 @@ Plan::Plan(const Study& study)
   prefix_.Update(analyses_digest_);
   for (const auto& axis : study.grid) {
     grid_size_ *= axis.values.size();
-    swept_.push_back(axis.parameter);
+    swept_.push_back(&axis);
     if (grid_size_ > kMaxCases)
       throw InputError({{study.file, axis.mark, "sweep.grid", fmt::format("the grid has more than {} cases", kMaxCases)}});
   }
@@ -46,7 +46,7 @@ Plan::Plan(const Study& study)
     throw InputError({{study.file, study.zip.front().mark, "sweep",
                        fmt::format("the sweep has more than {} cases (grid x zip)", kMaxCases)}});
   size_ = grid_size_ * zip_size;
-  for (const auto& axis : study.zip) swept_.push_back(axis.parameter);
+  for (const auto& axis : study.zip) swept_.push_back(&axis);
   Validate();
 }
 
@@ -60,11 +60,11 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
   size_t grid_index = i % grid_size_;
   if (!study_.zip.empty()) {
     const size_t z = i / grid_size_;
-    for (const auto& axis : study_.zip) v[axis.parameter] = axis.values[z];
+    for (const auto& axis : study_.zip) axis.AssignInto(v, axis.values[z]);
   }
   for (size_t a = study_.grid.size(); a-- > 0;) {
     const auto& axis = study_.grid[a];
-    v[axis.parameter] = axis.values[grid_index % axis.values.size()];
+    axis.AssignInto(v, axis.values[grid_index % axis.values.size()]);
     grid_index /= axis.values.size();
   }
 }
@@ -81,12 +81,10 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
   // Keys of the other rotor type carry only their defaults here (validation
   // refused any other value): unset them so they hash and store as NULL.
   static const size_t rotor_type = model::ParameterIndex("rotor.type");
-  const bool jeffcott = std::get<std::string>(v[rotor_type]) == model::ToString(model::RotorType::kJeffcott);
+  const std::string& type = std::get<std::string>(v[rotor_type]);
   const auto& specs = model::ModelParameters();
-  for (size_t p = 0; p < specs.size(); ++p) {
-    if (specs[p].applies == model::Applies::kAll) continue;
-    if ((specs[p].applies == model::Applies::kJeffcott) != jeffcott) v[p] = std::monostate{};
-  }
+  for (size_t p = 0; p < specs.size(); ++p)
+    if (!model::AppliesTo(specs[p].applies, type)) v[p] = std::monostate{};
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {
@@ -102,7 +100,17 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
     std::memcpy(&bits, &x, sizeof bits);
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
   };
-  for (const auto& v : values) {
+  for (size_t p = 0; p < values.size(); ++p) {
+    const auto& v = values[p];
+    // A parameter added after the first release enters only when set, so the
+    // hashes of every earlier case stay as they were.
+    // Such a parameter, when set, is marked with its index (a tag the first
+    // release never wrote), so that no two assignments share their bytes.
+    if (p >= model::kFirstReleaseParameters) {
+      if (!model::IsSet(v)) continue;
+      bytes.push_back(static_cast<char>(0x80));
+      put_double(static_cast<double>(p));
+    }
     bytes.push_back(static_cast<char>(v.index()));
     if (const auto* d = std::get_if<double>(&v)) {
       put_double(*d);
@@ -160,7 +168,7 @@ void Plan::Validate() {
   auto case_context = [&](size_t i, const model::ParameterSet& values) {
     if (size_ <= 1) return std::string();
     std::string context = fmt::format(" (case {}:", i + 1);
-    for (size_t p : swept_) context += fmt::format(" {}={}", model::ModelParameters()[p].path, model::DisplayText(values[p]));
+    for (const SweepAxis* axis : swept_) context += fmt::format(" {}={}", axis->path, model::DisplayText(axis->ValueIn(values)));
     return context + ")";
   };
   double most_steps = 0, most_steps_fastest_hz = 0;

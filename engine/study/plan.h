@@ -29,8 +29,8 @@ class Plan {
   void CaseInto(size_t i, model::ParameterSet& values) const;
   /// Content hash of a case's parameter set (kHashHexDigits hex digits).
   std::string Hash(const model::ParameterSet& values) const;
-  /// Parameters that vary across the plan, in axis order.
-  const std::vector<size_t>& swept() const { return swept_; }
+  /// The axes that vary across the plan: the grid's in file order, then the zip's.
+  const std::vector<const SweepAxis*>& swept() const { return swept_; }
   const Study& study() const { return study_; }
   /// What is valid but worth knowing before a run (e.g. transient runs that
   /// need far more steps than usual), one line each.
@@ -46,7 +46,7 @@ class Plan {
   const Study& study_;
   size_t size_ = 1;
   size_t grid_size_ = 1;
-  std::vector<size_t> swept_;
+  std::vector<const SweepAxis*> swept_;
   std::vector<std::string> warnings_;
   std::string analyses_digest_;
   Sha256 prefix_;  // SHA-256 state after the digest: every case hash starts from it  // SHA-256 of the model version and analysis settings (part of every hash)

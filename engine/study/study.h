@@ -23,6 +23,24 @@ struct SweepAxis {
   size_t parameter;                          ///< index into model::ModelParameters()
   std::vector<model::ParameterValue> values;
   SourceMark mark;                           ///< where the axis is written
+  /// For a field of a list of records (model.rotor.disks[0].mass): its offset
+  /// in the flat list; -1 when the axis is the whole parameter.
+  int element = -1;
+  std::string path;                          ///< below `model`: "rotor.modes", "rotor.disks[0].mass"
+  SourceMark values_mark;                    ///< where its values are written
+
+  /// The axis's value in a full parameter set.
+  model::ParameterValue ValueIn(const model::ParameterSet& values) const {
+    if (element < 0) return values[parameter];
+    return std::get<std::vector<double>>(values[parameter])[static_cast<size_t>(element)];
+  }
+  /// Writes one of the axis's values into a parameter set.
+  void AssignInto(model::ParameterSet& values, const model::ParameterValue& x) const {
+    if (element < 0)
+      values[parameter] = x;
+    else
+      std::get<std::vector<double>>(values[parameter])[static_cast<size_t>(element)] = std::get<double>(x);
+  }
 };
 
 struct Study {

@@ -217,6 +217,56 @@ class Reader {
     return 0;
   }
 
+  /// A list of records, each a map of the spec's fields: unknown, duplicate
+  /// and missing fields and every field's rule are reported at the field.
+  std::optional<ParameterValue> Records(const ParameterSpec& spec, const YAML::Node& node, const std::string& key) {
+    if (!node.IsSequence()) {
+      Error(node, key, fmt::format("must be a list of maps ({{{}}}), got {}", FieldNames(spec), TypeName(node)));
+      return std::nullopt;
+    }
+    std::vector<std::string> names;
+    for (const auto& f : spec.fields) names.emplace_back(f.name);
+    std::vector<double> flat;
+    bool ok = true;
+    for (size_t r = 0; r < node.size(); ++r) {
+      const YAML::Node record = node[r];
+      const std::string where = fmt::format("{}[{}]", key, r);
+      std::vector<std::optional<double>> fields(spec.fields.size());
+      for (size_t f = 0; f < spec.fields.size(); ++f) fields[f] = spec.fields[f].fallback;
+      const size_t errors = diagnostics_.size();
+      if (!record.IsMap()) {
+        Error(record, where, fmt::format("must be a map ({{{}}}), got {}", FieldNames(spec), TypeName(record)));
+        ok = false;
+        continue;
+      }
+      ForEachEntry(record, where, names, [&](const std::string& name, const YAML::Node&, const YAML::Node& v) {
+        const auto f = static_cast<size_t>(spec.FieldIndex(name));
+        const std::string field_key = where + "." + name;
+        if (auto x = Number(v, field_key)) {
+          if (auto rule = model::CheckField(spec.fields[f], *x); !rule.empty())
+            Error(v, field_key, rule);
+          else
+            fields[f] = *x;
+        }
+      });
+      for (size_t f = 0; f < spec.fields.size(); ++f)
+        if (!fields[f] && diagnostics_.size() == errors) Error(record, where + "." + std::string(spec.fields[f].name), "is required");
+      if (diagnostics_.size() > errors) {
+        ok = false;
+        continue;
+      }
+      for (const auto& x : fields) flat.push_back(*x);
+    }
+    if (!ok) return std::nullopt;
+    return ParameterValue(flat);
+  }
+
+  static std::string FieldNames(const ParameterSpec& spec) {
+    std::string out;
+    for (const auto& f : spec.fields) out += (out.empty() ? "" : ", ") + std::string(f.name);
+    return out;
+  }
+
   /// One model-parameter value (not a sweep): checked for kind and rule.
   std::optional<ParameterValue> ParameterScalar(const ParameterSpec& spec, const YAML::Node& node, const std::string& key) {
     std::optional<ParameterValue> value;
@@ -243,6 +293,16 @@ class Reader {
           value = *x;
         }
         break;
+      case ParameterKind::kBoolean: {
+        bool b = false;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b))
+          Error(node, key, fmt::format("must be true or false, got {}", node.IsScalar() ? "'" + node.Scalar() + "'" : TypeName(node)));
+        else
+          value = b ? 1.0 : 0.0;
+        break;
+      }
+      case ParameterKind::kRecords:
+        return Records(spec, node, key);
     }
     if (value) {
       if (auto rule = model::CheckValue(spec, *value); !rule.empty()) {
@@ -258,13 +318,35 @@ class Reader {
   std::vector<Diagnostic> diagnostics_;
 };
 
-std::vector<std::string> SectionKeys(const std::string& section) {
+// The keys directly below `prefix` ("rotor.") among the model parameters:
+// parameters, and groups such as "material".
+std::vector<std::string> ModelKeysBelow(const std::string& prefix) {
   std::vector<std::string> keys;
   for (const auto& spec : ModelParameters()) {
     const std::string path(spec.path);
-    if (path.rfind(section + ".", 0) == 0) keys.push_back(path.substr(section.size() + 1));
+    if (path.rfind(prefix, 0) != 0) continue;
+    const std::string rest = path.substr(prefix.size());
+    const std::string first = rest.substr(0, rest.find('.'));
+    if (std::find(keys.begin(), keys.end(), first) == keys.end()) keys.push_back(first);
   }
   return keys;
+}
+
+// Reads the map at `prefix` below `model` (a section or a group in it).
+void ReadModelMap(Reader& r, const YAML::Node& node, const std::string& prefix, Study& s) {
+  r.ForEachEntry(node, "model." + prefix.substr(0, prefix.size() - 1), ModelKeysBelow(prefix),
+                 [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+                   const std::string path = prefix + key;
+                   const auto index = model::FindParameter(path);
+                   if (!index) {  // a group such as rotor.material
+                     ReadModelMap(r, v, path + ".", s);
+                     return;
+                   }
+                   if (auto x = r.ParameterScalar(ModelParameters()[*index], v, "model." + path)) {
+                     s.base[*index] = *x;
+                     s.base_marks[*index] = MarkOf(k);
+                   }
+                 });
 }
 
 void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
@@ -273,14 +355,7 @@ void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
   r.ForEachEntry(node, "model", sections, [&](const std::string& section, const YAML::Node& key_node, const YAML::Node& value) {
     const size_t which = static_cast<size_t>(std::find(sections.begin(), sections.end(), section) - sections.begin());
     s.section_marks[which + 1] = MarkOf(key_node);
-    r.ForEachEntry(value, "model." + section, SectionKeys(section),
-                   [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
-                     const size_t index = model::ParameterIndex(section + "." + key);
-                     if (auto x = r.ParameterScalar(ModelParameters()[index], v, "model." + section + "." + key)) {
-                       s.base[index] = *x;
-                       s.base_marks[index] = MarkOf(k);
-                     }
-                   });
+    ReadModelMap(r, value, section + ".", s);
   });
 }
 
@@ -353,8 +428,71 @@ void ReadSettings(Reader& r, const YAML::Node& node, const std::string& prefix, 
   });
 }
 
+// One field of one record as a sweep axis: model.rotor.disks[0].mass. The
+// record's existence is checked once the whole file is read (CheckRecordAxes).
+void ReadRecordAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node,
+                    std::vector<SweepAxis>& axes) {
+  static const std::regex form(R"(model\.([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");
+  std::smatch m;
+  const auto index = std::regex_match(key, m, form) ? model::FindParameter(m[1].str()) : std::nullopt;
+  if (!index || ModelParameters()[*index].kind != ParameterKind::kRecords) {
+    r.Error(key_node, key,
+            "not a field of a list of records (such axes read model.rotor.sections[0].diameter, model.rotor.disks[1].mass, "
+            "model.rotor.bearings[0].stiffness)");
+    return;
+  }
+  const ParameterSpec& spec = ModelParameters()[*index];
+  const int field = spec.FieldIndex(m[3].str());
+  if (field < 0) {
+    std::vector<std::string> names;
+    for (const auto& f : spec.fields) names.emplace_back(f.name);
+    const std::string near = NearestWord(m[3].str(), names);
+    r.Error(key_node, key,
+            fmt::format("model.{} has no field '{}' ({})", spec.path, m[3].str(),
+                        near.empty() ? "fields: " + fmt::format("{}", fmt::join(names, ", ")) : "did you mean '" + near + "'?"));
+    return;
+  }
+  const double record = std::stod(m[2].str());
+  if (record > 1e6) {
+    r.Error(key_node, key, fmt::format("index {} does not exist", m[2].str()));
+    return;
+  }
+  SweepAxis axis{*index, {}, MarkOf(key_node), static_cast<int>(record) * static_cast<int>(spec.fields.size()) + field,
+                 key.substr(6), MarkOf(node)};
+  auto xs = r.NumberList(node, key);
+  if (!xs) return;
+  for (double x : *xs) {
+    if (auto rule = model::CheckField(spec.fields[static_cast<size_t>(field)], x); !rule.empty()) {
+      r.Error(node, key, "sweep value " + rule);
+      return;
+    }
+    axis.values.push_back(x);
+  }
+  axes.push_back(std::move(axis));
+}
+
+// A record axis names a record that the base model lists.
+void CheckRecordAxes(Reader& r, const Study& s) {
+  for (const auto* axes : {&s.grid, &s.zip})
+    for (const auto& axis : *axes) {
+      if (axis.element < 0) continue;
+      const auto* flat = std::get_if<std::vector<double>>(&s.base[axis.parameter]);
+      const size_t fields = ModelParameters()[axis.parameter].fields.size();
+      const size_t records = flat ? flat->size() / fields : 0;
+      if (static_cast<size_t>(axis.element) >= records * fields)
+        r.Error(axis.mark, "model." + axis.path,
+                fmt::format("model.{} lists {} entr{}: index {} does not exist (indices start at 0)",
+                            ModelParameters()[axis.parameter].path, records, records == 1 ? "y" : "ies",
+                            static_cast<size_t>(axis.element) / fields));
+    }
+}
+
 // One sweep axis: a list form of values of the parameter's kind.
 void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, std::vector<SweepAxis>& axes) {
+  if (key.find('[') != std::string::npos) {
+    ReadRecordAxis(r, key, key_node, node, axes);
+    return;
+  }
   if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
     std::vector<std::string> paths;
     for (const auto& spec : ModelParameters()) paths.push_back("model." + std::string(spec.path));
@@ -366,10 +504,17 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
   }
   const size_t index = *model::FindParameter(key.substr(6));
   const ParameterSpec& spec = ModelParameters()[index];
-  SweepAxis axis{index, {}, MarkOf(key_node)};
+  if (spec.kind == ParameterKind::kRecords) {
+    r.Error(key_node, key,
+            fmt::format("a list of records is not swept whole: sweep one field of one entry, e.g. {}[0].{}", key,
+                        spec.fields.front().name));
+    return;
+  }
+  SweepAxis axis{index, {}, MarkOf(key_node), -1, key.substr(6), MarkOf(node)};
   const bool numeric = spec.kind != ParameterKind::kWord;
   bool ok = true;
-  if (node.IsSequence() && (spec.kind == ParameterKind::kWord || spec.kind == ParameterKind::kRealOrList)) {
+  if (node.IsSequence() && (spec.kind == ParameterKind::kWord || spec.kind == ParameterKind::kRealOrList ||
+                            spec.kind == ParameterKind::kBoolean)) {
     if (node.size() == 0) {
       r.Error(node, key, "must not be an empty list");
       return;
@@ -393,20 +538,38 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
     r.Error(node, key, fmt::format("must be a list of words, got {}", TypeName(node)));
     return;
   }
-  if (ok) {
-    // A value twice on an axis would be the same case twice: refuse it.
+  if (ok) axes.push_back(std::move(axis));
+}
+
+// A point twice in a sweep would be the same case twice: refuse it. On a grid
+// axis a repeated value does that; in a zip, a repeated tuple across the axes
+// (a value may repeat on one zip axis while another varies).
+void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip) {
+  const size_t groups = zip ? (axes.empty() ? 0 : 1) : axes.size();
+  for (size_t g = 0; g < groups; ++g) {
+    const std::vector<const SweepAxis*> members = zip ? [&] {
+      std::vector<const SweepAxis*> all;
+      for (const auto& a : axes) all.push_back(&a);
+      return all;
+    }() : std::vector<const SweepAxis*>{&axes[g]};
+    const size_t n = members.front()->values.size();
     std::vector<std::pair<std::string, size_t>> seen;
-    seen.reserve(axis.values.size());
-    for (size_t i = 0; i < axis.values.size(); ++i) seen.emplace_back(model::CanonicalText(axis.values[i]), i);
+    for (size_t i = 0; i < n; ++i) {
+      std::string point;
+      for (const SweepAxis* a : members) point += model::CanonicalText(a->values[i]) + "\n";
+      seen.emplace_back(point, i);
+    }
     std::sort(seen.begin(), seen.end());
     for (size_t i = 1; i < seen.size(); ++i) {
       if (seen[i].first != seen[i - 1].first) continue;
-      r.Error(node, key,
-              fmt::format("value {} is given more than once (entries {} and {}): the sweep would run the same case twice",
-                          model::DisplayText(axis.values[seen[i].second]), seen[i - 1].second + 1, seen[i].second + 1));
-      return;
+      const SweepAxis& first = *members.front();
+      r.Error(first.values_mark, "model." + first.path,
+              fmt::format("{} {} is given more than once (entries {} and {}): the sweep would run the same case twice",
+                          zip ? "the zip point of entry" : "value",
+                          zip ? std::to_string(seen[i].second + 1) : model::DisplayText(first.values[seen[i].second]),
+                          seen[i - 1].second + 1, seen[i].second + 1));
+      break;
     }
-    axes.push_back(std::move(axis));
   }
 }
 
@@ -437,7 +600,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
                         static_cast<double>(kMaxCases)));
     return;
   }
-  std::set<size_t> swept;
+  std::set<std::pair<size_t, int>> swept;
   r.ForEachEntry(node, "sweep", {"grid", "zip"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
     std::vector<SweepAxis>& target = form == "grid" ? s.grid : s.zip;
     if (!axes.IsMap()) {
@@ -448,20 +611,24 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
       const std::string key = entry.first.Scalar();
       const size_t before = target.size();
       ReadAxis(r, key, entry.first, entry.second, target);
-      if (target.size() > before && !swept.insert(target.back().parameter).second) {
+      if (target.size() > before && !swept.insert({target.back().parameter, target.back().element}).second) {
         r.Error(entry.first, key, "is swept twice (each parameter may be one axis only)");
         target.pop_back();
       }
     }
   });
+  bool equal_lengths = true;
   for (size_t i = 1; i < s.zip.size(); ++i) {
     if (s.zip[i].values.size() != s.zip[0].values.size()) {
+      equal_lengths = false;
       r.Error(s.zip[i].mark, "sweep.zip",
               fmt::format("zip axes must have equal lengths: {} has {} values, {} has {}",
-                          "model." + std::string(ModelParameters()[s.zip[0].parameter].path), s.zip[0].values.size(),
-                          "model." + std::string(ModelParameters()[s.zip[i].parameter].path), s.zip[i].values.size()));
+                          "model." + s.zip[0].path, s.zip[0].values.size(), "model." + s.zip[i].path,
+                          s.zip[i].values.size()));
     }
   }
+  CheckRepeatedPoints(r, s.grid, /*zip=*/false);
+  if (equal_lengths) CheckRepeatedPoints(r, s.zip, /*zip=*/true);
 }
 
 }  // namespace
@@ -528,6 +695,7 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      ReadSweep(r, v, s);
                    }
                  });
+  CheckRecordAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
   if (!has_analyses || (!s.analytic && !s.transient))

@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/model/parameters.h"
+#include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "tests/test_support.h"
 
@@ -92,6 +94,14 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
   ASSERT_EQ(RunStudyrun("run s.yaml --db d.db --quiet", dir_).exit_code, 0);
   {  // What the old race left: a version-1 file with every case twice.
     store::Database db(dir_ + "/d.db", store::Database::Mode::kReadWriteCreate);
+    // Back to the first release's tables: without the later parameters'
+    // columns and the later tables (step 1's view recreated over them).
+    db.Exec("DROP VIEW whirl_whip_map; DROP VIEW cases; DROP VIEW modes; DROP VIEW rotor_modes; DROP TABLE record_axes;"
+            "DROP TABLE rotor_mode_rows; DROP TABLE whirl_mode_rows;");
+    const auto& specs = model::ModelParameters();
+    for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p)
+      db.Exec("ALTER TABLE study_cases DROP COLUMN " + model::ColumnName(specs[p]));
+    db.Exec(store::ResultsSchemaSql());
     db.Exec("DROP INDEX study_cases_by_hash; ALTER TABLE runs DROP COLUMN interrupted; ALTER TABLE runs DROP COLUMN shard_index;"
             "ALTER TABLE runs DROP COLUMN shard_count; PRAGMA user_version = 1;"
             "PRAGMA application_id = 0;"

@@ -26,10 +26,35 @@ class StudySchema : public ::testing::Test {
   YAML::Node schema_ = YAML::LoadFile(STUDYRUN_SOURCE_DIR "/schemas/study.schema.json");
 };
 
+// The leaf keys of a schema object, as dotted paths (groups such as
+// rotor.material are walked into; a list of records is one key).
+void Leaves(const YAML::Node& properties, const std::string& prefix, std::set<std::string>& out) {
+  for (const auto& entry : properties) {
+    const std::string path = prefix + entry.first.Scalar();
+    const YAML::Node value = entry.second;
+    const YAML::Node type = value["type"];
+    if (type && type.IsScalar() && type.Scalar() == "object" && value["properties"])
+      Leaves(entry.second["properties"], path + ".", out);
+    else
+      out.insert(path);
+  }
+}
+
+// The schema node of a parameter path.
+YAML::Node SchemaNode(const YAML::Node& schema, std::string_view path) {
+  YAML::Node node = schema["properties"]["model"];
+  size_t start = 0;
+  while (true) {
+    const size_t dot = path.find('.', start);
+    node.reset(node["properties"][std::string(path.substr(start, dot - start))]);  // reset: = would assign into the tree
+    if (dot == std::string_view::npos) return node;
+    start = dot + 1;
+  }
+}
+
 TEST_F(StudySchema, ListsEveryModelParameterOfTheRegistryAndNoOther) {
   std::set<std::string> in_schema;
-  for (const auto& section : schema_["properties"]["model"]["properties"])
-    for (const auto& key : section.second["properties"]) in_schema.insert(section.first.Scalar() + "." + key.first.Scalar());
+  Leaves(schema_["properties"]["model"]["properties"], "", in_schema);
   std::set<std::string> in_registry;
   for (const auto& spec : model::ModelParameters()) in_registry.insert(std::string(spec.path));
   EXPECT_EQ(in_schema, in_registry);
@@ -38,14 +63,28 @@ TEST_F(StudySchema, ListsEveryModelParameterOfTheRegistryAndNoOther) {
 TEST_F(StudySchema, WordParametersListTheSameWords) {
   for (const auto& spec : model::ModelParameters()) {
     if (spec.kind != model::ParameterKind::kWord) continue;
-    const auto dot = spec.path.find('.');
-    const auto node = schema_["properties"]["model"]["properties"][std::string(spec.path.substr(0, dot))]["properties"]
-                             [std::string(spec.path.substr(dot + 1))]["enum"];
+    const auto node = SchemaNode(schema_, spec.path)["enum"];
     std::set<std::string> words;
     for (const auto& w : node) words.insert(w.Scalar());
     std::set<std::string> expected;
     for (auto w : spec.words) expected.insert(std::string(w));
     EXPECT_EQ(words, expected) << spec.path;
+  }
+}
+
+TEST_F(StudySchema, RecordParametersListTheSameFields) {
+  for (const auto& spec : model::ModelParameters()) {
+    if (spec.kind != model::ParameterKind::kRecords) continue;
+    std::set<std::string> fields, expected, required, expected_required;
+    const auto items = SchemaNode(schema_, spec.path)["items"];
+    for (const auto& f : items["properties"]) fields.insert(f.first.Scalar());
+    for (const auto& f : items["required"]) required.insert(f.Scalar());
+    for (const auto& f : spec.fields) {
+      expected.insert(std::string(f.name));
+      if (!f.fallback) expected_required.insert(std::string(f.name));
+    }
+    EXPECT_EQ(fields, expected) << spec.path;
+    EXPECT_EQ(required, expected_required) << spec.path;
   }
 }
 

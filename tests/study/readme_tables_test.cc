@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/model/parameters.h"
@@ -39,6 +40,13 @@ TEST(ReadmeTables, EveryModelParameterHasItsRow) {
     ASSERT_NE(at, std::string::npos) << "README lacks the row of model." << spec.path;
     const std::string line = readme.substr(at, readme.find('\n', at) - at);
     EXPECT_NE(line.find(end), std::string::npos) << "README row\n" << line << "\nshould end\n" << end;
+    for (const auto& f : spec.fields) {  // a list of records: a row per field
+      const std::string row = fmt::format("| `model.{}[].{}` | {} | {} | {} | {} | {} |", spec.path, f.name,
+                                          f.unit.empty() ? "-" : std::string(f.unit),
+                                          f.fallback ? fmt::format("{:g}", *f.fallback) : "required",
+                                          model::ToString(f.rule), applies, f.doc);
+      EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row\n" << row;
+    }
   }
 }
 
