@@ -17,7 +17,7 @@ set(below_cli "common;model;analytic;transient;study;results;run;store;cli")
 # Third-party headers (an include's first path part) each module may use.
 set(external_common "")
 set(external_model "Eigen;fmt")
-set(external_analytic "boost;fmt")
+set(external_analytic "boost;Eigen;fmt")
 set(external_transient "Eigen;fmt")
 set(external_study "yaml-cpp;fmt")
 set(external_results "fmt")

@@ -11,7 +11,7 @@ namespace studyrun::analytic {
 AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::Model& m, const model::ModalRotor& rotor) {
   AnalyticCaseResult out;
   out.max_frequency_hz = config.max_frequency_hz;
-  const Receptance s(rotor, m.stator);
+  const Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);  // rolling: spin = Omega C_r / r
   out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz);
   auto rolling_rpm = [&](double hz) { return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius); };
   for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rolling_rpm(band.low_hz), rolling_rpm(band.high_hz));

@@ -1,15 +1,113 @@
 #include "engine/analytic/receptance.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 namespace studyrun::analytic {
 
-Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator) : stator_(stator) {
+// Modal matrices of a coupled rotor: the originals (Rotor(w)) or the damped
+// block that stays coupled along rolling (CoupledBlock).
+struct Receptance::Coupled {
+  Eigen::VectorXd lambda;  // omega^2 per mode (diagonal stiffness)
+  Eigen::MatrixXd damping, gyroscopic;
+  Eigen::VectorXd phi_b, phi_u;
+};
+
+namespace {
+
+// Eigenvalues s of s^2 I + s D + diag(lambda) = 0 with Im s > 0, as
+// resonances (Im s, -Re s / |s|).
+std::vector<Receptance::Resonance> DampedResonances(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& damping) {
+  const Eigen::Index n = lambda.size();
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  a.topRightCorner(n, n).setIdentity();
+  a.bottomLeftCorner(n, n) = -lambda.asDiagonal().toDenseMatrix();
+  a.bottomRightCorner(n, n) = -damping;
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+  std::vector<Receptance::Resonance> out;
+  for (Eigen::Index k = 0; k < 2 * n; ++k) {
+    const std::complex<double> s = solver.eigenvalues()(k);
+    if (s.imag() > 0) out.push_back({s.imag(), -s.real() / std::abs(s)});
+  }
+  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.frequency < y.frequency; });
+  return out;
+}
+
+}  // namespace
+
+Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator, double kappa) : stator_(stator) {
   terms_.reserve(rotor.modes.size());
-  for (const auto& m : rotor.modes) {
-    const double w = m.natural_frequency;
-    terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
-                      m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
+  if (rotor.Uncoupled()) {
+    for (const auto& m : rotor.modes) {
+      const double w = m.natural_frequency;
+      terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
+                        m.shape_at_contact * m.shape_at_imbalance, w, m.damping_ratio});
+    }
+  } else {
+    const auto n = static_cast<Eigen::Index>(rotor.modes.size());
+    auto original = std::make_shared<Coupled>();
+    original->lambda.resize(n);
+    original->phi_b.resize(n);
+    original->phi_u.resize(n);
+    original->damping.resize(n, n);
+    original->gyroscopic.resize(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto& m = rotor.modes[static_cast<size_t>(i)];
+      original->lambda(i) = m.natural_frequency * m.natural_frequency;
+      original->phi_b(i) = m.shape_at_contact;
+      original->phi_u(i) = m.shape_at_imbalance;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        original->damping(i, j) = rotor.Damping(static_cast<size_t>(i), static_cast<size_t>(j));
+        original->gyroscopic(i, j) = rotor.Gyroscopic(static_cast<size_t>(i), static_cast<size_t>(j));
+      }
+    }
+    coupled_ = original;
+    // Along rolling: Lambda psi = nu (I + kappa G) psi, psi^T (I + kappa G) psi = 1.
+    const Eigen::MatrixXd mass = Eigen::MatrixXd::Identity(n, n) + kappa * original->gyroscopic;
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(original->lambda.asDiagonal().toDenseMatrix(), mass);
+    const Eigen::MatrixXd& psi = solver.eigenvectors();
+    const Eigen::VectorXd& nu = solver.eigenvalues();
+    const Eigen::MatrixXd d = psi.transpose() * original->damping * psi;
+    const Eigen::VectorXd pb = psi.transpose() * original->phi_b, pu = psi.transpose() * original->phi_u;
+    // Modes with no damping row stay independent undamped terms; the others
+    // are independent too when D is diagonal in this basis, else one block.
+    const double scale = d.cwiseAbs().maxCoeff();
+    std::vector<Eigen::Index> damped;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (d.row(k).cwiseAbs().maxCoeff() <= 1e-13 * scale) {
+        terms_.push_back({nu(k), 0.0, pb(k) * pb(k), pb(k) * pu(k), std::sqrt(nu(k)), 0.0});
+      } else {
+        damped.push_back(k);
+      }
+    }
+    bool diagonal = true;
+    for (auto i : damped)
+      for (auto j : damped)
+        if (i != j && std::abs(d(i, j)) > 1e-12 * std::sqrt(d(i, i) * d(j, j))) diagonal = false;
+    if (diagonal) {
+      for (auto k : damped) {
+        const double w = std::sqrt(nu(k));
+        terms_.push_back({nu(k), d(k, k), pb(k) * pb(k), pb(k) * pu(k), w, d(k, k) / (2 * w)});
+      }
+    } else {
+      auto block = std::make_shared<Coupled>();
+      const auto m = static_cast<Eigen::Index>(damped.size());
+      block->lambda.resize(m);
+      block->phi_b.resize(m);
+      block->phi_u.resize(m);
+      block->damping.resize(m, m);
+      for (Eigen::Index i = 0; i < m; ++i) {
+        block->lambda(i) = nu(damped[static_cast<size_t>(i)]);
+        block->phi_b(i) = pb(damped[static_cast<size_t>(i)]);
+        block->phi_u(i) = pu(damped[static_cast<size_t>(i)]);
+        for (Eigen::Index j = 0; j < m; ++j) block->damping(i, j) = d(damped[static_cast<size_t>(i)], damped[static_cast<size_t>(j)]);
+      }
+      block_resonances_ = DampedResonances(block->lambda, block->damping);
+      coupled_block_ = block;
+    }
   }
   for (const auto& t : terms_)
     if (t.two_zeta_w == 0 && t.residue > 0) poles_.push_back(t.w2);
@@ -21,9 +119,9 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
 // exactly as Rotor() and Stator() do one sample at a time.
 __attribute__((target_clones("avx2", "default"))) void Receptance::BackwardPoleFree(const double* omega, size_t n,
                                                                                    double* re, double* im) const {
-  if (!poles_.empty()) {
+  if (!poles_.empty() || coupled_block_) {
     for (size_t i = 0; i < n; ++i) {
-      const Complex v = BackwardPoleFreeWithPoles(omega[i]);
+      const Complex v = BackwardPoleFree(omega[i]);
       re[i] = v.real();
       im[i] = v.imag();
     }
@@ -81,19 +179,40 @@ Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
     sum += d.back() / (stator_.mass * (poles_.back() + o2)) * weight_without(poles_.size() - 1);
   else
     sum += weight * Stator(-omega);
+  if (coupled_block_) sum += weight * CoupledBlock(omega);
   return sum;
 }
 
 Complex Receptance::RotorCross(double w) const {
+  if (coupled_) return SynchronousSolve(w, true);
   Complex sum = 0;
   for (const auto& t : terms_) sum += t.cross / Complex(t.w2 - w * w, t.two_zeta_w * w);
   return sum;
+}
+
+Complex Receptance::SynchronousSolve(double w, bool cross) const {
+  const Coupled& c = *coupled_;
+  const Eigen::MatrixXcd a = (c.lambda.array() - w * w).matrix().asDiagonal().toDenseMatrix().cast<Complex>() +
+                             Complex(0, w) * c.damping.cast<Complex>() + Complex(w * w, 0) * c.gyroscopic.cast<Complex>();
+  const Eigen::VectorXcd x = a.partialPivLu().solve((cross ? c.phi_u : c.phi_b).cast<Complex>());
+  return c.phi_b.cast<Complex>().dot(x);  // dot conjugates its first argument: Phi_b is real
+}
+
+Complex Receptance::CoupledBlock(double omega) const {
+  // (nu - Omega^2 - j Omega D) x = Phi_b, alpha = Phi_b^T x.
+  const Coupled& c = *coupled_block_;
+  const Eigen::Index m = c.lambda.size();
+  Eigen::MatrixXcd a = Complex(0, -omega) * c.damping.cast<Complex>();
+  for (Eigen::Index i = 0; i < m; ++i) a(i, i) += c.lambda(i) - omega * omega;
+  const Eigen::VectorXcd x = a.partialPivLu().solve(c.phi_b.cast<Complex>());
+  return c.phi_b.cast<Complex>().dot(x);
 }
 
 std::vector<Receptance::Resonance> Receptance::Resonances() const {
   std::vector<Resonance> out;
   for (const auto& t : terms_)
     if (t.residue > 0) out.push_back({t.w, t.zeta});
+  out.insert(out.end(), block_resonances_.begin(), block_resonances_.end());
   if (stator_.mass > 0) {
     const double ws = std::sqrt(stator_.stiffness / stator_.mass);
     out.push_back({ws, stator_.damping / (2.0 * std::sqrt(stator_.stiffness * stator_.mass))});
@@ -103,6 +222,7 @@ std::vector<Receptance::Resonance> Receptance::Resonances() const {
 
 bool Receptance::IsDamped() const {
   if (stator_.damping > 0) return true;
+  if (coupled_block_ && coupled_block_->phi_b.squaredNorm() > 0) return true;
   for (const auto& t : terms_)
     if (t.zeta > 0 && t.residue > 0) return true;
   return false;

@@ -1,7 +1,19 @@
 #pragma once
 // Receptances of the extended Black model (Eqs. 7, 27), evaluated at a
 // backward precession Omega: S(Omega) = alpha(b, -Omega) + beta(-Omega).
+//
+// A rotor whose modes are coupled (a finite-element rotor with bearing
+// damping or gyroscopic moments, modal_rotor.h) has
+//   alpha(b, w; spin) = Phi_b^T (Lambda - w^2 I + j w D + w spin G)^{-1} Phi_b.
+// Along backward rolling, w = -Omega and spin = kappa Omega with
+// kappa = C_r / r (rolling without slip), so the dynamic stiffness is
+// Lambda - Omega^2 (I + kappa G) - j Omega D: still a function of Omega alone.
+// The constructor diagonalises Lambda against I + kappa G once; the modes
+// that stay uncoupled after that (all of them when D becomes diagonal) are
+// summed as in Eq. (27), and a damped block that stays coupled is solved per
+// frequency.
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include "engine/model/modal_rotor.h"
@@ -13,18 +25,26 @@ using Complex = std::complex<double>;
 class Receptance {
  public:
 
-  Receptance(const model::ModalRotor& rotor, const model::Stator& stator);
+  /// `spin_per_precession` is kappa = C_r / r, the spin per unit backward
+  /// precession in rolling (used only when the rotor has gyroscopic coupling).
+  Receptance(const model::ModalRotor& rotor, const model::Stator& stator, double spin_per_precession = 0);
 
-  /// Rotor receptance at the contact, Eq. (27) with the correct damping term:
-  /// alpha(b, w) = sum_i Phi_i(b)^2 / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w).  [m/N]
+  /// Rotor receptance at the contact for a precession w at spin w (synchronous
+  /// whirl, the synchronous rub), Eq. (27) with the correct damping term:
+  /// alpha(b, w) = sum_i Phi_i(b)^2 / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w);
+  /// a coupled rotor: the full solve above with spin = w.  [m/N]
   Complex Rotor(double w) const;
-  /// Cross receptance from the imbalance plane z_u to the contact b:
+  /// Cross receptance from the imbalance plane z_u to the contact b, the same way:
   /// sum_i Phi_i(b) Phi_i(z_u) / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w).  [m/N]
   Complex RotorCross(double w) const;
   /// Stator receptance, Eq. (7): beta(w) = 1 / (k_s - m_s w^2 + j c_s w).  [m/N]
   Complex Stator(double w) const;
-  /// S(Omega) = alpha(-Omega) + beta(-Omega) for a backward precession Omega [rad/s].
-  Complex Backward(double omega) const { return Rotor(-omega) + Stator(-omega); }
+  /// S(Omega) = alpha(-Omega) + beta(-Omega) for a backward precession Omega [rad/s],
+  /// the rotor spinning at the rolling speed kappa Omega.
+  Complex Backward(double omega) const {
+    const Complex s = ModalSum(-omega) + Stator(-omega);
+    return coupled_block_ ? s + CoupledBlock(omega) : s;
+  }
   /// W(Omega) S(Omega), finite everywhere: W = prod_p d_p^2 over the undamped
   /// resonances p (a rotor mode with zeta_i = 0, or a massive stator with
   /// c_s = 0), d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2) in (-1, 1].
@@ -40,8 +60,9 @@ class Receptance {
   /// vectorises over the samples.
   void BackwardPoleFree(const double* omega, size_t n, double* re, double* im) const;
 
-  /// Frequencies [rad/s] near which S varies fast (the rotor modes and, for a
-  /// massive stator, sqrt(k_s/m_s)), each with the relative half-width (damping
+  /// Frequencies [rad/s] near which S varies fast (the rotor modes along
+  /// rolling: damped and speed-dependent for a coupled rotor; for a massive
+  /// stator, sqrt(k_s/m_s)), each with the relative half-width (damping
   /// ratio) of its peak. Used to place samples where band edges can hide.
   struct Resonance {
     double frequency;
@@ -54,6 +75,13 @@ class Receptance {
 
  private:
   Complex BackwardPoleFreeWithPoles(double omega) const;
+  /// sum over terms_ of residue / (w2 - w^2 + j two_zeta_w w): Eq. (27).
+  Complex ModalSum(double w) const;
+  /// The coupled damped block's alpha(-Omega) along rolling.
+  Complex CoupledBlock(double omega) const;
+  /// Phi_b^T A^{-1} x with A = Lambda - w^2 I + j w D + w^2 G (spin = w).
+  Complex SynchronousSolve(double w, bool cross) const;
+  struct Coupled;
 
   struct Term {
     double w2;        // omega_ni^2
@@ -68,10 +96,17 @@ class Receptance {
   // omega_p^2 of each undamped resonance; the stator's, if undamped, is last.
   std::vector<double> poles_;
   bool stator_pole_ = false;
+  // A coupled rotor: its modal matrices (for Rotor(w)) and the block of modes
+  // that stays coupled along rolling (null when none does).
+  std::shared_ptr<const Coupled> coupled_;
+  std::shared_ptr<const Coupled> coupled_block_;
+  std::vector<Resonance> block_resonances_;
 };
 
-// Rotor() and Stator() are evaluated hundreds of times per case: inline.
-inline Complex Receptance::Rotor(double w) const {
+// ModalSum() and Stator() are evaluated hundreds of times per case: inline.
+inline Complex Receptance::Rotor(double w) const { return coupled_ ? SynchronousSolve(w, false) : ModalSum(w); }
+
+inline Complex Receptance::ModalSum(double w) const {
   // residue / (a + j c) = residue (a - j c) / (a^2 + c^2), summed in mode order.
   double re = 0, im = 0;
   const double w_sq = w * w;
