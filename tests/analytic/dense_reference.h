@@ -31,6 +31,7 @@ std::vector<std::pair<double, double>> DenseBands(InBand in_band, double lo, dou
     }
     prev = x;
   }
+  if (inside) bands.push_back({entry, hi});  // a band still open at hi ends there (clipped)
   return bands;
 }
 
