@@ -30,6 +30,8 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
                  mode.shape_at_contact, mode.shape_at_imbalance};
     max_phi_b_ = std::max(max_phi_b_, std::abs(mode.shape_at_contact));
   }
+  damping_coupling_ = rotor.damping_coupling;
+  gyroscopic_ = rotor.gyroscopic;
   if (speed_.free_spin && !(polar_inertia_ > 0))
     throw std::invalid_argument("a free spin needs model.rotor.polar_inertia > 0");
 }
@@ -91,6 +93,7 @@ void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
   // Imbalance: m a (omega^2 - j omega') e^{j phi}.
   const Complex fu = imbalance_ > 0 ? imbalance_ * Complex(omega * omega, -omega_rate) * std::polar(1.0, phi) : Complex(0);
   const Complex fr = c.force_on_rotor;
+  const bool coupled = !damping_coupling_.empty() || !gyroscopic_.empty();
   for (int i = 0; i < n; ++i) {
     const auto& t = terms_[i];
     const double x = y[2 * i], v = y[2 * i + 1];
@@ -99,6 +102,24 @@ void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
     dy[2 * i + 1] = vd;
     dy[2 * n + 2 * i] = -t.two_zeta_w * xd - t.w2 * x + t.phi_b * fr.real() + t.phi_u * fu.real();
     dy[2 * n + 2 * i + 1] = -t.two_zeta_w * vd - t.w2 * v + t.phi_b * fr.imag() + t.phi_u * fu.imag();
+    if (coupled) {
+      // -(C_m eta')_i + j omega (G_m eta')_i, eta' = (xd + j vd) per mode.
+      double c_re = 0, c_im = 0, g_re = 0, g_im = 0;
+      const size_t row = static_cast<size_t>(i) * static_cast<size_t>(n);
+      for (int j = 0; j < n; ++j) {
+        const double ej_re = y[2 * n + 2 * j], ej_im = y[2 * n + 2 * j + 1];
+        if (!damping_coupling_.empty()) {
+          c_re += damping_coupling_[row + j] * ej_re;
+          c_im += damping_coupling_[row + j] * ej_im;
+        }
+        if (!gyroscopic_.empty()) {
+          g_re += gyroscopic_[row + j] * ej_re;
+          g_im += gyroscopic_[row + j] * ej_im;
+        }
+      }
+      dy[2 * n + 2 * i] += -c_re - omega * g_im;
+      dy[2 * n + 2 * i + 1] += -c_im + omega * g_re;
+    }
   }
   if (stator_.mass > 0) {
     const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);

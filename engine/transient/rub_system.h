@@ -2,6 +2,7 @@
 // The nonlinear rub model of the contract's "Transient model" section, reduced
 // to modes (the paper's numerical model):
 //   rotor:  eta_i'' + 2 zeta_i w_i eta_i' + w_i^2 eta_i = Phi_i(b) F_r + Phi_i(z_u) F_u,
+//           plus, for a coupled rotor (modal_rotor.h), (C_m - j omega G_m) eta' on the left,
 //           Z_r(b) = sum_i Phi_i(b) eta_i
 //   stator: m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
 //   contact: e = Z_r - Z_s = |e| e^{j gamma}, delta = |e| - C_r,
@@ -20,6 +21,7 @@
 // State layout (no heap: a fixed-capacity Eigen vector): eta (re, im per mode),
 // eta', Z_s, Z_s', phi, omega.
 #include <complex>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -108,6 +110,9 @@ class RubSystem {
   };
   int modes_ = 0;
   ModeTerms terms_[kMaxTransientModes];
+  // Velocity coupling of a coupled rotor, row-major n x n (empty otherwise):
+  // the bearings' damping C_m and the gyroscopic matrix G_m.
+  std::vector<double> damping_coupling_, gyroscopic_;
   model::Stator stator_;
   model::Contact contact_;
   ContactLaw law_;
