@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/modal_analysis.h"
 #include "engine/transient/run_result.h"
 
 namespace studyrun::results {
@@ -14,6 +15,13 @@ namespace studyrun::results {
 /// The stored status of a case or a run (the `status` columns).
 inline constexpr const char* kStatusDone = "done";
 inline constexpr const char* kStatusFailed = "failed";
+
+/// One mode the analyses of a case used (the `rotor_modes` view).
+struct RotorModeRow {
+  double frequency_hz = 0;      ///< undamped, at rest
+  double damping_ratio = 0;     ///< D_kk / (2 omega_k)
+  double shape_at_contact = 0;  ///< mass-normalised Phi_k(b)
+};
 
 struct CaseResult {
   int64_t case_id = 0;
@@ -23,6 +31,8 @@ struct CaseResult {
   double elapsed_s = 0;
   std::optional<analytic::AnalyticCaseResult> analytic;
   std::vector<transient::TransientRunResult> transient;
+  std::vector<RotorModeRow> rotor_modes;                 ///< every case that built its model
+  std::optional<std::vector<analytic::WhirlModePoint>> modal;  ///< analyses.modal
 
   /// A case counts as failed when it, or any of its transient runs, failed.
   bool Failed() const;

@@ -4,6 +4,8 @@
 #include <exception>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/modal_analysis.h"
+#include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/simulate.h"
 
@@ -15,6 +17,11 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::Paramet
   try {
     const model::Model m = validated ? model::BuildValidModel(values) : model::BuildModel(values);
     model::ModalRotor modes = model::MakeModalRotor(m.rotor);
+    for (size_t k = 0; k < modes.modes.size(); ++k) {
+      const double w = modes.modes[k].natural_frequency;
+      r.rotor_modes.push_back({w / kTwoPi, modes.Damping(k, k) / (2 * w), modes.modes[k].shape_at_contact});
+    }
+    if (study.modal) r.modal = analytic::EvaluateModal(*study.modal, m);
     if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);
     if (study.transient) {
       const transient::RubModel rub = transient::MakeRubModel(m, std::move(modes));

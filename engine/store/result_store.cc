@@ -94,6 +94,11 @@ struct ResultStore::Statements {
         clear_transient(db, "DELETE FROM transient_runs WHERE case_id = ?"),
         clear_series(db, "DELETE FROM series_points WHERE case_id = ?"),
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
+        clear_rotor_modes(db, "DELETE FROM rotor_mode_rows WHERE case_id = ?"),
+        clear_whirl_modes(db, "DELETE FROM whirl_mode_rows WHERE case_id = ?"),
+        rotor_mode(db, "INSERT INTO rotor_mode_rows (case_id, k, frequency_hz, damping_ratio, shape_at_contact) VALUES (?,?,?,?,?)"),
+        whirl_mode(db,
+                   "INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES (?,?,?,?,?,?)"),
         track(db,
               "INSERT INTO track_points (case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction,"
               " mean_normal_force_n) VALUES (?,?,?,?,?,?,?,?)"),
@@ -125,6 +130,7 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
+  Statement clear_rotor_modes, clear_whirl_modes, rotor_mode, whirl_mode;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
 };
 
@@ -239,7 +245,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before)
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track})
+                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whirl_modes})
       clear->Bind(1, r.case_id).Run();
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -270,6 +276,16 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.sync.Run();
     }
   }
+  for (size_t k = 0; k < r.rotor_modes.size(); ++k) {
+    const auto& m = r.rotor_modes[k];
+    st.rotor_mode.Bind(1, r.case_id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, m.frequency_hz);
+    st.rotor_mode.Bind(4, m.damping_ratio).Bind(5, m.shape_at_contact).Run();
+  }
+  if (r.modal)
+    for (const auto& p : *r.modal) {
+      st.whirl_mode.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, std::string_view(p.forward ? "forward" : "backward"));
+      st.whirl_mode.Bind(4, static_cast<int64_t>(p.k)).Bind(5, p.frequency_hz).Bind(6, p.damping_ratio).Run();
+    }
   auto& transient = st.transient;
   for (const auto& t : r.transient) {
     transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? results::kStatusFailed : results::kStatusDone));

@@ -11,6 +11,7 @@ namespace {
 
 using A = analytic::AnalyticConfig;
 using T = transient::TransientConfig;
+using M = analytic::ModalConfig;
 
 bool Positive(double x) { return x > 0; }
 bool Fraction(double x) { return x >= 0 && x < 1; }
@@ -31,10 +32,12 @@ void AppendLine(std::string& out, const std::string& key, const std::optional<tr
 
 }  // namespace
 
-std::string_view AnalysisSetting::key() const {
-  const std::string_view prefix = analytic() ? "analyses.analytic." : "analyses.transient.";
-  return path.substr(prefix.size());
+std::string_view AnalysisSetting::section() const {
+  const std::string_view rest = path.substr(std::string_view("analyses.").size());
+  return rest.substr(0, rest.find('.'));
 }
+
+std::string_view AnalysisSetting::key() const { return path.substr(std::string_view("analyses.").size() + section().size() + 1); }
 
 const std::vector<AnalysisSetting>& AnalysisSettings() {
   using K = SettingKind;
@@ -71,6 +74,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
       {"analyses.transient.speed_profile", K::kSpeedProfile, nullptr, "", 0, "rpm", "none",
        "`{from_rpm, to_rpm}`: a linear run-up or run-down over the run", "{from_rpm: 300, to_rpm: 100}",
        &T::speed_profile},
+      {"analyses.modal.speeds_rpm", K::kSpeedsFromRest, nullptr, "", 0, "rpm", "required",
+       "running speeds (>= 0) of the whirl modes (`modes` view, Campbell diagram)", "[0, 1500, 3000]", &M::speeds_rpm},
+      {"analyses.modal.modes", K::kCount, nullptr, "", 1000, "-", "16",
+       "frequencies kept per whirl direction at each speed, from the full model", "8", &M::modes},
   };
   return settings;
 }
@@ -78,16 +85,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
 std::string AnalysesCanonicalText(const Study& s) {
   std::string out;
   for (const auto& setting : AnalysisSettings()) {
-    if (setting.analytic() ? !s.analytic : !s.transient) continue;
-    const std::string key = std::string(setting.analytic() ? "analytic." : "transient.") + std::string(setting.key());
-    std::visit(
-        [&](auto member) {
-          if constexpr (kAnalyticMember<decltype(member)>)
-            AppendLine(out, key, (*s.analytic).*member);
-          else
-            AppendLine(out, key, (*s.transient).*member);
-        },
-        setting.member);
+    const std::string_view section = setting.section();
+    if (section == "analytic" ? !s.analytic : section == "transient" ? !s.transient : !s.modal) continue;
+    const std::string key = std::string(section) + "." + std::string(setting.key());
+    std::visit([&](auto member) { AppendLine(out, key, ConfigOf(s, member).*member); }, setting.member);
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/modal_analysis.h"
 #include "engine/transient/config.h"
 
 namespace studyrun::study {
@@ -23,6 +24,7 @@ enum class SettingKind {
   kNumber,        ///< a finite number obeying `check`
   kCount,         ///< a whole number in [0, max_count]
   kSpeeds,        ///< a list (any value form) of distinct speeds > 0 [rpm]
+  kSpeedsFromRest,  ///< the same, from 0 (rest) upward: the modal analysis
   kSpeedProfile,  ///< {from_rpm, to_rpm}, both > 0
 };
 
@@ -30,13 +32,28 @@ using SettingMember =
     std::variant<double analytic::AnalyticConfig::*, int analytic::AnalyticConfig::*,
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
-                 std::optional<transient::SpeedProfile> transient::TransientConfig::*>;
+                 std::optional<transient::SpeedProfile> transient::TransientConfig::*,
+                 std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*>;
 
-/// Whether a SettingMember points into the analytic config (else the transient one).
+/// The config class a SettingMember points into.
 template <class Member>
-inline constexpr bool kAnalyticMember = std::is_same_v<Member, double analytic::AnalyticConfig::*> ||
-                                        std::is_same_v<Member, int analytic::AnalyticConfig::*> ||
-                                        std::is_same_v<Member, std::vector<double> analytic::AnalyticConfig::*>;
+struct MemberOf;
+template <class V, class C>
+struct MemberOf<V C::*> {
+  using Config = C;
+};
+
+/// The study's config of the analysis a member belongs to (it must be present).
+template <class Member, class StudyT>
+auto& ConfigOf(StudyT& study, Member) {
+  using C = typename MemberOf<Member>::Config;
+  if constexpr (std::is_same_v<C, analytic::AnalyticConfig>)
+    return *study.analytic;
+  else if constexpr (std::is_same_v<C, transient::TransientConfig>)
+    return *study.transient;
+  else
+    return *study.modal;
+}
 
 struct AnalysisSetting {
   std::string_view path;  ///< e.g. "analyses.transient.initial.eccentricity"
@@ -48,7 +65,8 @@ struct AnalysisSetting {
   std::string_view example;  ///< a valid value other than the default (YAML), for tests and docs
   SettingMember member;
 
-  bool analytic() const { return path.rfind("analyses.analytic.", 0) == 0; }
+  /// Its analysis: "analytic", "transient" or "modal".
+  std::string_view section() const;
   /// The path below its analysis section ("initial.eccentricity").
   std::string_view key() const;
 };

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/modal_analysis.h"
 #include "engine/model/parameters.h"
 #include "engine/study/diagnostics.h"
 #include "engine/transient/config.h"
@@ -53,6 +54,7 @@ struct Study {
   std::array<SourceMark, 4> section_marks{};  ///< model, rotor, stator, contact (for missing keys)
   std::optional<analytic::AnalyticConfig> analytic;
   std::optional<transient::TransientConfig> transient;
+  std::optional<analytic::ModalConfig> modal;
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together
   /// Where each analysis setting is written, by key path ("analyses.transient.duration_s").

@@ -130,13 +130,13 @@ class Reader {
     out = static_cast<int>(n);
   }
 
-  /// Running speeds: a list in any value form, every one > 0.
-  std::optional<std::vector<double>> Speeds(const YAML::Node& node, const std::string& key) {
+  /// Running speeds: a list in any value form, every one > 0 (>= 0 `from_rest`).
+  std::optional<std::vector<double>> Speeds(const YAML::Node& node, const std::string& key, bool from_rest = false) {
     auto xs = NumberList(node, key);
     if (!xs) return std::nullopt;
     for (double x : *xs)
-      if (!(x > 0)) {
-        Error(node, key, fmt::format("speeds must be > 0, got {:g}", x));
+      if (from_rest ? !(x >= 0) : !(x > 0)) {
+        Error(node, key, fmt::format("speeds must be {}, got {:g}", from_rest ? ">= 0" : "> 0", x));
         return std::nullopt;
       }
     if (auto twice = RepeatedNumber(*xs)) {
@@ -384,13 +384,7 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
   const std::string full(setting.path);
   std::visit(
       [&](auto member) {
-        auto& config = [&]() -> auto& {
-          if constexpr (kAnalyticMember<decltype(member)>)
-            return *s.analytic;
-          else
-            return *s.transient;
-        }();
-        auto& value = config.*member;
+        auto& value = ConfigOf(s, member).*member;
         using V = std::decay_t<decltype(value)>;
         if constexpr (std::is_same_v<V, double>) {
           r.NumberInto(v, full, value, setting.check ? setting.check : [](double) { return true; },
@@ -398,7 +392,7 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
         } else if constexpr (std::is_same_v<V, int>) {
           r.CountInto(v, full, value, setting.max_count);
         } else if constexpr (std::is_same_v<V, std::vector<double>>) {
-          if (auto xs = r.Speeds(v, full)) value = *xs;
+          if (auto xs = r.Speeds(v, full, setting.kind == SettingKind::kSpeedsFromRest)) value = *xs;
         } else {  // the speed profile
           transient::SpeedProfile p;
           int seen = 0;
@@ -681,9 +675,14 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      ReadModel(r, v, s);
                    } else if (key == "analyses") {
                      has_analyses = true;
-                     r.ForEachEntry(v, "analyses", {"analytic", "transient"},
+                     r.ForEachEntry(v, "analyses", {"analytic", "transient", "modal"},
                                     [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
                                       if (a == "analytic") s.analytic.emplace();
+                                      if (a == "modal") {
+                                        s.modal.emplace();
+                                        if (!body.IsMap() || !body["speeds_rpm"])
+                                          r.Error(body, "analyses.modal.speeds_rpm", "is required (the running speeds of the modes)");
+                                      }
                                       if (a == "transient") {
                                         transient_node = body;
                                         s.transient.emplace();
@@ -698,8 +697,8 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   CheckRecordAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
-  if (!has_analyses || (!s.analytic && !s.transient))
-    r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient");
+  if (!has_analyses || (!s.analytic && !s.transient && !s.modal))
+    r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal");
   if (s.transient && has_speeds && s.transient->speed_profile)
     r.Error(transient_node, "analyses.transient",
             "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");

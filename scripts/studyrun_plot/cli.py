@@ -20,6 +20,10 @@ KIND
                   cascade of a run whose speed varies (a run-down), with the
                   time-resolved precession and the analytic whip frequency.
                   Needs analyses.transient.store_series > 0.
+  campbell        --case N: whirl frequencies of the modal analysis against
+                  running speed, forward and backward branches, the 1x line,
+                  and the critical speeds where a branch crosses it (marked,
+                  listed on the plot and printed). Needs analyses.modal.
 
 Every plot has units on its axes and a title naming the study and the case;
 --output takes a .png or .svg path (default: <study>-case<N>-<kind>.png in the
@@ -31,15 +35,17 @@ Examples
   scripts/plot map transient.db --x speed_rpm --y rotor_contact_location --output map.svg
   scripts/plot orbit transient.db --case 1 --speed 360
   scripts/plot cascade rundown.db --case 1
+  scripts/plot campbell two-disk-rotor.db --case 1
 """
 import argparse
 import sqlite3
 import sys
 
-from . import cascade, friction_curve, orbit, regime_map
+from . import campbell, cascade, friction_curve, orbit, regime_map
 from .common import MissingData, connect
 
-KINDS = {"friction-curve": friction_curve.plot, "map": regime_map.plot, "orbit": orbit.plot, "cascade": cascade.plot}
+KINDS = {"friction-curve": friction_curve.plot, "map": regime_map.plot, "orbit": orbit.plot, "cascade": cascade.plot,
+         "campbell": campbell.plot}
 
 
 def main(argv):

@@ -88,6 +88,12 @@ def swept_columns(con):
     cur = con.execute("SELECT * FROM cases LIMIT 0")
     names = [d[0] for d in cur.description]
     skip = {"case_id", "study", "status", "error", "hash", "plan_index", "run_id", "elapsed_s"}
+    # A list of records (rotor_disks) varies through its swept fields, which
+    # have columns of their own (rotor_disks_0_mass): label by those.
+    try:
+        skip |= {r[0] for r in con.execute("SELECT column_name FROM parameters WHERE kind = 'records'")}
+    except sqlite3.OperationalError:
+        pass
     out = []
     for n in names:
         if n in skip:

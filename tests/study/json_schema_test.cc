@@ -111,7 +111,8 @@ TEST_F(StudySchema, ListsEveryAnalysisSettingOfTheRegistryWithItsTypeAndNoOther)
     switch (setting.kind) {
       case SettingKind::kNumber: EXPECT_EQ(node["type"].Scalar(), "number") << setting.path; break;
       case SettingKind::kCount: EXPECT_EQ(node["type"].Scalar(), "integer") << setting.path; break;
-      case SettingKind::kSpeeds: EXPECT_EQ(node["$ref"].Scalar(), "#/$defs/list") << setting.path; break;
+      case SettingKind::kSpeeds:
+      case SettingKind::kSpeedsFromRest: EXPECT_EQ(node["$ref"].Scalar(), "#/$defs/list") << setting.path; break;
       case SettingKind::kSpeedProfile: EXPECT_EQ(Keys(node["properties"]), (std::set<std::string>{"from_rpm", "to_rpm"})); break;
     }
   }

@@ -123,25 +123,32 @@ TEST(Plan, NegativeZeroIsZeroInTheHash) {
 // Every analysis setting enters the case hash: changing any one of them, to
 // the registry's example value, changes the hash of the same model.
 TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
-  const std::string analyses =
-      "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    speeds_rpm: [180]\n";
-  const Study base_study = ParseStudy(StudyText("", analyses), "base.yaml");
+  // Every analysis present with its one required key; each setting in turn
+  // set to its example value (replacing the required key when it is that one).
+  const std::vector<std::pair<std::string, std::string>> required = {
+      {"analytic", "max_frequency_hz: 50"}, {"transient", "speeds_rpm: [180]"}, {"modal", "speeds_rpm: [0]"}};
+  auto analyses = [&](const std::string& section, const std::string& key, const std::string& yaml) {
+    std::string text = "analyses:\n";
+    for (const auto& [name, line] : required) {
+      text += "  " + name + ":\n";
+      const bool replaced = name == section && line.rfind(key + ":", 0) == 0;
+      if (!replaced) text += "    " + line + "\n";
+      if (name == section) text += "    " + yaml + "\n";
+    }
+    return text;
+  };
+  const Study base_study = ParseStudy(StudyText("", analyses("", "", "")), "base.yaml");
   const Plan base(base_study);
-  const std::string base_hash = base.Hash(base.Case(0));
-  std::set<std::string> hashes = {base_hash};
+  std::set<std::string> hashes = {base.Hash(base.Case(0))};
   for (const auto& setting : AnalysisSettings()) {
     // The setting's YAML, nested under its groups: analyses.transient.initial.x -> initial: {x: v}.
     std::string key(setting.key()), value(setting.example), yaml;
     for (size_t dot; (dot = key.find('.')) != std::string::npos; key = key.substr(dot + 1))
       yaml += key.substr(0, dot) + ": {", value += "}";
     yaml += key + ": " + value;
-    std::string text = setting.analytic()
-                           ? "analyses:\n  analytic:\n    max_frequency_hz: 50\n    " + yaml + "\n  transient:\n    speeds_rpm: [180]\n"
-                           : "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    speeds_rpm: [180]\n    " + yaml + "\n";
-    if (setting.analytic() && key == "max_frequency_hz") text = "analyses:\n  analytic:\n    " + yaml + "\n  transient:\n    speeds_rpm: [180]\n";
-    if (!setting.analytic() && key == "speeds_rpm") text = "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    " + yaml + "\n";
-    if (setting.kind == SettingKind::kSpeedProfile) text = "analyses:\n  analytic:\n    max_frequency_hz: 50\n  transient:\n    " + yaml + "\n";
-    const Study changed_study = ParseStudy(StudyText("", text), "changed.yaml");
+    // A speed profile replaces the transient speeds.
+    const std::string replaces = setting.kind == SettingKind::kSpeedProfile ? "speeds_rpm" : key;
+    const Study changed_study = ParseStudy(StudyText("", analyses(std::string(setting.section()), replaces, yaml)), "changed.yaml");
     const Plan changed(changed_study);
     EXPECT_TRUE(hashes.insert(changed.Hash(changed.Case(0))).second) << setting.path << " does not change the hash";
   }
