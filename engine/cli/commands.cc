@@ -11,8 +11,11 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/cli/table_printer.h"
+#include "engine/common/units.h"
+#include "engine/model/modal_rotor.h"
 #include "engine/store/merge.h"
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
@@ -188,6 +191,26 @@ int Run(const RunArguments& args) {
   }
 }
 
+// The natural frequencies of the first case's rotor (the modes its analyses
+// keep), so that a user sees at once whether max_frequency_hz covers them.
+void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
+  if (plan.size() == 0) return;
+  const model::Model m = model::BuildModel(plan.Case(0));
+  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  std::vector<std::string> hz;
+  size_t above = 0;
+  for (const auto& mode : rotor.modes) {
+    const double f = mode.natural_frequency / kTwoPi;
+    hz.push_back(fmt::format("{:.4g}", f));
+    if (s.analytic && f > s.analytic->max_frequency_hz) ++above;
+  }
+  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", rotor.modes.size(),
+                           rotor.modes.size() == 1 ? "" : "s", fmt::join(hz, ", "));
+  if (above > 0)
+    std::cout << fmt::format("note: {} of them lie above analyses.analytic.max_frequency_hz = {:g} Hz (no band is looked for there)\n",
+                             above, s.analytic->max_frequency_hz);
+}
+
 int PlanCommand(const std::string& study_file, int rows) {
   try {
     const study::Study s = study::ReadStudyFile(study_file);
@@ -199,6 +222,7 @@ int PlanCommand(const std::string& study_file, int rows) {
       std::cout << fmt::format(", transient at {} speed{} x {:g} s", s.transient->speeds_rpm.size(),
                                s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s);
     std::cout << "\n";
+    PrintNaturalFrequencies(s, plan);
     std::vector<std::string> header = {"case", "hash"};
     for (const study::SweepAxis* axis : plan.swept()) header.push_back(model::ColumnName(axis->path));
     std::vector<std::vector<std::string>> table;

@@ -159,6 +159,9 @@ void Plan::Validate() {
   auto mark_of = [&](size_t p) {
     if (auto it = axis_marks.find(p); it != axis_marks.end()) return it->second;
     if (study_.base_marks[p]) return *study_.base_marks[p];
+    const std::string_view path = model::ModelParameters()[p].path;
+    if (auto g = study_.group_marks.find(std::string(path.substr(0, path.rfind('.')))); g != study_.group_marks.end())
+      return g->second;  // a missing key of a written group (rotor.material)
     const SourceMark& section = study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))];
     return section.line > 0 ? section : study_.section_marks[0];
   };

@@ -52,6 +52,8 @@ struct Study {
   model::ParameterSet base;                  ///< model parameters outside the sweep
   std::vector<std::optional<SourceMark>> base_marks;  ///< where each was written
   std::array<SourceMark, 4> section_marks{};  ///< model, rotor, stator, contact (for missing keys)
+  /// Where each group of model keys is written ("rotor.material"), for its missing keys.
+  std::map<std::string, SourceMark> group_marks;
   std::optional<analytic::AnalyticConfig> analytic;
   std::optional<transient::TransientConfig> transient;
   std::optional<analytic::ModalConfig> modal;

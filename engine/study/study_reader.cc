@@ -339,6 +339,7 @@ void ReadModelMap(Reader& r, const YAML::Node& node, const std::string& prefix, 
                    const std::string path = prefix + key;
                    const auto index = model::FindParameter(path);
                    if (!index) {  // a group such as rotor.material
+                     s.group_marks[path] = MarkOf(k);
                      ReadModelMap(r, v, path + ".", s);
                      return;
                    }

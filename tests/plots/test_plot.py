@@ -24,6 +24,22 @@ STUDIES = {
     "transient": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speeds_rpm: [50, 180, 360]\n"
     "    duration_s: 2\n    store_series: 2000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
     "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n",
+    "modal": """model:
+  rotor:
+    type: finite_element
+    material: {density: 7810, youngs_modulus: 2.11e11, poisson_ratio: 0.3}
+    sections: [{length: 0.56, diameter: 0.01, elements: 12}]
+    disks: [{location: 0.24, mass: 0.8, polar_inertia: 6.52e-4, diametral_inertia: 3.53e-4}]
+    bearings: [{location: 0, stiffness: 2.0e6}, {location: 0.56, stiffness: 2.0e6}]
+    modes: 3
+    gyroscopic: true
+    contact_location: 0.366
+    radius: 0.005
+  stator: {mass: 0.5, stiffness: 1.2e5, damping: 20}
+  contact: {clearance: 0.000376, friction: 0.3}
+analyses:
+  modal: {speeds_rpm: {range: [0, 12000, 1000]}, modes: 3}
+""",
     "rundown": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speed_profile: {from_rpm: 300, to_rpm: 60}\n"
     "    duration_s: 8\n    store_series: 8000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n",
 }
@@ -96,6 +112,14 @@ class PlotTest(unittest.TestCase):
                           ["precession frequency [Hz]", "running speed [rpm]", "plot-rundown", "analytic whip"])
         self.check_refuses("cascade", self.db("transient"), ["--case", "1", "--speed", "180"], ["constant speed"])
         self.check_refuses("cascade", self.db("plain"), ["--case", "1"], ["store_series"])
+
+    def test_campbell(self):
+        self.check_writes("campbell", self.db("modal"), ["--case", "1"],
+                          ["running speed [rpm]", "whirl frequency [Hz]", "plot-modal", "critical speeds", "forward whirl",
+                           "backward whirl", "1x (synchronous)"])
+        r = self.plot("campbell", self.db("modal"), "--case", "1", "--output", os.path.join(self.dir, "c.png"))
+        self.assertIn("critical speed", r.stdout)  # listed
+        self.check_refuses("campbell", self.db("plain"), ["--case", "1"], ["analyses.modal"])
 
     def test_missing_database_and_case(self):
         self.check_refuses("orbit", os.path.join(self.dir, "nothing.db"), ["--case", "1"], ["no database"])
