@@ -21,10 +21,12 @@ namespace {
 // Eigenvalues s of s^2 I + s D + diag(lambda) = 0 with Im s > 0, as
 // resonances (Im s, -Re s / |s|).
 std::vector<Receptance::Resonance> DampedResonances(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& damping) {
+  // Balanced first-order form x = (W eta, eta'), W = diag(sqrt(lambda)) (whirl_modes.cc).
   const Eigen::Index n = lambda.size();
+  const Eigen::VectorXd w = lambda.cwiseSqrt();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n).setIdentity();
-  a.bottomLeftCorner(n, n) = -lambda.asDiagonal().toDenseMatrix();
+  a.topRightCorner(n, n) = w.asDiagonal();
+  a.bottomLeftCorner(n, n) = -Eigen::MatrixXd(w.asDiagonal());
   a.bottomRightCorner(n, n) = -damping;
   Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
   std::vector<Receptance::Resonance> out;

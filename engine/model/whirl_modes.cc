@@ -12,12 +12,15 @@ namespace studyrun::model {
 
 std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin, int count) {
   const auto n = static_cast<Eigen::Index>(rotor.modes.size());
-  // First-order form x = (eta, eta'): x' = A x, A = [0 I; -Lambda -(D - j spin G)].
+  // First-order form in the balanced coordinates x = (W eta, eta'), W =
+  // diag(omega_n): x' = A x, A = [0 W; -W -(D - j spin G)]. Its norm is
+  // omega_max, not omega_max^2, so the lowest frequencies keep their relative
+  // precision when the full model's highest mode is far above them.
   Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    a(i, n + i) = 1;
     const double w = rotor.modes[static_cast<size_t>(i)].natural_frequency;
-    a(n + i, i) = -w * w;
+    a(i, n + i) = w;
+    a(n + i, i) = -w;
     for (Eigen::Index j = 0; j < n; ++j) {
       const auto ui = static_cast<size_t>(i), uj = static_cast<size_t>(j);
       a(n + i, n + j) = -std::complex<double>(rotor.Damping(ui, uj), -spin * rotor.Gyroscopic(ui, uj));
