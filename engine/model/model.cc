@@ -28,7 +28,7 @@ ParameterSet DefaultParameters() {
 
 namespace {
 
-bool Applicable(const ParameterSpec& spec, const std::string* rotor_type) {
+bool Applicable(const ParameterSpec& spec, const Applies* rotor_type) {
   return rotor_type == nullptr || AppliesTo(spec.applies, *rotor_type);
 }
 
@@ -239,10 +239,11 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   std::vector<ParameterIssue> issues;
   const auto& specs = ModelParameters();
   const auto* rotor_type = std::get_if<std::string>(&values[I().rotor_type]);
+  const Applies type_bit = rotor_type ? RotorTypeBit(*rotor_type) : Applies::kAll;
   for (size_t i = 0; i < specs.size(); ++i) {
     const auto& spec = specs[i];
     const bool set = IsSet(values[i]);
-    if (!Applicable(spec, rotor_type)) {
+    if (!Applicable(spec, rotor_type ? &type_bit : nullptr)) {
       if (set && !(values[i] == spec.fallback))
         issues.push_back({i, fmt::format("applies to rotor type {}, not {}",
                                          ToString(spec.applies), *rotor_type)});

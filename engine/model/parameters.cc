@@ -95,11 +95,10 @@ const char* ToString(Applies applies) {
   }
 }
 
-bool AppliesTo(Applies applies, std::string_view rotor_type) {
+Applies RotorTypeBit(std::string_view rotor_type) {
   for (Applies one : {Applies::kJeffcott, Applies::kUniformBeam, Applies::kFiniteElement})
-    if (rotor_type == ToString(one))
-      return (static_cast<unsigned>(applies) & static_cast<unsigned>(one)) != 0;
-  return true;  // an unknown type is refused by rotor.type's own rule
+    if (rotor_type == ToString(one)) return one;
+  return Applies::kAll;
 }
 
 std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bool display) {

@@ -39,8 +39,15 @@ enum class Applies : unsigned {
 };
 /// "all", or the rotor types' words ("jeffcott", "uniform_beam, finite_element").
 const char* ToString(Applies applies);
-/// Whether the key applies to the rotor type named `rotor_type` ("jeffcott", ...).
-bool AppliesTo(Applies applies, std::string_view rotor_type);
+/// The Applies bit of the rotor type named `rotor_type` ("jeffcott", ...);
+/// kAll for a word that names none (refused by rotor.type's own rule).
+Applies RotorTypeBit(std::string_view rotor_type);
+/// Whether a key of `applies` belongs to a rotor of type `bit` (RotorTypeBit).
+inline bool AppliesTo(Applies applies, Applies bit) {
+  return (static_cast<unsigned>(applies) & static_cast<unsigned>(bit)) != 0;
+}
+/// The same by the rotor type's name.
+inline bool AppliesTo(Applies applies, std::string_view rotor_type) { return AppliesTo(applies, RotorTypeBit(rotor_type)); }
 /// The rule as text: "> 0", ">= 0" or "".
 const char* ToString(Rule rule);
 

@@ -94,9 +94,9 @@ struct ResultStore::Statements {
         clear_transient(db, "DELETE FROM transient_runs WHERE case_id = ?"),
         clear_series(db, "DELETE FROM series_points WHERE case_id = ?"),
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
-        clear_rotor_modes(db, "DELETE FROM rotor_mode_rows WHERE case_id = ?"),
+        clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whirl_modes(db, "DELETE FROM whirl_mode_rows WHERE case_id = ?"),
-        rotor_mode(db, "INSERT INTO rotor_mode_rows (case_id, k, frequency_hz, damping_ratio, shape_at_contact) VALUES (?,?,?,?,?)"),
+        rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         whirl_mode(db,
                    "INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES (?,?,?,?,?,?)"),
         track(db,
@@ -130,7 +130,7 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whirl_modes, rotor_mode, whirl_mode;
+  Statement clear_rotor_modes, clear_whirl_modes, rotor_modes, whirl_mode;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
 };
 
@@ -276,10 +276,15 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.sync.Run();
     }
   }
-  for (size_t k = 0; k < r.rotor_modes.size(); ++k) {
-    const auto& m = r.rotor_modes[k];
-    st.rotor_mode.Bind(1, r.case_id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, m.frequency_hz);
-    st.rotor_mode.Bind(4, m.damping_ratio).Bind(5, m.shape_at_contact).Run();
+  if (!r.rotor_modes.empty()) {
+    // Shortest round-trip text of each double: JSON numbers that read back exactly.
+    thread_local std::string json;
+    json = "[";
+    for (const auto& m : r.rotor_modes)
+      fmt::format_to(std::back_inserter(json), "{}[{},{},{}]", json.size() > 1 ? "," : "", m.frequency_hz, m.damping_ratio,
+                     m.shape_at_contact);
+    json += "]";
+    st.rotor_modes.Bind(1, r.case_id).Bind(2, std::string_view(json)).Run();
   }
   if (r.modal)
     for (const auto& p : *r.modal) {

@@ -135,15 +135,14 @@ CREATE TABLE IF NOT EXISTS record_axes (
   list_column TEXT NOT NULL,      -- the JSON list it reads, e.g. rotor_disks
   json_path   TEXT NOT NULL       -- e.g. $[0].mass
 ) WITHOUT ROWID;
--- The modes the analytic and transient analyses of a case used.
-CREATE TABLE IF NOT EXISTS rotor_mode_rows (
-  case_id          INTEGER NOT NULL REFERENCES study_cases(case_id),
-  k                INTEGER NOT NULL,   -- 1 = the lowest
-  frequency_hz     REAL NOT NULL,      -- undamped, at rest
-  damping_ratio    REAL NOT NULL,      -- D_kk / (2 omega_k): modal plus the bearings' diagonal share
-  shape_at_contact REAL NOT NULL,      -- mass-normalised Phi_k(b) [1/sqrt(kg)]
-  PRIMARY KEY (case_id, k)
-) WITHOUT ROWID;
+-- The modes the analytic and transient analyses of a case used, one row per
+-- case (a JSON list of [frequency_hz, damping_ratio, shape_at_contact] per
+-- mode, lowest first): the `rotor_modes` view unfolds it. One row, not one
+-- per mode, keeps the cost per case of a large analytic study low.
+CREATE TABLE IF NOT EXISTS rotor_mode_sets (
+  case_id INTEGER PRIMARY KEY REFERENCES study_cases(case_id),
+  modes   TEXT NOT NULL
+);
 -- The modal analysis (analyses.modal): whirl modes of the full model per speed.
 CREATE TABLE IF NOT EXISTS whirl_mode_rows (
   case_id       INTEGER NOT NULL REFERENCES study_cases(case_id),
@@ -154,8 +153,13 @@ CREATE TABLE IF NOT EXISTS whirl_mode_rows (
   damping_ratio REAL NOT NULL,
   PRIMARY KEY (case_id, speed_rpm, whirl, k)
 ) WITHOUT ROWID;
+-- frequency_hz: undamped, at rest; damping_ratio: D_kk / (2 omega_k), the
+-- modal ratio plus the bearings' diagonal share; shape_at_contact:
+-- mass-normalised Phi_k(b) [1/sqrt(kg)].
 CREATE VIEW IF NOT EXISTS rotor_modes AS
-  SELECT case_id, k, frequency_hz, damping_ratio, shape_at_contact FROM rotor_mode_rows;
+  SELECT s.case_id, m.key + 1 AS k, m.value ->> 0 AS frequency_hz, m.value ->> 1 AS damping_ratio,
+         m.value ->> 2 AS shape_at_contact
+  FROM rotor_mode_sets s, json_each(s.modes) m;
 CREATE VIEW IF NOT EXISTS modes AS
   SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl FROM whirl_mode_rows;
 )SQL";

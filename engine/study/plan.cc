@@ -81,7 +81,7 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
   // Keys of the other rotor type carry only their defaults here (validation
   // refused any other value): unset them so they hash and store as NULL.
   static const size_t rotor_type = model::ParameterIndex("rotor.type");
-  const std::string& type = std::get<std::string>(v[rotor_type]);
+  const model::Applies type = model::RotorTypeBit(std::get<std::string>(v[rotor_type]));
   const auto& specs = model::ModelParameters();
   for (size_t p = 0; p < specs.size(); ++p)
     if (!model::AppliesTo(specs[p].applies, type)) v[p] = std::monostate{};

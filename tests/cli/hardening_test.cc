@@ -97,7 +97,7 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
     // Back to the first release's tables: without the later parameters'
     // columns and the later tables (step 1's view recreated over them).
     db.Exec("DROP VIEW whirl_whip_map; DROP VIEW cases; DROP VIEW modes; DROP VIEW rotor_modes; DROP TABLE record_axes;"
-            "DROP TABLE rotor_mode_rows; DROP TABLE whirl_mode_rows;");
+            "DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows;");
     const auto& specs = model::ModelParameters();
     for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p)
       db.Exec("ALTER TABLE study_cases DROP COLUMN " + model::ColumnName(specs[p]));
