@@ -32,7 +32,8 @@ Examples:
   studyrun submit study.yaml --tasks 8 --time 02:00:00    # the same as a Slurm job array + merge job
 
 Views: cases, whirl_ranges, whip, analytic, friction_curve, synchronous_rub,
-transient, series, precession_track, whirl_whip_map.
+transient, series, precession_track, whirl_whip_map, rotor_modes, modes
+(their columns: README "SQL interface"; units are in the column names).
 
 Exit status:
   0    all cases done

@@ -300,7 +300,10 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       transient.Bind(4, std::string_view(t.error));
     } else {
       transient.BindNull(4);
-      transient.Bind(5, t.precession_hz).Bind(7, t.slip_ratio).Bind(8, t.contact_fraction);
+      // NaN marks a quantity a run does not define (no contact): NULL.
+      BindOptional(transient, 5, std::isnan(t.precession_hz) ? std::nullopt : std::optional(t.precession_hz));
+      BindOptional(transient, 7, std::isnan(t.slip_ratio) ? std::nullopt : std::optional(t.slip_ratio));
+      transient.Bind(8, t.contact_fraction);
       transient.Bind(9, t.mean_eccentricity).Bind(10, t.peak_normal_force_n).Bind(11, t.mean_normal_force_n);
       transient.Bind(12, t.spectrum_forward_hz).Bind(13, t.spectrum_backward_hz).Bind(14, t.dominant_hz);
       transient.Bind(15, t.end_speed_rpm);

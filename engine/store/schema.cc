@@ -163,6 +163,29 @@ CREATE VIEW IF NOT EXISTS rotor_modes AS
 CREATE VIEW IF NOT EXISTS modes AS
   SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl FROM whirl_mode_rows;
 )SQL";
+    out += R"SQL(
+-- whirl_whip_map: every column of `transient` (version 4 lacked steps,
+-- rejected_steps, wall_s, spectrum_forward_hz, end_speed_rpm), and a NULL
+-- predicted_regime where the case has no analytic prediction.
+DROP VIEW IF EXISTS whirl_whip_map;
+CREATE VIEW whirl_whip_map AS
+  SELECT c.*,
+         t.speed_rpm, t.status AS run_status, t.error AS run_error, t.precession_hz, t.regime,
+         t.slip_ratio, t.contact_fraction, t.mean_eccentricity, t.peak_normal_force_n,
+         t.mean_normal_force_n, t.spectrum_backward_hz, t.dominant_hz,
+         a.whip_hz, a.onset_rpm, b.low_rpm AS whirl_low_rpm, b.high_rpm AS whirl_high_rpm,
+         CASE
+           WHEN a.band_count IS NULL THEN NULL
+           WHEN a.whip_hz IS NOT NULL AND t.speed_rpm > a.onset_rpm THEN 'backward_whip'
+           WHEN b.low_rpm IS NOT NULL AND t.speed_rpm >= b.low_rpm AND t.speed_rpm <= b.high_rpm THEN 'backward_whirl'
+           ELSE 'none'
+         END AS predicted_regime,
+         t.spectrum_forward_hz, t.end_speed_rpm, t.steps, t.rejected_steps, t.wall_s
+  FROM transient_runs t
+  JOIN cases c ON c.case_id = t.case_id
+  LEFT JOIN case_results a ON a.case_id = t.case_id
+  LEFT JOIN whirl_bands b ON b.case_id = t.case_id AND b.k = 1;
+)SQL";
     return out + CasesViewSql({});
   }();
   return sql.c_str();

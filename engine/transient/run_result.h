@@ -38,7 +38,8 @@ struct TransientRunResult {
   bool failed = false;
   std::string error;
   Regime regime = Regime::kFailed;
-  double precession_hz = 0, slip_ratio = 0, contact_fraction = 0, mean_eccentricity = 0;
+  double precession_hz = 0, slip_ratio = 0;  ///< NaN (stored NULL) for a run without contact in its window
+  double contact_fraction = 0, mean_eccentricity = 0;
   double peak_normal_force_n = 0, mean_normal_force_n = 0;
   double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;
   double end_speed_rpm = 0;

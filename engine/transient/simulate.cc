@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <exception>
 
 #include <fmt/format.h>
@@ -109,6 +110,11 @@ class WindowStatistics {
     r.dominant_hz = peaks.dominant_hz();
     r.end_speed_rpm = end_speed_ / kRpmToRadS;
     r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : Regime::kNoContact;
+    if (r.regime == Regime::kNoContact) {
+      // Without contact in the window the mean precession and slip are those
+      // of a decaying free vibration, which read like whirl: not defined (NULL).
+      r.precession_hz = r.slip_ratio = std::numeric_limits<double>::quiet_NaN();
+    }
     r.series = series_;
     const double window_length = duration_ / static_cast<double>(std::max<size_t>(1, track_.size()));
     for (size_t i = 0; i < track_.size(); ++i) {

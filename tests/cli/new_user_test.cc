@@ -1,0 +1,65 @@
+// What a new user trips over (issue 12): each place where the answer was
+// there but hard to trust, or where a default silently missed the physics.
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/store/sqlite.h"
+#include "tests/test_support.h"
+
+namespace studyrun {
+namespace {
+
+using testing::RunStudyrun;
+using testing::WriteFile;
+namespace fs = std::filesystem;
+
+class NewUser : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = testing::TempDir("new-user"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  int64_t Count(const std::string& db, const std::string& sql) {
+    store::Database d(dir_ + "/" + db, store::Database::Mode::kReadOnly);
+    return d.QueryInt(sql);
+  }
+  std::set<std::string> Columns(const std::string& db, const std::string& view) {
+    store::Database d(dir_ + "/" + db, store::Database::Mode::kReadOnly);
+    store::Statement s(d, "SELECT name FROM pragma_table_info('" + view + "')");
+    std::set<std::string> out;
+    while (s.Step()) out.insert(s.Text(0));
+    return out;
+  }
+  std::string dir_;
+};
+
+const std::string kTransientOnly =
+    "analyses:\n  transient:\n    speeds_rpm: [50, 180]\n    duration_s: 3\n"
+    "    initial: {eccentricity: 0.5, precession_hz: 0}\n";
+
+TEST_F(NewUser, ARunWithoutContactHasNoPrecessionOrSlipAndNoAnalyticPredictionIsNull) {
+  WriteFile(dir_ + "/t.yaml", "study: t\n" + testing::SimpleShaftModelYaml() + kTransientOnly);
+  const auto r = RunStudyrun("run t.yaml --db t.db", dir_);
+  ASSERT_LE(r.exit_code, 1) << r.output;
+  ASSERT_GE(Count("t.db", "SELECT count(*) FROM transient WHERE regime = 'no_contact'"), 1);
+  // The decaying free vibration of a no-contact run is not a precession.
+  EXPECT_EQ(Count("t.db", "SELECT count(*) FROM transient WHERE regime = 'no_contact' AND"
+                          " (precession_hz IS NOT NULL OR slip_ratio IS NOT NULL)"),
+            0);
+
+  // A transient-only study has no analytic prediction: NULL, not 'none'.
+  EXPECT_EQ(Count("t.db", "SELECT count(*) FROM whirl_whip_map WHERE predicted_regime IS NOT NULL"), 0);
+}
+
+TEST_F(NewUser, WhirlWhipMapHasEveryColumnOfTransient) {
+  WriteFile(dir_ + "/t.yaml", "study: t\n" + testing::SimpleShaftModelYaml() + kTransientOnly);
+  ASSERT_LE(RunStudyrun("run t.yaml --db t.db --quiet", dir_).exit_code, 1);
+  const auto map = Columns("t.db", "whirl_whip_map");
+  for (const auto& column : Columns("t.db", "transient")) {
+    const std::string named = column == "status" ? "run_status" : column == "error" ? "run_error" : column;
+    EXPECT_TRUE(map.count(named)) << "whirl_whip_map lacks " << named;
+  }
+}
+
+}  // namespace
+}  // namespace studyrun
