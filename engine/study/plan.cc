@@ -1,6 +1,8 @@
 #include "engine/study/plan.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <thread>
 #include <map>
@@ -67,6 +69,11 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
     axis.AssignInto(v, axis.values[grid_index % axis.values.size()]);
     grid_index /= axis.values.size();
   }
+}
+
+void Plan::AssignAxesOrBase(size_t i, model::ParameterSet& v) const {
+  if (v.size() != study_.base.size()) v = study_.base;
+  AssignAxes(i, v);
 }
 
 model::ParameterSet Plan::Case(size_t i) const {
@@ -146,11 +153,80 @@ bool Plan::AllCasesValid() const {
   return valid;
 }
 
+// What an analysis needs of the model: Black's synchronous rub
+// (analyses.analytic.speeds_rpm) is driven by the imbalance.
+void Plan::CheckAnalysisNeeds() const {
+  if (!study_.analytic || study_.analytic->synchronous_speeds_rpm.empty()) return;
+  static const size_t imbalance = model::ParameterIndex("rotor.imbalance");
+  model::ParameterSet v;
+  for (size_t i = 0; i < size_; ++i) {
+    AssignAxesOrBase(i, v);
+    if (std::get<double>(v[imbalance]) > 0) continue;
+    const std::string key = "analyses.analytic.speeds_rpm";
+    throw InputError({{study_.file, study_.SettingMark(key), key,
+                       fmt::format("Black's synchronous rub needs model.rotor.imbalance > 0 (it is the imbalance that "
+                                   "drives it){}: set it, or leave speeds_rpm out",
+                                   size_ > 1 ? fmt::format(" (case {} has none)", i + 1) : "")}});
+  }
+}
+
+// Values that are valid but implausible, the usual slips of a new user
+// (millimetres typed as metres, a contact softer than its stator): warned,
+// never refused. The first kPlausibilityCases cases are looked at.
+void Plan::CollectPlausibilityWarnings() {
+  constexpr size_t kPlausibilityCases = 2000;
+  static const size_t clearance = model::ParameterIndex("contact.clearance"), radius = model::ParameterIndex("rotor.radius"),
+                      contact_k = model::ParameterIndex("contact.stiffness"), law = model::ParameterIndex("contact.law"),
+                      stator_k = model::ParameterIndex("stator.stiffness"), zeta = model::ParameterIndex("rotor.damping_ratio");
+  std::set<std::string> said;
+  auto warn = [&](const std::string& what, const std::string& text) {
+    if (said.insert(what).second) warnings_.push_back(text);
+  };
+  auto real = [](const model::ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : NAN; };
+  model::ParameterSet v;
+  for (size_t i = 0; i < std::min(size_, kPlausibilityCases); ++i) {
+    CaseInto(i, v);
+    const double c = real(v[clearance]), r = real(v[radius]);
+    if (c > 0.1 * r)
+      warn("clearance", fmt::format("model.contact.clearance = {:g} m is {:.0f} % of model.rotor.radius = {:g} m; "
+                                    "machines rarely exceed 10 % (the paper's simple shaft has 50 % by design): "
+                                    "millimetres typed as metres? (study files are SI: m, kg, s)",
+                                    c, 100 * c / r, r));
+    if (std::get<std::string>(v[law]) == "linear" && real(v[contact_k]) < real(v[stator_k]))
+      warn("contact", fmt::format("model.contact.stiffness = {:g} N/m is below model.stator.stiffness = {:g} N/m: the "
+                                  "contact spring, not the stator, then sets the whirl frequencies",
+                                  real(v[contact_k]), real(v[stator_k])));
+    double largest_zeta = 0;
+    if (const auto* z = std::get_if<double>(&v[zeta])) largest_zeta = *z;
+    if (const auto* l = std::get_if<std::vector<double>>(&v[zeta]))
+      for (double z : *l) largest_zeta = std::max(largest_zeta, z);
+    if (largest_zeta > 0.3)
+      warn("zeta", fmt::format("model.rotor.damping_ratio {:g} is above 0.3: rotor modes are rarely damped that much "
+                               "(a percentage typed as a fraction?)",
+                               largest_zeta));
+    if (study_.analytic && study_.transient && r > 0 && c > 0) {
+      const auto& t = *study_.transient;
+      const double fastest = t.speed_profile ? std::max(t.speed_profile->from_rpm, t.speed_profile->to_rpm)
+                                             : *std::max_element(t.speeds_rpm.begin(), t.speeds_rpm.end());
+      const double rolling_hz = fastest / 60 * r / c;  // omega r / C_r
+      if (rolling_hz > study_.analytic->max_frequency_hz)
+        warn("rolling", fmt::format("at {:g} rpm rolling precesses at {:.3g} Hz (omega r / C_r), beyond "
+                                    "analyses.analytic.max_frequency_hz = {:g} Hz: the analytic prediction cannot "
+                                    "cover that speed",
+                                    fastest, rolling_hz, study_.analytic->max_frequency_hz));
+    }
+  }
+}
+
 void Plan::Validate() {
   // The common case, a valid analytic study, is confirmed in parallel; the
   // diagnostics of an invalid one (and the transient estimates) come from the
   // sequential pass below, in plan order.
-  if (!study_.transient && size_ > 1 && AllCasesValid()) return;
+  if (!study_.transient && size_ > 1 && AllCasesValid()) {
+    CheckAnalysisNeeds();
+    CollectPlausibilityWarnings();
+    return;
+  }
   // Where a parameter's value in a case came from: its sweep axis, its base
   // key, or (missing) its model section.
   std::map<size_t, SourceMark> axis_marks;
@@ -217,6 +293,8 @@ void Plan::Validate() {
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
+  CheckAnalysisNeeds();
+  CollectPlausibilityWarnings();
   if (most_steps > kManyStepsWarning)
     warnings_.push_back(fmt::format(
         "analyses.transient: the longest run ({}) needs at least {:.2g} integrator steps (fastest motion {:.3g} Hz over "

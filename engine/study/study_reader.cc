@@ -1,6 +1,7 @@
 #include "engine/study/study_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -101,7 +102,13 @@ class Reader {
     }
     double x = 0;
     if (!YAML::convert<double>::decode(node, x)) {
-      Error(node, key, fmt::format("must be a number, got '{}'", node.Scalar()));
+      // "0.2mm", "50 kg": a number with a unit. Units are not written: SI is implied.
+      const std::string& text = node.Scalar();
+      const bool unit_suffix = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '.' ||
+                                                 text[0] == '-' || text[0] == '+');
+      Error(node, key,
+            fmt::format("must be a number, got '{}'{}", text,
+                        unit_suffix ? " (write the number alone: study files are SI, m, kg, s, N, Pa; 0.2 mm is 0.0002)" : ""));
       return std::nullopt;
     }
     if (!std::isfinite(x)) {

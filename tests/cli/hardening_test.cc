@@ -314,7 +314,7 @@ TEST_F(Hardening, PlanWarnsAboutATransientThatNeedsFarMoreStepsThanUsual) {
       << r.output;
   WriteFile(dir_ + "/u.yaml", "study: usual\n" + testing::SimpleShaftModelYaml() +
                                   "analyses:\n  transient:\n    speeds_rpm: [120]\n    duration_s: 10\n");
-  EXPECT_EQ(RunStudyrun("plan u.yaml", dir_).output.find("warning"), std::string::npos);
+  EXPECT_EQ(RunStudyrun("plan u.yaml", dir_).output.find("integrator steps"), std::string::npos);
 }
 
 TEST_F(Hardening, AFailedTransientRunStoresNullForWhatItDidNotCompute) {

@@ -61,5 +61,25 @@ TEST_F(NewUser, WhirlWhipMapHasEveryColumnOfTransient) {
   }
 }
 
+TEST_F(NewUser, ImplausibleValuesAreWarnedNeverRefused) {
+  std::string model = testing::SimpleShaftModelYaml();
+  auto set = [&](const std::string& key, const std::string& value) {
+    const size_t at = model.find("    " + key + ":");
+    ASSERT_NE(at, std::string::npos) << key;
+    model.replace(at, model.find('\n', at) - at, "    " + key + ": " + value);
+  };
+  set("clearance", "0.2");       // 0.2 mm typed as metres
+  set("damping_ratio", "0.5");   // valid (< 1), but rotor modes are rarely damped that much
+  model += "    stiffness: 1.0e5\n";  // contact softer than the 3.361e6 N/m stator
+  WriteFile(dir_ + "/w.yaml", "study: w\n" + model +
+                                  "analyses:\n  analytic: {max_frequency_hz: 1}\n  transient:\n    speeds_rpm: [360]\n");
+  const auto r = RunStudyrun("plan w.yaml", dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* words : {"model.contact.clearance = 0.2 m is 225 % of model.rotor.radius",
+                            "model.contact.stiffness = 100000 N/m is below model.stator.stiffness",
+                            "model.rotor.damping_ratio 0.5 is above 0.3", "beyond analyses.analytic.max_frequency_hz = 1 Hz"})
+    EXPECT_NE(r.output.find(words), std::string::npos) << words << "\n" << r.output;
+}
+
 }  // namespace
 }  // namespace studyrun

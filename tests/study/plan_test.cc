@@ -137,7 +137,9 @@ TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
     }
     return text;
   };
-  const Study base_study = ParseStudy(StudyText("", analyses("", "", "")), "base.yaml");
+  // An imbalance, which the synchronous rub (analytic.speeds_rpm) needs.
+  const std::string imbalance = "sweep:\n  grid:\n    model.rotor.imbalance: [0.01]\n";
+  const Study base_study = ParseStudy(StudyText(imbalance, analyses("", "", "")), "base.yaml");
   const Plan base(base_study);
   std::set<std::string> hashes = {base.Hash(base.Case(0))};
   for (const auto& setting : AnalysisSettings()) {
@@ -148,7 +150,8 @@ TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
     yaml += key + ": " + value;
     // A speed profile replaces the transient speeds.
     const std::string replaces = setting.kind == SettingKind::kSpeedProfile ? "speeds_rpm" : key;
-    const Study changed_study = ParseStudy(StudyText("", analyses(std::string(setting.section()), replaces, yaml)), "changed.yaml");
+    const Study changed_study =
+        ParseStudy(StudyText(imbalance, analyses(std::string(setting.section()), replaces, yaml)), "changed.yaml");
     const Plan changed(changed_study);
     EXPECT_TRUE(hashes.insert(changed.Hash(changed.Case(0))).second) << setting.path << " does not change the hash";
   }
