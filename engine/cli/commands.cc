@@ -69,15 +69,26 @@ int ReportEnvironmentError(const std::exception& e) {
 }
 
 // Progress line on a terminal: done/total, cases per second, ETA.
+// A rate with the digits that matter: 0.0417, 2.41, 318, 45600.
+std::string Rate(double rate) { return rate >= 100 ? fmt::format("{:.0f}", rate) : fmt::format("{:.3g}", rate); }
+
 class Progress {
  public:
-  explicit Progress(bool enabled) : enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
+  /// `runs_per_case`: transient runs each case makes (0 for an analytic study).
+  Progress(bool enabled, size_t runs_per_case)
+      : enabled_(enabled), runs_per_case_(runs_per_case), start_(std::chrono::steady_clock::now()) {}
   void Update(size_t done, size_t total) {
     if (!enabled_) return;
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = t > 0 ? static_cast<double>(done) / t : 0;
     const double eta = rate > 0 ? static_cast<double>(total - done) / rate : NAN;
-    std::cerr << fmt::format("\r  {}/{} cases  {:.0f} cases/s  ETA {}   ", done, total, rate, Duration(eta)) << std::flush;
+    // A transient study counts its runs: 16 cases of 26 speeds are 416 runs,
+    // and "0 cases/s" said nothing while they ran.
+    const std::string count =
+        runs_per_case_ > 0 ? fmt::format("{}/{} cases ({}/{} runs)  {} runs/s", done, total, done * runs_per_case_,
+                                         total * runs_per_case_, Rate(rate * static_cast<double>(runs_per_case_)))
+                           : fmt::format("{}/{} cases  {} cases/s", done, total, Rate(rate));
+    std::cerr << fmt::format("\r  {}  ETA {}   ", count, Duration(eta)) << std::flush;
     shown_ = true;
   }
   /// Ends the progress line (once), so that what follows starts on its own line.
@@ -88,9 +99,16 @@ class Progress {
 
  private:
   bool enabled_;
+  size_t runs_per_case_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_;
 };
+
+// Transient runs each case of a study makes.
+size_t RunsPerCase(const study::Study& s) {
+  if (!s.transient) return 0;
+  return s.transient->speed_profile ? 1 : s.transient->speeds_rpm.size();
+}
 
 // Tables show 10 significant digits; CSV the shortest text that reads back
 // to the same double (exact export).
@@ -144,7 +162,6 @@ std::string ParseShard(const std::string& text, size_t& index, size_t& count) {
 }
 
 int Run(const RunArguments& args) {
-  Progress progress(!args.quiet && isatty(STDERR_FILENO));
   size_t shard_index = 0, shard_count = 1;
   if (!args.shard.empty()) {
     if (const std::string error = ParseShard(args.shard, shard_index, shard_count); !error.empty()) {
@@ -152,8 +169,10 @@ int Run(const RunArguments& args) {
       return kExitInvalidInput;
     }
   }
+  Progress progress(false, 0);
   try {
     const study::Study s = study::ReadStudyFile(args.study_file);
+    progress = Progress(!args.quiet && isatty(STDERR_FILENO), RunsPerCase(s));
     const study::Plan plan(s);
     if (!args.quiet)
       for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
@@ -174,11 +193,14 @@ int Run(const RunArguments& args) {
     progress.Finish();
     if (!args.quiet)
       std::cerr << fmt::format(
-          "{}{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{} "
+          "{}{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{}{} "
           "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
           s.name, shard_count > 1 ? fmt::format(" shard {}/{} of {} cases", shard_index + 1, shard_count, plan.size()) : "",
           r.planned, r.skipped, r.run, r.failed,
           r.interrupted ? "; interrupted: run again to resume" : "", r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
+          options.jobs > omp_get_num_procs()
+              ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
+              : "",
           r.register_s, r.store_s, database);
     if (r.interrupted) return kExitInterrupted + g_signal.load();
     return r.failed > 0 ? kExitFailures : kExitOk;
@@ -218,9 +240,14 @@ int PlanCommand(const std::string& study_file, int rows) {
     for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
     if (s.analytic) std::cout << fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz);
-    if (s.transient)
-      std::cout << fmt::format(", transient at {} speed{} x {:g} s", s.transient->speeds_rpm.size(),
-                               s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s);
+    if (s.transient && s.transient->speed_profile)
+      std::cout << fmt::format(", transient: 1 run per case from {:g} to {:g} rpm over {:g} s ({} run{})",
+                               s.transient->speed_profile->from_rpm, s.transient->speed_profile->to_rpm,
+                               s.transient->duration_s, plan.size(), plan.size() == 1 ? "" : "s");
+    else if (s.transient)
+      std::cout << fmt::format(", transient at {} speed{} x {:g} s ({} runs)", s.transient->speeds_rpm.size(),
+                               s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s,
+                               plan.size() * s.transient->speeds_rpm.size());
     std::cout << "\n";
     PrintNaturalFrequencies(s, plan);
     std::vector<std::string> header = {"case", "hash"};

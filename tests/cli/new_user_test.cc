@@ -81,5 +81,31 @@ TEST_F(NewUser, ImplausibleValuesAreWarnedNeverRefused) {
     EXPECT_NE(r.output.find(words), std::string::npos) << words << "\n" << r.output;
 }
 
+TEST_F(NewUser, ProgressCountsTransientRunsAndPlanCountsThem) {
+  // On a terminal (script(1) gives one), the progress line of a transient
+  // study counts its runs with a rate that has decimals.
+  WriteFile(dir_ + "/p.yaml", "study: p\n" + testing::SimpleShaftModelYaml() +
+                                  "analyses:\n  transient:\n    speeds_rpm: [100, 150, 200]\n    duration_s: 3\n"
+                                  "sweep:\n  grid:\n    model.contact.friction: [0.2, 0.25]\n");
+  const auto r = testing::RunShell("script -qec \"'$STUDYRUN' run p.yaml --db p.db\" /dev/null", dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2/2 cases (6/6 runs)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(" runs/s"), std::string::npos) << r.output;
+  const auto plan = RunStudyrun("plan p.yaml", dir_);
+  EXPECT_NE(plan.output.find("transient at 3 speeds x 3 s (6 runs)"), std::string::npos) << plan.output;
+  // A speed profile is one run per case.
+  WriteFile(dir_ + "/d.yaml", "study: d\n" + testing::SimpleShaftModelYaml() +
+                                  "analyses:\n  transient:\n    speed_profile: {from_rpm: 300, to_rpm: 100}\n    duration_s: 20\n");
+  EXPECT_NE(RunStudyrun("plan d.yaml", dir_).output.find("1 run per case from 300 to 100 rpm over 20 s (1 run)"),
+            std::string::npos);
+}
+
+TEST_F(NewUser, MoreJobsThanCoresIsAllowedAndSaid) {
+  WriteFile(dir_ + "/j.yaml", "study: j\n" + testing::SimpleShaftModelYaml() + "analyses:\n  analytic: {}\n");
+  const auto r = RunStudyrun("run j.yaml --db j.db --jobs 8", dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("on 8 jobs (more than the"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace studyrun
