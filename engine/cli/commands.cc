@@ -187,23 +187,39 @@ int Run(const RunArguments& args) {
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
     options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
     options.stop = &g_stop;
+    // One database per study (the contract): another study joins only when asked.
+    if (const auto held = store::StudiesIn(database);
+        !args.add_study && !held.empty() && std::find(held.begin(), held.end(), s.name) == held.end()) {
+      progress.Finish();
+      std::cerr << fmt::format("error: {} holds the study {} and this file is study {}: give it its own database "
+                               "(--db {}.db), or --add-study to keep both in this one\n",
+                               database, fmt::join(held, ", "), s.name, s.name);
+      return kExitInvalidInput;
+    }
     InstallStopHandlers();
     store::ResultStore sink(database);
+    sink.set_retry_failed(args.retry_failed);
     const run::RunSummary r = run::RunStudy(plan, sink, options);
     progress.Finish();
     if (!args.quiet)
       std::cerr << fmt::format(
-          "{}{}: {} cases planned, {} already done, {} run ({} failed){} in {:.2f} s on {} job{}{} "
+          "{}{}: {} cases planned, {} already done{}, {} run ({} failed){} in {:.2f} s on {} job{}{} "
           "(planning {:.2f} s, storing {:.2f} s) -> {}\n",
           s.name, shard_count > 1 ? fmt::format(" shard {}/{} of {} cases", shard_index + 1, shard_count, plan.size()) : "",
-          r.planned, r.skipped, r.run, r.failed,
+          r.planned, r.skipped - sink.final_failures(),
+          sink.final_failures() > 0 ? fmt::format(", {} failed before (final)", sink.final_failures()) : "", r.run, r.failed,
           r.interrupted ? "; interrupted: run again to resume" : "", r.wall_s, options.jobs, options.jobs == 1 ? "" : "s",
           options.jobs > omp_get_num_procs()
               ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
               : "",
           r.register_s, r.store_s, database);
+    if (!args.quiet && sink.final_failures() > 0)
+      std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "
+                               "(the same code would fail the same way; --retry-failed runs them)\n",
+                               sink.final_failures(), sink.final_failures() == 1 ? "" : "s",
+                               sink.final_failures() == 1 ? "was" : "were");
     if (r.interrupted) return kExitInterrupted + g_signal.load();
-    return r.failed > 0 ? kExitFailures : kExitOk;
+    return r.failed + sink.final_failures() > 0 ? kExitFailures : kExitOk;
   } catch (const study::InputError& e) {
     progress.Finish();
     return ReportInputError(e);

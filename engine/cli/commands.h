@@ -22,6 +22,8 @@ struct RunArguments {
   int jobs = 0;          ///< 0 = number of cores
   bool quiet = false;
   std::string shard;     ///< "K/N": run the cases whose plan index is K-1 mod N ("" = all)
+  bool add_study = false;     ///< allow a database that holds other studies
+  bool retry_failed = false;  ///< rerun cases that failed under this same build
 };
 
 /// Parses --shard K/N (1 <= K <= N); "" on success, else the message.

@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", jobs_text,
                   "worker threads, 1 to 4 per core (default: one per core); results do not depend on it");
   run->add_flag("--quiet,-q", run_args.quiet, "no progress or summary");
+  run->add_flag("--add-study", run_args.add_study,
+                "allow a database that already holds another study (by default one database is one study)");
+  run->add_flag("--retry-failed", run_args.retry_failed,
+                "run again the cases that failed under this same studyrun build (by default such a failure is final)");
   run->add_option("--shard", run_args.shard,
                   "K/N: only the cases whose plan index is K-1 mod N, into their own database "
                   "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards");

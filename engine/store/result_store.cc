@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -116,7 +117,8 @@ struct ResultStore::Statements {
                "INSERT INTO series_points (case_id, speed_rpm, i, t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m,"
                " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)"),
         find_case(db,
-                  "SELECT c.case_id, o.status FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id"
+                  "SELECT c.case_id, o.status, r.engine_version, r.git_revision FROM study_cases c"
+                  " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                   " WHERE c.study = ? AND c.hash = ?"),
         insert_case(db, InsertCaseSql()) {}
 
@@ -193,17 +195,26 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     std::string hash;
     int64_t case_id;
     bool done;
+    bool final_failure;  // failed under this very engine build: rerunning would fail again
+  };
+  // A failure is final when the run that recorded it had this engine version
+  // and git revision (the same code, the same hash: the same failure).
+  auto final_failure = [&](const std::string& status, const std::string& version, const std::string& revision) {
+    return !retry_failed_ && status == results::kStatusFailed && version == EngineVersion() && revision == GitRevision();
   };
   std::unordered_map<size_t, Stored> window;
   if (matched_ < study_rows_) {
     Statement rows(*db_,
-                   "SELECT c.case_id, c.plan_index, c.hash, o.status FROM study_cases c"
-                   " LEFT JOIN case_results o ON o.case_id = c.case_id"
+                   "SELECT c.case_id, c.plan_index, c.hash, o.status, r.engine_version, r.git_revision FROM study_cases c"
+                   " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                    " WHERE c.case_id > ? AND +c.study = ? ORDER BY c.case_id LIMIT ?");
     rows.Bind(1, scanned_case_id_).Bind(2, std::string_view(study)).Bind(3, static_cast<int64_t>(cases.size()));
     while (rows.Step()) {
       scanned_case_id_ = rows.Int(0);
-      window.emplace(static_cast<size_t>(rows.Int(1)), Stored{rows.Text(2), rows.Int(0), rows.Text(3) == results::kStatusDone});
+      const std::string status = rows.Text(3);
+      window.emplace(static_cast<size_t>(rows.Int(1)),
+                     Stored{rows.Text(2), rows.Int(0), status == results::kStatusDone,
+                            final_failure(status, rows.Text(4), rows.Text(5))});
     }
   }
   int64_t next_id = db_->QueryInt("SELECT coalesce(max(case_id), 0) + 1 FROM study_cases");
@@ -217,14 +228,19 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
         stored = std::move(it->second);
       } else {
         find.Bind(1, std::string_view(study)).Bind(2, std::string_view(c.hash));
-        if (find.Step()) stored = Stored{c.hash, find.Int(0), find.Text(1) == results::kStatusDone};
+        if (find.Step())
+          stored = Stored{c.hash, find.Int(0), find.Text(1) == results::kStatusDone,
+                          final_failure(find.Text(1), find.Text(2), find.Text(3))};
         find.Reset();
       }
       if (stored) {
         ++matched_;
-        if (stored->done)
+        if (stored->done) {
           ++already_done;
-        else
+        } else if (stored->final_failure) {
+          ++already_done;  // not run again: counted with the cases this run skips
+          ++final_failures_;
+        } else
           pending.push_back({c.plan_index, stored->case_id, true});
         continue;
       }
@@ -407,6 +423,18 @@ StatusCounts ReadStatus(const std::string& path) {
     (st == results::kStatusDone ? c.done : st == results::kStatusFailed ? c.failed : c.pending) = s.Int(1);
   }
   return c;
+}
+
+std::vector<std::string> StudiesIn(const std::string& path) {
+  std::vector<std::string> studies;
+  struct stat info {};
+  if (stat(path.c_str(), &info) != 0 || info.st_size == 0) return studies;
+  Database db(path, Database::Mode::kReadOnly);
+  CheckStudyrunDatabase(db, /*allow_empty=*/true);
+  if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'study_cases'") == 0) return studies;
+  Statement s(db, "SELECT DISTINCT study FROM study_cases ORDER BY study");
+  while (s.Step()) studies.push_back(s.Text(0));
+  return studies;
 }
 
 }  // namespace studyrun::store

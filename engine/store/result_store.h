@@ -44,6 +44,13 @@ class ResultStore final : public results::ResultSink {
 
   Database& db() { return *db_; }
 
+  /// By default a case that failed under this very engine build (same
+  /// version and git revision, same hash) is final: Register skips it (and
+  /// counts it in final_failures()). true: such cases run again.
+  void set_retry_failed(bool retry) { retry_failed_ = retry; }
+  /// Cases Register skipped as final failures.
+  size_t final_failures() const { return final_failures_; }
+
  private:
   struct Statements;
   void WriteCase(const results::CaseResult& r, int64_t run_id);
@@ -57,12 +64,18 @@ class ResultStore final : public results::ResultSink {
   // them the plan has matched so far, and how far their case-id scan went.
   bool study_checked_ = false;
   int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
+  bool retry_failed_ = false;
+  size_t final_failures_ = 0;
 };
 
 /// Takes the exclusive writer's lock on a database file (creating the file
 /// if needed) and returns its descriptor; close it to release. StoreError
 /// "another studyrun run is writing this database" when it is held.
 int LockDatabaseFile(const std::string& path);
+
+/// The studies a database holds (read-only; none when the file does not
+/// exist or is empty).
+std::vector<std::string> StudiesIn(const std::string& path);
 
 /// Counts of case status in a database (read-only).
 StatusCounts ReadStatus(const std::string& path);

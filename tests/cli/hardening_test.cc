@@ -79,7 +79,7 @@ TEST_F(Hardening, AReorderedAndGrownPlanFindsEveryStoredCaseByItsHash) {
   WriteFile(dir_ + "/other.yaml", AnalyticStudy("other", "    model.contact.friction: [0.2, 0.25]\n"));
   WriteFile(dir_ + "/b.yaml", AnalyticStudy("order", "    model.contact.friction: [0.3, 0.22, 0.2, 0.25]\n"));
   ASSERT_EQ(RunStudyrun("run a.yaml --db o.db --quiet", dir_).exit_code, 0);
-  ASSERT_EQ(RunStudyrun("run other.yaml --db o.db --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("run other.yaml --db o.db --quiet --add-study", dir_).exit_code, 0);
   const auto r = RunStudyrun("run b.yaml --db o.db", dir_);
   EXPECT_NE(r.output.find("4 cases planned, 3 already done, 1 run"), std::string::npos) << r.output;
   EXPECT_EQ(Count(dir_ + "/o.db", "SELECT count(*) FROM study_cases WHERE study = 'order'"), 4);
@@ -237,9 +237,15 @@ TEST_F(Hardening, AValueThatCannotBeStoredFailsItsCaseOnlyAndNamesIt) {
             1);
   EXPECT_EQ(Count(dir_ + "/n.db", "SELECT count(*) FROM friction_curve WHERE case_id = 1"), 0);
   EXPECT_EQ(Count(dir_ + "/n.db", "SELECT count(*) FROM friction_curve"), 20);
-  // A rerun retries the failed case and keeps the others.
+  // A rerun by the same build keeps the failure (it is final: the same code
+  // fails the same way) and still exits 1; --retry-failed runs it again.
   const auto again = RunStudyrun("run s.yaml --db n.db", dir_);
-  EXPECT_NE(again.output.find("2 already done, 1 run (1 failed)"), std::string::npos) << again.output;
+  EXPECT_EQ(again.exit_code, 1) << again.output;
+  EXPECT_NE(again.output.find("2 already done, 1 failed before (final), 0 run (0 failed)"), std::string::npos)
+      << again.output;
+  EXPECT_NE(again.output.find("--retry-failed runs them"), std::string::npos) << again.output;
+  const auto retried = RunStudyrun("run s.yaml --db n.db --retry-failed", dir_);
+  EXPECT_NE(retried.output.find("2 already done, 1 run (1 failed)"), std::string::npos) << retried.output;
 }
 
 TEST_F(Hardening, JobsOutOfRangeAndUnknownCommandsGetClearMessages) {

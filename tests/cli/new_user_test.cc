@@ -107,5 +107,19 @@ TEST_F(NewUser, MoreJobsThanCoresIsAllowedAndSaid) {
   EXPECT_NE(r.output.find("on 8 jobs (more than the"), std::string::npos) << r.output;
 }
 
+TEST_F(NewUser, AnotherStudyIntoADatabaseIsRefusedUnlessAsked) {
+  WriteFile(dir_ + "/a.yaml", "study: a\n" + testing::SimpleShaftModelYaml() + "analyses:\n  analytic: {}\n");
+  WriteFile(dir_ + "/b.yaml", "study: b\n" + testing::SimpleShaftModelYaml() + "analyses:\n  analytic: {}\n");
+  ASSERT_EQ(RunStudyrun("run a.yaml --db x.db --quiet", dir_).exit_code, 0);
+  const auto r = RunStudyrun("run b.yaml --db x.db", dir_);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("x.db holds the study a and this file is study b"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--add-study"), std::string::npos) << r.output;
+  EXPECT_EQ(Count("x.db", "SELECT count(*) FROM runs"), 1);  // nothing written
+  EXPECT_EQ(RunStudyrun("run b.yaml --db x.db --add-study --quiet", dir_).exit_code, 0);
+  EXPECT_EQ(Count("x.db", "SELECT count(DISTINCT study) FROM study_cases"), 2);
+  EXPECT_EQ(RunStudyrun("run a.yaml --db x.db --quiet", dir_).exit_code, 0);  // a study it holds: resumes
+}
+
 }  // namespace
 }  // namespace studyrun
