@@ -264,7 +264,7 @@ int PlanCommand(const std::string& study_file, int rows) {
       std::cout << fmt::format(", transient at {} speed{} x {:g} s ({} runs)", s.transient->speeds_rpm.size(),
                                s.transient->speeds_rpm.size() == 1 ? "" : "s", s.transient->duration_s,
                                plan.size() * s.transient->speeds_rpm.size());
-    std::cout << "\n";
+    std::cout << fmt::format(" -> {}.db (the default --db: named after study:, not after the file)\n", s.name);
     PrintNaturalFrequencies(s, plan);
     std::vector<std::string> header = {"case", "hash"};
     for (const study::SweepAxis* axis : plan.swept()) header.push_back(model::ColumnName(axis->path));

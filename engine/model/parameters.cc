@@ -1,5 +1,6 @@
 #include "engine/model/parameters.h"
 
+#include <cctype>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -113,6 +114,20 @@ std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bo
     out += "}";
   }
   return out + "]";
+}
+
+std::string UnitSuffix(std::string_view unit) {
+  if (unit.empty() || unit == "-" || unit.find(" or ") != std::string_view::npos) return {};
+  std::string out = "_";
+  for (char c : unit) {
+    if (c == '/')
+      out += "_per_";
+    else if (c == ' ')
+      out += '_';
+    else if (c != '^')
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return out;
 }
 
 int ParameterSpec::FieldIndex(std::string_view name) const {

@@ -103,6 +103,11 @@ std::string ColumnName(std::string_view path);
 /// as 1 / 0, the rest as CanonicalText (`display`: DisplayText).
 std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bool display = false);
 
+/// The column-name suffix of an SI unit: "m" -> "_m", "N/m" -> "_n_per_m",
+/// "kg/m^3" -> "_kg_per_m3", "N s/m" -> "_n_s_per_m"; "" for a dimensionless
+/// value or a unit that depends on another key ("N/m or N/m^m").
+std::string UnitSuffix(std::string_view unit);
+
 /// A full assignment of every parameter, indexed like ModelParameters().
 using ParameterSet = std::vector<ParameterValue>;
 

@@ -14,10 +14,16 @@
 namespace studyrun::store {
 
 std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes) {
-  std::string columns;
-  for (const auto& spec : model::ModelParameters()) columns += ", c." + model::ColumnName(spec);
+  std::string columns, aliases;
+  for (const auto& spec : model::ModelParameters()) {
+    columns += ", c." + model::ColumnName(spec);
+    // The same column under a name that says its unit (contact_clearance_m).
+    if (const std::string unit = model::UnitSuffix(spec.unit); !unit.empty() && spec.kind != model::ParameterKind::kRecords)
+      aliases += fmt::format(", c.{0} AS {0}{1}", model::ColumnName(spec), unit);
+  }
   for (const auto& axis : record_axes)
     columns += fmt::format(", json_extract(c.{}, '{}') AS {}", axis.list_column, axis.json_path, axis.column_name);
+  columns += aliases;
   return fmt::format(
       "DROP VIEW IF EXISTS cases;\n"
       "CREATE VIEW cases AS\n"

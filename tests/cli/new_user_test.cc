@@ -121,5 +121,17 @@ TEST_F(NewUser, AnotherStudyIntoADatabaseIsRefusedUnlessAsked) {
   EXPECT_EQ(RunStudyrun("run a.yaml --db x.db --quiet", dir_).exit_code, 0);  // a study it holds: resumes
 }
 
+TEST_F(NewUser, ColumnsSayTheirUnitUnderAnAliasAndPlanNamesTheDatabase) {
+  WriteFile(dir_ + "/u.yaml", "study: units\n" + testing::SimpleShaftModelYaml() + "analyses:\n  analytic: {}\n");
+  ASSERT_EQ(RunStudyrun("run u.yaml --quiet", dir_).exit_code, 0);
+  EXPECT_EQ(Count("units.db", "SELECT count(*) FROM cases WHERE contact_clearance_m = contact_clearance AND"
+                              " stator_stiffness_n_per_m = stator_stiffness AND rotor_density_kg_per_m3 = rotor_density AND"
+                              " rotor_youngs_modulus_pa = rotor_youngs_modulus"),
+            1);
+  EXPECT_EQ(Count("units.db", "SELECT count(*) FROM whirl_whip_map WHERE contact_clearance_m IS NULL"), 0);
+  const auto plan = RunStudyrun("plan u.yaml", dir_);
+  EXPECT_NE(plan.output.find("-> units.db"), std::string::npos) << plan.output;
+}
+
 }  // namespace
 }  // namespace studyrun

@@ -1,5 +1,8 @@
 #include "engine/study/value_forms.h"
 
+#include <string>
+
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace studyrun::study {
@@ -48,6 +51,30 @@ TEST(ValueForms, CountsMustBeWholeAndPositive) {
   EXPECT_THROW(Linspace(0, 1, 0), std::invalid_argument);
   EXPECT_THROW(Linspace(0, 1, 2.5), std::invalid_argument);
   EXPECT_THROW(Logspace(1, 2, -1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace studyrun::study
+
+namespace studyrun::study {
+namespace {
+
+TEST(ValueForms, PointsAUserWouldWriteAsShortDecimalsAreThoseDoubles) {
+  // linspace 0.1..0.75 in 14 steps of 0.05: 0.3 is stored as the double of
+  // "0.3" (plain double arithmetic gives 0.30000000000000004), so that
+  // WHERE rotor_contact_location = 0.3 finds it.
+  const auto l = Linspace(0.1, 0.75, 14);
+  EXPECT_EQ(l[4], 0.3);
+  EXPECT_EQ(l[9], 0.55);
+  const auto r = Range(0, 1, 0.1);
+  ASSERT_EQ(r.size(), 11u);
+  for (int i = 0; i <= 10; ++i) EXPECT_EQ(r[static_cast<size_t>(i)], std::stod(fmt::format("{}", i / 10.0))) << i;
+  const auto g = Logspace(1e-4, 1, 5);
+  EXPECT_EQ(g[1], 1e-3);
+  EXPECT_EQ(g[2], 1e-2);
+  // Points that are not short decimals move by at most 5e-16 of themselves.
+  const auto third = Linspace(0, 1, 4);
+  EXPECT_NEAR(third[1], 1.0 / 3, 5e-16);
 }
 
 }  // namespace
