@@ -187,17 +187,9 @@ int Run(const RunArguments& args) {
     options.jobs = args.jobs > 0 ? args.jobs : omp_get_num_procs();
     options.progress = [&](size_t done, size_t total) { progress.Update(done, total); };
     options.stop = &g_stop;
-    // One database per study (the contract): another study joins only when asked.
-    if (const auto held = store::StudiesIn(database);
-        !args.add_study && !held.empty() && std::find(held.begin(), held.end(), s.name) == held.end()) {
-      progress.Finish();
-      std::cerr << fmt::format("error: {} holds the study {} and this file is study {}: give it its own database "
-                               "(--db {}.db), or --add-study to keep both in this one\n",
-                               database, fmt::join(held, ", "), s.name, s.name);
-      return kExitInvalidInput;
-    }
     InstallStopHandlers();
-    store::ResultStore sink(database);
+    // One database per study (the contract): another study joins only when asked.
+    store::ResultStore sink(database, s.name, args.add_study);
     sink.set_retry_failed(args.retry_failed);
     const run::RunSummary r = run::RunStudy(plan, sink, options);
     progress.Finish();
@@ -223,6 +215,10 @@ int Run(const RunArguments& args) {
   } catch (const study::InputError& e) {
     progress.Finish();
     return ReportInputError(e);
+  } catch (const store::OtherStudyError& e) {
+    progress.Finish();
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitInvalidInput;
   } catch (const std::exception& e) {
     progress.Finish();
     return ReportEnvironmentError(e);

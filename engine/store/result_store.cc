@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -136,10 +137,22 @@ struct ResultStore::Statements {
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
 };
 
-ResultStore::ResultStore(const std::string& path) : lock_fd_(LockDatabaseFile(path)) {
+ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
+
+ResultStore::ResultStore(const std::string& path, const std::string& study, bool add_study)
+    : lock_fd_(LockDatabaseFile(path)) {
   try {
     db_ = std::make_unique<Database>(path, Database::Mode::kReadWriteCreate);
     CheckStudyrunDatabase(*db_, /*allow_empty=*/true);
+    if (!add_study && db_->QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'study_cases'") > 0) {
+      std::vector<std::string> held;
+      Statement s(*db_, "SELECT DISTINCT study FROM study_cases ORDER BY study");
+      while (s.Step()) held.push_back(s.Text(0));
+      if (!held.empty() && std::find(held.begin(), held.end(), study) == held.end())
+        throw OtherStudyError(fmt::format("{} holds the study {} and this file is study {}: give it its own database "
+                                          "(--db {}.db), or --add-study to keep both in this one",
+                                          path, fmt::join(held, ", "), study, study));
+    }
     db_->PrepareForWriting();
     EnsureSchema(*db_);
     WriteRegistries(*db_);
@@ -423,18 +436,6 @@ StatusCounts ReadStatus(const std::string& path) {
     (st == results::kStatusDone ? c.done : st == results::kStatusFailed ? c.failed : c.pending) = s.Int(1);
   }
   return c;
-}
-
-std::vector<std::string> StudiesIn(const std::string& path) {
-  std::vector<std::string> studies;
-  struct stat info {};
-  if (stat(path.c_str(), &info) != 0 || info.st_size == 0) return studies;
-  Database db(path, Database::Mode::kReadOnly);
-  CheckStudyrunDatabase(db, /*allow_empty=*/true);
-  if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'study_cases'") == 0) return studies;
-  Statement s(db, "SELECT DISTINCT study FROM study_cases ORDER BY study");
-  while (s.Step()) studies.push_back(s.Text(0));
-  return studies;
 }
 
 }  // namespace studyrun::store

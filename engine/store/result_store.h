@@ -5,6 +5,7 @@
 // exclusive lock on the file for its lifetime, so a second run into the same
 // database is refused (StoreError) instead of interleaving with the first.
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ class ResultStore final : public results::ResultSink {
   /// Locks the file (refusing a second writer), refuses a database that is
   /// not studyrun's, and creates or migrates the schema.
   explicit ResultStore(const std::string& path);
+  /// The same for a run of `study`: unless `add_study`, a database that
+  /// already holds other studies (and not this one) is refused with
+  /// OtherStudyError, after the lock and before anything is written.
+  ResultStore(const std::string& path, const std::string& study, bool add_study);
   ~ResultStore() override;
 
   /// Records a run (provenance) and returns its id.
@@ -73,9 +78,12 @@ class ResultStore final : public results::ResultSink {
 /// "another studyrun run is writing this database" when it is held.
 int LockDatabaseFile(const std::string& path);
 
-/// The studies a database holds (read-only; none when the file does not
-/// exist or is empty).
-std::vector<std::string> StudiesIn(const std::string& path);
+/// A run of one study into a database that holds others (one database is one
+/// study unless --add-study).
+class OtherStudyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Counts of case status in a database (read-only).
 StatusCounts ReadStatus(const std::string& path);
