@@ -1,5 +1,6 @@
 #include "engine/analytic/analysis.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/analytic/receptance.h"
@@ -8,8 +9,22 @@
 
 namespace studyrun::analytic {
 
-AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& config, const model::Model& m, const model::ModalRotor& rotor) {
+double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator) {
+  double highest = stator.mass > 0 ? std::sqrt(stator.stiffness / stator.mass) : 0;
+  for (const auto& mode : rotor.modes) {
+    highest = std::max(highest, mode.natural_frequency);
+    const double phi2 = mode.shape_at_contact * mode.shape_at_contact;
+    if (phi2 <= 0) continue;
+    const double k = mode.natural_frequency * mode.natural_frequency / phi2, mass = 1 / phi2;  // at the contact
+    highest = std::max(highest, std::sqrt((k + stator.stiffness) / (mass + stator.mass)));
+  }
+  return 1.25 * highest / kTwoPi;
+}
+
+AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Model& m, const model::ModalRotor& rotor) {
   AnalyticCaseResult out;
+  AnalyticConfig config = given;
+  if (!(config.max_frequency_hz > 0)) config.max_frequency_hz = DerivedMaxFrequencyHz(rotor, m.stator);
   out.max_frequency_hz = config.max_frequency_hz;
   const Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);  // rolling: spin = Omega C_r / r
   out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz);

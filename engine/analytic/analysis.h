@@ -12,7 +12,9 @@
 namespace studyrun::analytic {
 
 struct AnalyticConfig {
-  double max_frequency_hz = 50;  ///< upper end of the precession sweep [Hz], > 0
+  /// Upper end of the precession sweep [Hz], > 0; 0 (not written) = derived
+  /// per case by DerivedMaxFrequencyHz.
+  double max_frequency_hz = 0;
   int curve_points = 0;          ///< samples of mu*(Omega) stored per case (0 = none)
   std::vector<double> synchronous_speeds_rpm;  ///< speeds for Black's synchronous rub (Eqs. 4-7)
 };
@@ -39,6 +41,13 @@ struct AnalyticCaseResult {
   std::vector<FrictionCurvePoint> curve;
   std::vector<SynchronousPoint> synchronous;
 };
+
+/// The sweep's upper end when the study does not give one: 1.25 times the
+/// highest of every retained rotor mode, the stator's own frequency and each
+/// mode's pinned rotor-stator frequency sqrt((k_i + k_s)/(m_i + m_s)) (k_i, m_i
+/// the mode's stiffness and mass at the contact: where Re S first crosses zero
+/// upward and whip lives), so that no band or whip is silently left out.
+double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator);
 
 /// The analysis of a model whose rotor is already reduced to `rotor` (throws
 /// on an invalid model).

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "engine/analytic/analysis.h"
 #include "engine/cli/table_printer.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
@@ -205,6 +206,16 @@ int Run(const RunArguments& args) {
               ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
               : "",
           r.register_s, r.store_s, database);
+    if (!args.quiet && s.analytic) {
+      // NULL whip must never hide "you looked in the wrong place".
+      const int64_t beyond = sink.db().QueryInt(
+          "SELECT count(*) FROM analytic a JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name +
+          "' AND a.whip_search = 'beyond_sweep'");
+      if (beyond > 0)
+        std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
+                                 "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
+                                 beyond, beyond == 1 ? "" : "s");
+    }
     if (!args.quiet && sink.final_failures() > 0)
       std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "
                                "(the same code would fail the same way; --retry-failed runs them)\n",
@@ -233,16 +244,22 @@ void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
   std::vector<std::string> hz;
   size_t above = 0;
+  const double sweep_hz = !s.analytic                           ? 0
+                          : s.analytic->max_frequency_hz > 0 ? s.analytic->max_frequency_hz
+                                                              : analytic::DerivedMaxFrequencyHz(rotor, m.stator);
   for (const auto& mode : rotor.modes) {
     const double f = mode.natural_frequency / kTwoPi;
     hz.push_back(fmt::format("{:.4g}", f));
-    if (s.analytic && f > s.analytic->max_frequency_hz) ++above;
+    if (s.analytic && f > sweep_hz) ++above;
   }
   std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", rotor.modes.size(),
                            rotor.modes.size() == 1 ? "" : "s", fmt::join(hz, ", "));
+  if (s.analytic && !(s.analytic->max_frequency_hz > 0))
+    std::cout << fmt::format("analytic sweep of case 1 to {:.4g} Hz (derived: analyses.analytic.max_frequency_hz not given)\n",
+                             sweep_hz);
   if (above > 0)
     std::cout << fmt::format("note: {} of them lie above analyses.analytic.max_frequency_hz = {:g} Hz (no band is looked for there)\n",
-                             above, s.analytic->max_frequency_hz);
+                             above, sweep_hz);
 }
 
 int PlanCommand(const std::string& study_file, int rows) {
@@ -251,7 +268,9 @@ int PlanCommand(const std::string& study_file, int rows) {
     const study::Plan plan(s);
     for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
-    if (s.analytic) std::cout << fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz);
+    if (s.analytic)
+      std::cout << (s.analytic->max_frequency_hz > 0 ? fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz)
+                                                     : std::string(", analytic to a derived frequency per case"));
     if (s.transient && s.transient->speed_profile)
       std::cout << fmt::format(", transient: 1 run per case from {:g} to {:g} rpm over {:g} s ({} run{})",
                                s.transient->speed_profile->from_rpm, s.transient->speed_profile->to_rpm,

@@ -170,6 +170,21 @@ CREATE VIEW IF NOT EXISTS modes AS
   SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl FROM whirl_mode_rows;
 )SQL";
     out += R"SQL(
+-- analytic: whip_search says where whip was looked for: found (whip_hz),
+-- beyond_sweep (no +inf -> -inf jump of mu* inside the sweep, or its last
+-- band clipped at max_frequency_hz: look higher), none (the jump is inside
+-- and no band reaches it: mu below the threshold).
+DROP VIEW IF EXISTS analytic;
+CREATE VIEW analytic AS
+  SELECT o.case_id, o.max_frequency_hz, o.band_count, o.whip_hz, o.onset_rpm, o.sign_change_hz,
+         o.friction_threshold, o.friction_threshold_hz,
+         CASE
+           WHEN o.whip_hz IS NOT NULL THEN 'found'
+           WHEN o.sign_change_hz IS NULL
+                OR EXISTS (SELECT 1 FROM whirl_bands b WHERE b.case_id = o.case_id AND b.clipped = 1) THEN 'beyond_sweep'
+           ELSE 'none'
+         END AS whip_search
+  FROM case_results o WHERE o.band_count IS NOT NULL;
 -- whirl_whip_map: every column of `transient` (version 4 lacked steps,
 -- rejected_steps, wall_s, spectrum_forward_hz, end_speed_rpm), and a NULL
 -- predicted_regime where the case has no analytic prediction.

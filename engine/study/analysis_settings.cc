@@ -43,8 +43,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
   using K = SettingKind;
   // The order is that of the canonical text: changing it changes every hash.
   static const std::vector<AnalysisSetting> settings = {
-      {"analyses.analytic.max_frequency_hz", K::kNumber, Positive, "> 0", 0, "Hz", "50",
-       "upper end of the backward-precession sweep", "80", &A::max_frequency_hz},
+      {"analyses.analytic.max_frequency_hz", K::kNumber, Positive, "> 0", 0, "Hz", "derived",
+       "upper end of the backward-precession sweep; derived per case when not given: 1.25 × the highest retained mode, "
+       "stator frequency and pinned rotor-stator frequency (stored in `analytic.max_frequency_hz`)",
+       "80", &A::max_frequency_hz},
       {"analyses.analytic.curve_points", K::kCount, nullptr, "", 1e6, "-", "0",
        "μ\\*(Ω), Re S, Im S stored at this many evenly spaced frequencies (`friction_curve` view)", "10",
        &A::curve_points},

@@ -204,7 +204,7 @@ void Plan::CollectPlausibilityWarnings() {
       warn("zeta", fmt::format("model.rotor.damping_ratio {:g} is above 0.3: rotor modes are rarely damped that much "
                                "(a percentage typed as a fraction?)",
                                largest_zeta));
-    if (study_.analytic && study_.transient && r > 0 && c > 0) {
+    if (study_.analytic && study_.analytic->max_frequency_hz > 0 && study_.transient && r > 0 && c > 0) {
       const auto& t = *study_.transient;
       const double fastest = t.speed_profile ? std::max(t.speed_profile->from_rpm, t.speed_profile->to_rpm)
                                              : *std::max_element(t.speeds_rpm.begin(), t.speeds_rpm.end());

@@ -133,5 +133,31 @@ TEST_F(NewUser, ColumnsSayTheirUnitUnderAnAliasAndPlanNamesTheDatabase) {
   EXPECT_NE(plan.output.find("-> units.db"), std::string::npos) << plan.output;
 }
 
+// A Jeffcott rotor whose first natural frequency is 50 Hz: the old default
+// sweep (to 50 Hz) found nothing and said nothing.
+const std::string kFiftyHertzJeffcott = R"(model:
+  rotor: {type: jeffcott, mass: 10, stiffness: 986960, damping: 20, radius: 0.05}
+  stator: {mass: 5, stiffness: 2.0e6, damping: 50}
+  contact: {clearance: 0.0005, friction: 0.3}
+)";
+
+TEST_F(NewUser, TheDefaultSweepCoversTheSystemAndAMissedWhipIsSaid) {
+  WriteFile(dir_ + "/d.yaml", "study: d\n" + kFiftyHertzJeffcott + "analyses:\n  analytic: {}\n");
+  const auto r = RunStudyrun("run d.yaml", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Derived: 1.25 x the highest of rotor (50 Hz), stator (100.7 Hz) and
+  // pinned rotor-stator (70.9 Hz) frequencies. The whip lies above 50 Hz.
+  EXPECT_EQ(Count("d.db", "SELECT count(*) FROM analytic WHERE abs(max_frequency_hz - 1.25 * sqrt(2.0e6 / 5) / (2 * pi()))"
+                          " < 1e-9 AND whip_search = 'found' AND whip_hz > 50"),
+            1);
+  EXPECT_EQ(r.output.find("beyond_sweep"), std::string::npos) << r.output;
+  // The old default, given explicitly: no whip inside, and the run says so.
+  WriteFile(dir_ + "/e.yaml", "study: e\n" + kFiftyHertzJeffcott + "analyses:\n  analytic: {max_frequency_hz: 50}\n");
+  const auto e = RunStudyrun("run e.yaml", dir_);
+  EXPECT_EQ(Count("e.db", "SELECT count(*) FROM analytic WHERE whip_hz IS NULL AND whip_search = 'beyond_sweep'"), 1);
+  EXPECT_NE(e.output.find("1 case found no whip inside the analytic sweep"), std::string::npos) << e.output;
+  EXPECT_NE(RunStudyrun("plan d.yaml", dir_).output.find("analytic sweep of case 1 to 125.8 Hz (derived"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace studyrun
