@@ -312,7 +312,22 @@ int Status(const std::vector<std::string>& databases) {
       rows.push_back({database, std::to_string(c.done), std::to_string(c.failed), std::to_string(c.pending)});
     }
     if (databases.size() == 1) {
+      // The current plan's counts (the views show it), the history, and each run.
+      const auto c = store::ReadStatus(databases.front());
       std::cout << fmt::format("done {}\nfailed {}\npending {}\n", total.done, total.failed, total.pending);
+      if (c.superseded > 0)
+        std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
+                                 c.superseded);
+      const auto runs = store::ReadRuns(databases.front());
+      if (runs.size() > 1) {
+        std::vector<std::vector<std::string>> table;
+        for (const auto& r : runs)
+          table.push_back({std::to_string(r.run_id), r.study, r.started_at, r.current ? "current" : "superseded",
+                           std::to_string(r.planned), std::to_string(r.run), std::to_string(r.failed),
+                           r.interrupted ? "yes" : ""});
+        std::cout << "\n";
+        PrintTable(std::cout, {"run", "study", "started", "plan", "planned", "run", "failed", "interrupted"}, table, false);
+      }
     } else {
       rows.push_back({"total", std::to_string(total.done), std::to_string(total.failed), std::to_string(total.pending)});
       PrintTable(std::cout, {"database", "done", "failed", "pending"}, rows, false);

@@ -135,11 +135,9 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
           " CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END"
           " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
           source));
-      db.Exec("INSERT OR IGNORE INTO main.record_axes SELECT * FROM src.record_axes");
       txn.Commit();
       db.Exec("DETACH src");
     }
-    RebuildCasesView(db);
     // One copy of each case is kept: done before failed before pending, the
     // first source on a tie. One study text is one plan, so the plan index
     // stands for the content hash. Case ids follow plan order, as one machine
@@ -192,6 +190,23 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
       db.Exec("DETACH src");
     }
     RebuildCasesView(db);
+    // The merged plan is current: every case of each study, under the shards' study text.
+    Statement studies(db, "SELECT DISTINCT study FROM study_cases");
+    std::vector<std::string> names;
+    while (studies.Step()) names.push_back(studies.Text(0));
+    for (const auto& study : names) {
+      Statement hash(db, "SELECT study_hash FROM runs WHERE study = ? ORDER BY run_id DESC LIMIT 1");
+      hash.Bind(1, std::string_view(study));
+      if (!hash.Step()) continue;
+      const std::string study_hash = hash.Text(0);
+      Statement ids(db, "SELECT case_id FROM study_cases WHERE study = ? ORDER BY case_id");
+      ids.Bind(1, std::string_view(study));
+      std::vector<int64_t> all;
+      while (ids.Step()) all.push_back(ids.Int(0));
+      Transaction txn(db);
+      AddPlanRanges(db, study_hash, CompressIds(all));
+      txn.Commit();
+    }
     db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
     db.Exec("PRAGMA journal_mode = WAL");  // as every study database
   }  // closed

@@ -173,6 +173,7 @@ ResultStore::~ResultStore() {
 
 int64_t ResultStore::BeginRun(const results::RunInfo& run) {
   AddRecordAxes(*db_, run.axis_paths);
+  study_hash_ = Sha256Hex(run.text);
   Statement s(*db_,
               "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
               " started_at, jobs, host, cases_planned, shard_index, shard_count) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?)");
@@ -234,6 +235,8 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
   const auto& specs = model::ModelParameters();
   auto& find = statements_->find_case;
   auto& insert = statements_->insert_case;
+  std::vector<int64_t> planned;  // the case ids of this slice, for the current plan's ranges
+  planned.reserve(cases.size());
   for (const auto& c : cases) {
     if (matched_ < study_rows_) {
       std::optional<Stored> stored;
@@ -248,6 +251,7 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
       }
       if (stored) {
         ++matched_;
+        planned.push_back(stored->case_id);
         if (stored->done) {
           ++already_done;
         } else if (stored->final_failure) {
@@ -259,6 +263,7 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
       }
     }
     const int64_t id = next_id++;
+    planned.push_back(id);
     insert.Bind(1, id).Bind(2, std::string_view(study)).Bind(3, std::string_view(c.hash));
     insert.Bind(4, static_cast<int64_t>(c.plan_index)).Bind(5, run_id);
     const model::ParameterSet values = values_of(c.plan_index);
@@ -267,6 +272,8 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     insert.Run();
     pending.push_back({c.plan_index, id, false});
   }
+  std::sort(planned.begin(), planned.end());
+  AddPlanRanges(*db_, study_hash_, CompressIds(planned));
   txn.Commit();
 }
 
@@ -435,7 +442,21 @@ StatusCounts ReadStatus(const std::string& path) {
     const std::string st = s.Text(0);
     (st == results::kStatusDone ? c.done : st == results::kStatusFailed ? c.failed : c.pending) = s.Int(1);
   }
+  c.superseded = db.QueryInt("SELECT (SELECT count(*) FROM all_cases) - (SELECT count(*) FROM cases)");
   return c;
+}
+
+std::vector<RunStatus> ReadRuns(const std::string& path) {
+  Database db(path, Database::Mode::kReadOnly);
+  CheckStudyrunDatabase(db, /*allow_empty=*/false);
+  Statement s(db,
+              "SELECT r.run_id, r.study, r.started_at, r.study_hash = p.study_hash, coalesce(r.cases_planned, 0),"
+              " coalesce(r.cases_run, 0), coalesce(r.cases_failed, 0), coalesce(r.interrupted, 0)"
+              " FROM runs r JOIN current_plans p ON p.study = r.study ORDER BY r.run_id");
+  std::vector<RunStatus> out;
+  while (s.Step())
+    out.push_back({s.Int(0), s.Text(1), s.Text(2), s.Int(3) != 0, s.Int(4), s.Int(5), s.Int(6), s.Int(7) != 0});
+  return out;
 }
 
 }  // namespace studyrun::store

@@ -15,8 +15,10 @@
 
 namespace studyrun::store {
 
+/// Case counts of the current plans (done, failed, pending) and of the
+/// cases only earlier plans hold (superseded: kept as history, in all_cases).
 struct StatusCounts {
-  int64_t done = 0, failed = 0, pending = 0;
+  int64_t done = 0, failed = 0, pending = 0, superseded = 0;
 };
 
 class ResultStore final : public results::ResultSink {
@@ -70,6 +72,7 @@ class ResultStore final : public results::ResultSink {
   bool study_checked_ = false;
   int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
   bool retry_failed_ = false;
+  std::string study_hash_;  // of the running study's text: the plan its cases join
   size_t final_failures_ = 0;
 };
 
@@ -87,5 +90,16 @@ class OtherStudyError : public std::runtime_error {
 
 /// Counts of case status in a database (read-only).
 StatusCounts ReadStatus(const std::string& path);
+
+/// One run of a database, for `status`: its plan is current when its study
+/// text is that of its study's latest run.
+struct RunStatus {
+  int64_t run_id = 0;
+  std::string study, started_at;
+  bool current = false;
+  int64_t planned = 0, run = 0, failed = 0;
+  bool interrupted = false;
+};
+std::vector<RunStatus> ReadRuns(const std::string& path);
 
 }  // namespace studyrun::store

@@ -25,11 +25,14 @@ std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes) {
     columns += fmt::format(", json_extract(c.{}, '{}') AS {}", axis.list_column, axis.json_path, axis.column_name);
   columns += aliases;
   return fmt::format(
-      "DROP VIEW IF EXISTS cases;\n"
-      "CREATE VIEW cases AS\n"
+      "DROP VIEW IF EXISTS all_cases;\n"
+      "CREATE VIEW all_cases AS\n"
       "  SELECT c.case_id, c.study, coalesce(o.status, 'pending') AS status, o.error{},\n"
       "         c.hash, c.plan_index, o.run_id, o.elapsed_s\n"
-      "  FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id;\n",
+      "  FROM study_cases c LEFT JOIN case_results o ON o.case_id = c.case_id;\n"
+      "DROP VIEW IF EXISTS cases;\n"
+      "CREATE VIEW cases AS SELECT v.* FROM all_cases v\n"
+      "  WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);\n",
       columns);
 }
 
@@ -39,6 +42,22 @@ std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
   if (!std::regex_match(path, m, form)) return std::nullopt;
   return RecordAxisColumn{model::ColumnName(path), "model." + path, model::ColumnName(m[1].str()),
                           fmt::format("$[{}].{}", m[2].str(), m[3].str())};
+}
+
+void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges) {
+  Statement insert(db, "INSERT OR REPLACE INTO plan_ranges (study_hash, lo, hi) VALUES (?,?,?)");
+  for (const auto& [lo, hi] : ranges) insert.Bind(1, std::string_view(study_hash)).Bind(2, lo).Bind(3, hi).Run();
+}
+
+std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>& ids) {
+  std::vector<std::pair<int64_t, int64_t>> ranges;
+  for (int64_t id : ids) {
+    if (!ranges.empty() && ranges.back().second + 1 == id)
+      ranges.back().second = id;
+    else
+      ranges.emplace_back(id, id);
+  }
+  return ranges;
 }
 
 void AddRecordAxes(Database& db, const std::vector<std::string>& paths) {
@@ -162,20 +181,41 @@ CREATE TABLE IF NOT EXISTS whirl_mode_rows (
 -- frequency_hz: undamped, at rest; damping_ratio: D_kk / (2 omega_k), the
 -- modal ratio plus the bearings' diagonal share; shape_at_contact:
 -- mass-normalised Phi_k(b) [1/sqrt(kg)].
-CREATE VIEW IF NOT EXISTS rotor_modes AS
+CREATE VIEW IF NOT EXISTS all_rotor_modes AS
   SELECT s.case_id, m.key + 1 AS k, m.value ->> 0 AS frequency_hz, m.value ->> 1 AS damping_ratio,
          m.value ->> 2 AS shape_at_contact
   FROM rotor_mode_sets s, json_each(s.modes) m;
-CREATE VIEW IF NOT EXISTS modes AS
+CREATE VIEW IF NOT EXISTS all_modes AS
   SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl FROM whirl_mode_rows;
 )SQL";
     out += R"SQL(
+-- The current plan of each study: the cases the latest run of that study
+-- planned, as ranges of case ids per study text (shards of one plan share
+-- their text, so they share their ranges). Views show the current plan; the
+-- all_* views keep the history. A study with no ranges (a database written
+-- before this step) has all of its cases current.
+CREATE TABLE IF NOT EXISTS plan_ranges (
+  study_hash TEXT NOT NULL,      -- runs.study_hash of the plans' study text
+  lo         INTEGER NOT NULL,   -- case ids lo..hi were planned by it
+  hi         INTEGER NOT NULL,
+  PRIMARY KEY (study_hash, lo)
+) WITHOUT ROWID;
+-- ranged = 0: no run of the study recorded its plan (all of its cases are current).
+CREATE VIEW IF NOT EXISTS current_plans AS
+  SELECT r.study, r.study_hash,
+         EXISTS (SELECT 1 FROM plan_ranges q JOIN runs l ON l.study_hash = q.study_hash WHERE l.study = r.study) AS ranged
+  FROM runs r WHERE r.run_id = (SELECT max(l.run_id) FROM runs l WHERE l.study = r.study);
+CREATE VIEW IF NOT EXISTS current_cases AS
+  SELECT c.case_id FROM study_cases c JOIN current_plans p ON p.study = c.study
+  WHERE NOT p.ranged
+     OR EXISTS (SELECT 1 FROM (SELECT q.hi FROM plan_ranges q WHERE q.study_hash = p.study_hash AND q.lo <= c.case_id
+                               ORDER BY q.lo DESC LIMIT 1) WHERE hi >= c.case_id);
 -- analytic: whip_search says where whip was looked for: found (whip_hz),
 -- beyond_sweep (no +inf -> -inf jump of mu* inside the sweep, or its last
 -- band clipped at max_frequency_hz: look higher), none (the jump is inside
 -- and no band reaches it: mu below the threshold).
 DROP VIEW IF EXISTS analytic;
-CREATE VIEW analytic AS
+CREATE VIEW all_analytic AS
   SELECT o.case_id, o.max_frequency_hz, o.band_count, o.whip_hz, o.onset_rpm, o.sign_change_hz,
          o.friction_threshold, o.friction_threshold_hz,
          CASE
@@ -189,7 +229,7 @@ CREATE VIEW analytic AS
 -- rejected_steps, wall_s, spectrum_forward_hz, end_speed_rpm), and a NULL
 -- predicted_regime where the case has no analytic prediction.
 DROP VIEW IF EXISTS whirl_whip_map;
-CREATE VIEW whirl_whip_map AS
+CREATE VIEW all_whirl_whip_map AS
   SELECT c.*,
          t.speed_rpm, t.status AS run_status, t.error AS run_error, t.precession_hz, t.regime,
          t.slip_ratio, t.contact_fraction, t.mean_eccentricity, t.peak_normal_force_n,
@@ -203,7 +243,7 @@ CREATE VIEW whirl_whip_map AS
          END AS predicted_regime,
          t.spectrum_forward_hz, t.end_speed_rpm, t.steps, t.rejected_steps, t.wall_s
   FROM transient_runs t
-  JOIN cases c ON c.case_id = t.case_id
+  JOIN all_cases c ON c.case_id = t.case_id
   LEFT JOIN case_results a ON a.case_id = t.case_id
   LEFT JOIN whirl_bands b ON b.case_id = t.case_id AND b.k = 1;
 )SQL";
@@ -216,12 +256,37 @@ CREATE VIEW whirl_whip_map AS
 // file: the first step creates schemas/results.sql. A change to the schema
 // appends a step (ALTER TABLE / CREATE ... / data moves), bumps kSchemaVersion
 // and updates results.sql for new databases only where a step cannot serve.
+// Step 5's second half: each case view V of the earlier steps becomes
+// all_V (its definition, renamed), and V the same rows of the current plan.
+void CurrentPlanViews(Database& db) {
+  for (const char* view : {"whirl_ranges", "whip", "friction_curve", "synchronous_rub", "transient", "series",
+                           "precession_track"}) {
+    Statement s(db, "SELECT sql FROM sqlite_master WHERE type = 'view' AND name = ?");
+    s.Bind(1, std::string_view(view));
+    if (!s.Step()) throw StoreError(fmt::format("{}: the view {} is missing", db.path(), view));
+    std::string sql = s.Text(0);
+    const size_t as = sql.find(" AS");
+    sql = fmt::format("CREATE VIEW all_{}{}", view, sql.substr(as));
+    db.Exec(fmt::format("DROP VIEW {}", view));
+    db.Exec(sql);
+  }
+  for (const char* view : {"whirl_ranges", "whip", "analytic", "friction_curve", "synchronous_rub", "transient", "series",
+                           "precession_track", "whirl_whip_map", "rotor_modes", "modes"})
+    db.Exec(fmt::format("DROP VIEW IF EXISTS {0}; CREATE VIEW {0} AS SELECT v.* FROM all_{0} v "
+                        "WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id)",
+                        view));
+}
+
 struct Migration {
   const char* (*sql)();
+  void (*after)(Database&) = nullptr;  ///< work the SQL text cannot express
 };
 const std::vector<Migration>& Migrations() {
-  static const std::vector<Migration> steps = {
-      {ResultsSchemaSql}, {UniqueCaseHashSql}, {RegistryTablesSql}, {ShardColumnsSql}, {FiniteElementSql}};
+  static const std::vector<Migration> steps = {{ResultsSchemaSql},
+                                               {UniqueCaseHashSql},
+                                               {RegistryTablesSql},
+                                               {ShardColumnsSql},
+                                               {FiniteElementSql, CurrentPlanViews}};
   return steps;
 }
 
@@ -261,7 +326,11 @@ void EnsureSchema(Database& db) {
                                  db.path(), version, kSchemaVersion));
   if (version == kSchemaVersion) return;
   Transaction txn(db);  // all steps or none
-  for (int v = version; v < kSchemaVersion; ++v) db.Exec(Migrations()[static_cast<size_t>(v)].sql());
+  for (int v = version; v < kSchemaVersion; ++v) {
+    const Migration& step = Migrations()[static_cast<size_t>(v)];
+    db.Exec(step.sql());
+    if (step.after) step.after(db);
+  }
   db.Exec(fmt::format("PRAGMA user_version = {}", kSchemaVersion));
   db.Exec(fmt::format("PRAGMA application_id = {}", kApplicationId));
   txn.Commit();

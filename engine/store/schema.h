@@ -1,5 +1,7 @@
 #pragma once
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,13 @@ std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes);
 /// Records the record axes among `paths` (sweep paths below `model`) and
 /// rebuilds the `cases` view when one is new.
 void AddRecordAxes(Database& db, const std::vector<std::string>& paths);
+/// Records that the plan of the study text `study_hash` holds the case ids
+/// of `ranges` (inclusive), making them current once a run of that text is
+/// its study's latest.
+void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges);
+/// Consecutive ids as inclusive ranges: {1, 2, 3, 7} -> {1..3, 7..7}.
+std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>& ids);
+
 /// Recreates the `cases` view from the registry and `record_axes`.
 void RebuildCasesView(Database& db);
 

@@ -96,8 +96,13 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
     store::Database db(dir_ + "/d.db", store::Database::Mode::kReadWriteCreate);
     // Back to the first release's tables: without the later parameters'
     // columns and the later tables (step 1's view recreated over them).
-    db.Exec("DROP VIEW whirl_whip_map; DROP VIEW cases; DROP VIEW modes; DROP VIEW rotor_modes; DROP TABLE record_axes;"
-            "DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows;");
+    std::vector<std::string> views;
+    {
+      store::Statement v(db, "SELECT name FROM sqlite_master WHERE type = 'view'");
+      while (v.Step()) views.push_back(v.Text(0));
+    }
+    for (const auto& view : views) db.Exec("DROP VIEW " + view);
+    db.Exec("DROP TABLE record_axes; DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows; DROP TABLE plan_ranges;");
     const auto& specs = model::ModelParameters();
     for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p)
       db.Exec("ALTER TABLE study_cases DROP COLUMN " + model::ColumnName(specs[p]));

@@ -159,5 +159,31 @@ TEST_F(NewUser, TheDefaultSweepCoversTheSystemAndAMissedWhipIsSaid) {
   EXPECT_NE(RunStudyrun("plan d.yaml", dir_).output.find("analytic sweep of case 1 to 125.8 Hz (derived"), std::string::npos);
 }
 
+TEST_F(NewUser, ViewsShowTheCurrentPlanAndKeepTheHistory) {
+  const std::string model = testing::SimpleShaftModelYaml();
+  const std::string grid = "sweep:\n  grid:\n    model.rotor.modes: [1, 3, 7]\n";
+  WriteFile(dir_ + "/s.yaml", "study: s\n" + model + "analyses:\n  analytic: {max_frequency_hz: 50}\n" + grid);
+  ASSERT_EQ(RunStudyrun("run s.yaml --quiet", dir_).exit_code, 0);
+  // One analysis setting changed: three new cases with the same model parameters.
+  WriteFile(dir_ + "/s.yaml", "study: s\n" + model + "analyses:\n  analytic: {max_frequency_hz: 40}\n" + grid);
+  ASSERT_EQ(RunStudyrun("run s.yaml --quiet", dir_).exit_code, 0);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM all_cases"), 6);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM cases"), 3);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM analytic WHERE max_frequency_hz = 40"), 3);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM analytic"), 3);  // no duplicate per model point
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM all_analytic"), 6);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whip w JOIN cases c USING (case_id)"), 3);
+  const auto status = RunStudyrun("status s.db", dir_);
+  EXPECT_NE(status.output.find("done 3\nfailed 0\npending 0\nsuperseded 3"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("superseded"), std::string::npos);
+  EXPECT_NE(status.output.find("current"), std::string::npos) << status.output;
+  // Back to the first file: its cases are current again, nothing is rerun.
+  WriteFile(dir_ + "/s.yaml", "study: s\n" + model + "analyses:\n  analytic: {max_frequency_hz: 50}\n" + grid);
+  const auto back = RunStudyrun("run s.yaml", dir_);
+  EXPECT_NE(back.output.find("3 already done, 0 run"), std::string::npos) << back.output;
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM analytic WHERE max_frequency_hz = 50"), 3);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM cases"), 3);
+}
+
 }  // namespace
 }  // namespace studyrun
