@@ -216,6 +216,18 @@ int Run(const RunArguments& args) {
                                  "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
                                  beyond, beyond == 1 ? "" : "s");
     }
+    if (!args.quiet && s.transient) {
+      // Where a run starts decides what it finds: say so when none reached the stator.
+      const std::string of_study = "FROM transient t JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name + "'";
+      const int64_t runs = sink.db().QueryInt("SELECT count(*) " + of_study);
+      const int64_t contact = sink.db().QueryInt("SELECT count(*) " + of_study + " AND t.regime NOT IN ('no_contact', 'failed')");
+      if (runs > 0 && contact == 0)
+        std::cerr << fmt::format(
+            "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
+            "analyses.transient.initial: {{from: analytic}} starts each run on the analytic whirl or whip orbit, "
+            "or raise initial.eccentricity above 1\n",
+            runs, runs == 1 ? "" : "s");
+    }
     if (!args.quiet && sink.final_failures() > 0)
       std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "
                                "(the same code would fail the same way; --retry-failed runs them)\n",

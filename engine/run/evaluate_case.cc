@@ -1,15 +1,43 @@
 #include "engine/run/evaluate_case.h"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/receptance.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/simulate.h"
 
 namespace studyrun::run {
+
+transient::TransientConfig AnalyticStart(const transient::TransientConfig& given, const analytic::AnalyticCaseResult& a,
+                                         const model::Model& m, const model::ModalRotor& rotor, double speed_rpm) {
+  transient::TransientConfig c = given;
+  // Which steady backward orbit the analytic model puts this speed on:
+  // whip above the onset (at the whip frequency), rolling inside the first
+  // band (Omega = omega r / C_r), none elsewhere.
+  double omega_hz = 0;
+  if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm)
+    omega_hz = *a.whirl.whip_hz;
+  else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second)
+    omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
+  if (omega_hz <= 0) return c;
+  // On that orbit e = S F_r with F_r = -N (1 + j mu*) and |e| = C_r + N / k_L
+  // (Eq. 12's steady state, with the contact spring's own compression):
+  // N = C_r / (|S| sqrt(1 + mu*^2) - 1 / k_L).
+  const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
+  const analytic::Complex S = s.Backward(kTwoPi * omega_hz);
+  const double mu = S.real() != 0 ? -S.imag() / S.real() : 0;
+  const double denominator = std::abs(S) * std::sqrt(1 + mu * mu) - 1 / m.contact.stiffness;
+  if (!(S.real() < 0) || !(mu >= 0) || !(denominator > 0)) return c;
+  const double n = m.contact.clearance / denominator;
+  c.orbit_start = transient::OrbitStart{-omega_hz, n, mu * n};
+  c.initial_precession_hz = -omega_hz;
+  return c;
+}
 
 results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated) {
   const auto start = std::chrono::steady_clock::now();
@@ -31,10 +59,19 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::Paramet
       // cases and many speeds still uses every core. Each run writes its own
       // slot: the order and the numbers do not depend on scheduling.
       r.transient.resize(speeds.size());
+      std::vector<transient::TransientConfig> configs(speeds.size(), *study.transient);
+      if (study.transient->initial_from_analytic) {
+        // The analytic solution of this same case (the study's own, or one
+        // swept to the derived frequency when the study has none).
+        const analytic::AnalyticCaseResult a =
+            r.analytic ? *r.analytic : analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
+        for (size_t i = 0; i < speeds.size(); ++i)
+          configs[i] = AnalyticStart(*study.transient, a, m, rub.rotor, speeds[i]);
+      }
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)
       for (long i = 0; i < n; ++i)
-        r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, *study.transient, speeds[static_cast<size_t>(i)]);
+        r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, configs[static_cast<size_t>(i)], speeds[static_cast<size_t>(i)]);
     }
   } catch (const std::exception& e) {
     r.failed = true;

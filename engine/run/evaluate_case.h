@@ -8,6 +8,13 @@
 
 namespace studyrun::run {
 
+/// The transient settings of one run started from the analytic solution
+/// `a` of its case (initial.from: analytic): on the steady whip orbit above
+/// the whip onset, on the rolling orbit (Omega = omega r / C_r) inside the
+/// first band's speeds, else the given start.
+transient::TransientConfig AnalyticStart(const transient::TransientConfig& given, const analytic::AnalyticCaseResult& a,
+                                         const model::Model& m, const model::ModalRotor& rotor, double speed_rpm);
+
 /// `validated`: the values passed ValidateParameters already (a planned case).
 results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false);
 

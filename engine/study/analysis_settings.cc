@@ -26,6 +26,11 @@ void AppendLine(std::string& out, const std::string& key, int v) { out += fmt::f
 void AppendLine(std::string& out, const std::string& key, const std::vector<double>& v) {
   out += fmt::format("{}={}\n", key, Numbers(v));
 }
+// The start is written only when it is not the default: the hashes of studies
+// that do not ask for it stay as they were.
+void AppendLine(std::string& out, const std::string& key, bool from_analytic) {
+  if (from_analytic) out += key + "=analytic\n";
+}
 void AppendLine(std::string& out, const std::string& key, const std::optional<transient::SpeedProfile>& v) {
   if (v) out += fmt::format("{}={:.17g},{:.17g}\n", key, v->from_rpm, v->to_rpm);
 }
@@ -63,6 +68,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "\\|Z_r(b)\\|/C_r at t = 0, through the first mode that moves the contact", "1.002", &T::initial_eccentricity},
       {"analyses.transient.initial.precession_hz", K::kNumber, nullptr, "", 0, "Hz", "0",
        "initial precession of that displacement (negative = backward)", "-3", &T::initial_precession_hz},
+      {"analyses.transient.initial.from", K::kStartFrom, nullptr, "", 0, "-", "default",
+       "`analytic`: start on the analytic rolling-whirl orbit inside the first band, on the whip orbit above the onset "
+       "(else as `default`: eccentricity and precession_hz above)",
+       "analytic", &T::initial_from_analytic},
       {"analyses.transient.relative_tolerance", K::kNumber, Tolerance, "in [1e-14, 1e-2]", 0, "-", "1e-6",
        "integrator error per step (converged: halving it moves precession by < 1e-6)", "1e-7", &T::relative_tolerance},
       {"analyses.transient.absolute_tolerance", K::kNumber, Positive, "> 0", 0, "m, m/s", "1e-10",

@@ -26,13 +26,14 @@ enum class SettingKind {
   kSpeeds,        ///< a list (any value form) of distinct speeds > 0 [rpm]
   kSpeedsFromRest,  ///< the same, from 0 (rest) upward: the modal analysis
   kSpeedProfile,  ///< {from_rpm, to_rpm}, both > 0
+  kStartFrom,     ///< `default` or `analytic` (where transient runs start)
 };
 
 using SettingMember =
     std::variant<double analytic::AnalyticConfig::*, int analytic::AnalyticConfig::*,
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
-                 std::optional<transient::SpeedProfile> transient::TransientConfig::*,
+                 std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*,
                  std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*>;
 
 /// The config class a SettingMember points into.

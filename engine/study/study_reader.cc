@@ -399,6 +399,11 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
                        std::string(setting.rule).c_str());
         } else if constexpr (std::is_same_v<V, int>) {
           r.CountInto(v, full, value, setting.max_count);
+        } else if constexpr (std::is_same_v<V, bool>) {
+          if (!v.IsScalar() || (v.Scalar() != "analytic" && v.Scalar() != "default"))
+            r.Error(v, full, "must be analytic or default");
+          else
+            value = v.Scalar() == "analytic";
         } else if constexpr (std::is_same_v<V, std::vector<double>>) {
           if (auto xs = r.Speeds(v, full, setting.kind == SettingKind::kSpeedsFromRest)) value = *xs;
         } else {  // the speed profile

@@ -49,6 +49,32 @@ State RubSystem::InitialState(double eccentricity, double precession_hz) const {
   return y;
 }
 
+State RubSystem::OrbitState(const OrbitStart& orbit) const {
+  State y = State::Zero(size());
+  const double w = HzToRadS(orbit.precession_hz);
+  const Complex f0 = -Complex(orbit.normal_force_n, orbit.friction_force_n);  // F_r at t = 0, contact along +x
+  const Complex jw(0, w);
+  for (int i = 0; i < modes_; ++i) {
+    const auto& t = terms_[i];
+    const Complex eta = t.phi_b * f0 / Complex(t.w2 - w * w, t.two_zeta_w * w);
+    const Complex rate = jw * eta;
+    y[2 * i] = eta.real();
+    y[2 * i + 1] = eta.imag();
+    y[2 * modes_ + 2 * i] = rate.real();
+    y[2 * modes_ + 2 * i + 1] = rate.imag();
+  }
+  if (stator_.mass > 0) {
+    const Complex zs = -f0 / Complex(stator_.stiffness - stator_.mass * w * w, stator_.damping * w);
+    const Complex vs = jw * zs;
+    y[4 * modes_] = zs.real();
+    y[4 * modes_ + 1] = zs.imag();
+    y[4 * modes_ + 2] = vs.real();
+    y[4 * modes_ + 3] = vs.imag();
+  }
+  y[4 * modes_ + 5] = speed_.start_rad_s;
+  return y;
+}
+
 ContactState RubSystem::Contact(const State& y) const {
   ContactState s;
   const int n = modes_;

@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 
 #include "engine/model/modal_rotor.h"
+#include "engine/transient/config.h"
 #include "engine/transient/contact_law.h"
 
 namespace studyrun::transient {
@@ -87,6 +88,12 @@ class RubSystem {
   /// Initial state: the first mode that moves the contact displaced to
   /// |Z_r(b)| = eccentricity * C_r along x, precessing at precession_hz.
   State InitialState(double eccentricity, double precession_hz) const;
+  /// The steady state of the linear system under a contact force F0 e^{j w t}
+  /// (w = 2 pi precession_hz, signed): each mode at its receptance,
+  /// eta_i = Phi_i(b) F0 / (omega_i^2 - w^2 + 2 j zeta_i omega_i w), the stator
+  /// at -F0 / (k_s - m_s w^2 + j c_s w), velocities j w times; the orbit the
+  /// analytic model predicts when F0 is its contact force.
+  State OrbitState(const OrbitStart& orbit) const;
 
   /// dy/dt. Never throws, never allocates.
   void Derivative(double t, const State& y, State& dy) const;

@@ -221,7 +221,8 @@ TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config,
     options.absolute_scale = system.ErrorScale(config.absolute_tolerance);
     options.max_step = MaxStep(m, config, speed_rpm);
     options.initial_step = options.max_step * 1e-3;
-    const State y0 = system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
+    const State y0 = config.orbit_start ? system.OrbitState(*config.orbit_start)
+                                        : system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
     WindowStatistics stats(system, config);
     const bool speed_varies = config.speed_profile || speed.free_spin;
     const int track = config.track_windows >= 0 ? config.track_windows : (speed_varies ? kAutomaticTrackWindows : 0);

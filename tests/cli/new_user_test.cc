@@ -185,5 +185,37 @@ TEST_F(NewUser, ViewsShowTheCurrentPlanAndKeepTheHistory) {
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM cases"), 3);
 }
 
+// Black's Jeffcott rotor of the paper with a stiff contact (tests/test_support.h's values).
+const std::string kPaperJeffcott = R"(model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 50}
+)";
+
+TEST_F(NewUser, AnAnalyticStartFindsWhirlAndWhipWhereTheDefaultStartFindsNothing) {
+  // The default start (|Z_r| = 1.0005 C_r, no precession) stays out of
+  // contact at every speed; the analytic start rolls inside the band (76-249
+  // rpm) at Omega = omega r / (C_r + delta) and whips above it at 8.298 Hz.
+  const std::string speeds = "  transient:\n    speeds_rpm: [100, 200, 300, 400]\n    duration_s: 10\n";
+  WriteFile(dir_ + "/d.yaml", "study: d\n" + kPaperJeffcott + speeds);
+  const auto d = RunStudyrun("run d.yaml", dir_);
+  EXPECT_EQ(Count("d.db", "SELECT count(*) FROM transient WHERE regime = 'no_contact'"), 4);
+  EXPECT_NE(d.output.find("none of the 4 transient runs reached contact"), std::string::npos) << d.output;
+  EXPECT_NE(d.output.find("initial: {from: analytic}"), std::string::npos) << d.output;
+  WriteFile(dir_ + "/a.yaml", "study: a\n" + kPaperJeffcott + speeds + "    initial: {from: analytic}\n");
+  const auto a = RunStudyrun("run a.yaml", dir_);
+  EXPECT_EQ(a.output.find("reached contact"), std::string::npos) << a.output;
+  EXPECT_EQ(Count("a.db", "SELECT count(*) FROM whirl_whip_map WHERE regime = predicted_regime"), 4);
+  EXPECT_EQ(Count("a.db", "SELECT count(*) FROM whirl_whip_map WHERE regime = 'backward_whirl' AND"
+                          " abs(-precession_hz - speed_rpm / 60.0 * rotor_radius / (contact_clearance * mean_eccentricity))"
+                          " < 0.003 * abs(precession_hz)"),
+            2);
+  EXPECT_EQ(Count("a.db", "SELECT count(*) FROM whirl_whip_map WHERE regime = 'backward_whip' AND"
+                          " abs(-precession_hz - whip_hz) < 0.01 * whip_hz"),
+            2);
+}
+
 }  // namespace
 }  // namespace studyrun

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/analytic/analysis.h"
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/whirl_bands.h"
 #include "engine/model/modal_rotor.h"
@@ -121,6 +122,37 @@ TEST(EvaluateCase, TooManyModesForTheTransientFailsThatRunOnly) {
   EXPECT_TRUE(r.failed);
   EXPECT_STREQ(transient::Name(r.regime), "failed");
   EXPECT_NE(r.error.find("at most 32 modes"), std::string::npos) << r.error;
+}
+
+TEST(AnalyticStart, WhipFromTheAnalyticOrbitLandsInSecondsWhereTheDefaultStartNeedsTens) {
+  // The simple shaft, 7 modes at mid-span, 360 rpm (above the whip onset).
+  // From the default start whip builds up over tens of seconds (the rotor and
+  // stator amplitude grow to ~1.4 m); from the analytic whip orbit it is
+  // there at once. Measured: 5 s runs give -7.655 Hz (default) and -7.775 Hz
+  // (analytic) against the analytic 7.7766 Hz.
+  model::Model m = testing::SimpleShaft(7, 6.02);
+  m.contact.stiffness = 1e9;
+  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  const analytic::AnalyticCaseResult a = analytic::EvaluateAnalytic({50, 0, {}}, m, rotor);
+  transient::TransientConfig c;
+  c.duration_s = 5;
+  c.settle_fraction = 0.75;
+  c.initial_precession_hz = -5;
+  const transient::RubModel rub = transient::MakeRubModel(m, rotor);
+  const auto plain = transient::SimulateRun(rub, c, 360);
+  c.initial_from_analytic = true;
+  const transient::TransientConfig started = AnalyticStart(c, a, m, rotor, 360);
+  ASSERT_TRUE(started.orbit_start.has_value());
+  const auto from_orbit = transient::SimulateRun(rub, started, 360);
+  const double whip = *a.whirl.whip_hz;
+  EXPECT_EQ(from_orbit.regime, transient::Regime::kBackwardWhip);
+  EXPECT_NEAR(-from_orbit.precession_hz, whip, 1e-3 * whip);
+  EXPECT_GT(std::abs(-plain.precession_hz - whip), 5e-3 * whip);  // the default start has not got there yet
+  // The orbit's normal force is the one the run settles to (within 1 %).
+  EXPECT_NEAR(from_orbit.mean_normal_force_n, started.orbit_start->normal_force_n, 0.01 * started.orbit_start->normal_force_n);
+  // Inside the band the start is the rolling orbit, below it the given start.
+  EXPECT_NEAR(AnalyticStart(c, a, m, rotor, 180).initial_precession_hz, -180.0 / 60 * m.rotor.radius / m.contact.clearance, 1e-12);
+  EXPECT_FALSE(AnalyticStart(c, a, m, rotor, 20).orbit_start.has_value());
 }
 
 }  // namespace
