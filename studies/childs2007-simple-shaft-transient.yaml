@@ -40,12 +40,13 @@ analyses:
     max_frequency_hz: 50
   transient:
     speeds_rpm: [50, 100, 120, 140, 160, 200, 220, 260, 300, 360]
-    duration_s: 40
+    duration_s: 10
     settle_fraction: 0.75
     store_series: 8000        # for the orbit plots
     initial:
       eccentricity: 1.0005    # just touching, through the first mode
-      precession_hz: -5       # a backward kick
+      precession_hz: -5       # a backward kick (where the analytic model predicts no orbit)
+      from: analytic          # on the analytic whirl or whip orbit where there is one
 sweep:
   grid:
     model.rotor.contact_location: [6.02, 3.01]
