@@ -49,7 +49,8 @@ def plot(con, args):
     ax.set_xlabel("precession frequency [Hz] (negative = backward)")
     ax.set_ylabel("running speed [rpm]")
     ax.set_title(f"{study_name(con)}: full-spectrum cascade, {case_label(con, case)}")
-    ax.legend(fontsize=7, loc="upper left")
+    # Below the axes: inside, it covered the whip trace.
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3)
     save(fig, args.output or default_output(con, "cascade", [c]))
 
 

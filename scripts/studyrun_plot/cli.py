@@ -2,7 +2,7 @@
 
 DOC = """Plots of a studyrun results database.
 
-    scripts/plot KIND DB [--case N ...] [--speed RPM] [--x COLUMN --y COLUMN] [--output FILE]
+    scripts/plot KIND DB [--case N ...] [--speed RPM] [--x COLUMN --y COLUMN] [--where SQL] [--value COLUMN] [--output FILE]
 
 KIND
   friction-curve  required friction mu*(Omega) of one or more cases against the
@@ -11,8 +11,12 @@ KIND
                   4, 5, 8, 10). Needs analyses.analytic.curve_points > 0.
   map             --x speed_rpm --y PARAMETER: the observed regime of every
                   transient run as coloured cells, with the analytic whirl band
-                  and whip onset overlaid. With --x and --y two swept model
-                  parameters of an analytic study: a map of the whip frequency.
+                  and whip onset overlaid; the regimes in the legend. With --x
+                  and --y two swept model parameters of an analytic study: a
+                  map of --value (whip_hz, onset_rpm or friction_threshold),
+                  the mean over other swept parameters only where every case
+                  has one. --where "contact_friction = 0.2" picks the cases
+                  when other parameters vary (a regime map refuses to overdraw).
   orbit           --case N --speed RPM: rotor and stator orbits at the contact,
                   and their relative motion inside the clearance circle.
                   Needs analyses.transient.store_series > 0.
@@ -57,6 +61,8 @@ def main(argv):
     parser.add_argument("--speed", type=float, help="running speed of the transient run [rpm]")
     parser.add_argument("--x", help="column for the x axis (map)")
     parser.add_argument("--y", help="column for the y axis (map)")
+    parser.add_argument("--where", help="map: an SQL condition on the cases columns, e.g. \"contact_friction = 0.2\"")
+    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold")
     parser.add_argument("--output", help="output .png or .svg")
     args = parser.parse_args(argv)
     try:

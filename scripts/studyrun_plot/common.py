@@ -133,15 +133,20 @@ def default_output(con, kind, cases):
 
 
 def series(con, case_id, speed):
+    stored = [r[0] for r in con.execute("SELECT DISTINCT speed_rpm FROM series WHERE case_id = ? ORDER BY speed_rpm",
+                                        (case_id,))]
+    if not stored:
+        raise MissingData(f"case {case_id} has no stored time series: set analyses.transient.store_series in the study")
     if speed is None:
-        row = con.execute("SELECT speed_rpm FROM series WHERE case_id = ? LIMIT 1", (case_id,)).fetchone()
-        if row is None:
-            raise MissingData(f"case {case_id} has no stored time series: set analyses.transient.store_series in the study")
-        speed = row[0]
+        # The first speed whose run touched the stator (an orbit without contact shows little).
+        row = con.execute("SELECT speed_rpm FROM transient WHERE case_id = ? AND regime NOT IN ('no_contact', 'failed') "
+                          "ORDER BY speed_rpm LIMIT 1", (case_id,)).fetchone()
+        speed = row[0] if row and row[0] in stored else stored[0]
     rows = con.execute("SELECT t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m, normal_force_n, running_speed_rpm "
                        "FROM series WHERE case_id = ? AND abs(speed_rpm - ?) < 1e-9 ORDER BY i", (case_id, speed)).fetchall()
     if not rows:
-        raise MissingData(f"case {case_id} at {speed:g} rpm has no stored time series: set analyses.transient.store_series")
+        listed = ", ".join(f"{x:g}" for x in stored)
+        raise MissingData(f"case {case_id} has no run at {speed:g} rpm; its stored runs are at {listed} rpm")
     import numpy as np
 
     return speed, np.array(rows)

@@ -9,7 +9,7 @@ def plot(con, args):
         raise MissingData("no friction curve stored: set analyses.analytic.curve_points in the study")
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
-    mus = set()
+    mus = {}
     for i, c in enumerate(cases):
         case = case_row(con, c)
         pts = con.execute("SELECT frequency_hz, mu_required FROM friction_curve WHERE case_id = ? ORDER BY i", (c,)).fetchall()
@@ -30,17 +30,20 @@ def plot(con, args):
             ax.axvline(whip[0], color=colour, ls=":", lw=1.2)
             ax.annotate(f"whip {whip[0]:.3f} Hz", (whip[0], case["contact_friction"]), color=colour,
                         xytext=(4, 6 + 12 * i), textcoords="offset points", fontsize=8)
-        mus.add(case["contact_friction"])
-    for mu in mus:
-        ax.axhline(mu, color="k", lw=1.0, ls="--", label=f"specified $\\mu$ = {mu:g}")
-    top = max(mus) if mus else 0.25
+        # The case's own specified mu, in its colour (cases may differ in mu).
+        mu_c = case["contact_friction"]
+        ax.axhline(mu_c, color=colour, lw=1.0, ls="--", label=f"case {c}: specified $\\mu$ = {mu_c:g}")
+        mus[c] = mu_c
+    top = max(mus.values()) if mus else 0.25
     ax.set_ylim(-2 * top, 4 * top)
     ax.set_xlim(0, None)
     ax.set_xlabel("backward precession frequency $\\Omega$ [Hz]")
     ax.set_ylabel("required friction factor $\\mu^*$ [-]")
     ax.set_title(f"{study_name(con)}: required friction $\\mu^*(\\Omega)$, Eq. (12); whirl bands shaded")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
+    # Legend in case order: each case's curve, then its mu line.
+    handles, labels = ax.get_legend_handles_labels()
+    ax.legend(handles, labels, fontsize=8, loc="upper right")
     save(fig, args.output or default_output(con, "friction-curve", cases))
 
 

@@ -27,8 +27,11 @@ def plot(con, args):
     a1.set_title("orbits at the contact (last 40 % of the run)")
     a1.legend(fontsize=8)
     phi = np.linspace(0, 2 * np.pi, 400)
-    a2.plot(clearance * 1e3 * np.cos(phi), clearance * 1e3 * np.sin(phi), "k--", lw=1, label=f"clearance $C_r$ = {clearance*1e3:g} mm")
-    a2.plot(e.real * 1e3, e.imag * 1e3, lw=0.7, color="C3", label="relative $Z_r - Z_s$")
+    # The relative orbit rides on the clearance in contact: draw the circle on
+    # top, in a colour of its own, so that it stays visible.
+    a2.plot(e.real * 1e3, e.imag * 1e3, lw=0.7, color="C3", label="relative $Z_r - Z_s$", zorder=2)
+    a2.plot(clearance * 1e3 * np.cos(phi), clearance * 1e3 * np.sin(phi), color="k", ls=(0, (4, 3)), lw=1.3, zorder=5,
+            label=f"clearance $C_r$ = {clearance*1e3:g} mm")
     # Precession direction: an arrow along an eighth of a turn of the relative orbit.
     turned = np.abs(np.unwrap(np.angle(e)) - np.angle(e[0]))
     k = int(np.argmax(turned > np.pi / 10)) or 1
@@ -37,9 +40,11 @@ def plot(con, args):
     a2.set_aspect("equal")
     a2.set_xlabel("x [mm]")
     a2.set_ylabel("y [mm]")
-    direction = "backward" if run and run[1] < 0 else "forward"
-    a2.set_title(f"relative motion: {run[0] if run else '?'}, {direction} precession "
-                 f"{run[1]:+.3f} Hz" if run else "relative motion")
+    if run and run[1] is not None:
+        direction = "backward" if run[1] < 0 else "forward"
+        a2.set_title(f"relative motion: {run[0]}, {direction} precession {run[1]:+.3f} Hz")
+    else:  # no contact in the window: no precession is defined
+        a2.set_title(f"relative motion: {run[0] if run else '?'}")
     a2.legend(fontsize=8, loc="lower right")
     fig.suptitle(f"{study_name(con)}: {case_label(con, case)}, {speed:g} rpm (spin counter-clockwise)")
     save(fig, args.output or default_output(con, "orbit", [c]))

@@ -1,19 +1,42 @@
 """map: the observed regime of every transient run against the analytic prediction, or the analytic whip frequency over two swept parameters."""
 from .common import MissingData, axis_label, default_output, pyplot, regime_colour, regimes, save, study_name
 
+# The analytic quantities a map can show, with their axis labels.
+VALUES = {"whip_hz": "whip frequency [Hz]", "onset_rpm": "whip onset speed [rpm]",
+          "friction_threshold": "friction threshold (mu above which whirl exists) [-]"}
+
+
+def overlapping(con, rows, args, source):
+    """Refuses cells that would overdraw: several runs on one (y, speed) cell."""
+    seen = {}
+    for y, x, _, case_id in rows:
+        seen.setdefault((y, x), set()).add(case_id)
+    if max(len(v) for v in seen.values()) <= 1:
+        return
+    from .common import swept_columns
+    others = [c for c in swept_columns(con) if c not in (args.y,)]
+    example = others[0] if others else "case_id"
+    value = con.execute(f'SELECT "{example}" FROM cases LIMIT 1').fetchone()[0] if others else 1
+    raise MissingData(f"several runs fall on each cell: {', '.join(others) or 'other parameters'} also vary; choose one "
+                      f"with --where, e.g. --where \"{example} = {value!r}\"")
+
+
 def plot(con, args):
     import numpy as np
 
     if not args.x or not args.y:
         raise MissingData("map needs --x and --y (for instance --x speed_rpm --y rotor_contact_location)")
     cols = [d[0] for d in con.execute("SELECT * FROM cases LIMIT 0").description]
+    where = f" AND ({args.where})" if args.where else ""
     plt = pyplot()
     if args.x == "speed_rpm":
         if args.y not in cols:
             raise MissingData(f"--y {args.y} is not a column of cases")
-        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, m.regime, m.case_id FROM whirl_whip_map m').fetchall()
+        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, m.regime, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
         if not rows:
-            raise MissingData("no transient runs stored: the map needs analyses.transient in the study")
+            raise MissingData("no transient runs stored: the map needs analyses.transient in the study"
+                              + (f" (or --where {args.where} selects none)" if args.where else ""))
+        overlapping(con, rows, args, "whirl_whip_map m")
         ys = sorted({r[0] for r in rows})
         xs = sorted({r[1] for r in rows})
         fig, ax = plt.subplots(figsize=(9, 1.2 + 0.5 * len(ys)))
@@ -24,7 +47,8 @@ def plot(con, args):
         for j, y in enumerate(ys):
             band = con.execute(
                 f'SELECT r.low_rpm, r.high_rpm, w.onset_rpm FROM cases c LEFT JOIN whirl_ranges r ON r.case_id = c.case_id '
-                f'AND r.k = 1 LEFT JOIN whip w ON w.case_id = c.case_id WHERE c."{args.y}" = ? LIMIT 1', (y,)).fetchone()
+                f'AND r.k = 1 LEFT JOIN whip w ON w.case_id = c.case_id WHERE c."{args.y}" = ?{where} LIMIT 1',
+                (y,)).fetchone()
             if band and band[0] is not None:
                 ax.plot([band[0], band[1]], [j, j], color="k", lw=2.5, solid_capstyle="butt",
                         label="analytic whirl band" if j == 0 else None)
@@ -47,36 +71,51 @@ def plot(con, args):
         for c in (args.x, args.y):
             if c not in cols:
                 raise MissingData(f"{c} is not a column of cases")
-        rows = con.execute(f'SELECT c."{args.x}", c."{args.y}", w.whip_hz FROM cases c LEFT JOIN whip w USING (case_id) '
-                           "WHERE c.status = 'done'").fetchall()
+        value = args.value or "whip_hz"
+        if value not in VALUES:
+            raise MissingData(f"--value {value}: one of {', '.join(VALUES)}")
+        rows = con.execute(f'SELECT c."{args.x}", c."{args.y}", a.{value} FROM cases c JOIN analytic a USING (case_id) '
+                           f"WHERE c.status = 'done'{where}").fetchall()
         if not con.execute("SELECT count(*) FROM analytic").fetchone()[0]:
             raise MissingData("no analytic results stored: the map needs analyses.analytic in the study")
+        if not rows:
+            raise MissingData(f"--where {args.where} selects no case")
         xs = sorted({r[0] for r in rows})
         ys = sorted({r[1] for r in rows})
         sums = np.zeros((len(ys), len(xs)))
         counts = np.zeros((len(ys), len(xs)))
+        cases = np.zeros((len(ys), len(xs)))
         for x, y, w in rows:
+            cases[ys.index(y), xs.index(x)] += 1
             if w is not None:
                 sums[ys.index(y), xs.index(x)] += w
                 counts[ys.index(y), xs.index(x)] += 1
-        grid = np.where(counts > 0, sums / np.maximum(counts, 1), np.nan)
+        # A cell is the mean over the other swept parameters only where every
+        # case of it has the value; where some lack it (no whip), the mean
+        # would hide them: the cell stays blank and says how many have it.
+        complete = (counts == cases) & (counts > 0)
+        grid = np.where(complete, sums / np.maximum(counts, 1), np.nan)
         fig, ax = plt.subplots(figsize=(1.6 + 1.1 * len(xs), 1.6 + 0.6 * len(ys)))
         # Equal cells per swept value (sweeps are rarely evenly spaced), labelled.
         mesh = ax.pcolormesh(np.arange(len(xs) + 1) - 0.5, np.arange(len(ys) + 1) - 0.5, grid, shading="flat",
                              cmap="viridis")
         for j in range(len(ys)):
             for i in range(len(xs)):
-                if counts[j, i]:
-                    ax.text(i, j, f"{grid[j, i]:.3f}", ha="center", va="center", fontsize=8, color="w")
-        fig.colorbar(mesh, ax=ax, label="whip frequency [Hz]")
+                if complete[j, i]:
+                    ax.text(i, j, f"{grid[j, i]:.4g}", ha="center", va="center", fontsize=8, color="w")
+                elif counts[j, i]:
+                    ax.text(i, j, f"{int(counts[j, i])} of {int(cases[j, i])}", ha="center", va="center", fontsize=7)
+        fig.colorbar(mesh, ax=ax, label=VALUES[value])
         ax.set_xticks(range(len(xs)))
         ax.set_xticklabels([f"{x:g}" if isinstance(x, float) else str(x) for x in xs])
         ax.set_yticks(range(len(ys)))
         ax.set_yticklabels([f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
         ax.set_xlabel(axis_label(con, args.x))
         ax.set_ylabel(axis_label(con, args.y))
-        averaged = " (mean over the other swept parameters)" if counts.max() > 1 else ""
-        ax.set_title(f"{study_name(con)}: analytic whip frequency{averaged}; blank: none predicted", fontsize=10)
+        averaged = " (mean over the other swept parameters)" if cases.max() > 1 else ""
+        ax.set_title(f"{study_name(con)}: {VALUES[value].split(' [')[0]}{averaged}; blank: none predicted"
+                     + ("; 'k of n': only k of the cell's n cases have one" if (counts < cases).any() and cases.max() > 1 else ""),
+                     fontsize=9)
     save(fig, args.output or default_output(con, "map", []))
 
 

@@ -121,6 +121,33 @@ class PlotTest(unittest.TestCase):
         self.assertIn("critical speed", r.stdout)  # listed
         self.check_refuses("campbell", self.db("plain"), ["--case", "1"], ["analyses.modal"])
 
+    def test_map_of_onset_and_threshold_and_where(self):
+        self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
+                                                       "onset_rpm"], ["whip onset speed [rpm]"])
+        self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
+                                                       "friction_threshold", "--where", "rotor_modes = 3"],
+                          ["friction threshold"])
+        self.check_refuses("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
+                                                        "nonsense"], ["--value"])
+
+    def test_regime_map_refuses_to_overdraw_and_where_picks(self):
+        # The transient study sweeps contact location only; mapping against
+        # rotor_modes puts both locations on one cell.
+        self.check_refuses("map", self.db("transient"), ["--x", "speed_rpm", "--y", "rotor_modes"],
+                           ["several runs fall on each cell", "--where"])
+        self.check_writes("map", self.db("transient"), ["--x", "speed_rpm", "--y", "rotor_modes", "--where",
+                                                        "rotor_contact_location = 6.02"], ["running speed [rpm]"])
+
+    def test_orbit_defaults_to_a_speed_with_contact_and_lists_the_speeds(self):
+        r = self.plot("orbit", self.db("transient"), "--case", "1", "--output", os.path.join(self.dir, "o.png"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.check_refuses("orbit", self.db("transient"), ["--case", "1", "--speed", "123"],
+                           ["no run at 123 rpm", "50, 180, 360"])
+
+    def test_friction_curve_has_a_mu_line_per_case_in_case_order(self):
+        self.check_writes("friction-curve", self.db("analytic"), ["--case", "2", "--case", "1"],
+                          ["case 2: specified", "case 1: specified"])
+
     def test_missing_database_and_case(self):
         self.check_refuses("orbit", os.path.join(self.dir, "nothing.db"), ["--case", "1"], ["no database"])
         self.check_refuses("orbit", self.db("transient"), ["--case", "99", "--speed", "360"], ["no case 99"])
