@@ -274,10 +274,61 @@ void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
                              above, sweep_hz);
 }
 
-int PlanCommand(const std::string& study_file, int rows) {
+namespace {
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\')
+      out += std::string("\\") + c;
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += fmt::format("\\u{:04x}", static_cast<int>(c));
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+// plan --format json: the same facts for scripts, one object.
+void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
+  const size_t runs = !s.transient ? 0 : s.transient->speed_profile ? plan.size() : plan.size() * s.transient->speeds_rpm.size();
+  std::vector<std::string> warnings, columns, cases, frequencies, analyses;
+  if (s.analytic) analyses.push_back("\"analytic\"");
+  if (s.transient) analyses.push_back("\"transient\"");
+  if (s.modal) analyses.push_back("\"modal\"");
+  for (const auto& w : plan.warnings()) warnings.push_back(JsonString(w));
+  for (const study::SweepAxis* axis : plan.swept()) columns.push_back(JsonString(model::ColumnName(axis->path)));
+  for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
+    const auto values = plan.Case(i);
+    std::vector<std::string> swept;
+    for (const study::SweepAxis* axis : plan.swept())
+      swept.push_back(JsonString(model::ColumnName(axis->path)) + ": " + JsonString(model::DisplayText(axis->ValueIn(values))));
+    cases.push_back(fmt::format("{{\"case\": {}, \"hash\": {}, \"values\": {{{}}}}}", i + 1, JsonString(plan.Hash(values)),
+                                fmt::join(swept, ", ")));
+  }
+  if (plan.size() > 0) {
+    const model::Model m = model::BuildModel(plan.Case(0));
+    for (const auto& mode : model::MakeModalRotor(m.rotor).modes)
+      frequencies.push_back(fmt::format("{}", mode.natural_frequency / kTwoPi));
+  }
+  std::cout << fmt::format(
+      "{{\"study\": {}, \"database\": {}, \"cases\": {}, \"transient_runs\": {}, \"analyses\": [{}], "
+      "\"natural_frequencies_hz\": [{}], \"swept_columns\": [{}], \"warnings\": [{}], \"first_cases\": [{}]}}\n",
+      JsonString(s.name), JsonString(s.name + ".db"), plan.size(), runs,
+      fmt::join(analyses, ", "),
+      fmt::join(frequencies, ", "), fmt::join(columns, ", "), fmt::join(warnings, ", "), fmt::join(cases, ", "));
+}
+
+}  // namespace
+
+int PlanCommand(const std::string& study_file, int rows, bool json) {
   try {
     const study::Study s = study::ReadStudyFile(study_file);
     const study::Plan plan(s);
+    if (json) {
+      PrintPlanJson(s, plan, rows);
+      return kExitOk;
+    }
     for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
     if (s.analytic)

@@ -35,7 +35,7 @@ int MaxJobs();
 std::string ParseJobs(const std::string& text, int& jobs);
 
 int Run(const RunArguments& args);
-int PlanCommand(const std::string& study_file, int rows);
+int PlanCommand(const std::string& study_file, int rows, bool json = false);
 int Status(const std::vector<std::string>& databases);
 int MergeCommand(const std::string& output, const std::vector<std::string>& shards);
 int Query(const std::string& database, const std::string& sql, bool csv);

@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
   auto* plan = app.add_subcommand("plan", "Validate a study, print its case count and first cases; writes nothing");
   plan->add_option("STUDY", plan_file, "study file (YAML)")->required()->check(CLI::ExistingFile);
   plan->add_option("--rows", plan_rows, "cases to list (default 10)")->check(CLI::NonNegativeNumber);
+  std::string plan_format = "text";
+  plan->add_option("--format", plan_format, "text (default) or json (one object, for scripts)")
+      ->check(CLI::IsMember({"text", "json"}));
 
   std::vector<std::string> status_dbs;
   auto* status = app.add_subcommand("status", "Count done / failed / pending cases (a line per database, then the total)");
@@ -129,7 +132,7 @@ int main(int argc, char** argv) {
     }
     return studyrun::cli::Run(run_args);
   }
-  if (*plan) return studyrun::cli::PlanCommand(plan_file, plan_rows);
+  if (*plan) return studyrun::cli::PlanCommand(plan_file, plan_rows, plan_format == "json");
   if (*status) return studyrun::cli::Status(status_dbs);
   if (*submit) return studyrun::cli::Submit(submit_args);
   if (*merge) return studyrun::cli::MergeCommand(merge_out, merge_in);

@@ -217,5 +217,17 @@ TEST_F(NewUser, AnAnalyticStartFindsWhirlAndWhipWhereTheDefaultStartFindsNothing
             2);
 }
 
+TEST_F(NewUser, PlanSpeaksJsonForScripts) {
+  WriteFile(dir_ + "/p.yaml", "study: p\n" + testing::SimpleShaftModelYaml() +
+                                  "analyses:\n  analytic: {}\n  transient:\n    speeds_rpm: [100, 200]\n    duration_s: 3\n"
+                                  "sweep:\n  grid:\n    model.rotor.modes: [1, 3]\n");
+  const auto r = testing::RunShell("\"$STUDYRUN\" plan p.yaml --format json | python3 -c 'import json, sys; d = json.load(sys.stdin);"
+                                   " print(d[\"cases\"], d[\"transient_runs\"], d[\"database\"], d[\"swept_columns\"],"
+                                   " len(d[\"first_cases\"]), d[\"analyses\"])'",
+                                   dir_);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 4 p.db ['rotor_modes'] 2 ['analytic', 'transient']"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace studyrun
