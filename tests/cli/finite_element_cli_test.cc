@@ -96,7 +96,8 @@ TEST(FiniteElementHashes, EarlierStudiesKeepTheirCaseHashes) {
   const study::Plan plan(s);
   EXPECT_EQ(plan.Hash(plan.Case(0)), "5d3364012a38d899c1a7cb287998013d");
   EXPECT_EQ(plan.Hash(plan.Case(3)), "7018be18f3be74666cb7019d25d02097");
-  const study::Study t = study::ReadStudyFile(STUDYRUN_SOURCE_DIR "/studies/childs2007-simple-shaft-transient.yaml");
+  const study::Study t =
+      study::ReadStudyFile(STUDYRUN_SOURCE_DIR "/tests/fixtures/first-release/childs2007-simple-shaft-transient.yaml");
   const study::Plan transient(t);
   EXPECT_EQ(transient.Hash(transient.Case(0)), "fa454746033b1bd049c9d26a052d0993");
 }
