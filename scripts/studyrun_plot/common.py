@@ -94,9 +94,18 @@ def swept_columns(con):
         skip |= {r[0] for r in con.execute("SELECT column_name FROM parameters WHERE kind = 'records'")}
     except sqlite3.OperationalError:
         pass
+    # Model columns only: the unit-named aliases (contact_clearance_m) repeat them.
+    try:
+        model = {r[0] for r in con.execute("SELECT column_name FROM parameters")}
+        try:
+            model |= {r[0] for r in con.execute("SELECT column_name FROM record_axes")}
+        except sqlite3.OperationalError:
+            pass
+    except sqlite3.OperationalError:
+        model = set(names)
     out = []
     for n in names:
-        if n in skip:
+        if n in skip or n not in model:
             continue
         if con.execute(f'SELECT count(DISTINCT "{n}") FROM cases').fetchone()[0] > 1:
             out.append(n)
@@ -120,10 +129,11 @@ def pyplot():
     return plt
 
 
-def save(fig, path):
+def save(fig, path, extra=()):
+    """Writes the figure; `extra`: artists outside the axes to keep in the tight box."""
     if not (path.endswith(".png") or path.endswith(".svg")):
         raise MissingData(f"--output must end in .png or .svg, got {path}")
-    fig.savefig(path, dpi=130, bbox_inches="tight")
+    fig.savefig(path, dpi=130, bbox_inches="tight", bbox_extra_artists=list(extra))
     print(path)
 
 

@@ -39,7 +39,7 @@ def plot(con, args):
         overlapping(con, rows, args, "whirl_whip_map m")
         ys = sorted({r[0] for r in rows})
         xs = sorted({r[1] for r in rows})
-        fig, ax = plt.subplots(figsize=(9, 1.2 + 0.5 * len(ys)))
+        fig, ax = plt.subplots(figsize=(9, 2.2 + 0.5 * len(ys)))
         dx = np.diff(xs).min() if len(xs) > 1 else 1.0
         for y, x, regime, _ in rows:
             j = ys.index(y)
@@ -62,8 +62,9 @@ def plot(con, args):
         ax.set_ylabel(axis_label(con, args.y))
         names = [name for name, _ in regimes(con)]
         handles = [plt.Rectangle((0, 0), 1, 1, color=regime_colour(name)) for name in names]
-        leg1 = ax.legend(handles, names, fontsize=7, ncol=6, loc="upper center",
-                         bbox_to_anchor=(0.5, -0.25 if len(ys) > 2 else -0.45))
+        # The regimes' legend under the axes, the analytic lines' inside.
+        leg1 = ax.legend(handles, names, fontsize=7, ncol=6, loc="upper center", bbox_to_anchor=(0.5, -0.18),
+                         title="observed regime", title_fontsize=7)
         ax.add_artist(leg1)
         ax.legend(fontsize=7, loc="upper right")
         ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines)")
@@ -116,6 +117,6 @@ def plot(con, args):
         ax.set_title(f"{study_name(con)}: {VALUES[value].split(' [')[0]}{averaged}; blank: none predicted"
                      + ("; 'k of n': only k of the cell's n cases have one" if (counts < cases).any() and cases.max() > 1 else ""),
                      fontsize=9)
-    save(fig, args.output or default_output(con, "map", []))
+    save(fig, args.output or default_output(con, "map", []), extra=[leg1] if args.x == "speed_rpm" else [])
 
 
