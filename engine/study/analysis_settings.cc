@@ -31,6 +31,9 @@ void AppendLine(std::string& out, const std::string& key, const std::vector<doub
 void AppendLine(std::string& out, const std::string& key, bool from_analytic) {
   if (from_analytic) out += key + "=analytic\n";
 }
+void AppendLine(std::string& out, const std::string& key, const std::optional<double>& v) {
+  if (v) AppendLine(out, key, *v);  // absent: no line (hashes of studies without it unchanged)
+}
 void AppendLine(std::string& out, const std::string& key, const std::optional<transient::SpeedProfile>& v) {
   if (v) out += fmt::format("{}={:.17g},{:.17g}\n", key, v->from_rpm, v->to_rpm);
 }
@@ -79,6 +82,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
       {"analyses.transient.store_series", K::kCount, nullptr, "", kMaxSeriesPoints, "-", "0",
        "evenly spaced time-history points per run, at most 100,000 (`series` view: rotor and stator x/y, N, V_t, speed)",
        "50", &T::store_series},
+      {"analyses.transient.series_rate_hz", K::kNumber, Positive, "> 0", 0, "Hz", "none",
+       "the stored series as a sample rate instead of store_series: rate x duration_s points (at most 100,000); "
+       "20 points per period of the fastest orbit keeps it smooth",
+       "1500", &T::series_rate_hz},
       {"analyses.transient.track_windows", K::kCount, nullptr, "", 1e5, "-", "auto",
        "windows of the time-resolved precession (`precession_track`); auto = 100 when the speed varies", "20",
        &T::track_windows},

@@ -33,7 +33,7 @@ using SettingMember =
     std::variant<double analytic::AnalyticConfig::*, int analytic::AnalyticConfig::*,
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
-                 std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*,
+                 std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*, std::optional<double> transient::TransientConfig::*,
                  std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*>;
 
 /// The config class a SettingMember points into.

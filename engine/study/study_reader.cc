@@ -394,7 +394,11 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
       [&](auto member) {
         auto& value = ConfigOf(s, member).*member;
         using V = std::decay_t<decltype(value)>;
-        if constexpr (std::is_same_v<V, double>) {
+        if constexpr (std::is_same_v<V, std::optional<double>>) {
+          double x = 0;
+          r.NumberInto(v, full, x, setting.check ? setting.check : [](double) { return true; }, std::string(setting.rule).c_str());
+          if (x > 0) value = x;
+        } else if constexpr (std::is_same_v<V, double>) {
           r.NumberInto(v, full, value, setting.check ? setting.check : [](double) { return true; },
                        std::string(setting.rule).c_str());
         } else if constexpr (std::is_same_v<V, int>) {
@@ -712,6 +716,8 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
   if (!has_analyses || (!s.analytic && !s.transient && !s.modal))
     r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal");
+  if (s.transient && s.transient->series_rate_hz && s.transient->store_series > 0)
+    r.Error(transient_node, "analyses.transient", "give either store_series (points) or series_rate_hz (a sample rate), not both");
   if (s.transient && has_speeds && s.transient->speed_profile)
     r.Error(transient_node, "analyses.transient",
             "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");

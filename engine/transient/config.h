@@ -35,6 +35,12 @@ struct TransientConfig {
   double relative_tolerance = 1e-6;      ///< integrator relative error per step
   double absolute_tolerance = 1e-10;     ///< integrator absolute error per step [m, m/s]
   int store_series = 0;                  ///< down-sampled time-history points per run (0 = none)
+  /// The stored series as a sample rate [Hz] instead (series_rate_hz x
+  /// duration_s points, at most 100,000): 20 points per period of a 75 Hz
+  /// whip orbit is 1500 Hz, whatever the duration.
+  std::optional<double> series_rate_hz;
+  /// Points stored per run: store_series, or the sample rate's count.
+  int SeriesPoints() const;
   /// Windows of the time-resolved precession track over the whole run
   /// (-1 = automatic: 100 when the speed varies, none at constant speed).
   int track_windows = -1;

@@ -13,6 +13,11 @@
 
 namespace studyrun::transient {
 
+int TransientConfig::SeriesPoints() const {
+  if (!series_rate_hz) return store_series;
+  return static_cast<int>(std::min(1e5, std::ceil(*series_rate_hz * duration_s)));
+}
+
 namespace {
 
 // Uniform samples of e(t) over the settled window for the full spectrum.
@@ -31,7 +36,7 @@ class WindowStatistics {
       : system_(system), start_(config.settle_fraction * config.duration_s), duration_(config.duration_s), config_(config) {
     samples_.reserve(kSpectrumSamples);
     sample_dt_ = (duration_ - start_) / kSpectrumSamples;
-    if (config.store_series > 0) series_dt_ = duration_ / config.store_series;
+    if (config.SeriesPoints() > 0) series_dt_ = duration_ / config.SeriesPoints();
   }
 
   /// Time-resolved precession over the whole run, in `windows` windows.
@@ -40,7 +45,7 @@ class WindowStatistics {
   void Begin(const State& y0) {
     previous_ = system_.Contact(y0);
     previous_t_ = 0;
-    if (config_.store_series > 0) Record(0, previous_);
+    if (config_.SeriesPoints() > 0) Record(0, previous_);
   }
 
   // Called on every accepted step: accumulate over [max(t0, start), t1].
@@ -84,7 +89,7 @@ class WindowStatistics {
       dense.Eval((ts - dense.t0) / dense.h, ys);
       samples_.push_back(system_.Contact(ys).relative);
     }
-    while (series_dt_ > 0 && series_.size() < static_cast<size_t>(config_.store_series)) {
+    while (series_dt_ > 0 && series_.size() < static_cast<size_t>(config_.SeriesPoints())) {
       const double ts = static_cast<double>(series_.size()) * series_dt_;
       if (ts > t1) break;
       dense.Eval((ts - dense.t0) / dense.h, ys);

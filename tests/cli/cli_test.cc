@@ -139,7 +139,8 @@ TEST_F(Cli, KilledRunLosesNothingAndResumesToIdenticalResults) {
   for (int i = 0; i < 2000 && done_at_kill == 0; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     try {
-      if (fs::exists(db)) done_at_kill = Count(db, "SELECT count(*) FROM cases WHERE status = 'done'");
+      // The table, not the view: the poll must be cheap next to the run it watches.
+      if (fs::exists(db)) done_at_kill = Count(db, "SELECT count(*) FROM case_results WHERE status = 'done'");
     } catch (const std::exception&) {  // schema not there yet
     }
   }

@@ -229,5 +229,20 @@ TEST_F(NewUser, PlanSpeaksJsonForScripts) {
   EXPECT_NE(r.output.find("2 4 p.db ['rotor_modes'] 2 ['analytic', 'transient']"), std::string::npos) << r.output;
 }
 
+TEST_F(NewUser, TheSeriesCanBeASampleRate) {
+  // 1500 Hz keeps 20 points per period of a 75 Hz whip orbit, whatever the duration.
+  const std::string transient = "analyses:\n  transient:\n    speeds_rpm: [360]\n    duration_s: 2\n";
+  WriteFile(dir_ + "/r.yaml", "study: r\n" + testing::SimpleShaftModelYaml() + transient + "    series_rate_hz: 1500\n");
+  ASSERT_LE(RunStudyrun("run r.yaml --quiet", dir_).exit_code, 1);
+  EXPECT_EQ(Count("r.db", "SELECT count(*) FROM series"), 3000);
+  EXPECT_NEAR(static_cast<double>(Count("r.db", "SELECT round(1e6 * (max(t_s) - min(t_s)) / (count(*) - 1)) FROM series")),
+              1e6 / 1500, 1);
+  WriteFile(dir_ + "/b.yaml", "study: b\n" + testing::SimpleShaftModelYaml() + transient +
+                                  "    series_rate_hz: 1500\n    store_series: 100\n");
+  const auto both = RunStudyrun("plan b.yaml", dir_);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.output.find("either store_series (points) or series_rate_hz"), std::string::npos) << both.output;
+}
+
 }  // namespace
 }  // namespace studyrun
