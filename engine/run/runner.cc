@@ -315,8 +315,8 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
 #pragma omp parallel num_threads(std::max(1, options.jobs))
   {
     std::vector<CaseResult> results;
-    for (auto cases = work.Take(chunk); !cases.empty(); cases = work.Take(chunk)) {
-      for (const auto& c : cases) results.push_back(Evaluate(plan, c));
+    for (auto taken = work.Take(chunk); !taken.empty(); taken = work.Take(chunk)) {
+      for (const auto& c : taken) results.push_back(Evaluate(plan, c));
       writer.Add(results);
     }
   }

@@ -31,16 +31,16 @@ struct SweepAxis {
   SourceMark values_mark;                    ///< where its values are written
 
   /// The axis's value in a full parameter set.
-  model::ParameterValue ValueIn(const model::ParameterSet& values) const {
-    if (element < 0) return values[parameter];
-    return std::get<std::vector<double>>(values[parameter])[static_cast<size_t>(element)];
+  model::ParameterValue ValueIn(const model::ParameterSet& set) const {
+    if (element < 0) return set[parameter];
+    return std::get<std::vector<double>>(set[parameter])[static_cast<size_t>(element)];
   }
   /// Writes one of the axis's values into a parameter set.
-  void AssignInto(model::ParameterSet& values, const model::ParameterValue& x) const {
+  void AssignInto(model::ParameterSet& set, const model::ParameterValue& x) const {
     if (element < 0)
-      values[parameter] = x;
+      set[parameter] = x;
     else
-      std::get<std::vector<double>>(values[parameter])[static_cast<size_t>(element)] = std::get<double>(x);
+      std::get<std::vector<double>>(set[parameter])[static_cast<size_t>(element)] = std::get<double>(x);
   }
 };
 
