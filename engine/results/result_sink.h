@@ -20,6 +20,9 @@ struct RunInfo {
   size_t cases_planned = 0;
   size_t shard_index = 0, shard_count = 1;  ///< which shard of the plan the run holds (0 of 1: all)
   std::vector<std::string> axis_paths;       ///< the sweep axes below `model` ("rotor.disks[0].mass")
+  /// Swept analysis settings ("transient.initial.eccentricity"), in the order
+  /// of their values after the model parameters of a case.
+  std::vector<std::string> setting_paths;
 };
 
 /// A case of the plan as it is registered: its place and its content hash.

@@ -59,14 +59,17 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::Paramet
       // cases and many speeds still uses every core. Each run writes its own
       // slot: the order and the numbers do not depend on scheduling.
       r.transient.resize(speeds.size());
-      std::vector<transient::TransientConfig> configs(speeds.size(), *study.transient);
+      // A swept start setting: this case's value, held after the model parameters.
+      transient::TransientConfig own = *study.transient;
+      for (size_t k = 0; k < study.setting_axes.size(); ++k)
+        own.*(study.setting_axes[k].member) = std::get<double>(values[model::ModelParameters().size() + k]);
+      std::vector<transient::TransientConfig> configs(speeds.size(), own);
       if (study.transient->initial_from_analytic) {
         // The analytic solution of this same case (the study's own, or one
         // swept to the derived frequency when the study has none).
         const analytic::AnalyticCaseResult a =
             r.analytic ? *r.analytic : analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
-        for (size_t i = 0; i < speeds.size(); ++i)
-          configs[i] = AnalyticStart(*study.transient, a, m, rub.rotor, speeds[i]);
+        for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, a, m, rub.rotor, speeds[i]);
       }
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)

@@ -306,8 +306,10 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   const size_t cases = WorkQueue::ShardSize(plan.size(), options);
   std::vector<std::string> axis_paths;
   for (const study::SweepAxis* axis : plan.swept()) axis_paths.push_back(axis->path);
+  std::vector<std::string> setting_paths;
+  for (const auto& axis : plan.study().setting_axes) setting_paths.push_back(axis.path.substr(std::string("analyses.").size()));
   const int64_t run_id = db.BeginRun({plan.study().name, plan.study().file, plan.study().text, options.jobs, cases,
-                                      options.shard_index, options.shard_count, axis_paths});
+                                      options.shard_index, options.shard_count, axis_paths, setting_paths});
 
   Writer writer(db, run_id, options, cases);
   WorkQueue work(plan, writer, options);

@@ -158,7 +158,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
     const auto case_columns = ColumnsAfterFirst(db, "study_cases");
     const std::vector<std::string> result_tables = {"case_results",    "whirl_bands",    "friction_curve_points",
                                                     "synchronous_points", "transient_runs", "series_points",
-                                                    "track_points",    "rotor_mode_sets", "whirl_mode_rows"};
+                                                    "track_points",    "rotor_mode_sets", "whirl_mode_rows", "case_settings"};
     // Pass 2: every source's runs (once each, however often it is merged) and its kept cases.
     for (size_t source = 0; source < sources.size(); ++source) {
       AttachAsSrc(db, sources[source]);
@@ -186,6 +186,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
                             table, Joined(columns), CopyList(columns, "t"), source, RunJoin(columns, "t")));
       }
       db.Exec("INSERT OR IGNORE INTO main.record_axes SELECT * FROM src.record_axes");
+      db.Exec("INSERT OR IGNORE INTO main.setting_axes SELECT * FROM src.setting_axes");
       txn.Commit();
       db.Exec("DETACH src");
     }

@@ -173,6 +173,9 @@ ResultStore::~ResultStore() {
 
 int64_t ResultStore::BeginRun(const results::RunInfo& run) {
   AddRecordAxes(*db_, run.axis_paths);
+  AddSettingAxes(*db_, run.setting_paths);
+  setting_columns_.clear();
+  for (const auto& path : run.setting_paths) setting_columns_.push_back(model::ColumnName(path));
   study_hash_ = Sha256Hex(run.text);
   Statement s(*db_,
               "INSERT INTO runs (study, study_file, study_text, study_hash, engine_version, git_revision, model_version,"
@@ -270,6 +273,10 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     for (size_t p = 0; p < specs.size(); ++p)
       if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, specs[p], values[p]);  // unbound = NULL
     insert.Run();
+    for (size_t k = 0; k < setting_columns_.size(); ++k) {  // a swept setting's value, after the model parameters
+      Statement setting(*db_, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)");
+      setting.Bind(1, id).Bind(2, std::string_view(setting_columns_[k])).Bind(3, std::get<double>(values[specs.size() + k])).Run();
+    }
     pending.push_back({c.plan_index, id, false});
   }
   std::sort(planned.begin(), planned.end());

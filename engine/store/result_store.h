@@ -73,6 +73,7 @@ class ResultStore final : public results::ResultSink {
   int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
   bool retry_failed_ = false;
   std::string study_hash_;  // of the running study's text: the plan its cases join
+  std::vector<std::string> setting_columns_;  // swept settings' columns, in the order of their values
   size_t final_failures_ = 0;
 };
 

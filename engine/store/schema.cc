@@ -13,7 +13,7 @@
 
 namespace studyrun::store {
 
-std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes) {
+std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes, const std::vector<std::string>& setting_columns) {
   std::string columns, aliases;
   for (const auto& spec : model::ModelParameters()) {
     columns += ", c." + model::ColumnName(spec);
@@ -23,6 +23,9 @@ std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes) {
   }
   for (const auto& axis : record_axes)
     columns += fmt::format(", json_extract(c.{}, '{}') AS {}", axis.list_column, axis.json_path, axis.column_name);
+  for (const auto& column : setting_columns)
+    columns += fmt::format(", (SELECT s.value FROM case_settings s WHERE s.case_id = c.case_id AND s.column_name = '{0}') AS {0}",
+                           column);
   columns += aliases;
   return fmt::format(
       "DROP VIEW IF EXISTS all_cases;\n"
@@ -60,6 +63,16 @@ std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>&
   return ranges;
 }
 
+void AddSettingAxes(Database& db, const std::vector<std::string>& paths) {
+  bool added = false;
+  for (const auto& path : paths) {
+    Statement insert(db, "INSERT OR IGNORE INTO setting_axes (column_name, path) VALUES (?,?)");
+    insert.Bind(1, std::string_view(model::ColumnName(path))).Bind(2, std::string_view("analyses." + path)).Run();
+    added = added || db.Changes() > 0;
+  }
+  if (added) RebuildCasesView(db);
+}
+
 void AddRecordAxes(Database& db, const std::vector<std::string>& paths) {
   bool added = false;
   for (const auto& path : paths) {
@@ -77,7 +90,10 @@ void RebuildCasesView(Database& db) {
   std::vector<RecordAxisColumn> axes;
   Statement s(db, "SELECT column_name, path, list_column, json_path FROM record_axes ORDER BY column_name");
   while (s.Step()) axes.push_back({s.Text(0), s.Text(1), s.Text(2), s.Text(3)});
-  db.Exec(CasesViewSql(axes));
+  std::vector<std::string> settings;
+  Statement t(db, "SELECT column_name FROM setting_axes ORDER BY column_name");
+  while (t.Step()) settings.push_back(t.Text(0));
+  db.Exec(CasesViewSql(axes, settings));
 }
 
 namespace {
@@ -159,6 +175,18 @@ CREATE TABLE IF NOT EXISTS record_axes (
   path        TEXT NOT NULL,      -- the sweep axis, e.g. model.rotor.disks[0].mass
   list_column TEXT NOT NULL,      -- the JSON list it reads, e.g. rotor_disks
   json_path   TEXT NOT NULL       -- e.g. $[0].mass
+) WITHOUT ROWID;
+-- Swept analysis settings (analyses.transient.initial.*): each case's value,
+-- shown as a column of `cases` (transient_initial_eccentricity).
+CREATE TABLE IF NOT EXISTS setting_axes (
+  column_name TEXT PRIMARY KEY,   -- e.g. transient_initial_eccentricity
+  path        TEXT NOT NULL       -- e.g. analyses.transient.initial.eccentricity
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS case_settings (
+  case_id     INTEGER NOT NULL REFERENCES study_cases(case_id),
+  column_name TEXT NOT NULL,
+  value       REAL NOT NULL,
+  PRIMARY KEY (case_id, column_name)
 ) WITHOUT ROWID;
 -- The modes the analytic and transient analyses of a case used, one row per
 -- case (a JSON list of [frequency_hz, damping_ratio, shape_at_contact] per
@@ -247,7 +275,7 @@ CREATE VIEW all_whirl_whip_map AS
   LEFT JOIN case_results a ON a.case_id = t.case_id
   LEFT JOIN whirl_bands b ON b.case_id = t.case_id AND b.k = 1;
 )SQL";
-    return out + CasesViewSql({});
+    return out + CasesViewSql({}, {});
   }();
   return sql.c_str();
 }

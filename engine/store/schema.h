@@ -36,8 +36,12 @@ struct RecordAxisColumn {
 /// The column of a sweep path below `model` ("rotor.disks[0].mass"), or
 /// nullopt when the path is not a field of a record.
 std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path);
-/// The `cases` view: every parameter column, then one per record axis.
-std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes);
+/// The `cases` view: every parameter column, then one per record axis and
+/// one per swept analysis setting.
+std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes, const std::vector<std::string>& setting_columns);
+/// Records the swept analysis settings among `paths` ("transient.initial.eccentricity")
+/// and rebuilds the `cases` view when one is new.
+void AddSettingAxes(Database& db, const std::vector<std::string>& paths);
 /// Records the record axes among `paths` (sweep paths below `model`) and
 /// rebuilds the `cases` view when one is new.
 void AddRecordAxes(Database& db, const std::vector<std::string>& paths);

@@ -20,8 +20,16 @@ inline constexpr size_t kMaxCases = 100'000'000;
 /// Most time-history points stored per transient run (analyses.transient.store_series).
 inline constexpr int kMaxSeriesPoints = 100'000;
 
+/// An analysis setting swept like a model parameter (analyses.transient.initial.*):
+/// a case holds its value after the model parameters, at index
+/// ModelParameters().size() + its place in Study::setting_axes.
+struct SettingAxis {
+  std::string path;                              ///< "analyses.transient.initial.eccentricity"
+  double transient::TransientConfig::*member;    ///< where a case's value goes
+};
+
 struct SweepAxis {
-  size_t parameter;                          ///< index into model::ModelParameters()
+  size_t parameter;                          ///< index into model::ModelParameters(), or past it for a SettingAxis
   std::vector<model::ParameterValue> values;
   SourceMark mark;                           ///< where the axis is written
   /// For a field of a list of records (model.rotor.disks[0].mass): its offset
@@ -57,6 +65,7 @@ struct Study {
   std::optional<analytic::AnalyticConfig> analytic;
   std::optional<transient::TransientConfig> transient;
   std::optional<analytic::ModalConfig> modal;
+  std::vector<SettingAxis> setting_axes;     ///< swept analysis settings, in the order of their values in a case
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together
   /// Where each analysis setting is written, by key path ("analyses.transient.duration_s").

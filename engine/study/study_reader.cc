@@ -498,10 +498,62 @@ void CheckRecordAxes(Reader& r, const Study& s) {
     }
 }
 
+// A transient start setting as a sweep axis (analyses.transient.initial.*).
+// Its values go after the model parameters of a case; the study's own value
+// of the setting fills that place in the base (CompleteSettingAxes).
+void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, Study& s,
+                     std::vector<SweepAxis>& axes) {
+  const AnalysisSetting* setting = FindSetting(key);
+  const auto* member = setting ? std::get_if<double transient::TransientConfig::*>(&setting->member) : nullptr;
+  if (!setting || !member || setting->kind != SettingKind::kNumber || key.rfind("analyses.transient.initial.", 0) != 0) {
+    r.Error(key_node, key,
+            "not a setting that can be swept (analyses.transient.initial.eccentricity and "
+            "analyses.transient.initial.precession_hz can)");
+    return;
+  }
+  for (const auto& earlier : s.setting_axes)
+    if (earlier.path == key) {
+      r.Error(key_node, key, "is swept twice (each parameter may be one axis only)");
+      return;
+    }
+  auto xs = r.NumberList(node, key);
+  if (!xs) return;
+  SweepAxis axis{model::ModelParameters().size() + s.setting_axes.size(), {}, MarkOf(key_node), -1,
+                 key.substr(std::string("analyses.").size()), MarkOf(node)};
+  for (double x : *xs) {
+    if (setting->check && !setting->check(x)) {
+      r.Error(node, key, fmt::format("sweep value must be {}, got {:g}", setting->rule, x));
+      return;
+    }
+    axis.values.push_back(x);
+  }
+  s.setting_axes.push_back({key, *member});
+  axes.push_back(std::move(axis));
+}
+
+// The base holds, after the model parameters, the study's own value of each
+// swept setting (read once the whole file is).
+void CompleteSettingAxes(Reader& r, Study& s) {
+  if (s.setting_axes.empty()) return;
+  if (!s.transient) {
+    r.Error(SourceMark{}, s.setting_axes.front().path, "a swept transient setting needs analyses.transient");
+    return;
+  }
+  for (const auto& axis : s.setting_axes) {
+    s.base.emplace_back((*s.transient).*axis.member);
+    s.base_marks.emplace_back(std::nullopt);
+  }
+}
+
 // One sweep axis: a list form of values of the parameter's kind.
-void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, std::vector<SweepAxis>& axes) {
+void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, Study& s,
+              std::vector<SweepAxis>& axes) {
   if (key.find('[') != std::string::npos) {
     ReadRecordAxis(r, key, key_node, node, axes);
+    return;
+  }
+  if (key.rfind("analyses.", 0) == 0) {
+    ReadSettingAxis(r, key, key_node, node, s, axes);
     return;
   }
   if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
@@ -621,7 +673,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
     for (const auto& entry : axes) {
       const std::string key = entry.first.Scalar();
       const size_t before = target.size();
-      ReadAxis(r, key, entry.first, entry.second, target);
+      ReadAxis(r, key, entry.first, entry.second, s, target);
       if (target.size() > before && !swept.insert({target.back().parameter, target.back().element}).second) {
         r.Error(entry.first, key, "is swept twice (each parameter may be one axis only)");
         target.pop_back();
@@ -712,6 +764,7 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                    }
                  });
   CheckRecordAxes(r, s);
+  CompleteSettingAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
   if (!has_analyses || (!s.analytic && !s.transient && !s.modal))

@@ -102,7 +102,8 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
       while (v.Step()) views.push_back(v.Text(0));
     }
     for (const auto& view : views) db.Exec("DROP VIEW " + view);
-    db.Exec("DROP TABLE record_axes; DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows; DROP TABLE plan_ranges;");
+    db.Exec("DROP TABLE record_axes; DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows; DROP TABLE plan_ranges;"
+            "DROP TABLE setting_axes; DROP TABLE case_settings;");
     const auto& specs = model::ModelParameters();
     for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p)
       db.Exec("ALTER TABLE study_cases DROP COLUMN " + model::ColumnName(specs[p]));

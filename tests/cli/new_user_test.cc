@@ -244,5 +244,38 @@ TEST_F(NewUser, TheSeriesCanBeASampleRate) {
   EXPECT_NE(both.output.find("either store_series (points) or series_rate_hz"), std::string::npos) << both.output;
 }
 
+TEST_F(NewUser, TheTransientStartCanBeASweepAxis) {
+  // The start decides what a run finds: sweep it like a model parameter.
+  WriteFile(dir_ + "/s.yaml", "study: s\n" + kPaperJeffcott +
+                                  "  transient:\n    speeds_rpm: [150]\n    duration_s: 10\n"
+                                  "sweep:\n  grid:\n    analyses.transient.initial.eccentricity: [1.0005, 1.05]\n"
+                                  "    analyses.transient.initial.precession_hz: [0, -5]\n");
+  const auto r = RunStudyrun("run s.yaml", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Count("s.db", "SELECT count(DISTINCT hash) FROM cases"), 4);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM cases WHERE transient_initial_eccentricity IN (1.0005, 1.05) AND"
+                          " transient_initial_precession_hz IN (0, -5)"),
+            4);
+  // Just touching without a kick stays out of contact; every other start whirls.
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE regime = 'no_contact' AND"
+                          " transient_initial_eccentricity = 1.0005 AND transient_initial_precession_hz = 0"),
+            1);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE regime = 'backward_whirl'"), 3);
+  // Shards and merge keep the columns.
+  ASSERT_EQ(RunStudyrun("run s.yaml --shard 1/2 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("run s.yaml --shard 2/2 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("merge m.db s-shard-1-of-2.db s-shard-2-of-2.db", dir_).exit_code, 0);
+  EXPECT_EQ(Count("m.db", "SELECT count(*) FROM cases WHERE transient_initial_eccentricity = 1.05"), 2);
+  // Only the start settings sweep, and only with a transient analysis.
+  WriteFile(dir_ + "/bad.yaml", "study: bad\n" + kPaperJeffcott +
+                                    "  transient:\n    speeds_rpm: [150]\n"
+                                    "sweep:\n  grid:\n    analyses.transient.duration_s: [1, 2]\n");
+  const auto bad = RunStudyrun("plan bad.yaml", dir_);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("bad.yaml:12:5: analyses.transient.duration_s: not a setting that can be swept"),
+            std::string::npos)
+      << bad.output;
+}
+
 }  // namespace
 }  // namespace studyrun
