@@ -378,6 +378,7 @@ int Status(const std::vector<std::string>& databases) {
       // The current plan's counts (the views show it), the history, and each run.
       const auto c = store::ReadStatus(databases.front());
       std::cout << fmt::format("done {}\nfailed {}\npending {}\n", total.done, total.failed, total.pending);
+      std::cout << fmt::format("database {}\n", databases.front());
       if (c.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
                                  c.superseded);

@@ -174,7 +174,7 @@ TEST_F(NewUser, ViewsShowTheCurrentPlanAndKeepTheHistory) {
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM all_analytic"), 6);
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whip w JOIN cases c USING (case_id)"), 3);
   const auto status = RunStudyrun("status s.db", dir_);
-  EXPECT_NE(status.output.find("done 3\nfailed 0\npending 0\nsuperseded 3"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find("done 3\nfailed 0\npending 0\ndatabase s.db\nsuperseded 3"), std::string::npos) << status.output;
   EXPECT_NE(status.output.find("superseded"), std::string::npos);
   EXPECT_NE(status.output.find("current"), std::string::npos) << status.output;
   // Back to the first file: its cases are current again, nothing is rerun.
