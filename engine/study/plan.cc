@@ -71,11 +71,6 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
   }
 }
 
-void Plan::AssignAxesOrBase(size_t i, model::ParameterSet& v) const {
-  if (v.size() != study_.base.size()) v = study_.base;
-  AssignAxes(i, v);
-}
-
 model::ParameterSet Plan::Case(size_t i) const {
   model::ParameterSet v;
   CaseInto(i, v);
@@ -158,9 +153,9 @@ bool Plan::AllCasesValid() const {
 void Plan::CheckAnalysisNeeds() const {
   if (!study_.analytic || study_.analytic->synchronous_speeds_rpm.empty()) return;
   static const size_t imbalance = model::ParameterIndex("rotor.imbalance");
-  model::ParameterSet v;
+  model::ParameterSet v = study_.base;  // only the swept values change from case to case
   for (size_t i = 0; i < size_; ++i) {
-    AssignAxesOrBase(i, v);
+    AssignAxes(i, v);
     if (std::get<double>(v[imbalance]) > 0) continue;
     const std::string key = "analyses.analytic.speeds_rpm";
     throw InputError({{study_.file, study_.SettingMark(key), key,

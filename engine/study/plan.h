@@ -40,8 +40,6 @@ class Plan {
   model::ParameterSet RawCase(size_t i) const;
   /// Writes the swept values of case i into `values` (which holds the base).
   void AssignAxes(size_t i, model::ParameterSet& values) const;
-  /// The same into a set that already holds the base (or is empty).
-  void AssignAxesOrBase(size_t i, model::ParameterSet& values) const;
   bool AllCasesValid() const;
   void Validate();
   /// Refuses a study whose analyses need what its model lacks.
