@@ -10,7 +10,14 @@
 #include <fstream>
 #include <random>
 
+#include "engine/store/sqlite.h"
+
 namespace studyrun::testing {
+
+int64_t QueryCount(const std::string& database, const std::string& sql) {
+  store::Database db(database, store::Database::Mode::kReadOnly);
+  return db.QueryInt(sql);
+}
 
 std::string TempDir(const std::string& tag) {
   static std::mt19937_64 rng(std::random_device{}());

@@ -1,9 +1,11 @@
 #pragma once
 // Shared fixtures: the paper's simple shaft, a Jeffcott rotor, temporary
 // folders and running the studyrun binary.
+#include <cstdint>
 #include <string>
 
 #include "engine/model/paper_models.h"
+#include "engine/transient/config.h"
 
 namespace studyrun::testing {
 
@@ -20,6 +22,27 @@ inline model::Model ImbalancedJeffcott() {
   m.contact.friction = 0.005;
   return m;
 }
+
+/// A "very large k_L" (1e9 N/m): the clearance stays close to C_r.
+inline model::Model StiffContact(model::Model m) {
+  m.contact.stiffness = 1e9;
+  return m;
+}
+
+/// Transient settings of the tests: the run's last 40 % judged (25 % above
+/// 20 s, where whip has built up), starting just touching (1.0005 C_r) with
+/// a backward precession kick.
+inline transient::TransientConfig TransientSettings(double duration_s = 10, double precession_hz = -5) {
+  transient::TransientConfig c;
+  c.duration_s = duration_s;
+  c.settle_fraction = duration_s > 20 ? 0.75 : 0.6;
+  c.initial_eccentricity = 1.0005;
+  c.initial_precession_hz = precession_hz;
+  return c;
+}
+
+/// The one integer an SQL query on a database gives (read-only).
+int64_t QueryCount(const std::string& database, const std::string& sql);
 
 /// A fresh empty folder under the system temp dir.
 std::string TempDir(const std::string& tag);

@@ -6,6 +6,9 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 
+#include "engine/common/units.h"
+#include "engine/model/whirl_modes.h"
+
 namespace studyrun::analytic {
 
 // Modal matrices of a coupled rotor: the originals (Rotor(w)) or the damped
@@ -18,23 +21,20 @@ struct Receptance::Coupled {
 
 namespace {
 
-// Eigenvalues s of s^2 I + s D + diag(lambda) = 0 with Im s > 0, as
-// resonances (Im s, -Re s / |s|).
+// The block's resonances along rolling, damped: the forward whirl modes (one
+// per mode at zero spin) of the modal system with diagonal stiffness lambda
+// and full damping D (model::WhirlModes).
 std::vector<Receptance::Resonance> DampedResonances(const Eigen::VectorXd& lambda, const Eigen::MatrixXd& damping) {
-  // Balanced first-order form x = (W eta, eta'), W = diag(sqrt(lambda)) (whirl_modes.cc).
-  const Eigen::Index n = lambda.size();
-  const Eigen::VectorXd w = lambda.cwiseSqrt();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  a.topRightCorner(n, n) = w.asDiagonal();
-  a.bottomLeftCorner(n, n) = -Eigen::MatrixXd(w.asDiagonal());
-  a.bottomRightCorner(n, n) = -damping;
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(a, false);
+  model::ModalRotor block;
+  const auto n = static_cast<size_t>(lambda.size());
+  for (size_t i = 0; i < n; ++i) block.modes.push_back({std::sqrt(lambda(static_cast<Eigen::Index>(i))), 0, 0, 0});
+  block.damping_coupling.resize(n * n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      block.damping_coupling[i * n + j] = damping(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
   std::vector<Receptance::Resonance> out;
-  for (Eigen::Index k = 0; k < 2 * n; ++k) {
-    const std::complex<double> s = solver.eigenvalues()(k);
-    if (s.imag() > 0) out.push_back({s.imag(), -s.real() / std::abs(s)});
-  }
-  std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.frequency < y.frequency; });
+  for (const auto& mode : model::WhirlModes(block, 0, static_cast<int>(n)))
+    if (mode.forward) out.push_back({kTwoPi * mode.frequency_hz, mode.damping_ratio});
   return out;
 }
 

@@ -372,16 +372,16 @@ int Status(const std::vector<std::string>& databases) {
       total.done += c.done;
       total.failed += c.failed;
       total.pending += c.pending;
+      total.superseded += c.superseded;
       rows.push_back({database, std::to_string(c.done), std::to_string(c.failed), std::to_string(c.pending)});
     }
     if (databases.size() == 1) {
       // The current plan's counts (the views show it), the history, and each run.
-      const auto c = store::ReadStatus(databases.front());
       std::cout << fmt::format("done {}\nfailed {}\npending {}\n", total.done, total.failed, total.pending);
       std::cout << fmt::format("database {}\n", databases.front());
-      if (c.superseded > 0)
+      if (total.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
-                                 c.superseded);
+                                 total.superseded);
       const auto runs = store::ReadRuns(databases.front());
       if (runs.size() > 1) {
         std::vector<std::vector<std::string>> table;

@@ -21,7 +21,6 @@ class BandMatrix {
     return i >= j ? band_(i, d) : band_(j, d);
   }
   bool IsZero() const { return band_.isZero(0); }
-  double MaxDiagonal() const { return band_.col(0).maxCoeff(); }
 
   /// y = A x.
   Eigen::VectorXd Times(const Eigen::VectorXd& x) const;

@@ -129,7 +129,7 @@ LowestModes Lanczos(const BandMatrix& k, const BandMatrix& m, const BandedCholes
   const Eigen::MatrixXd h = mq.leftCols(built).transpose() * aq.leftCols(built);
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> small(0.5 * (h + h.transpose()));
   if (small.info() != Eigen::Success) return {};
-  LowestModes out{Eigen::VectorXd(count), Eigen::MatrixXd(n, count)};
+  LowestModes out{Eigen::VectorXd(count), Eigen::MatrixXd(n, count), /*iterative=*/true};
   for (int i = 0; i < count; ++i) {
     const double theta = small.eigenvalues()(built - 1 - i);
     if (!(theta > 0)) return {};

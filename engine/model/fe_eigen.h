@@ -16,6 +16,7 @@ namespace studyrun::model {
 struct LowestModes {
   Eigen::VectorXd lambda;  ///< omega_i^2, ascending
   Eigen::MatrixXd shapes;  ///< mass-normalised, one column per mode
+  bool iterative = false;  ///< found by the checked Lanczos iteration (else the dense solver)
 };
 
 /// The `count` lowest modes. Throws std::invalid_argument when K is not

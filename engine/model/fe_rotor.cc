@@ -118,8 +118,8 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   const FeMatrices fe = Assemble(rotor);
   const int dofs = fe.dofs();
   const int kept = all_modes ? dofs : rotor.modes;
-  if (kept > dofs)
-    throw std::invalid_argument(fmt::format("model.rotor.modes: the mesh has {} degrees of freedom, fewer than {} modes", dofs, kept));
+  if (auto rule = CheckModeCount(rotor, fe.mesh); !all_modes && !rule.empty())
+    throw std::invalid_argument("model.rotor.modes: " + rule);
   if (auto rule = CheckSupports(rotor, fe.mesh); !rule.empty()) throw std::invalid_argument("model.rotor.bearings: " + rule);
   const LowestModes solved = SolveLowestModes(fe.stiffness, fe.mass, kept);
   const Eigen::VectorXd& lambda = solved.lambda;

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -99,6 +98,7 @@ struct ResultStore::Statements {
         clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whirl_modes(db, "DELETE FROM whirl_mode_rows WHERE case_id = ?"),
         rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
+        case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
         whirl_mode(db,
                    "INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES (?,?,?,?,?,?)"),
         track(db,
@@ -133,7 +133,7 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whirl_modes, rotor_modes, whirl_mode;
+  Statement clear_rotor_modes, clear_whirl_modes, rotor_modes, case_setting, whirl_mode;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
 };
 
@@ -273,10 +273,9 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     for (size_t p = 0; p < specs.size(); ++p)
       if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, specs[p], values[p]);  // unbound = NULL
     insert.Run();
-    for (size_t k = 0; k < setting_columns_.size(); ++k) {  // a swept setting's value, after the model parameters
-      Statement setting(*db_, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)");
+    auto& setting = statements_->case_setting;
+    for (size_t k = 0; k < setting_columns_.size(); ++k)  // a swept setting's value, after the model parameters
       setting.Bind(1, id).Bind(2, std::string_view(setting_columns_[k])).Bind(3, std::get<double>(values[specs.size() + k])).Run();
-    }
     pending.push_back({c.plan_index, id, false});
   }
   std::sort(planned.begin(), planned.end());

@@ -50,10 +50,7 @@ int64_t Differences(const std::string& a, const std::string& b) {
   return n;
 }
 
-int64_t Count(const std::string& path, const std::string& sql) {
-  store::Database db(path, store::Database::Mode::kReadOnly);
-  return db.QueryInt(sql);
-}
+int64_t Count(const std::string& path, const std::string& sql) { return testing::QueryCount(path, sql); }
 
 std::string AnalyticStudy(const std::string& name, const std::string& grid) {
   return "study: " + name + "\n" + testing::SimpleShaftModelYaml() + "analyses:\n  analytic:\n    max_frequency_hz: 50\nsweep:\n  grid:\n" +

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 #include "tests/test_support.h"
@@ -22,10 +21,7 @@ class FiniteElementCli : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = testing::TempDir("fe-cli"); }
   void TearDown() override { fs::remove_all(dir_); }
-  int64_t Count(const std::string& db, const std::string& sql) {
-    store::Database d(dir_ + "/" + db, store::Database::Mode::kReadOnly);
-    return d.QueryInt(sql);
-  }
+  int64_t Count(const std::string& db, const std::string& sql) { return testing::QueryCount(dir_ + "/" + db, sql); }
   std::string dir_;
 };
 

@@ -24,10 +24,7 @@ using testing::TempDir;
 using testing::WriteFile;
 namespace fs = std::filesystem;
 
-int64_t Count(const std::string& path, const std::string& sql) {
-  store::Database db(path, store::Database::Mode::kReadOnly);
-  return db.QueryInt(sql);
-}
+int64_t Count(const std::string& path, const std::string& sql) { return testing::QueryCount(path, sql); }
 
 std::string AnalyticStudy(const std::string& name, const std::string& grid) {
   return "study: " + name + "\n" + testing::SimpleShaftModelYaml() +

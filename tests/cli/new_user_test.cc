@@ -19,10 +19,7 @@ class NewUser : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = testing::TempDir("new-user"); }
   void TearDown() override { fs::remove_all(dir_); }
-  int64_t Count(const std::string& db, const std::string& sql) {
-    store::Database d(dir_ + "/" + db, store::Database::Mode::kReadOnly);
-    return d.QueryInt(sql);
-  }
+  int64_t Count(const std::string& db, const std::string& sql) { return testing::QueryCount(dir_ + "/" + db, sql); }
   std::set<std::string> Columns(const std::string& db, const std::string& view) {
     store::Database d(dir_ + "/" + db, store::Database::Mode::kReadOnly);
     store::Statement s(d, "SELECT name FROM pragma_table_info('" + view + "')");

@@ -150,6 +150,8 @@ TEST(FiniteElementRotor, IterativeModesAreTheDenseSolversToRoundOff) {
   ASSERT_GE(fe.dofs(), 200);
   const LowestModes fast = SolveLowestModes(fe.stiffness, fe.mass, 10);
   const LowestModes dense = SolveLowestModesDense(fe.stiffness, fe.mass, 10);
+  ASSERT_TRUE(fast.iterative) << "the Lanczos path's checks failed: the dense solver answered";
+  ASSERT_FALSE(dense.iterative);
   for (int i = 0; i < 10; ++i) {
     EXPECT_NEAR(fast.lambda(i) / dense.lambda(i), 1, 1e-11) << i;
     const double sign = fast.shapes.col(i).dot(dense.shapes.col(i)) > 0 ? 1 : -1;

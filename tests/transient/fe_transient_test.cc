@@ -8,29 +8,20 @@
 #include "engine/analytic/analysis.h"
 #include "engine/model/paper_models.h"
 #include "engine/transient/simulate.h"
+#include "tests/test_support.h"
 
 namespace studyrun::transient {
 namespace {
 
+using testing::StiffContact;
 TransientConfig Config(double duration_s, double precession_hz = -5) {
-  TransientConfig c;
-  c.duration_s = duration_s;
-  c.settle_fraction = duration_s > 20 ? 0.75 : 0.6;
-  c.initial_eccentricity = 1.0005;
-  c.initial_precession_hz = precession_hz;
-  return c;
-}
-
-// A "very large k_L": the clearance stays close to C_r.
-model::Model Stiff(model::Model m) {
-  m.contact.stiffness = 1e9;
-  return m;
+  return testing::TransientSettings(duration_s, precession_hz);
 }
 
 double AnalyticWhipHz(const model::Model& m) { return *analytic::EvaluateAnalytic({50, 0, {}}, m).whirl.whip_hz; }
 
 TEST(FiniteElementTransient, SimpleShaftRollsInsideTheBandAndWhipsAtTheAnalyticFrequency) {
-  const model::Model m = Stiff(model::PaperSimpleShaftFe(7, 6.02, 40));
+  const model::Model m = StiffContact(model::PaperSimpleShaftFe(7, 6.02, 40));
   const auto whirl = SimulateRun(m, Config(10), 180);  // 6 Hz rolling, inside 2.53 - 7.78 Hz
   ASSERT_FALSE(whirl.failed) << whirl.error;
   EXPECT_EQ(whirl.regime, Regime::kBackwardWhirl);
@@ -47,7 +38,7 @@ TEST(FiniteElementTransient, CoupledRotorWhipsAtTheCoupledAnalyticFrequency) {
   // Damped bearings (non-proportional: a full modal damping matrix) and
   // gyroscopic moments at the running speed: the transient carries the
   // coupling at its current speed, the analytic model at the rolling speed.
-  model::Model m = Stiff(model::PaperSimpleShaftFe(5, 6.02, 24, model::BeamTheory::kTimoshenko, 0.005));
+  model::Model m = StiffContact(model::PaperSimpleShaftFe(5, 6.02, 24, model::BeamTheory::kTimoshenko, 0.005));
   m.rotor.fe.disks = {{6.02, 400, 150, 75}};
   m.rotor.fe.bearings = {{0, 1e12, 2e4}, {12.04, 1e12, 2e4}};
   m.rotor.fe.gyroscopic = true;

@@ -2,6 +2,7 @@
 #include "engine/transient/simulate.h"
 
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -26,18 +27,9 @@ constexpr double kRollingTolerance = 0.003;
 constexpr double kConvergenceTolerance = 0.001;
 
 TransientConfig Config(double duration_s = 10, double precession_hz = -5) {
-  TransientConfig c;
-  c.duration_s = duration_s;
-  c.settle_fraction = duration_s > 20 ? 0.75 : 0.6;
-  c.initial_eccentricity = 1.0005;
-  c.initial_precession_hz = precession_hz;
-  return c;
+  return testing::TransientSettings(duration_s, precession_hz);
 }
-
-model::Model Stiff(model::Model m) {
-  m.contact.stiffness = 1e9;  // "very large k_L": clearance stays close to C_r
-  return m;
-}
+model::Model Stiff(model::Model m) { return testing::StiffContact(std::move(m)); }
 
 double AnalyticWhipHz(const model::Model& m) {
   const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
