@@ -164,7 +164,8 @@ std::vector<std::vector<double>> Records(const ParameterSet& v, size_t index) {
 
 FiniteElementRotor BuildFiniteElementRotor(const ParameterSet& v) {
   FiniteElementRotor fe;
-  fe.beam = std::get<std::string>(v[I().rotor_beam]) == "timoshenko" ? BeamTheory::kTimoshenko : BeamTheory::kEulerBernoulli;
+  fe.beam = std::get<std::string>(v[I().rotor_beam]) == ToString(BeamTheory::kTimoshenko) ? BeamTheory::kTimoshenko
+                                                                                      : BeamTheory::kEulerBernoulli;
   fe.density = Real(v, I().rotor_material_density);
   fe.youngs_modulus = Real(v, I().rotor_material_youngs_modulus);
   const auto& g = v[I().rotor_material_shear_modulus];
@@ -209,7 +210,7 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
                                                         sections[s][2], sections[s][1])});
   }
   if (elements > kMaxElements)
-    issues.push_back({I().rotor_sections, fmt::format("has {:g} elements in all, more than {:g}", elements, kMaxElements)});
+    issues.push_back({I().rotor_sections, fmt::format("has {:.0f} elements in all, more than {:.0f}", elements, kMaxElements)});
   if (issues.size() > before) return;
   const FiniteElementRotor fe = BuildFiniteElementRotor(v);
   const double length = fe.Length(), tolerance = 1e-9 * length;

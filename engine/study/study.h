@@ -38,6 +38,11 @@ struct SweepAxis {
   std::string path;                          ///< below `model`: "rotor.modes", "rotor.disks[0].mass"
   SourceMark values_mark;                    ///< where its values are written
 
+  /// The key as the study file writes it: model.<path>, or analyses.<path>
+  /// for a swept setting (its values follow the model parameters).
+  std::string Key() const {
+    return (parameter < model::ModelParameters().size() ? "model." : "analyses.") + path;
+  }
   /// The axis's value in a full parameter set.
   model::ParameterValue ValueIn(const model::ParameterSet& set) const {
     if (element < 0) return set[parameter];

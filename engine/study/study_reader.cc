@@ -608,13 +608,15 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
 // axis a repeated value does that; in a zip, a repeated tuple across the axes
 // (a value may repeat on one zip axis while another varies).
 void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip) {
-  const size_t groups = zip ? (axes.empty() ? 0 : 1) : axes.size();
-  for (size_t g = 0; g < groups; ++g) {
-    const std::vector<const SweepAxis*> members = zip ? [&] {
-      std::vector<const SweepAxis*> all;
-      for (const auto& a : axes) all.push_back(&a);
-      return all;
-    }() : std::vector<const SweepAxis*>{&axes[g]};
+  // The groups whose points must differ: each grid axis alone, or all zip axes together.
+  std::vector<std::vector<const SweepAxis*>> groups;
+  for (const auto& axis : axes) {
+    if (zip && !groups.empty())
+      groups.front().push_back(&axis);
+    else
+      groups.push_back({&axis});
+  }
+  for (const auto& members : groups) {
     const size_t n = members.front()->values.size();
     std::vector<std::pair<std::string, size_t>> seen;
     for (size_t i = 0; i < n; ++i) {
@@ -626,7 +628,7 @@ void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip
     for (size_t i = 1; i < seen.size(); ++i) {
       if (seen[i].first != seen[i - 1].first) continue;
       const SweepAxis& first = *members.front();
-      r.Error(first.values_mark, "model." + first.path,
+      r.Error(first.values_mark, first.Key(),
               fmt::format("{} {} is given more than once (entries {} and {}): the sweep would run the same case twice",
                           zip ? "the zip point of entry" : "value",
                           zip ? std::to_string(seen[i].second + 1) : model::DisplayText(first.values[seen[i].second]),
@@ -686,7 +688,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
       equal_lengths = false;
       r.Error(s.zip[i].mark, "sweep.zip",
               fmt::format("zip axes must have equal lengths: {} has {} values, {} has {}",
-                          "model." + s.zip[0].path, s.zip[0].values.size(), "model." + s.zip[i].path,
+                          s.zip[0].Key(), s.zip[0].values.size(), s.zip[i].Key(),
                           s.zip[i].values.size()));
     }
   }
