@@ -38,13 +38,15 @@ studyrun_module(common
   SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
-  SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_modes.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
-  SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/synchronous.cc analytic/whirl_bands.cc
+  SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
+          analytic/whirl_bands.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc
+          transient/stator_dynamics.cc
           transient/spectrum.cc
   PUBLIC studyrun::model PRIVATE fmt::fmt)
 target_compile_definitions(studyrun_model PUBLIC EIGEN_MPL2_ONLY)

@@ -10,15 +10,37 @@
 namespace studyrun::analytic {
 
 double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator) {
-  double highest = stator.mass > 0 ? std::sqrt(stator.stiffness / stator.mass) : 0;
+  const StatorReceptance beta(stator);
+  double highest = 0;
+  for (const auto& r : beta.resonances()) highest = std::max(highest, r.frequency);
+  // The stator at the pinned frequency: its static stiffness (a rotor-only
+  // stator's spring) and, for a point mass, its mass; another stator's mass
+  // is left out, which can only raise the estimate.
+  const double ks = stator.type == model::StatorType::kRotorOnly ? stator.stiffness : beta.static_stiffness();
+  const double ms = stator.type == model::StatorType::kPointMass ? stator.mass : 0.0;
   for (const auto& mode : rotor.modes) {
     highest = std::max(highest, mode.natural_frequency);
     const double phi2 = mode.shape_at_contact * mode.shape_at_contact;
     if (phi2 <= 0) continue;
     const double k = mode.natural_frequency * mode.natural_frequency / phi2, mass = 1 / phi2;  // at the contact
-    highest = std::max(highest, std::sqrt((k + stator.stiffness) / (mass + stator.mass)));
+    highest = std::max(highest, std::sqrt((k + ks) / (mass + ms)));
   }
   return 1.25 * highest / kTwoPi;
+}
+
+NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::Model& m) {
+  NormalCompliance out;
+  out.clearance = m.contact.clearance;
+  if (m.stator.type == model::StatorType::kRotorOnly) out.springs += 1 / m.stator.stiffness;
+  if (config.contact_compliance) {
+    if (m.contact.law == model::ContactLaw::kLinear) {
+      out.springs += 1 / m.contact.stiffness;
+    } else {
+      out.hc_stiffness = m.contact.stiffness;
+      out.hc_exponent = m.contact.exponent;
+    }
+  }
+  return out;
 }
 
 AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Model& m, const model::ModalRotor& rotor) {
@@ -27,8 +49,17 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   if (!(config.max_frequency_hz > 0)) config.max_frequency_hz = DerivedMaxFrequencyHz(rotor, m.stator);
   out.max_frequency_hz = config.max_frequency_hz;
   const Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);  // rolling: spin = Omega C_r / r
-  out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz);
-  auto rolling_rpm = [&](double hz) { return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius); };
+  const NormalCompliance normal = NormalComplianceOf(config, m);
+  out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz, normal);
+  // Rolling without slip, omega r = Omega |e|: |e| = C_r (rigid, Eq. 12), or
+  // with the contact's compliance C_r + delta(N) of the rolling orbit, which
+  // grows without bound at an edge where the amplitude diverges.
+  auto rolling_rpm = [&](double hz) {
+    if (!config.contact_compliance) return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius);
+    const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
+    if (!n) return HUGE_VAL;
+    return RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius);
+  };
   for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rolling_rpm(band.low_hz), rolling_rpm(band.high_hz));
   if (out.whirl.whip_hz) out.onset_rpm = rolling_rpm(*out.whirl.whip_hz);
   for (int i = 1; i <= config.curve_points; ++i) {
@@ -37,7 +68,8 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
     out.curve.push_back({f, v.real() != 0 ? -v.imag() / v.real() : NAN, v.real(), v.imag()});
   }
   for (double rpm : config.synchronous_speeds_rpm) {
-    const auto solutions = SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction);
+    const auto solutions =
+        SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction, normal.springs);
     if (solutions.empty()) out.synchronous.push_back({rpm, 0, NAN, NAN});
     for (size_t k = 0; k < solutions.size(); ++k)
       out.synchronous.push_back({rpm, static_cast<int>(k + 1), solutions[k].normal_force_n, solutions[k].phase_rad});

@@ -17,6 +17,9 @@ struct AnalyticConfig {
   double max_frequency_hz = 0;
   int curve_points = 0;          ///< samples of mu*(Omega) stored per case (0 = none)
   std::vector<double> synchronous_speeds_rpm;  ///< speeds for Black's synchronous rub (Eqs. 4-7)
+  /// The contact spring in series with the stator along the normal, and band
+  /// speeds from the rolling orbit C_r + delta (off: the rigid contact of Eq. 12).
+  bool contact_compliance = false;
 };
 
 struct FrictionCurvePoint {
@@ -43,11 +46,16 @@ struct AnalyticCaseResult {
 };
 
 /// The sweep's upper end when the study does not give one: 1.25 times the
-/// highest of every retained rotor mode, the stator's own frequency and each
-/// mode's pinned rotor-stator frequency sqrt((k_i + k_s)/(m_i + m_s)) (k_i, m_i
+/// highest of every retained rotor mode, the stator's own frequencies and each
+/// mode's pinned rotor-stator frequency sqrt((k_i + k_s)/(m_i + m_s)) (k_s the
+/// stator's static stiffness, m_s a point mass's mass, else 0) (k_i, m_i
 /// the mode's stiffness and mass at the contact: where Re S first crosses zero
 /// upward and whip lives), so that no band or whip is silently left out.
 double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator);
+
+/// The normal-only compliance of a case's contact (whirl_bands.h): the
+/// rotor-only stator's spring and, with contact_compliance, the contact law's.
+NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::Model& model);
 
 /// The analysis of a model whose rotor is already reduced to `rotor` (throws
 /// on an invalid model).

@@ -40,7 +40,8 @@ std::vector<Receptance::Resonance> DampedResonances(const Eigen::VectorXd& lambd
 
 }  // namespace
 
-Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator, double kappa) : stator_(stator) {
+Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator, double kappa)
+    : stator_(stator), point_mass_stator_(stator.type == model::StatorType::kPointMass), point_mass_(stator) {
   terms_.reserve(rotor.modes.size());
   if (rotor.Uncoupled()) {
     for (const auto& m : rotor.modes) {
@@ -113,15 +114,24 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
   }
   for (const auto& t : terms_)
     if (t.two_zeta_w == 0 && t.residue > 0) poles_.push_back(t.w2);
-  stator_pole_ = stator_.damping == 0 && stator_.mass > 0;
-  if (stator_pole_) poles_.push_back(stator_.stiffness / stator_.mass);
+  for (const auto& t : stator_.terms())
+    if (t.two_zeta_w == 0) poles_.push_back(t.w2);
+}
+
+double Receptance::PoleWeight(double omega) const {
+  double weight = 1;
+  for (double p : poles_) {
+    const double d = (p - omega * omega) / (p + omega * omega);
+    weight *= d * d;
+  }
+  return weight;
 }
 
 // Modes outer, samples inner: each sample's sums are built in mode order,
 // exactly as Rotor() and Stator() do one sample at a time.
 __attribute__((target_clones("avx2", "default"))) void Receptance::BackwardPoleFree(const double* omega, size_t n,
                                                                                    double* re, double* im) const {
-  if (!poles_.empty() || coupled_block_) {
+  if (!poles_.empty() || coupled_block_ || !point_mass_stator_) {
     for (size_t i = 0; i < n; ++i) {
       const Complex v = BackwardPoleFree(omega[i]);
       re[i] = v.real();
@@ -142,8 +152,8 @@ __attribute__((target_clones("avx2", "default"))) void Receptance::BackwardPoleF
   }
   for (size_t i = 0; i < n; ++i) {
     const double w = -omega[i];
-    const double a = stator_.stiffness - stator_.mass * w * w;
-    const double c = stator_.damping * w;
+    const double a = point_mass_.stiffness - point_mass_.mass * w * w;
+    const double c = point_mass_.damping * w;
     const double d = a * a + c * c;
     re[i] += a / d;
     im[i] += -c / d;
@@ -177,10 +187,17 @@ Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
       sum += weight * (t.residue / Complex(t.w2 - o2, -t.two_zeta_w * omega));
     }
   }
-  if (stator_pole_)  // 1 / (m_s (omega_s^2 - Omega^2)) times d_s^2
-    sum += d.back() / (stator_.mass * (poles_.back() + o2)) * weight_without(poles_.size() - 1);
-  else
-    sum += weight * Stator(-omega);
+  // The stator: its undamped modes as poles (residue / (omega_p^2 - Omega^2)
+  // times d_p^2, the same as the rotor's), the rest weighted.
+  for (const auto& t : stator_.terms()) {
+    if (t.two_zeta_w == 0) {
+      sum += t.residue * d[pole] / (t.w2 + o2) * weight_without(pole);
+      ++pole;
+    } else {
+      sum += weight * (t.residue / Complex(t.w2 - o2, -t.two_zeta_w * omega));
+    }
+  }
+  sum += weight * stator_.Rest(-omega);
   if (coupled_block_) sum += weight * CoupledBlock(omega);
   return sum;
 }
@@ -215,15 +232,12 @@ std::vector<Receptance::Resonance> Receptance::Resonances() const {
   for (const auto& t : terms_)
     if (t.residue > 0) out.push_back({t.w, t.zeta});
   out.insert(out.end(), block_resonances_.begin(), block_resonances_.end());
-  if (stator_.mass > 0) {
-    const double ws = std::sqrt(stator_.stiffness / stator_.mass);
-    out.push_back({ws, stator_.damping / (2.0 * std::sqrt(stator_.stiffness * stator_.mass))});
-  }
+  for (const auto& r : stator_.resonances()) out.push_back({r.frequency, r.damping_ratio});
   return out;
 }
 
 bool Receptance::IsDamped() const {
-  if (stator_.damping > 0) return true;
+  if (stator_.damped()) return true;
   if (coupled_block_ && coupled_block_->phi_b.squaredNorm() > 0) return true;
   for (const auto& t : terms_)
     if (t.zeta > 0 && t.residue > 0) return true;

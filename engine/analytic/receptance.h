@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "engine/analytic/stator_receptance.h"
 #include "engine/model/modal_rotor.h"
 
 namespace studyrun::analytic {
@@ -37,8 +38,11 @@ class Receptance {
   /// Cross receptance from the imbalance plane z_u to the contact b, the same way:
   /// sum_i Phi_i(b) Phi_i(z_u) / (omega_ni^2 - w^2 + 2 j zeta_i omega_ni w).  [m/N]
   Complex RotorCross(double w) const;
-  /// Stator receptance, Eq. (7): beta(w) = 1 / (k_s - m_s w^2 + j c_s w).  [m/N]
+  /// Stator receptance beta(w) of the stator's type (stator_receptance.h);
+  /// a point-mass stator's is Eq. (7): 1 / (k_s - m_s w^2 + j c_s w).  [m/N]
   Complex Stator(double w) const;
+  /// The stator's compliance along the contact normal only (rotor_only: 1 / k_s).
+  double StatorNormalCompliance() const { return stator_.normal_compliance(); }
   /// S(Omega) = alpha(-Omega) + beta(-Omega) for a backward precession Omega [rad/s],
   /// the rotor spinning at the rolling speed kappa Omega.
   Complex Backward(double omega) const {
@@ -46,14 +50,16 @@ class Receptance {
     return coupled_block_ ? s + CoupledBlock(omega) : s;
   }
   /// W(Omega) S(Omega), finite everywhere: W = prod_p d_p^2 over the undamped
-  /// resonances p (a rotor mode with zeta_i = 0, or a massive stator with
-  /// c_s = 0), d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2) in (-1, 1].
+  /// resonances p (a rotor mode with zeta_i = 0, or an undamped stator
+  /// mode), d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2) in (-1, 1].
   /// W > 0 away from the poles, so W S has the signs of S (and the same
   /// mu* = -Im S / Re S); at a pole it is continuous and crosses zero where S
   /// jumps through infinity. Equals Backward() when there is no undamped pole.
   Complex BackwardPoleFree(double omega) const {
     return poles_.empty() ? Backward(omega) : BackwardPoleFreeWithPoles(omega);
   }
+  /// W(Omega) of BackwardPoleFree (1 without undamped poles), > 0 away from them.
+  double PoleWeight(double omega) const;
   /// BackwardPoleFree at n frequencies at once, into re[] and im[]: the same
   /// operations in the same order for each sample (the results are those of
   /// the one-at-a-time call, bit for bit), arranged so that the compiler
@@ -62,7 +68,7 @@ class Receptance {
 
   /// Frequencies [rad/s] near which S varies fast (the rotor modes along
   /// rolling: damped and speed-dependent for a coupled rotor; for a massive
-  /// stator, sqrt(k_s/m_s)), each with the relative half-width (damping
+  /// stator, sqrt(k_s/m_s), and every stator mode), each with the relative half-width (damping
   /// ratio) of its peak. Used to place samples where band edges can hide.
   struct Resonance {
     double frequency;
@@ -92,10 +98,12 @@ class Receptance {
     double zeta;
   };
   std::vector<Term> terms_;
-  model::Stator stator_;
-  // omega_p^2 of each undamped resonance; the stator's, if undamped, is last.
+  StatorReceptance stator_;
+  // A point-mass stator: beta of Eq. (7) inline in the vectorised sweep.
+  bool point_mass_stator_ = false;
+  model::Stator point_mass_;
+  // omega_p^2 of each undamped resonance: the rotor's, then the stator's.
   std::vector<double> poles_;
-  bool stator_pole_ = false;
   // A coupled rotor: its modal matrices (for Rotor(w)) and the block of modes
   // that stays coupled along rolling (null when none does).
   std::shared_ptr<const Coupled> coupled_;
@@ -121,8 +129,9 @@ inline Complex Receptance::ModalSum(double w) const {
 }
 
 inline Complex Receptance::Stator(double w) const {
-  const double a = stator_.stiffness - stator_.mass * w * w;
-  const double c = stator_.damping * w;
+  if (!point_mass_stator_) return stator_.At(w);
+  const double a = point_mass_.stiffness - point_mass_.mass * w * w;
+  const double c = point_mass_.damping * w;
   const double d = a * a + c * c;
   return {a / d, -c / d};
 }

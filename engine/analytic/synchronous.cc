@@ -5,9 +5,10 @@
 namespace studyrun::analytic {
 
 std::vector<SynchronousRub> SolveSynchronousRub(const Receptance& s, double omega, double imbalance, double clearance,
-                                                double mu) {
+                                                double mu, double normal_compliance) {
   std::vector<SynchronousRub> out;
-  const Complex b = (s.Rotor(omega) + s.Stator(omega)) * Complex(1, mu);  // (alpha + beta)(1 + j mu)
+  // (alpha + beta)(1 + j mu) + gamma: gamma deflects along the normal only.
+  const Complex b = (s.Rotor(omega) + s.Stator(omega)) * Complex(1, mu) + normal_compliance;
   const Complex drive = s.RotorCross(omega) * imbalance * omega * omega;  // alpha_u m a omega^2
   // |C_r + b N|^2 = |drive|^2:  |b|^2 N^2 + 2 C_r Re(b) N + C_r^2 - |drive|^2 = 0
   const double qa = std::norm(b), qb = 2 * clearance * b.real(), qc = clearance * clearance - std::norm(drive);

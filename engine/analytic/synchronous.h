@@ -7,6 +7,8 @@
 // with alpha_u the rotor receptance from the imbalance plane to the contact
 // (= alpha for a Jeffcott rotor). Taking the modulus gives a quadratic in N;
 // every positive root is a synchronous-rub solution, with its phase xi.
+// A compliance gamma along the normal only (a rotor-only stator's 1 / k_s, a
+// linear contact spring) adds gamma N to the left side.
 #include <vector>
 
 #include "engine/analytic/receptance.h"
@@ -19,8 +21,9 @@ struct SynchronousRub {
 };
 
 /// Solutions at running speed omega [rad/s] for imbalance m*a [kg m],
-/// clearance C_r [m] and friction mu: none, one, or two (then the larger N first).
+/// clearance C_r [m], friction mu and normal compliance gamma [m/N]: none,
+/// one, or two (then the larger N first).
 std::vector<SynchronousRub> SolveSynchronousRub(const Receptance& s, double omega, double imbalance, double clearance,
-                                                double mu);
+                                                double mu, double normal_compliance = 0);
 
 }  // namespace studyrun::analytic

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/roots.hpp>
@@ -115,6 +116,27 @@ std::pair<double, double> Minimum(F f, double a, double b) {
 
 }  // namespace
 
+double NormalCompliance::Deflection(double n) const {
+  return springs * n + (hc_stiffness > 0 ? std::pow(n / hc_stiffness, 1 / hc_exponent) : 0.0);
+}
+
+std::optional<double> NormalCompliance::RollingForce(Complex s) const {
+  if (!(s.real() < 0)) return std::nullopt;
+  // a N = C_r + delta(N), a = |S|^2 / (-Re S): the slope left after the springs.
+  const double slope = std::norm(s) / -s.real() - springs;
+  if (!(slope > 0)) return std::nullopt;
+  const double linear = clearance / slope;
+  if (!(hc_stiffness > 0)) return linear;
+  auto f = [&](double n) { return slope * n - clearance - std::pow(n / hc_stiffness, 1 / hc_exponent); };
+  double lo = 0, hi = linear;
+  for (int i = 0; i < 200 && f(hi) <= 0; ++i) {
+    lo = hi;
+    hi *= 2;
+  }
+  if (f(hi) <= 0) return std::nullopt;
+  return Root(f, lo, hi, f(lo), f(hi));
+}
+
 double RequiredFriction(const Receptance& s, double frequency_hz) {
   const Complex v = s.Backward(kTwoPi * frequency_hz);
   return -v.imag() / v.real();
@@ -124,7 +146,42 @@ double RollingSpeedRpm(double precession_hz, double clearance, double radius) {
   return precession_hz * 60.0 * clearance / radius;
 }
 
-WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz) {
+namespace {
+
+// The parts of `bands` where the rolling amplitude exists (h > 0 on the
+// samples, edges refined): the band edges the normal compliance adds.
+std::vector<WhirlBand> WhereAmplitudeExists(const std::vector<WhirlBand>& bands, const std::vector<double>& w,
+                                            const std::vector<double>& h, const std::function<double(double)>& hf,
+                                            double max_w, std::optional<double>& first_divergence) {
+  std::vector<std::pair<double, double>> exists;  // [rad/s]
+  const size_t n = w.size();
+  bool inside = h.front() > 0;
+  double entry = w.front();
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if ((h[i] > 0) == (h[i + 1] > 0)) continue;
+    // hf <= 0 marks "no orbit", the side Root treats as inside.
+    const double r = Root([&](double x) { return -hf(x); }, w[i], w[i + 1], -h[i], -h[i + 1]);
+    if (inside) {
+      exists.emplace_back(entry, r);
+      if (!first_divergence) first_divergence = r / kTwoPi;
+    } else {
+      entry = r;
+    }
+    inside = !inside;
+  }
+  if (inside) exists.emplace_back(entry, max_w);
+  std::vector<WhirlBand> out;
+  for (const auto& b : bands)
+    for (const auto& e : exists) {
+      const double lo = std::max(b.low_hz, e.first / kTwoPi), hi = std::min(b.high_hz, e.second / kTwoPi);
+      if (lo < hi) out.push_back({lo, hi, b.clipped && hi == b.high_hz});
+    }
+  return out;
+}
+
+}  // namespace
+
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal) {
   WhirlAnalysis out;
   // Without damping Im S = 0, so mu* = 0 wherever Re S < 0: Eq. (12) asks 0 < mu*.
   if (!s.IsDamped()) return out;
@@ -179,6 +236,22 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   }
   if (inside) out.bands.push_back({entry / kTwoPi, max_frequency_hz, true});
 
+  // The normal compliance's amplitude limit, h = |S|^2 + springs Re S > 0,
+  // in the pole-free form W^2 h = |W S|^2 + springs W Re(W S) (same sign).
+  const double springs = normal.springs;
+  auto hf = [&](double x) {
+    const Complex v = s.BackwardPoleFree(x);
+    return std::norm(v) + springs * s.PoleWeight(x) * v.real();
+  };
+  thread_local std::vector<double> h;
+  std::optional<double> divergence_hz;
+  if (springs > 0) {
+    h.resize(n);
+    for (size_t i = 0; i < n; ++i) h[i] = std::norm(Complex(re[i], im[i])) + springs * s.PoleWeight(w[i]) * re[i];
+    out.bands = WhereAmplitudeExists(out.bands, w, h, hf, max_w, divergence_hz);
+  }
+  auto orbit_exists = [&](size_t i) { return springs <= 0 || h[i] > 0; };
+
   // First region where Re S < 0: its upward zero crossing is the first
   // +inf -> -inf jump of mu*, and its lowest mu* is the friction threshold.
   size_t first = 0;
@@ -188,21 +261,25 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
     while (last + 1 < n && re[last + 1] < 0) ++last;
     if (last + 1 < n) out.sign_change_hz = Root(ref, w[last], w[last + 1], re[last], re[last + 1]) / kTwoPi;
     size_t best = first;
+    while (best < last && !orbit_exists(best)) ++best;
     for (size_t i = first; i <= last; ++i)
-      if (-im[i] / re[i] < -im[best] / re[best]) best = i;
+      if (orbit_exists(i) && -im[i] / re[i] < -im[best] / re[best]) best = i;
     const double a = w[best > 0 ? best - 1 : 0];
     const double b = w[std::min(best + 1, n - 1)];
+    if (orbit_exists(best)) {
     const auto m = Minimum(
         [&](double x) {
           const Complex v = s.BackwardPoleFree(x);
-          return v.real() < 0 ? -v.imag() / v.real() : HUGE_VAL;
+          return v.real() < 0 && (springs <= 0 || hf(x) > 0) ? -v.imag() / v.real() : HUGE_VAL;
         },
         a, b);
     const double sampled = -im[best] / re[best];
     out.friction_threshold = std::min(m.second, sampled);
     out.friction_threshold_hz = (m.second < sampled ? m.first : w[best]) / kTwoPi;
+    }
   }
 
+  if (divergence_hz && (!out.sign_change_hz || *divergence_hz < *out.sign_change_hz)) out.sign_change_hz = divergence_hz;
   if (out.sign_change_hz) {
     for (const auto& band : out.bands)
       if (!band.clipped && band.high_hz <= *out.sign_change_hz) out.whip_hz = band.high_hz;

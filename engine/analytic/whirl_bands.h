@@ -15,6 +15,27 @@
 
 namespace studyrun::analytic {
 
+/// Compliance along the contact normal only, in series with the stator: the
+/// rotor_only stator's spring (1 / k_s, Yu et al.'s Eq. 17) and, with
+/// analyses.analytic.contact_compliance, the contact law. It does not change
+/// mu* (a normal force cannot change the phase of alpha + beta), but along
+/// steady rolling the orbit must satisfy
+///   C_r + delta(N) = N |S|^2 / (-Re S),  delta(N) = springs N [+ (N / k_NL)^(1/m)],
+/// so with springs > 0 a rolling orbit exists only while |S|^2 + springs Re S > 0:
+/// the band ends where its amplitude diverges (for a Jeffcott rotor on a
+/// rotor-only stator, Omega = sqrt((k + k_s) / m)).
+struct NormalCompliance {
+  double springs = 0;       ///< linear springs along the normal [m/N] (1/k_s, 1/k_L)
+  double hc_stiffness = 0;  ///< Hunt-Crossley contact k_NL [N/m^m] (0 = none): delta = (N / k_NL)^(1/m)
+  double hc_exponent = 1.5;
+  double clearance = 0;     ///< C_r [m]
+  /// The normal force of the rolling orbit for S = alpha + beta at that
+  /// precession (nullopt when there is none: Re S >= 0 or the amplitude diverges).
+  std::optional<double> RollingForce(Complex s) const;
+  /// delta(N) [m]: the normal deflection beyond the clearance.
+  double Deflection(double normal_force) const;
+};
+
 struct WhirlBand {
   double low_hz = 0;   ///< lower band edge |Omega| [Hz]
   double high_hz = 0;  ///< upper band edge |Omega| [Hz]
@@ -26,7 +47,9 @@ struct WhirlAnalysis {
   /// First whip frequency [Hz]: the upper edge of the last band that ends below
   /// the first point where mu* jumps from +inf to -inf (Re S crosses 0 upwards).
   std::optional<double> whip_hz;
-  /// That first +inf -> -inf jump of mu* [Hz] (the pinned rotor-stator natural frequency).
+  /// That first +inf -> -inf jump of mu* [Hz] (the pinned rotor-stator natural
+  /// frequency), or, with a normal compliance, the first frequency where the
+  /// rolling amplitude diverges when that comes first.
   std::optional<double> sign_change_hz;
   /// Lowest mu* over the first Re S < 0 region: the friction factor above which
   /// the first whirl band exists, and where [Hz].
@@ -34,8 +57,9 @@ struct WhirlAnalysis {
   std::optional<double> friction_threshold_hz;
 };
 
-/// Bands and whip for friction factor mu (>= 0) over (0, max_frequency_hz].
-WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz);
+/// Bands and whip for friction factor mu (>= 0) over (0, max_frequency_hz],
+/// with the normal compliance's amplitude limit (none by default).
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal = {});
 
 /// Required friction factor mu*(Omega) = -Im S / Re S at a backward precession
 /// frequency [Hz] (infinite where Re S = 0).

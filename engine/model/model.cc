@@ -19,6 +19,29 @@ const char* ToString(RotorType t) {
 const char* ToString(BeamTheory b) { return b == BeamTheory::kTimoshenko ? "timoshenko" : "euler_bernoulli"; }
 const char* ToString(ContactLaw l) { return l == ContactLaw::kLinear ? "linear" : "hunt_crossley"; }
 const char* ToString(FrictionDirection d) { return d == FrictionDirection::kSlip ? "slip" : "fixed"; }
+const char* ToString(StatorType t) {
+  switch (t) {
+    case StatorType::kPointMass: return ToString(StatorTypes::kPointMass);
+    case StatorType::kRotorOnly: return ToString(StatorTypes::kRotorOnly);
+    case StatorType::kNested: return ToString(StatorTypes::kNested);
+    default: return ToString(StatorTypes::kModal);
+  }
+}
+
+Stator PointMassStator(double mass, double stiffness, double damping) {
+  Stator s;
+  s.mass = mass;
+  s.stiffness = stiffness;
+  s.damping = damping;
+  return s;
+}
+
+Stator RotorOnlyStator(double stiffness) {
+  Stator s;
+  s.type = StatorType::kRotorOnly;
+  s.stiffness = stiffness;
+  return s;
+}
 
 ParameterSet DefaultParameters() {
   ParameterSet values;
@@ -28,8 +51,9 @@ ParameterSet DefaultParameters() {
 
 namespace {
 
-bool Applicable(const ParameterSpec& spec, const Applies* rotor_type) {
-  return rotor_type == nullptr || AppliesTo(spec.applies, *rotor_type);
+bool Applicable(const ParameterSpec& spec, const Applies* rotor_type, const StatorTypes* stator_type) {
+  return (rotor_type == nullptr || AppliesTo(spec.applies, *rotor_type)) &&
+         (stator_type == nullptr || AppliesTo(spec.stators, *stator_type));
 }
 
 // Most shaft elements a finite-element rotor may have in all: the modal
@@ -137,6 +161,9 @@ struct Index {
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
   size_t rotor_gyroscopic = ParameterIndex("rotor.gyroscopic");
+  size_t stator_type = ParameterIndex("stator.type");
+  size_t stator_layers = ParameterIndex("stator.layers");
+  size_t stator_modes = ParameterIndex("stator.modes");
 };
 const Index& I() {
   static const Index index;
@@ -184,6 +211,19 @@ FiniteElementRotor BuildFiniteElementRotor(const ParameterSet& v) {
   const auto& u = v[I().rotor_imbalance_location];
   fe.imbalance_location = IsSet(u) ? std::get<double>(u) : fe.contact_location;
   return fe;
+}
+
+Stator BuildStator(const ParameterSet& v) {
+  Stator s;
+  const std::string& type = std::get<std::string>(v[I().stator_type]);
+  for (StatorType t : {StatorType::kPointMass, StatorType::kRotorOnly, StatorType::kNested, StatorType::kModal})
+    if (type == ToString(t)) s.type = t;
+  s.mass = Real(v, I().stator_mass);
+  s.stiffness = Real(v, I().stator_stiffness);
+  s.damping = Real(v, I().stator_damping);
+  for (const auto& r : Records(v, I().stator_layers)) s.layers.push_back({r[0], r[1], r[2]});
+  for (const auto& r : Records(v, I().stator_modes)) s.modes.push_back({r[0], r[1], r[2]});
+  return s;
 }
 
 // The finite-element rotor's rules between its keys (each key's own kind and
@@ -234,6 +274,21 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (auto rule = CheckModeCount(fe, mesh); !rule.empty()) issues.push_back({I().rotor_modes, rule});
 }
 
+// The stator types' rules between and inside their lists.
+void CheckStator(const ParameterSet& v, std::vector<ParameterIssue>& issues) {
+  const std::string& type = std::get<std::string>(v[I().stator_type]);
+  if (type == ToString(StatorType::kNested) && Records(v, I().stator_layers).empty())
+    issues.push_back({I().stator_layers, "must list at least one layer"});
+  if (type == ToString(StatorType::kModal)) {
+    const auto modes = Records(v, I().stator_modes);
+    if (modes.empty()) issues.push_back({I().stator_modes, "must list at least one mode"});
+    for (size_t j = 0; j < modes.size(); ++j)
+      if (modes[j][2] >= 1)
+        issues.push_back({I().stator_modes, fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}",
+                                                        j + 1, modes[j][2])});
+  }
+}
+
 }  // namespace
 
 std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
@@ -241,13 +296,18 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   const auto& specs = ModelParameters();
   const auto* rotor_type = std::get_if<std::string>(&values[I().rotor_type]);
   const Applies type_bit = rotor_type ? RotorTypeBit(*rotor_type) : Applies::kAll;
+  const auto* stator_type = std::get_if<std::string>(&values[I().stator_type]);
+  const StatorTypes stator_bit = stator_type ? StatorTypeBit(*stator_type) : StatorTypes::kAll;
   for (size_t i = 0; i < specs.size(); ++i) {
     const auto& spec = specs[i];
     const bool set = IsSet(values[i]);
-    if (!Applicable(spec, rotor_type ? &type_bit : nullptr)) {
-      if (set && !(values[i] == spec.fallback))
-        issues.push_back({i, fmt::format("applies to rotor type {}, not {}",
-                                         ToString(spec.applies), *rotor_type)});
+    if (!Applicable(spec, rotor_type ? &type_bit : nullptr, stator_type ? &stator_bit : nullptr)) {
+      if (set && !(values[i] == spec.fallback)) {
+        if (rotor_type && !AppliesTo(spec.applies, type_bit))
+          issues.push_back({i, fmt::format("applies to rotor type {}, not {}", ToString(spec.applies), *rotor_type)});
+        else
+          issues.push_back({i, fmt::format("applies to stator type {}, not {}", ToString(spec.stators), *stator_type)});
+      }
       continue;
     }
     if (!set) {
@@ -278,6 +338,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
                         fmt::format("must lie on the rotor, 0 < z < length ({:g}), got {:g}", length, std::get<double>(u))});
   }
   if (fe) CheckFiniteElementRotor(values, issues);
+  CheckStator(values, issues);
   if (beam || fe) {
     const double modes = Real(values, I().rotor_modes);
     if (modes > 64) issues.push_back({I().rotor_modes, fmt::format("must be <= 64, got {:g}", modes)});
@@ -338,7 +399,7 @@ Model BuildValidModel(const ParameterSet& values) {
     const auto& u = values[I().rotor_imbalance_location];
     b.imbalance_location = IsSet(u) ? std::get<double>(u) : b.contact_location;
   }
-  m.stator = {real(I().stator_mass), real(I().stator_stiffness), real(I().stator_damping)};
+  m.stator = BuildStator(values);
   Contact& c = m.contact;
   c.clearance = real(I().contact_clearance);
   c.friction = real(I().contact_friction);

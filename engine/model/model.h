@@ -14,11 +14,13 @@ enum class RotorType { kJeffcott, kUniformBeam, kFiniteElement };
 enum class BeamTheory { kTimoshenko, kEulerBernoulli };
 enum class ContactLaw { kLinear, kHuntCrossley };
 enum class FrictionDirection { kSlip, kFixed };
+enum class StatorType { kPointMass, kRotorOnly, kNested, kModal };
 
 const char* ToString(RotorType t);
 const char* ToString(BeamTheory b);
 const char* ToString(ContactLaw l);
 const char* ToString(FrictionDirection d);
+const char* ToString(StatorType t);
 
 struct JeffcottRotor {
   double mass = 0;       ///< m_r [kg], > 0
@@ -84,11 +86,34 @@ struct Rotor {
   double drive_torque = 0;   ///< [N m]
 };
 
-struct Stator {
-  double mass = 0;       ///< m_s [kg], >= 0 (0 = massless elastic stator)
-  double stiffness = 0;  ///< k_s [N/m], > 0
-  double damping = 0;    ///< c_s [N s/m], >= 0
+/// One layer of Bartha's nested stator: a mass and the spring and damper
+/// that join it to the next layer outward (the last layer's: to ground).
+struct StatorLayer {
+  double mass = 0;       ///< [kg], > 0
+  double stiffness = 0;  ///< [N/m], > 0
+  double damping = 0;    ///< [N s/m], >= 0
 };
+/// One mode of a stator reduced to its modes at the contact.
+struct StatorMode {
+  double frequency_hz = 0;   ///< [Hz], > 0
+  double modal_mass = 0;     ///< m_j [kg], > 0
+  double damping_ratio = 0;  ///< zeta_j in [0, 1)
+};
+
+/// The stator (contract section "Stator types"): each type is one model,
+/// the same in the analytic and the transient analysis.
+struct Stator {
+  double mass = 0;       ///< m_s [kg], >= 0 (point_mass; 0 = Black's massless stator, Eq. 13)
+  double stiffness = 0;  ///< k_s [N/m], > 0 (point_mass, rotor_only)
+  double damping = 0;    ///< c_s [N s/m], >= 0 (point_mass)
+  StatorType type = StatorType::kPointMass;
+  std::vector<StatorLayer> layers;  ///< nested: from the contact outward
+  std::vector<StatorMode> modes;    ///< modal
+};
+
+/// Black's point-mass stator (mass 0: Eq. 13) and Yu et al.'s rotor-only one.
+Stator PointMassStator(double mass, double stiffness, double damping);
+Stator RotorOnlyStator(double stiffness);
 
 struct Contact {
   double clearance = 0;  ///< C_r [m], > 0

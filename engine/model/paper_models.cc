@@ -5,7 +5,7 @@ namespace studyrun::model {
 namespace {
 Model WithPaperStatorAndContact(Model m) {
   m.rotor.radius = 0.0889;
-  m.stator = {139, 3.361e6, 216};
+  m.stator = PointMassStator(139, 3.361e6, 216);
   m.contact.clearance = 0.04445;
   m.contact.friction = 0.25;
   return m;

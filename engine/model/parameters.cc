@@ -13,6 +13,7 @@ const std::vector<ParameterSpec>& ModelParameters() {
   using K = ParameterKind;
   using R = Rule;
   using A = Applies;
+  using S = StatorTypes;
   static const std::vector<ParameterSpec> specs = {
       {"rotor.type", K::kWord, R::kAny, A::kAll, "",
        "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft sections, "
@@ -37,9 +38,12 @@ const std::vector<ParameterSpec>& ModelParameters() {
       {"rotor.polar_inertia", K::kReal, R::kNonNegative, A::kAll, "kg m^2",
        "polar moment of inertia for a free spin (0 = speed imposed)", 0.0},
       {"rotor.drive_torque", K::kReal, R::kAny, A::kAll, "N m", "constant motor torque driving the spin (with polar_inertia)", 0.0},
-      {"stator.mass", K::kReal, R::kNonNegative, A::kAll, "kg", "stator mass m_s (0 = massless elastic stator)", {}},
-      {"stator.stiffness", K::kReal, R::kPositive, A::kAll, "N/m", "stator stiffness k_s", {}},
-      {"stator.damping", K::kReal, R::kNonNegative, A::kAll, "N s/m", "stator damping c_s", 0.0},
+      {"stator.mass", K::kReal, R::kNonNegative, A::kAll, "kg",
+       "stator mass m_s (0 = Black's massless stator, Eq. 13: it deflects under normal and friction force)", {}, false, {}, {},
+       S::kPointMass},
+      {"stator.stiffness", K::kReal, R::kPositive, A::kAll, "N/m", "stator stiffness k_s", {}, false, {}, {}, S::kSprings},
+      {"stator.damping", K::kReal, R::kNonNegative, A::kAll, "N s/m", "stator damping c_s", 0.0, false, {}, {},
+       S::kPointMass},
       {"contact.clearance", K::kReal, R::kPositive, A::kAll, "m", "radial clearance C_r", {}},
       {"contact.friction", K::kReal, R::kNonNegative, A::kAll, "", "Coulomb friction factor mu", {}},
       {"contact.law", K::kWord, R::kAny, A::kAll, "", "normal-force law: linear or hunt_crossley", std::string("linear"), false,
@@ -82,6 +86,25 @@ const std::vector<ParameterSpec>& ModelParameters() {
         {"damping", R::kNonNegative, false, "N s/m", "bearing damping", 0.0}}},
       {"rotor.gyroscopic", K::kBoolean, R::kAny, A::kFiniteElement, "",
        "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0},
+      // Added after the finite-element rotor (kFiniteElementParameters): the stator types.
+      {"stator.type", K::kWord, R::kAny, A::kAll, "",
+       "stator model: point_mass (Black, Eq. 3), rotor_only (Yu et al., Eq. 17: rigid stator, k_s in series with the "
+       "contact), nested (Bartha's layers in series) or modal (modes at the contact)",
+       std::string("point_mass"), false, {"point_mass", "rotor_only", "nested", "modal"}},
+      {"stator.layers", K::kRecords, R::kAny, A::kAll, "",
+       "nested stator, from the contact outward: {mass, stiffness, damping}; layer i's spring joins layer i + 1, the "
+       "last layer's goes to ground",
+       {}, false, {},
+       {{"mass", R::kPositive, false, "kg", "layer mass", std::nullopt},
+        {"stiffness", R::kPositive, false, "N/m", "spring to the next layer (the last: to ground)", std::nullopt},
+        {"damping", R::kNonNegative, false, "N s/m", "damper beside that spring", 0.0}},
+       S::kNested},
+      {"stator.modes", K::kRecords, R::kAny, A::kAll, "",
+       "modal stator, its modes at the contact: {frequency_hz, modal_mass, damping_ratio}", {}, false, {},
+       {{"frequency_hz", R::kPositive, false, "Hz", "natural frequency", std::nullopt},
+        {"modal_mass", R::kPositive, false, "kg", "modal mass at the contact", std::nullopt},
+        {"damping_ratio", R::kNonNegative, false, "", "modal damping ratio, < 1", 0.0}},
+       S::kModal},
   };
   return specs;
 }
@@ -94,6 +117,28 @@ const char* ToString(Applies applies) {
     case Applies::kBeams: return "uniform_beam, finite_element";
     default: return "all";
   }
+}
+
+const char* ToString(StatorTypes stators) {
+  switch (stators) {
+    case StatorTypes::kPointMass: return "point_mass";
+    case StatorTypes::kRotorOnly: return "rotor_only";
+    case StatorTypes::kNested: return "nested";
+    case StatorTypes::kModal: return "modal";
+    case StatorTypes::kSprings: return "point_mass, rotor_only";
+    default: return "all";
+  }
+}
+
+StatorTypes StatorTypeBit(std::string_view stator_type) {
+  for (StatorTypes one : {StatorTypes::kPointMass, StatorTypes::kRotorOnly, StatorTypes::kNested, StatorTypes::kModal})
+    if (stator_type == ToString(one)) return one;
+  return StatorTypes::kAll;
+}
+
+std::string AppliesText(const ParameterSpec& spec) {
+  if (spec.stators != StatorTypes::kAll) return ToString(spec.stators);
+  return ToString(spec.applies);
 }
 
 Applies RotorTypeBit(std::string_view rotor_type) {

@@ -48,6 +48,23 @@ inline bool AppliesTo(Applies applies, Applies bit) {
 }
 /// The same by the rotor type's name.
 inline bool AppliesTo(Applies applies, std::string_view rotor_type) { return AppliesTo(applies, RotorTypeBit(rotor_type)); }
+/// Which stator types a key belongs to, a set of bits (contract section
+/// "Stator types"; keys of another stator type are refused).
+enum class StatorTypes : unsigned {
+  kPointMass = 1,
+  kRotorOnly = 2,
+  kNested = 4,
+  kModal = 8,
+  kSprings = kPointMass | kRotorOnly,  ///< the types with one stiffness k_s
+  kAll = kPointMass | kRotorOnly | kNested | kModal,
+};
+/// "all", or the stator types' words ("point_mass, rotor_only").
+const char* ToString(StatorTypes stators);
+/// The bit of the stator type named `stator_type`; kAll for a word that names none.
+StatorTypes StatorTypeBit(std::string_view stator_type);
+inline bool AppliesTo(StatorTypes stators, StatorTypes bit) {
+  return (static_cast<unsigned>(stators) & static_cast<unsigned>(bit)) != 0;
+}
 /// The rule as text: "> 0", ">= 0" or "".
 const char* ToString(Rule rule);
 
@@ -72,6 +89,7 @@ struct ParameterSpec {
   bool optional = false;     ///< may stay unset without a default (e.g. imbalance location)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
   std::vector<RecordField> fields = {};      ///< the fields of kRecords
+  StatorTypes stators = StatorTypes::kAll;   ///< the stator types the key belongs to
   /// Index of a field by name, or -1.
   int FieldIndex(std::string_view name) const;
 };
@@ -83,6 +101,14 @@ const std::vector<ParameterSpec>& ModelParameters();
 /// leaves unset does not enter its content hash, so adding parameters keeps
 /// every earlier case's hash.
 inline constexpr size_t kFirstReleaseParameters = 28;
+
+/// The parameters of the finite-element rotor (schema step 5) come next; the
+/// stator types' parameters (schema step 6) after them.
+inline constexpr size_t kFiniteElementParameters = 37;
+
+/// Which rotor and stator types a key applies to, as stored in the
+/// `parameters` table: "all", "jeffcott", "nested", "point_mass, rotor_only".
+std::string AppliesText(const ParameterSpec& spec);
 
 /// Index of a parameter by path below `model`, or nullopt.
 std::optional<size_t> FindParameter(std::string_view path);

@@ -25,15 +25,17 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second)
     omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
   if (omega_hz <= 0) return c;
-  // On that orbit e = S F_r with F_r = -N (1 + j mu*) and |e| = C_r + N / k_L
-  // (Eq. 12's steady state, with the contact spring's own compression):
-  // N = C_r / (|S| sqrt(1 + mu*^2) - 1 / k_L).
+  // On that orbit e = S F_r with F_r = -N (1 + j mu*) and |e| = C_r + delta(N),
+  // delta the normal deflection of the contact spring (and a rotor-only
+  // stator's spring): Eq. (12)'s steady state with the contact's compression.
   const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
   const analytic::Complex S = s.Backward(kTwoPi * omega_hz);
   const double mu = S.real() != 0 ? -S.imag() / S.real() : 0;
-  const double denominator = std::abs(S) * std::sqrt(1 + mu * mu) - 1 / m.contact.stiffness;
-  if (!(S.real() < 0) || !(mu >= 0) || !(denominator > 0)) return c;
-  const double n = m.contact.clearance / denominator;
+  analytic::AnalyticConfig compliant;
+  compliant.contact_compliance = true;
+  const auto force = analytic::NormalComplianceOf(compliant, m).RollingForce(S);
+  if (!(mu >= 0) || !force) return c;
+  const double n = *force;
   c.orbit_start = transient::OrbitStart{-omega_hz, n, mu * n};
   c.initial_precession_hz = -omega_hz;
   return c;

@@ -152,6 +152,21 @@ ALTER TABLE runs ADD COLUMN shard_count INTEGER;  -- N
 )SQL";
 }
 
+// ALTER TABLE statements that give `study_cases` the columns of the model
+// parameters [first, last) of the registry.
+std::string AddParameterColumnsSql(size_t first, size_t last) {
+  std::string out;
+  const auto& specs = model::ModelParameters();
+  for (size_t p = first; p < last; ++p) {
+    const auto kind = specs[p].kind;
+    const char* type = kind == model::ParameterKind::kWord || kind == model::ParameterKind::kRecords ? "TEXT"
+                       : kind == model::ParameterKind::kBoolean || kind == model::ParameterKind::kInteger ? "INTEGER"
+                                                                                                         : "REAL";
+    out += fmt::format("ALTER TABLE study_cases ADD COLUMN {} {};\n", model::ColumnName(specs[p]), type);
+  }
+  return out;
+}
+
 // Version 5: finite-element rotors and the modal analysis. The model
 // parameters added after the first release get their `study_cases` columns;
 // the modes each case used (`rotor_modes`) and the whirl modes of the modal
@@ -161,14 +176,7 @@ ALTER TABLE runs ADD COLUMN shard_count INTEGER;  -- N
 const char* FiniteElementSql() {
   static const std::string sql = [] {
     std::string out;
-    const auto& specs = model::ModelParameters();
-    for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p) {
-      const auto kind = specs[p].kind;
-      const char* type = kind == model::ParameterKind::kWord || kind == model::ParameterKind::kRecords ? "TEXT"
-                         : kind == model::ParameterKind::kBoolean || kind == model::ParameterKind::kInteger ? "INTEGER"
-                                                                                                           : "REAL";
-      out += fmt::format("ALTER TABLE study_cases ADD COLUMN {} {};\n", model::ColumnName(specs[p]), type);
-    }
+    out += AddParameterColumnsSql(model::kFirstReleaseParameters, model::kFiniteElementParameters);
     out += R"SQL(
 CREATE TABLE IF NOT EXISTS record_axes (
   column_name TEXT PRIMARY KEY,   -- its column in `cases`, e.g. rotor_disks_0_mass
@@ -305,6 +313,18 @@ void CurrentPlanViews(Database& db) {
                         view));
 }
 
+// Version 6: the stator types (point_mass, rotor_only, nested, modal) and
+// their lists get their `study_cases` columns, and `cases` shows them. A case
+// stored before with a stator mass was a point-mass stator and keeps its
+// hash; one with mass 0 (Yu et al.'s model in its transient then) keeps a
+// NULL stator_type, and no new case shares its hash.
+const char* StatorTypesSql() {
+  static const std::string sql =
+      AddParameterColumnsSql(model::kFiniteElementParameters, model::ModelParameters().size()) +
+      "UPDATE study_cases SET stator_type = 'point_mass' WHERE stator_mass > 0;\n";
+  return sql.c_str();
+}
+
 struct Migration {
   const char* (*sql)();
   void (*after)(Database&) = nullptr;  ///< work the SQL text cannot express
@@ -314,7 +334,8 @@ const std::vector<Migration>& Migrations() {
                                                {UniqueCaseHashSql},
                                                {RegistryTablesSql},
                                                {ShardColumnsSql},
-                                               {FiniteElementSql, CurrentPlanViews}};
+                                               {FiniteElementSql, CurrentPlanViews},
+                                               {StatorTypesSql, RebuildCasesView}};
   return steps;
 }
 
@@ -373,7 +394,7 @@ void WriteRegistries(Database& db) {
   for (const auto& spec : model::ModelParameters()) {
     static const char* kinds[] = {"real", "integer", "word", "real_or_list", "boolean", "records"};
     const char* rule = model::ToString(spec.rule);
-    const char* applies = model::ToString(spec.applies);
+    const std::string applies = model::AppliesText(spec);
     parameter.Bind(1, std::string_view("model." + std::string(spec.path))).Bind(2, std::string_view(model::ColumnName(spec)));
     parameter.Bind(3, std::string_view(kinds[static_cast<int>(spec.kind)])).Bind(4, spec.unit).Bind(5, std::string_view(rule));
     if (model::IsSet(spec.fallback))

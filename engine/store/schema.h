@@ -13,7 +13,7 @@ namespace studyrun::store {
 const char* ResultsSchemaSql();
 
 /// Schema version written to PRAGMA user_version.
-inline constexpr int kSchemaVersion = 5;
+inline constexpr int kSchemaVersion = 6;
 /// PRAGMA application_id of a studyrun database ("srun"), set from version 2.
 inline constexpr int64_t kApplicationId = 0x7372756e;
 

@@ -26,10 +26,10 @@ void AppendLine(std::string& out, const std::string& key, int v) { out += fmt::f
 void AppendLine(std::string& out, const std::string& key, const std::vector<double>& v) {
   out += fmt::format("{}={}\n", key, Numbers(v));
 }
-// The start is written only when it is not the default: the hashes of studies
-// that do not ask for it stay as they were.
-void AppendLine(std::string& out, const std::string& key, bool from_analytic) {
-  if (from_analytic) out += key + "=analytic\n";
+// A switch is written only when it is on (the start: `analytic`), not at its
+// default: the hashes of studies that do not ask for it stay as they were.
+void AppendLine(std::string& out, const std::string& key, bool on, SettingKind kind) {
+  if (on) out += key + (kind == SettingKind::kStartFrom ? "=analytic\n" : "=true\n");
 }
 void AppendLine(std::string& out, const std::string& key, const std::optional<double>& v) {
   if (v) AppendLine(out, key, *v);  // absent: no line (hashes of studies without it unchanged)
@@ -61,6 +61,11 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
       {"analyses.analytic.speeds_rpm", K::kSpeeds, nullptr, "", 0, "rpm", "none",
        "running speeds for Black's synchronous rub solution (`synchronous_rub` view; needs `rotor.imbalance`)",
        "[1000, 2000]", &A::synchronous_speeds_rpm},
+      {"analyses.analytic.contact_compliance", K::kBoolean, nullptr, "", 0, "-", "false",
+       "`true`: the contact spring (linear k_L; Hunt-Crossley exactly, at the rolling normal force) acts in series with "
+       "the stator along the normal, so bands end where the rolling amplitude diverges, and band speeds are "
+       "Ω (C_r + δ) / r with δ from the rolling solution",
+       "true", &A::contact_compliance},
       {"analyses.transient.speeds_rpm", K::kSpeeds, nullptr, "", 0, "rpm", "required*",
        "running speeds, one run each (*or `speed_profile`)", "[150, 300]", &T::speeds_rpm},
       {"analyses.transient.duration_s", K::kNumber, Positive, "> 0", 0, "s", "10", "simulated time per run", "3",
@@ -106,7 +111,15 @@ std::string AnalysesCanonicalText(const Study& s) {
     const std::string_view section = setting.section();
     if (section == "analytic" ? !s.analytic : section == "transient" ? !s.transient : !s.modal) continue;
     const std::string key = std::string(section) + "." + std::string(setting.key());
-    std::visit([&](auto member) { AppendLine(out, key, ConfigOf(s, member).*member); }, setting.member);
+    std::visit(
+        [&](auto member) {
+          const auto& value = ConfigOf(s, member).*member;
+          if constexpr (std::is_same_v<std::decay_t<decltype(value)>, bool>)
+            AppendLine(out, key, value, setting.kind);
+          else
+            AppendLine(out, key, value);
+        },
+        setting.member);
   }
   return out;
 }

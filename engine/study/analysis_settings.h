@@ -27,10 +27,11 @@ enum class SettingKind {
   kSpeedsFromRest,  ///< the same, from 0 (rest) upward: the modal analysis
   kSpeedProfile,  ///< {from_rpm, to_rpm}, both > 0
   kStartFrom,     ///< `default` or `analytic` (where transient runs start)
+  kBoolean,       ///< true or false
 };
 
 using SettingMember =
-    std::variant<double analytic::AnalyticConfig::*, int analytic::AnalyticConfig::*,
+    std::variant<double analytic::AnalyticConfig::*, int analytic::AnalyticConfig::*, bool analytic::AnalyticConfig::*,
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
                  std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*, std::optional<double> transient::TransientConfig::*,

@@ -80,13 +80,15 @@ model::ParameterSet Plan::Case(size_t i) const {
 void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
   v = study_.base;  // element-wise: a reused set keeps its storage
   AssignAxes(i, v);
-  // Keys of the other rotor type carry only their defaults here (validation
-  // refused any other value): unset them so they hash and store as NULL.
+  // Keys of the other rotor or stator types carry only their defaults here
+  // (validation refused any other value): unset them so they hash and store as NULL.
   static const size_t rotor_type = model::ParameterIndex("rotor.type");
+  static const size_t stator_type = model::ParameterIndex("stator.type");
   const model::Applies type = model::RotorTypeBit(std::get<std::string>(v[rotor_type]));
+  const model::StatorTypes stator = model::StatorTypeBit(std::get<std::string>(v[stator_type]));
   const auto& specs = model::ModelParameters();
   for (size_t p = 0; p < specs.size(); ++p)
-    if (!model::AppliesTo(specs[p].applies, type)) v[p] = std::monostate{};
+    if (!model::AppliesTo(specs[p].applies, type) || !model::AppliesTo(specs[p].stators, stator)) v[p] = std::monostate{};
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {
@@ -102,8 +104,19 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
     std::memcpy(&bits, &x, sizeof bits);
     for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
   };
+  static const size_t stator_type = model::ParameterIndex("stator.type");
+  static const size_t stator_mass = model::ParameterIndex("stator.mass");
   for (size_t p = 0; p < values.size(); ++p) {
     const auto& v = values[p];
+    // The stator type is always set (point_mass by default). A point-mass
+    // stator with mass means what it meant in the first release and keeps
+    // its hash; a massless one (since the stator types: Black's massless
+    // stator in the transient too, no longer Yu et al.'s) and every other
+    // type enter with the type.
+    if (const auto* word = std::get_if<std::string>(&v);
+        p == stator_type && word && *word == model::ToString(model::StatorTypes::kPointMass) &&
+        model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
+      continue;
     // A parameter added after the first release enters only when set, so the
     // hashes of every earlier case stay as they were.
     // Such a parameter, when set, is marked with its index (a tag the first
@@ -151,6 +164,7 @@ bool Plan::AllCasesValid() const {
 // What an analysis needs of the model: Black's synchronous rub
 // (analyses.analytic.speeds_rpm) is driven by the imbalance.
 void Plan::CheckAnalysisNeeds() const {
+  CheckMasslessStatorDamping();
   if (!study_.analytic || study_.analytic->synchronous_speeds_rpm.empty()) return;
   static const size_t imbalance = model::ParameterIndex("rotor.imbalance");
   model::ParameterSet v = study_.base;  // only the swept values change from case to case
@@ -161,6 +175,32 @@ void Plan::CheckAnalysisNeeds() const {
     throw InputError({{study_.file, study_.SettingMark(key), key,
                        fmt::format("Black's synchronous rub needs model.rotor.imbalance > 0 (it is the imbalance that "
                                    "drives it){}: set it, or leave speeds_rpm out",
+                                   size_ > 1 ? fmt::format(" (case {} has none)", i + 1) : "")}});
+  }
+}
+
+// The transient's massless point-mass stator (Black's Eq. 13) carries its
+// tangential deflection as a state damped by c_s: without damping that state
+// would be an implicit function of the sliding force, which it does not solve.
+void Plan::CheckMasslessStatorDamping() const {
+  if (!study_.transient) return;
+  static const size_t type = model::ParameterIndex("stator.type"), mass = model::ParameterIndex("stator.mass"),
+                      damping = model::ParameterIndex("stator.damping");
+  model::ParameterSet v = study_.base;
+  for (size_t i = 0; i < size_; ++i) {
+    AssignAxes(i, v);
+    if (std::get<std::string>(v[type]) != model::ToString(model::StatorTypes::kPointMass)) continue;
+    if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
+    SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
+    for (size_t p : {mass, damping})
+      if (study_.base_marks[p]) mark = *study_.base_marks[p];
+    for (const auto* axes : {&study_.grid, &study_.zip})
+      for (const auto& axis : *axes)
+        if (axis.parameter == mass || axis.parameter == damping) mark = axis.mark;
+    throw InputError({{study_.file, mark, "model.stator.damping",
+                       fmt::format("the transient's massless point-mass stator (mass 0, Black's Eq. 13) needs "
+                                   "damping > 0{}: give it a damping, a mass, or use type: rotor_only (Yu et al.'s "
+                                   "rigid stator, its spring in series with the contact)",
                                    size_ > 1 ? fmt::format(" (case {} has none)", i + 1) : "")}});
   }
 }

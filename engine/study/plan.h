@@ -44,6 +44,7 @@ class Plan {
   void Validate();
   /// Refuses a study whose analyses need what its model lacks.
   void CheckAnalysisNeeds() const;
+  void CheckMasslessStatorDamping() const;
   /// Adds a warning for each kind of implausible value among the first cases.
   void CollectPlausibilityWarnings();
 

@@ -404,7 +404,13 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
         } else if constexpr (std::is_same_v<V, int>) {
           r.CountInto(v, full, value, setting.max_count);
         } else if constexpr (std::is_same_v<V, bool>) {
-          if (!v.IsScalar() || (v.Scalar() != "analytic" && v.Scalar() != "default"))
+          if (setting.kind == SettingKind::kBoolean) {
+            bool b = false;
+            if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b))
+              r.Error(v, full, "must be true or false");
+            else
+              value = b;
+          } else if (!v.IsScalar() || (v.Scalar() != "analytic" && v.Scalar() != "default"))
             r.Error(v, full, "must be analytic or default");
           else
             value = v.Scalar() == "analytic";

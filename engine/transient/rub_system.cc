@@ -30,6 +30,7 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
                  mode.shape_at_contact, mode.shape_at_imbalance};
     max_phi_b_ = std::max(max_phi_b_, std::abs(mode.shape_at_contact));
   }
+  phi_ = 4 * modes_ + stator_.slots();
   damping_coupling_ = rotor.damping_coupling;
   gyroscopic_ = rotor.gyroscopic;
   if (speed_.free_spin && !(polar_inertia_ > 0))
@@ -45,7 +46,7 @@ State RubSystem::InitialState(double eccentricity, double precession_hz) const {
   const double w = HzToRadS(precession_hz);
   y[2 * first] = eta;                       // eta = eta0 (real)
   y[2 * modes_ + 2 * first + 1] = w * eta;  // eta' = j w eta0
-  y[4 * modes_ + 5] = speed_.start_rad_s;
+  y[phi_ + 1] = speed_.start_rad_s;
   return y;
 }
 
@@ -63,15 +64,12 @@ State RubSystem::OrbitState(const OrbitStart& orbit) const {
     y[2 * modes_ + 2 * i] = rate.real();
     y[2 * modes_ + 2 * i + 1] = rate.imag();
   }
-  if (stator_.mass > 0) {
-    const Complex zs = -f0 / Complex(stator_.stiffness - stator_.mass * w * w, stator_.damping * w);
-    const Complex vs = jw * zs;
-    y[4 * modes_] = zs.real();
-    y[4 * modes_ + 1] = zs.imag();
-    y[4 * modes_ + 2] = vs.real();
-    y[4 * modes_ + 3] = vs.imag();
+  const Complex zs = stator_.Orbit(-f0, w, y.data() + 4 * modes_);
+  if (stator_.massless()) {  // its state: the tangential deflection y in the frame of e
+    const Complex e = AtContact(y, 0) - zs;
+    y[4 * modes_] = std::abs(e) > 0 ? (zs * std::conj(e / std::abs(e))).imag() : 0.0;
   }
-  y[4 * modes_ + 5] = speed_.start_rad_s;
+  y[phi_ + 1] = speed_.start_rad_s;
   return y;
 }
 
@@ -79,16 +77,20 @@ ContactState RubSystem::Contact(const State& y) const {
   ContactState s;
   const int n = modes_;
   const Complex zr = AtContact(y, 0), vr = AtContact(y, 2 * n);
-  const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);
   s.rotor = zr;
-  s.stator = zs;
-  s.speed = y[4 * n + 5];
-  s.relative = zr - zs;
-  const Complex rate = vr - vs;
+  s.speed = y[phi_ + 1];
+  if (stator_.massless()) {
+    SolveMasslessStator(s, vr, y[4 * n]);
+    return s;
+  }
+  s.stator = stator_.Position(y.data() + 4 * n);
+  s.stator_velocity = stator_.Velocity(y.data() + 4 * n);
+  s.relative = zr - s.stator;
   s.distance = std::abs(s.relative);
+  s.penetration = s.distance - contact_.clearance;
+  const Complex rate = vr - s.stator_velocity;
   const Complex u = s.distance > 0 ? s.relative / s.distance : Complex(1, 0);
   const Complex local = rate * std::conj(u);  // e' e^{-j gamma}
-  s.penetration = s.distance - contact_.clearance;
   s.penetration_rate = local.real();
   s.slip_velocity = s.speed * radius_ + local.imag();
   s.normal_force = law_.NormalForce(s.penetration, s.penetration_rate);
@@ -100,6 +102,82 @@ ContactState RubSystem::Contact(const State& y) const {
   return s;
 }
 
+namespace {
+
+// The massless stator's normal deflection with the contact's, beyond the
+// clearance: P - C_r = (rho - C_r) + x_n. Returns rho.
+double ContactDistance(const ContactLaw& law, double total, double clearance, double ks) {
+  return clearance + law.ContactShare(total - clearance, ks);
+}
+
+}  // namespace
+
+void RubSystem::SolveMasslessStator(ContactState& s, Complex vr, double y) const {
+  // Black's massless stator, c_s Z_s' + k_s Z_s = -F_r (Eq. 13 with damping).
+  // In the contact frame u = e / |e| the stator sits at Z_s = (x_n + j y) u,
+  // so Z_r = (P + j y) u with P = rho + x_n, rho = |e|. Along the normal the
+  // stator is in series with the stiff contact: its deflection follows
+  // quasi-statically, k_s x_n = N_el(rho - C_r) (the fast mode of the pair,
+  // time constant (c_s + c_L) / (k_s + k_L), is not integrated), and the
+  // pair's damping acts on the whole normal rate P' as the series
+  //   C_eff = (c_s k_c^2 + c_L k_s^2) / (k_s + k_c)^2,  k_c = dN_el/d delta.
+  // Along the tangent the stator is a state: c_s b + k_s y = f, b its
+  // tangential speed, with f = mu N tanh(V_t / v_s), V_t = omega r + rho gamma'.
+  // With Z_r' e^{-j gamma} = p + j q: q = y' + gamma' P, p = P' - gamma' y,
+  // and b = q - gamma' rho, so V_t = omega r + q - b: one unknown, b, whose
+  // equation has a rising left side and a falling right side (bracketed Newton).
+  const double ks = stator_.stiffness(), cs = stator_.damping(), clearance = contact_.clearance;
+  const double r2 = std::norm(s.rotor);
+  const double p_total = std::sqrt(std::max(r2 - y * y, 1e-30 * clearance * clearance));
+  const double rho = p_total > clearance ? ContactDistance(law_, p_total, clearance, ks) : p_total;
+  const double delta = rho - clearance;
+  const double xn = p_total - rho;
+  const Complex u = s.rotor / Complex(p_total, y);  // |P + j y| = |Z_r|
+  const Complex local = vr * std::conj(u);
+  const double p = local.real(), q = local.imag(), tangential = s.speed * radius_ + q;
+  const double kc = law_.ElasticSlope(delta), cc = law_.Viscous(delta);
+  const double c_eff = delta > 0 ? (cs * kc * kc + cc * ks * ks) / ((ks + kc) * (ks + kc)) : 0.0;
+  const double elastic = law_.Elastic(delta), mu = contact_.friction, vs = contact_.slip_velocity;
+  double b = -ks * y / cs, gamma_rate = (q - b) / rho, normal = 0;
+  // N depends on gamma' through P' = p + gamma' y: two passes settle it.
+  for (int pass = 0; pass < 2 && delta > 0; ++pass) {
+    normal = std::max(0.0, elastic + c_eff * (p + gamma_rate * y));
+    const double mu_n = mu * normal;
+    if (contact_.friction_direction == model::FrictionDirection::kFixed) {
+      b = (mu_n - ks * y) / cs;
+    } else if (mu_n > 0) {
+      double lo = (-mu_n - ks * y) / cs, hi = (mu_n - ks * y) / cs;
+      b = std::clamp(b, lo, hi);
+      for (int i = 0; i < 100; ++i) {
+        const double t = std::tanh((tangential - b) / vs);
+        const double g = cs * b + ks * y - mu_n * t;
+        (g > 0 ? hi : lo) = b;
+        double next = b - g / (cs + mu_n * (1 - t * t) / vs);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const bool done = std::abs(next - b) <= 1e-13 * (std::abs(b) + std::abs(tangential)) || hi - lo <= 0;
+        b = next;
+        if (done) break;
+      }
+    } else {
+      b = -ks * y / cs;
+    }
+    gamma_rate = (q - b) / rho;
+  }
+  const double p_rate = p + gamma_rate * y;
+  const double rho_rate = delta > 0 ? p_rate * ks / (ks + kc) : p_rate;
+  s.stator = Complex(xn, y) * u;
+  s.relative = rho * u;
+  s.distance = rho;
+  s.penetration = delta;
+  s.penetration_rate = rho_rate;
+  s.slip_velocity = tangential - b;
+  s.normal_force = normal;
+  s.friction_force = delta > 0 ? cs * b + ks * y : 0.0;
+  s.force_on_rotor = -Complex(s.normal_force, s.friction_force) * u;
+  s.stator_velocity = Complex(p_rate - rho_rate - gamma_rate * y, b) * u;
+  s.massless_rate = b - gamma_rate * xn;  // y' = b - gamma' x_n
+}
+
 Complex RubSystem::AtContact(const State& y, int offset) const {
   Complex sum = 0;
   for (int i = 0; i < modes_; ++i) sum += terms_[i].phi_b * Complex(y[offset + 2 * i], y[offset + 2 * i + 1]);
@@ -107,13 +185,18 @@ Complex RubSystem::AtContact(const State& y, int offset) const {
 }
 
 bool RubSystem::InContact(const State& y) const {
-  return std::abs(AtContact(y, 0) - Complex(y[4 * modes_], y[4 * modes_ + 1])) > contact_.clearance;
+  const Complex zr = AtContact(y, 0);
+  if (stator_.massless()) {  // P = sqrt(|Z_r|^2 - y^2) beyond the clearance
+    const double t = y[4 * modes_];
+    return std::norm(zr) - t * t > contact_.clearance * contact_.clearance;
+  }
+  return std::abs(zr - stator_.Position(y.data() + 4 * modes_)) > contact_.clearance;
 }
 
 void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
   const int n = modes_;
   const ContactState c = Contact(y);
-  const double phi = y[4 * n + 4], omega = y[4 * n + 5];
+  const double phi = y[phi_], omega = y[phi_ + 1];
   const double omega_rate =
       speed_.free_spin ? (drive_torque_ - radius_ * c.friction_force) / polar_inertia_ : speed_.ramp_rad_s2;
   // Imbalance: m a (omega^2 - j omega') e^{j phi}.
@@ -147,18 +230,9 @@ void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
       dy[2 * n + 2 * i + 1] += -c_im + omega * g_re;
     }
   }
-  if (stator_.mass > 0) {
-    const Complex zs(y[4 * n], y[4 * n + 1]), vs(y[4 * n + 2], y[4 * n + 3]);
-    const Complex as = (-fr - stator_.damping * vs - stator_.stiffness * zs) / stator_.mass;
-    dy[4 * n] = vs.real();
-    dy[4 * n + 1] = vs.imag();
-    dy[4 * n + 2] = as.real();
-    dy[4 * n + 3] = as.imag();
-  } else {
-    dy[4 * n] = dy[4 * n + 1] = dy[4 * n + 2] = dy[4 * n + 3] = 0;
-  }
-  dy[4 * n + 4] = omega;
-  dy[4 * n + 5] = omega_rate;
+  stator_.Derivative(y.data() + 4 * n, -fr, c.massless_rate, dy.data() + 4 * n);
+  dy[phi_] = omega;
+  dy[phi_ + 1] = omega_rate;
 }
 
 State RubSystem::ErrorScale(double atol) const {
@@ -166,10 +240,9 @@ State RubSystem::ErrorScale(double atol) const {
   State s(size());
   const double modal = atol / max_phi_b_;
   for (int i = 0; i < 4 * modes_; ++i) s[i] = modal;
-  s[4 * modes_] = s[4 * modes_ + 1] = atol;
-  s[4 * modes_ + 2] = s[4 * modes_ + 3] = atol;
-  s[4 * modes_ + 4] = atol / radius_;  // spin angle: a surface arc of atol
-  s[4 * modes_ + 5] = atol / radius_;
+  for (int i = 4 * modes_; i < phi_; ++i) s[i] = atol;  // stator coordinates are metres (and m/s)
+  s[phi_] = atol / radius_;  // spin angle: a surface arc of atol
+  s[phi_ + 1] = atol / radius_;
   return s;
 }
 

@@ -4,7 +4,7 @@
 //   rotor:  eta_i'' + 2 zeta_i w_i eta_i' + w_i^2 eta_i = Phi_i(b) F_r + Phi_i(z_u) F_u,
 //           plus, for a coupled rotor (modal_rotor.h), (C_m - j omega G_m) eta' on the left,
 //           Z_r(b) = sum_i Phi_i(b) eta_i
-//   stator: m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
+//   stator: its type's equations (stator_dynamics.h), e.g. m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
 //   contact: e = Z_r - Z_s = |e| e^{j gamma}, delta = |e| - C_r,
 //            delta' = Re(e' e^{-j gamma}), V_t = omega r + Im(e' e^{-j gamma}),
 //            N = k_L delta + c_L delta'  or  k_NL delta^m + c_NL delta^m delta'  (>= 0),
@@ -13,13 +13,12 @@
 //   imbalance: F_u = m a (omega^2 - j omega') e^{j phi}, phi' = omega
 //   spin: omega imposed (constant or a linear ramp), or free with polar
 //         inertia I_p: I_p omega' = T_drive - r f.
-// A massless stator (m_s = 0) is the rotor-only model of Yu et al. (Eq. 17):
-// the stator stays at the origin and its spring k_s acts in series with the
-// contact spring, so the normal force follows from the force balance at each
-// instant (no stator ODE).
+// A rotor-only stator (Yu et al., Eq. 17) stays at the origin and its spring
+// k_s acts in series with the contact spring, so the normal force follows
+// from the force balance at each instant (no stator ODE).
 //
 // State layout (no heap: a fixed-capacity Eigen vector): eta (re, im per mode),
-// eta', Z_s, Z_s', phi, omega.
+// eta', the stator's slots (StatorDynamics), phi, omega.
 #include <complex>
 #include <vector>
 
@@ -28,13 +27,14 @@
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/config.h"
 #include "engine/transient/contact_law.h"
+#include "engine/transient/stator_dynamics.h"
 
 namespace studyrun::transient {
 
 using Complex = std::complex<double>;
 
 inline constexpr int kMaxTransientModes = 32;
-inline constexpr int kMaxStateSize = 4 * kMaxTransientModes + 6;
+inline constexpr int kMaxStateSize = 4 * kMaxTransientModes + 4 * kMaxStatorDofs + 2;
 using State = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStateSize, 1>;
 
 /// How the running speed evolves.
@@ -67,6 +67,8 @@ RubModel MakeRubModel(const model::Model& model, model::ModalRotor rotor);
 /// Contact kinematics and forces at one state.
 struct ContactState {
   Complex rotor, stator;       ///< Z_r(b), Z_s [m]
+  Complex stator_velocity;     ///< Z_s' [m/s]
+  double massless_rate = 0;    ///< y' of Black's massless stator (its one state) [m/s]
   Complex relative;            ///< e [m]
   double distance = 0;         ///< |e| [m]
   double penetration = 0;      ///< delta [m] (negative: clearance left)
@@ -83,7 +85,7 @@ class RubSystem {
   /// Throws std::invalid_argument for a model the transient cannot run.
   RubSystem(const RubModel& model, const SpeedSchedule& speed);
 
-  int size() const { return 4 * modes_ + 6; }
+  int size() const { return 4 * modes_ + stator_.slots() + 2; }
 
   /// Initial state: the first mode that moves the contact displaced to
   /// |Z_r(b)| = eccentricity * C_r along x, precessing at precession_hz.
@@ -91,7 +93,7 @@ class RubSystem {
   /// The steady state of the linear system under a contact force F0 e^{j w t}
   /// (w = 2 pi precession_hz, signed): each mode at its receptance,
   /// eta_i = Phi_i(b) F0 / (omega_i^2 - w^2 + 2 j zeta_i omega_i w), the stator
-  /// at -F0 / (k_s - m_s w^2 + j c_s w), velocities j w times; the orbit the
+  /// at its steady response to -F0 (StatorDynamics::Orbit), velocities j w times; the orbit the
   /// analytic model predicts when F0 is its contact force.
   State OrbitState(const OrbitStart& orbit) const;
 
@@ -108,6 +110,10 @@ class RubSystem {
   State ErrorScale(double absolute_tolerance) const;
 
  private:
+  /// Black's massless stator and the contact forces it moves under, solved
+  /// together from the rotor's contact point and the stator's tangential
+  /// deflection y (the state): see rub_system.cc.
+  void SolveMasslessStator(ContactState& s, Complex rotor_velocity, double tangential) const;
   /// sum_i Phi_i(b) (y[offset + 2i] + j y[offset + 2i + 1]): the contact point's
   /// position (offset 0) or velocity (offset 2n) from the modal coordinates.
   Complex AtContact(const State& y, int offset) const;
@@ -120,7 +126,8 @@ class RubSystem {
   // Velocity coupling of a coupled rotor, row-major n x n (empty otherwise):
   // the bearings' damping C_m and the gyroscopic matrix G_m.
   std::vector<double> damping_coupling_, gyroscopic_;
-  model::Stator stator_;
+  StatorDynamics stator_;
+  int phi_ = 0;  // index of the spin angle; omega follows it
   model::Contact contact_;
   ContactLaw law_;
   double radius_ = 0;

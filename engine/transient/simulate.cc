@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "engine/common/units.h"
+#include "engine/model/stator_modes.h"
 #include "engine/transient/dormand_prince.h"
 #include "engine/transient/spectrum.h"
 
@@ -161,7 +162,7 @@ class WindowStatistics {
 double FastestFrequencyHz(const RubModel& m, double speed_rad_s) {
   double f = 0;
   for (const auto& mode : m.rotor.modes) f = std::max(f, mode.natural_frequency / (kTwoPi));
-  if (m.stator.mass > 0) f = std::max(f, std::sqrt(m.stator.stiffness / m.stator.mass) / (kTwoPi));
+  for (double w : model::StatorNaturalFrequencies(m.stator)) f = std::max(f, w / kTwoPi);
   f = std::max(f, speed_rad_s * m.drive.radius / m.contact.clearance / (kTwoPi));
   return f;
 }
@@ -184,7 +185,7 @@ RunEstimate EstimateRun(const RubModel& m, const TransientConfig& config, double
   e.expected_steps = config.duration_s / MaxStep(m, config, speed_rpm);
   double lowest = HUGE_VAL;
   for (const auto& mode : m.rotor.modes) lowest = std::min(lowest, mode.natural_frequency / (kTwoPi));
-  if (m.stator.mass > 0) lowest = std::min(lowest, std::sqrt(m.stator.stiffness / m.stator.mass) / (kTwoPi));
+  for (double w : model::StatorNaturalFrequencies(m.stator)) lowest = std::min(lowest, w / kTwoPi);
   const double rolling = speed * m.drive.radius / m.contact.clearance / (kTwoPi);
   e.rolling_limits = rolling < lowest;
   e.precession_hz = std::min(rolling, lowest);

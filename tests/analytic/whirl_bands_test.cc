@@ -180,7 +180,7 @@ TEST(WhirlBands, OneHertzJeffcottInsideATenKilohertzSweepIsResolved) {
   model::Model m = SimpleJeffcott();
   const double mass = 100, f_rotor = 1.0;
   m.rotor.jeffcott = {mass, mass * std::pow(kTwoPi * f_rotor, 2), 2 * 0.002 * mass * kTwoPi * f_rotor};
-  m.stator = {20, 20 * std::pow(kTwoPi * 4.0, 2), 2 * 0.01 * 20 * kTwoPi * 4.0};
+  m.stator = model::PointMassStator(20, 20 * std::pow(kTwoPi * 4.0, 2), 2 * 0.01 * 20 * kTwoPi * 4.0);
   const Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   const auto w = AnalyzeWhirl(s, m.contact.friction, 10000.0);
   const auto reference = DenseReference(s, m.contact.friction, 0.5, 5.0, 200000);

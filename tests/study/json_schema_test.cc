@@ -114,6 +114,7 @@ TEST_F(StudySchema, ListsEveryAnalysisSettingOfTheRegistryWithItsTypeAndNoOther)
       case SettingKind::kSpeeds:
       case SettingKind::kSpeedsFromRest: EXPECT_EQ(node["$ref"].Scalar(), "#/$defs/list") << setting.path; break;
       case SettingKind::kStartFrom: EXPECT_EQ(node["enum"].size(), 2u) << setting.path; break;
+      case SettingKind::kBoolean: EXPECT_EQ(node["type"].Scalar(), "boolean") << setting.path; break;
       case SettingKind::kSpeedProfile: EXPECT_EQ(Keys(node["properties"]), (std::set<std::string>{"from_rpm", "to_rpm"})); break;
     }
   }

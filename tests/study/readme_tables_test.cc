@@ -33,7 +33,7 @@ TEST(ReadmeTables, EveryModelParameterHasItsRow) {
   const std::string readme = Readme();
   for (const auto& spec : model::ModelParameters()) {
     const char* rule = model::ToString(spec.rule);
-    const char* applies = model::ToString(spec.applies);
+    const std::string applies = model::AppliesText(spec);
     const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
     const std::string end = " | " + std::string(rule) + " | " + applies + " | " + std::string(spec.doc) + " |";
     const size_t at = readme.find(start);

@@ -1,5 +1,5 @@
 // The normal-force laws on their own: linear and Hunt-Crossley against a
-// massive stator, and both in series with the spring of a massless stator.
+// massive stator, and both in series with the spring of a rotor-only stator (Yu et al.).
 #include "engine/transient/contact_law.h"
 
 #include <cmath>
@@ -18,8 +18,8 @@ model::Contact Contact(model::ContactLaw law, double k, double c, double exponen
   return contact;
 }
 
-const model::Stator kMassive{139, 3.361e6, 216};
-const model::Stator kMassless{0, 3.361e6, 0};
+const model::Stator kMassive = model::PointMassStator(139, 3.361e6, 216);
+const model::Stator kRotorOnly = model::RotorOnlyStator(3.361e6);
 
 TEST(ContactLaw, LinearIsStiffnessTimesPenetrationPlusDamping) {
   const ContactLaw law(Contact(model::ContactLaw::kLinear, 1e8, 2e3), kMassive);
@@ -36,16 +36,16 @@ TEST(ContactLaw, HuntCrossleyDampingScalesWithThePenetrationPower) {
   EXPECT_DOUBLE_EQ(law.NormalForce(d, 0) / law.NormalForce(d / 2, 0), std::pow(2.0, m));
 }
 
-TEST(ContactLaw, AMasslessStatorPutsItsSpringInSeriesWithTheLinearContact) {
-  const double k = 1e8, ks = kMassless.stiffness;
-  const ContactLaw law(Contact(model::ContactLaw::kLinear, k, 0), kMassless);
+TEST(ContactLaw, ARotorOnlyStatorPutsItsSpringInSeriesWithTheLinearContact) {
+  const double k = 1e8, ks = kRotorOnly.stiffness;
+  const ContactLaw law(Contact(model::ContactLaw::kLinear, k, 0), kRotorOnly);
   EXPECT_DOUBLE_EQ(law.NormalForce(1e-4, 0), ks * k / (ks + k) * 1e-4);
 }
 
-TEST(ContactLaw, AMasslessStatorInSeriesWithHuntCrossleyBalancesBothSprings) {
+TEST(ContactLaw, ARotorOnlyStatorInSeriesWithHuntCrossleyBalancesBothSprings) {
   // k_s x = k_NL (delta - x)^m: solve it here by bisection, independently.
-  const double k = 1e10, m = 1.5, ks = kMassless.stiffness;
-  const ContactLaw law(Contact(model::ContactLaw::kHuntCrossley, k, 0, m), kMassless);
+  const double k = 1e10, m = 1.5, ks = kRotorOnly.stiffness;
+  const ContactLaw law(Contact(model::ContactLaw::kHuntCrossley, k, 0, m), kRotorOnly);
   for (double delta : {1e-7, 1e-5, 1e-3, 1e-1}) {
     double lo = 0, hi = delta;
     for (int i = 0; i < 200; ++i) {

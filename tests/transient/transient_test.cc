@@ -83,16 +83,17 @@ TEST(TransientJeffcott, PointMassStatorWhirlsRollsAndWhipsAsTheAnalyticModelSays
   EXPECT_DOUBLE_EQ(below.contact_fraction, 0.0);
 }
 
-TEST(TransientJeffcott, MasslessElasticStatorRollsInsideTheBandAndRollsOutwardAboveIt) {
+TEST(TransientJeffcott, RotorOnlyStatorRollsInsideTheBandAndRollsOutwardAboveIt) {
   auto m = Stiff(SimpleJeffcott());
-  m.stator.mass = 0;  // Yu et al.'s rotor-only model: k_s in series with the contact
+  m.stator = model::RotorOnlyStator(m.stator.stiffness);  // Yu et al.'s Eq. (17): k_s in series with the contact
   const auto whirl = SimulateRun(m, Config(), 100);
   ASSERT_FALSE(whirl.failed) << whirl.error;
   EXPECT_EQ(whirl.regime, Regime::kBackwardWhirl);
   EXPECT_NEAR(-whirl.precession_hz, RollingHz(m, 100, whirl), kRollingTolerance * RollingHz(m, 100, whirl));
-  // Above the band (onset 263 rpm) the rigid-contact whip cannot hold: the
-  // rotor rolls on an ever larger radius, its precession climbing towards the
-  // analytic whip frequency; past 50 clearances the run is recorded as failed.
+  // Above the band (its edge at 263 rpm) there is no whip: as Eq. (17)
+  // predicts, the rotor rolls on an ever larger radius, its precession
+  // climbing towards the band's upper edge sqrt((k + k_s) / m), where the
+  // rolling amplitude diverges; past 50 clearances the run is recorded as failed.
   const double whip = AnalyticWhipHz(m);
   double previous_radius = whirl.mean_eccentricity, previous_hz = -whirl.precession_hz;
   for (double rpm : {300.0, 600.0, 1200.0}) {
@@ -134,7 +135,7 @@ TEST(TransientFriction, BlacksFixedDirectionForceDoesNotSettleIntoWhirl) {
   EXPECT_NE(r.error.find("diverged"), std::string::npos) << r.error;
 }
 
-// Every force model: linear and Hunt-Crossley, point-mass and massless stator.
+// Every force model: linear and Hunt-Crossley, point-mass and rotor-only stator.
 class ContactLaws : public ::testing::TestWithParam<std::tuple<model::ContactLaw, double>> {};
 
 TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
@@ -142,7 +143,7 @@ TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
   const auto [law, stator_mass] = GetParam();
   m.contact.law = law;
   m.contact.stiffness = law == model::ContactLaw::kLinear ? 1e8 : 1e11;  // N/m, N/m^1.5
-  m.stator.mass = stator_mass;
+  if (stator_mass == 0) m.stator = model::RotorOnlyStator(m.stator.stiffness);
   const auto r = SimulateRun(m, Config(), 150);
   ASSERT_FALSE(r.failed) << r.error;
   EXPECT_EQ(r.regime, Regime::kBackwardWhirl);
@@ -155,7 +156,7 @@ INSTANTIATE_TEST_SUITE_P(All, ContactLaws,
                                             ::testing::Values(139.0, 0.0)),
                          [](const auto& param_info) {
                            return std::string(model::ToString(std::get<0>(param_info.param))) +
-                                  (std::get<1>(param_info.param) > 0 ? "_point_mass_stator" : "_massless_stator");
+                                  (std::get<1>(param_info.param) > 0 ? "_point_mass_stator" : "_rotor_only_stator");
                          });
 
 // Black's imbalanced Jeffcott rotor (tests/test_support.h) with a stiff contact.

@@ -1,0 +1,127 @@
+#include "engine/transient/stator_dynamics.h"
+
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "engine/common/units.h"
+
+namespace studyrun::transient {
+
+using model::StatorType;
+
+StatorDynamics::StatorDynamics(const model::Stator& s) {
+  switch (s.type) {
+    case StatorType::kRotorOnly: return;
+    case StatorType::kPointMass:
+      dofs_ = 1;
+      if (s.mass == 0) {
+        if (!(s.damping > 0))
+          throw std::invalid_argument(
+              "the transient's massless point-mass stator needs stator.damping > 0 (with c_s = 0 Black's Eq. 13 makes "
+              "the stator's position an implicit function of the sliding contact force, which it does not solve); "
+              "give a small damping, a small mass, or stator type rotor_only for Yu et al.'s model");
+        massless_ = true;
+        stiffness_ = s.stiffness;
+        damping_ = s.damping;
+        return;
+      }
+      mass_[0] = s.mass;
+      k_diag_[0] = s.stiffness;
+      c_diag_[0] = s.damping;
+      p_[0] = 1;
+      return;
+    case StatorType::kModal:
+      if (s.modes.size() > static_cast<size_t>(kMaxStatorDofs))
+        throw std::invalid_argument(fmt::format("the transient keeps at most {} stator modes, the stator has {}",
+                                                kMaxStatorDofs, s.modes.size()));
+      dofs_ = static_cast<int>(s.modes.size());
+      for (int j = 0; j < dofs_; ++j) {
+        const auto& m = s.modes[static_cast<size_t>(j)];
+        const double w = kTwoPi * m.frequency_hz;
+        mass_[j] = m.modal_mass;
+        k_diag_[j] = m.modal_mass * w * w;
+        c_diag_[j] = 2 * m.damping_ratio * w * m.modal_mass;
+        p_[j] = 1;
+      }
+      return;
+    case StatorType::kNested:
+      if (s.layers.size() > static_cast<size_t>(kMaxStatorDofs))
+        throw std::invalid_argument(fmt::format("the transient keeps at most {} stator layers, the stator has {}",
+                                                kMaxStatorDofs, s.layers.size()));
+      dofs_ = static_cast<int>(s.layers.size());
+      for (int i = 0; i < dofs_; ++i) {
+        const auto& l = s.layers[static_cast<size_t>(i)];
+        mass_[i] = l.mass;
+        // Spring i joins layer i to layer i + 1 (the last to ground).
+        k_diag_[i] += l.stiffness;
+        c_diag_[i] += l.damping;
+        if (i + 1 < dofs_) {
+          k_diag_[i + 1] += l.stiffness;
+          c_diag_[i + 1] += l.damping;
+          k_off_[i] = -l.stiffness;
+          c_off_[i] = -l.damping;
+        }
+      }
+      p_[0] = 1;
+      return;
+  }
+}
+
+StatorDynamics::Complex StatorDynamics::Position(const double* y) const {
+  Complex z = 0;
+  for (int i = 0; i < dofs_; ++i) z += p_[i] * Complex(y[2 * i], y[2 * i + 1]);
+  return z;
+}
+
+StatorDynamics::Complex StatorDynamics::Velocity(const double* y) const {
+  Complex v = 0;
+  for (int i = 0; i < dofs_; ++i) v += p_[i] * Complex(y[2 * dofs_ + 2 * i], y[2 * dofs_ + 2 * i + 1]);
+  return v;
+}
+
+void StatorDynamics::Derivative(const double* y, Complex f, double massless_rate, double* dy) const {
+  if (massless_) {
+    dy[0] = massless_rate;
+    dy[1] = dy[2] = dy[3] = 0;
+    return;
+  }
+  const int n = dofs_;
+  auto q = [&](int i) { return Complex(y[2 * i], y[2 * i + 1]); };
+  auto v = [&](int i) { return Complex(y[2 * n + 2 * i], y[2 * n + 2 * i + 1]); };
+  for (int i = 0; i < n; ++i) {
+    Complex spring = k_diag_[i] * q(i) + c_diag_[i] * v(i);
+    if (i > 0) spring += k_off_[i - 1] * q(i - 1) + c_off_[i - 1] * v(i - 1);
+    if (i + 1 < n) spring += k_off_[i] * q(i + 1) + c_off_[i] * v(i + 1);
+    const Complex a = (p_[i] * f - spring) / mass_[i];
+    dy[2 * i] = y[2 * n + 2 * i];
+    dy[2 * i + 1] = y[2 * n + 2 * i + 1];
+    dy[2 * n + 2 * i] = a.real();
+    dy[2 * n + 2 * i + 1] = a.imag();
+  }
+}
+
+StatorDynamics::Complex StatorDynamics::Orbit(Complex f, double w, double* y) const {
+  if (massless_) return f / Complex(stiffness_, w * damping_);  // (k_s + j w c_s) Z_s = f_s
+  const int n = dofs_;
+  if (n == 0) return 0;
+  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(n, n);
+  Eigen::VectorXcd rhs(n);
+  for (int i = 0; i < n; ++i) {
+    a(i, i) = Complex(k_diag_[i] - w * w * mass_[i], w * c_diag_[i]);
+    if (i + 1 < n) a(i, i + 1) = a(i + 1, i) = Complex(k_off_[i], w * c_off_[i]);
+    rhs(i) = p_[i] * f;
+  }
+  const Eigen::VectorXcd q = a.partialPivLu().solve(rhs);
+  for (int i = 0; i < n; ++i) {
+    const Complex rate = Complex(0, w) * q(i);
+    y[2 * i] = q(i).real();
+    y[2 * i + 1] = q(i).imag();
+    y[2 * n + 2 * i] = rate.real();
+    y[2 * n + 2 * i + 1] = rate.imag();
+  }
+  return Position(y);
+}
+
+}  // namespace studyrun::transient
