@@ -54,14 +54,19 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   // Rolling without slip, omega r = Omega |e|: |e| = C_r (rigid, Eq. 12), or
   // with the contact's compliance C_r + delta(N) of the rolling orbit, which
   // grows without bound at an edge where the amplitude diverges.
-  auto rolling_rpm = [&](double hz) {
+  auto rolling_rpm = [&](double hz, bool diverges) {
     if (!config.contact_compliance) return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius);
     const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
-    if (!n) return HUGE_VAL;
+    if (diverges || !n) return HUGE_VAL;
     return RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius);
   };
-  for (const auto& band : out.whirl.bands) out.band_rpm.emplace_back(rolling_rpm(band.low_hz), rolling_rpm(band.high_hz));
-  if (out.whirl.whip_hz) out.onset_rpm = rolling_rpm(*out.whirl.whip_hz);
+  for (const auto& band : out.whirl.bands)
+    out.band_rpm.emplace_back(rolling_rpm(band.low_hz, false), rolling_rpm(band.high_hz, band.diverges));
+  if (out.whirl.whip_hz) {
+    bool diverges = false;
+    for (const auto& band : out.whirl.bands) diverges = diverges || (band.high_hz == *out.whirl.whip_hz && band.diverges);
+    out.onset_rpm = rolling_rpm(*out.whirl.whip_hz, diverges);
+  }
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = config.max_frequency_hz * i / config.curve_points;
     const auto v = s.Backward(HzToRadS(f));

@@ -174,7 +174,8 @@ std::vector<WhirlBand> WhereAmplitudeExists(const std::vector<WhirlBand>& bands,
   for (const auto& b : bands)
     for (const auto& e : exists) {
       const double lo = std::max(b.low_hz, e.first / kTwoPi), hi = std::min(b.high_hz, e.second / kTwoPi);
-      if (lo < hi) out.push_back({lo, hi, b.clipped && hi == b.high_hz});
+      const bool cut = e.second / kTwoPi < b.high_hz;  // the amplitude limit ends it, not mu*
+      if (lo < hi) out.push_back({lo, hi, b.clipped && !cut, cut});
     }
   return out;
 }

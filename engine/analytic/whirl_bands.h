@@ -40,6 +40,7 @@ struct WhirlBand {
   double low_hz = 0;   ///< lower band edge |Omega| [Hz]
   double high_hz = 0;  ///< upper band edge |Omega| [Hz]
   bool clipped = false;  ///< the band continues above max_frequency_hz
+  bool diverges = false; ///< its upper edge is where the rolling amplitude diverges (NormalCompliance)
 };
 
 struct WhirlAnalysis {
