@@ -1,0 +1,143 @@
+// Each stator type's transient against its own analytic model (contract
+// section "Stator types"): rolling whirl inside the band, whip at its upper
+// edge, on the paper's Jeffcott rotor with a stiff contact.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/analytic/analysis.h"
+#include "engine/run/evaluate_case.h"
+#include "engine/transient/simulate.h"
+#include "tests/test_support.h"
+
+namespace studyrun::transient {
+namespace {
+
+// Rolling without slip, Omega = omega r / (C_r + delta): 0.3 %; whip at the analytic frequency: 1 %.
+constexpr double kRollingTolerance = 0.003;
+constexpr double kWhipTolerance = 0.01;
+
+model::Model Jeffcott(model::Stator stator) {
+  auto m = testing::StiffContact(testing::SimpleJeffcott());
+  m.stator = std::move(stator);
+  return m;
+}
+
+analytic::AnalyticCaseResult Analytic(const model::Model& m) {
+  analytic::AnalyticConfig config;
+  config.max_frequency_hz = 40;
+  return analytic::EvaluateAnalytic(config, m);
+}
+
+// A run started on the analytic orbit of that speed (analyses.transient.initial.from: analytic).
+TransientRunResult RunFromAnalytic(const model::Model& m, double rpm, double duration_s = 10) {
+  const auto rotor = model::MakeModalRotor(m.rotor);
+  const TransientConfig config = run::AnalyticStart(testing::TransientSettings(duration_s), Analytic(m), m, rotor, rpm);
+  return SimulateRun(m, config, rpm);
+}
+
+double RollingHz(const model::Model& m, double rpm, const TransientRunResult& r) {
+  return rpm / 60 * m.rotor.radius / (m.contact.clearance * r.mean_eccentricity);
+}
+
+void ExpectRollingWhirl(const model::Model& m, double rpm) {
+  const auto a = Analytic(m);
+  ASSERT_FALSE(a.band_rpm.empty());
+  ASSERT_GT(rpm, a.band_rpm[0].first);
+  ASSERT_LT(rpm, a.band_rpm[0].second);
+  const auto r = RunFromAnalytic(m, rpm);
+  ASSERT_FALSE(r.failed) << r.error;
+  EXPECT_EQ(r.regime, Regime::kBackwardWhirl) << rpm;
+  EXPECT_NEAR(-r.precession_hz, RollingHz(m, rpm, r), kRollingTolerance * RollingHz(m, rpm, r)) << rpm;
+}
+
+void ExpectWhipAtTheAnalyticFrequency(const model::Model& m, double rpm) {
+  const auto a = Analytic(m);
+  ASSERT_TRUE(a.whirl.whip_hz);
+  ASSERT_GT(rpm, *a.onset_rpm);
+  const auto r = RunFromAnalytic(m, rpm);
+  ASSERT_FALSE(r.failed) << r.error;
+  EXPECT_EQ(r.regime, Regime::kBackwardWhip) << rpm;
+  EXPECT_NEAR(-r.precession_hz, *a.whirl.whip_hz, kWhipTolerance * *a.whirl.whip_hz) << rpm;
+}
+
+TEST(MasslessPointMassStatorTransient, RollsInsideTheBandAndWhipsAtItsUpperEdge) {
+  // Black's Eq. (13): the stator deflects under the normal and the friction force.
+  const auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 216));
+  ExpectRollingWhirl(m, 100);
+  ExpectRollingWhirl(m, 200);
+  ExpectWhipAtTheAnalyticFrequency(m, 400);
+}
+
+TEST(MasslessPointMassStatorTransient, TheStatorTakesUpTheFrictionForceAlongTheTangent) {
+  // In rolling at constant precession the stator's deflection is the contact
+  // force over k_s (Eq. 13 at steady state, c_s W << k_s): its tangential part
+  // is the friction force, mu* N, not zero as for Yu et al.'s rigid stator.
+  const auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 216));
+  auto config = testing::TransientSettings(10);
+  config = run::AnalyticStart(config, Analytic(m), m, model::MakeModalRotor(m.rotor), 200);
+  config.store_series = 50;
+  const auto r = SimulateRun(m, config, 200);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.series.empty());
+  const auto& p = r.series.back();
+  const std::complex<double> zr(p.rotor_x, p.rotor_y), zs(p.stator_x, p.stator_y);
+  const std::complex<double> u = (zr - zs) / std::abs(zr - zs);
+  const std::complex<double> local = zs * std::conj(u);  // (x_n + j y) in the contact frame
+  EXPECT_NEAR(local.real(), p.normal_force / 3.361e6, 1e-3 * p.normal_force / 3.361e6);
+  EXPECT_GT(std::abs(local.imag()), 0.01 * std::abs(local.real()));  // friction deflects it
+}
+
+TEST(RotorOnlyStatorTransient, RollsOnTheRadiusOfEquation17) {
+  // Yu et al.'s Eq. (17): |Z_r| = R = k C_r |alpha|^2 / (Re alpha + k |alpha|^2),
+  // k the stator spring in series with the contact's.
+  const double ks = 3.361e6;
+  const auto m = Jeffcott(model::RotorOnlyStator(ks));
+  const double k = ks * m.contact.stiffness / (ks + m.contact.stiffness);
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  for (double rpm : {100.0, 200.0}) {
+    const auto r = RunFromAnalytic(m, rpm);
+    ASSERT_FALSE(r.failed) << r.error;
+    ASSERT_EQ(r.regime, Regime::kBackwardWhirl) << rpm;
+    const auto alpha = s.Backward(-2 * M_PI * r.precession_hz);
+    const double radius = k * m.contact.clearance * std::norm(alpha) / (alpha.real() + k * std::norm(alpha));
+    EXPECT_NEAR(r.mean_eccentricity * m.contact.clearance, radius, 1e-3 * radius) << rpm;
+  }
+}
+
+model::Stator Nested() {
+  model::Stator s;
+  s.type = model::StatorType::kNested;
+  s.layers = {{139, 3.361e6, 216}, {400, 8e6, 900}};
+  return s;
+}
+
+TEST(NestedStatorTransient, CarriesEveryLayerRollsInsideTheBandAndWhipsAtItsUpperEdge) {
+  const auto m = Jeffcott(Nested());
+  ExpectRollingWhirl(m, 120);
+  ExpectWhipAtTheAnalyticFrequency(m, 400);
+}
+
+TEST(ModalStatorTransient, OneModeRunsAsThePointMassStator) {
+  const double ms = 139, ks = 3.361e6, cs = 216;
+  model::Stator modal;
+  modal.type = model::StatorType::kModal;
+  modal.modes = {{std::sqrt(ks / ms) / (2 * M_PI), ms, cs / (2 * std::sqrt(ks * ms))}};
+  const auto a = RunFromAnalytic(Jeffcott(model::PointMassStator(ms, ks, cs)), 120), b = RunFromAnalytic(Jeffcott(modal), 120);
+  ASSERT_FALSE(a.failed || b.failed) << a.error << b.error;
+  EXPECT_EQ(a.regime, b.regime);
+  EXPECT_NEAR(b.precession_hz, a.precession_hz, 1e-7 * std::abs(a.precession_hz));
+  EXPECT_NEAR(b.mean_eccentricity, a.mean_eccentricity, 1e-7);
+}
+
+TEST(ModalStatorTransient, TwoModesRollInsideTheBandAndWhipAtItsUpperEdge) {
+  model::Stator modal;
+  modal.type = model::StatorType::kModal;
+  modal.modes = {{24.7, 139, 0.02}, {60, 40, 0.03}};
+  const auto m = Jeffcott(modal);
+  ExpectRollingWhirl(m, 120);
+  ExpectWhipAtTheAnalyticFrequency(m, 400);
+}
+
+}  // namespace
+}  // namespace studyrun::transient
