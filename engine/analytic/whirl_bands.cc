@@ -182,6 +182,12 @@ std::vector<WhirlBand> WhereAmplitudeExists(const std::vector<WhirlBand>& bands,
 
 }  // namespace
 
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz) {
+  NormalCompliance normal;
+  normal.springs = s.StatorNormalCompliance();
+  return AnalyzeWhirl(s, mu, max_frequency_hz, normal);
+}
+
 WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal) {
   WhirlAnalysis out;
   // Without damping Im S = 0, so mu* = 0 wherever Re S < 0: Eq. (12) asks 0 < mu*.

@@ -59,8 +59,12 @@ struct WhirlAnalysis {
 };
 
 /// Bands and whip for friction factor mu (>= 0) over (0, max_frequency_hz],
-/// with the normal compliance's amplitude limit (none by default).
-WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal = {});
+/// with the amplitude limit of the whole normal compliance (the stator's own
+/// and the contact's, NormalComplianceOf in analysis.h).
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal);
+/// The same with a rigid contact: only the stator's own normal compliance
+/// (a rotor-only stator's 1 / k_s).
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz);
 
 /// Required friction factor mu*(Omega) = -Im S / Re S at a backward precession
 /// frequency [Hz] (infinite where Re S = 0).
