@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -17,6 +18,12 @@ namespace studyrun::testing {
 int64_t QueryCount(const std::string& database, const std::string& sql) {
   store::Database db(database, store::Database::Mode::kReadOnly);
   return db.QueryInt(sql);
+}
+
+double QueryReal(const std::string& database, const std::string& sql) {
+  store::Database db(database, store::Database::Mode::kReadOnly);
+  store::Statement s(db, sql);
+  return s.Step() ? s.Double(0) : std::nan("");
 }
 
 std::string TempDir(const std::string& tag) {

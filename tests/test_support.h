@@ -44,6 +44,9 @@ inline transient::TransientConfig TransientSettings(double duration_s = 10, doub
 /// The one integer an SQL query on a database gives (read-only).
 int64_t QueryCount(const std::string& database, const std::string& sql);
 
+/// The one number an SQL query on a database gives (read-only); NaN for no row.
+double QueryReal(const std::string& database, const std::string& sql);
+
 /// A fresh empty folder under the system temp dir.
 std::string TempDir(const std::string& tag);
 

@@ -43,7 +43,10 @@ def plot(con, args):
     ax.grid(alpha=0.3)
     # Legend in case order: each case's curve, then its mu line.
     handles, labels = ax.get_legend_handles_labels()
-    ax.legend(handles, labels, fontsize=8, loc="upper right")
-    save(fig, args.output or default_output(con, "friction-curve", cases))
+    if max((len(label) for label in labels), default=0) > 60:  # many swept columns: under the axes
+        legend = ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1)
+    else:
+        legend = ax.legend(handles, labels, fontsize=8, loc="upper right")
+    save(fig, args.output or default_output(con, "friction-curve", cases), extra=[legend])
 
 
