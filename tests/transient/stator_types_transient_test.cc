@@ -139,5 +139,29 @@ TEST(ModalStatorTransient, TwoModesRollInsideTheBandAndWhipAtItsUpperEdge) {
   ExpectWhipAtTheAnalyticFrequency(m, 400);
 }
 
+TEST(ContactComplianceTransient, TheAnalyticRollingOrbitIsTheOneTheTransientRollsOn) {
+  // A soft linear contact (k_L = 1e7 N/m, a third of k_s): the transient rolls
+  // at C_r + delta > C_r. With contact_compliance the analytic model puts the
+  // same precession on the same orbit radius and the same running speed.
+  auto m = testing::SimpleJeffcott();
+  m.contact.stiffness = 1e7;
+  const double rpm = 150;
+  const auto r = SimulateRun(m, testing::TransientSettings(10), rpm);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_EQ(r.regime, Regime::kBackwardWhirl);
+  ASSERT_GT(r.mean_eccentricity, 1.01);  // visibly beyond the clearance
+  analytic::AnalyticConfig config;
+  config.contact_compliance = true;
+  const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
+  const auto normal = analytic::NormalComplianceOf(config, m);
+  const auto n = normal.RollingForce(s.Backward(-2 * M_PI * r.precession_hz));
+  ASSERT_TRUE(n);
+  const double radius = m.contact.clearance + normal.Deflection(*n);
+  EXPECT_NEAR(r.mean_eccentricity * m.contact.clearance, radius, 2e-3 * radius);
+  EXPECT_NEAR(analytic::RollingSpeedRpm(-r.precession_hz, radius, m.rotor.radius), rpm, 3e-3 * rpm);
+  // The rigid model's speed for that precession is off by the whole deflection.
+  EXPECT_LT(analytic::RollingSpeedRpm(-r.precession_hz, m.contact.clearance, m.rotor.radius), rpm / r.mean_eccentricity * 1.001);
+}
+
 }  // namespace
 }  // namespace studyrun::transient
