@@ -180,17 +180,21 @@ void Plan::CheckAnalysisNeeds() const {
 }
 
 // The transient's massless point-mass stator (Black's Eq. 13) carries its
-// tangential deflection as a state damped by c_s: without damping that state
-// would be an implicit function of the sliding force, which it does not solve.
+// tangential deflection as a state damped by c_s. Without damping it is
+// algebraic for Black's fixed-direction friction; with the slip-dependent law
+// it would follow the regularised sliding force instantly (an unbounded rate
+// in slip), which the transient does not integrate.
 void Plan::CheckMasslessStatorDamping() const {
   if (!study_.transient) return;
   static const size_t type = model::ParameterIndex("stator.type"), mass = model::ParameterIndex("stator.mass"),
-                      damping = model::ParameterIndex("stator.damping");
+                      damping = model::ParameterIndex("stator.damping"),
+                      direction = model::ParameterIndex("contact.friction_direction");
   model::ParameterSet v = study_.base;
   for (size_t i = 0; i < size_; ++i) {
     AssignAxes(i, v);
     if (std::get<std::string>(v[type]) != model::ToString(model::StatorTypes::kPointMass)) continue;
     if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
+    if (std::get<std::string>(v[direction]) == model::ToString(model::FrictionDirection::kFixed)) continue;
     SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
     for (size_t p : {mass, damping})
       if (study_.base_marks[p]) mark = *study_.base_marks[p];
@@ -199,8 +203,9 @@ void Plan::CheckMasslessStatorDamping() const {
         if (axis.parameter == mass || axis.parameter == damping) mark = axis.mark;
     throw InputError({{study_.file, mark, "model.stator.damping",
                        fmt::format("the transient's massless point-mass stator (mass 0, Black's Eq. 13) needs "
-                                   "damping > 0{}: give it a damping, a mass, or use type: rotor_only (Yu et al.'s "
-                                   "rigid stator, its spring in series with the contact)",
+                                   "damping > 0 with the slip-dependent friction law{}: give it a damping, a mass, "
+                                   "contact.friction_direction: fixed (then its position is algebraic), or use type: "
+                                   "rotor_only (Yu et al.'s rigid stator, its spring in series with the contact)",
                                    size_ > 1 ? fmt::format(" (case {} has none)", i + 1) : "")}});
   }
 }

@@ -31,6 +31,12 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
     max_phi_b_ = std::max(max_phi_b_, std::abs(mode.shape_at_contact));
   }
   phi_ = 4 * modes_ + stator_.slots();
+  if (stator_.massless() && !(stator_.damping() > 0) && contact_.friction_direction == model::FrictionDirection::kSlip)
+    throw std::invalid_argument(
+        "the transient's massless point-mass stator needs stator.damping > 0 with the slip-dependent friction law "
+        "(with c_s = 0 its tangential deflection would follow the regularised sliding force instantly, an unbounded "
+        "rate in slip); give a small damping, a small mass, contact.friction_direction: fixed, or stator type "
+        "rotor_only for Yu et al.'s model");
   damping_coupling_ = rotor.damping_coupling;
   gyroscopic_ = rotor.gyroscopic;
   if (speed_.free_spin && !(polar_inertia_ > 0))
@@ -80,7 +86,10 @@ ContactState RubSystem::Contact(const State& y) const {
   s.rotor = zr;
   s.speed = y[phi_ + 1];
   if (stator_.massless()) {
-    SolveMasslessStator(s, vr, y[4 * n]);
+    if (stator_.damping() > 0)
+      SolveMasslessStator(s, vr, y[4 * n]);
+    else
+      SolveAlgebraicStator(s, vr);
     return s;
   }
   s.stator = stator_.Position(y.data() + 4 * n);
@@ -111,6 +120,56 @@ double ContactDistance(const ContactLaw& law, double total, double clearance, do
 }
 
 }  // namespace
+
+void RubSystem::SolveAlgebraicStator(ContactState& s, Complex vr) const {
+  // c_s = 0 with Black's fixed-direction friction f = mu N (the plan refuses
+  // c_s = 0 with the slip-dependent law): Eq. (13) makes the stator's
+  // position algebraic, Z_s = (N + j mu N) u / k_s, so
+  //   |Z_r|^2 = (rho + N / k_s)^2 + (mu N / k_s)^2,  N = N_el(rho - C_r),
+  // whose left side grows with rho: bracketed Newton on rho in [C_r, |Z_r|].
+  // The contact's damping acts on the normal rate through the series
+  // c_L k_s^2 / (k_s + k_c)^2, as for the damped massless stator.
+  const double ks = stator_.stiffness(), mu = contact_.friction, clearance = contact_.clearance;
+  const double r = std::abs(s.rotor);
+  double rho = r;
+  if (r > clearance) {
+    auto g = [&](double x) {
+      const double n = law_.Elastic(x - clearance) / ks;
+      return (x + n) * (x + n) + mu * n * mu * n - r * r;
+    };
+    double lo = clearance, hi = r;
+    rho = 0.5 * (lo + hi);
+    for (int i = 0; i < 100 && hi - lo > 1e-15 * r; ++i) {
+      const double v = g(rho);
+      (v > 0 ? hi : lo) = rho;
+      const double n = law_.Elastic(rho - clearance) / ks, dn = law_.ElasticSlope(rho - clearance) / ks;
+      double next = rho - v / (2 * (rho + n) * (1 + dn) + 2 * mu * mu * n * dn);
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      rho = next;
+    }
+  }
+  const double delta = rho - clearance, elastic = law_.Elastic(delta);
+  const double xn = elastic / ks, y = mu * elastic / ks, p_total = rho + xn;
+  Complex u = r > 0 ? s.rotor / Complex(p_total, y) : Complex(1, 0);  // Z_r = (P + j y) u
+  u /= std::abs(u);
+  const Complex local = vr * std::conj(u);
+  const double kc = law_.ElasticSlope(delta), cc = law_.Viscous(delta);
+  const double rho_rate = delta > 0 ? local.real() * ks / (ks + kc) : local.real();
+  const double c_eff = delta > 0 ? cc * ks * ks / ((ks + kc) * (ks + kc)) : 0.0;
+  const double normal = delta > 0 ? std::max(0.0, elastic + c_eff * local.real()) : 0.0;
+  const double gamma_rate = local.imag() / p_total;  // the stator turns with the contact
+  s.stator = Complex(xn, y) * u;
+  s.relative = rho * u;
+  s.distance = rho;
+  s.penetration = delta;
+  s.penetration_rate = rho_rate;
+  s.slip_velocity = s.speed * radius_ + rho * gamma_rate;
+  s.normal_force = normal;
+  s.friction_force = mu * normal;
+  s.force_on_rotor = -Complex(normal, s.friction_force) * u;
+  s.stator_velocity = Complex(local.real() - rho_rate, gamma_rate * xn) * u;
+  s.massless_rate = 0;
+}
 
 void RubSystem::SolveMasslessStator(ContactState& s, Complex vr, double y) const {
   // Black's massless stator, c_s Z_s' + k_s Z_s = -F_r (Eq. 13 with damping).

@@ -114,6 +114,9 @@ class RubSystem {
   /// together from the rotor's contact point and the stator's tangential
   /// deflection y (the state): see rub_system.cc.
   void SolveMasslessStator(ContactState& s, Complex rotor_velocity, double tangential) const;
+  /// The same without stator damping, for Black's fixed-direction friction:
+  /// the stator's position is then an algebraic function of the rotor's.
+  void SolveAlgebraicStator(ContactState& s, Complex rotor_velocity) const;
   /// sum_i Phi_i(b) (y[offset + 2i] + j y[offset + 2i + 1]): the contact point's
   /// position (offset 0) or velocity (offset 2n) from the modal coordinates.
   Complex AtContact(const State& y, int offset) const;

@@ -16,12 +16,7 @@ StatorDynamics::StatorDynamics(const model::Stator& s) {
     case StatorType::kRotorOnly: return;
     case StatorType::kPointMass:
       dofs_ = 1;
-      if (s.mass == 0) {
-        if (!(s.damping > 0))
-          throw std::invalid_argument(
-              "the transient's massless point-mass stator needs stator.damping > 0 (with c_s = 0 Black's Eq. 13 makes "
-              "the stator's position an implicit function of the sliding contact force, which it does not solve); "
-              "give a small damping, a small mass, or stator type rotor_only for Yu et al.'s model");
+      if (s.mass == 0) {  // Black's massless stator: RubSystem solves it with the contact
         massless_ = true;
         stiffness_ = s.stiffness;
         damping_ = s.damping;

@@ -6,7 +6,9 @@
 //                         (Eq. 13), deflected by the normal and the friction
 //                         force. Its one state is the tangential deflection y
 //                         in the contact frame; the normal deflection follows
-//                         quasi-statically (RubSystem::SolveMasslessStator)
+//                         quasi-statically (RubSystem::SolveMasslessStator).
+//                         Without damping, for fixed-direction friction, its
+//                         position is algebraic (RubSystem::SolveAlgebraicStator)
 //   rotor_only            no motion: k_s in series with the contact (ContactLaw)
 //   nested                M q'' + C q' + K q = -F_r e_1, layers in series, Z_s = q_1
 //   modal                 m_j (q_j'' + 2 zeta_j w_j q_j' + w_j^2 q_j) = -F_r, Z_s = sum_j q_j
@@ -26,8 +28,8 @@ class StatorDynamics {
  public:
   using Complex = std::complex<double>;
 
-  /// Throws std::invalid_argument for a stator the transient cannot run (a
-  /// massless point mass without damping, more than kMaxStatorDofs layers or modes).
+  /// Throws std::invalid_argument for a stator the transient cannot run (more
+  /// than kMaxStatorDofs layers or modes).
   explicit StatorDynamics(const model::Stator& stator);
 
   int dofs() const { return dofs_; }

@@ -88,6 +88,33 @@ TEST(MasslessPointMassStatorTransient, TheStatorTakesUpTheFrictionForceAlongTheT
   EXPECT_GT(std::abs(local.imag()), 0.01 * std::abs(local.real()));  // friction deflects it
 }
 
+TEST(MasslessPointMassStatorTransient, WithoutDampingAndWithFixedFrictionItsPositionIsAlgebraic) {
+  // Black's own model: f = mu N in a fixed direction, k_s Z_s = (N + j mu N) e^{j gamma}
+  // (Eq. 13). The undamped stator sits there at every instant.
+  auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 0));
+  m.contact.friction_direction = model::FrictionDirection::kFixed;
+  auto config = testing::TransientSettings(1.0);
+  config.store_series = 200;
+  const auto r = SimulateRun(m, config, 150);
+  ASSERT_FALSE(r.series.empty()) << r.error;
+  int in_contact = 0;
+  for (const auto& p : r.series) {
+    if (p.normal_force <= 0) continue;
+    ++in_contact;
+    const std::complex<double> zr(p.rotor_x, p.rotor_y), zs(p.stator_x, p.stator_y);
+    const std::complex<double> u = (zr - zs) / std::abs(zr - zs);
+    const std::complex<double> expected = std::complex<double>(p.normal_force, m.contact.friction * p.normal_force) * u / 3.361e6;
+    EXPECT_NEAR(std::abs(zs - expected), 0, 1e-9 * std::abs(expected)) << p.t_s;
+  }
+  EXPECT_GT(in_contact, 10);
+  // The slip-dependent law without damping is refused, with the reason.
+  auto slip = m;
+  slip.contact.friction_direction = model::FrictionDirection::kSlip;
+  const auto refused = SimulateRun(slip, testing::TransientSettings(1.0), 150);
+  EXPECT_TRUE(refused.failed);
+  EXPECT_NE(refused.error.find("stator.damping > 0"), std::string::npos) << refused.error;
+}
+
 TEST(RotorOnlyStatorTransient, RollsOnTheRadiusOfEquation17) {
   // Yu et al.'s Eq. (17): |Z_r| = R = k C_r |alpha|^2 / (Re alpha + k |alpha|^2),
   // k the stator spring in series with the contact's.
