@@ -48,7 +48,16 @@ double ContactLaw::ElasticSlope(double delta) const {
 
 double ContactLaw::NormalForce(double delta, double rate) const {
   if (delta <= 0) return 0;
-  if (!series_) return std::max(0.0, Elastic(delta) + Viscous(delta) * rate);
+  if (!series_) {  // written out (not Elastic + Viscous): called at every right-hand side
+    double n;
+    if (contact_.law == model::ContactLaw::kLinear) {
+      n = contact_.stiffness * delta + contact_.damping * rate;
+    } else {
+      const double dm = std::pow(delta, contact_.exponent);
+      n = contact_.stiffness * dm + contact_.damping * dm * rate;
+    }
+    return n > 0 ? n : 0;
+  }
   // Rotor-only stator: k_s in series with the contact (Yu et al.'s Eq. 17);
   // the contact's damping acts on the whole rate.
   const double d = ContactShare(delta, stator_.stiffness);

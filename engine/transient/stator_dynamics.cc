@@ -64,18 +64,6 @@ StatorDynamics::StatorDynamics(const model::Stator& s) {
   }
 }
 
-StatorDynamics::Complex StatorDynamics::Position(const double* y) const {
-  Complex z = 0;
-  for (int i = 0; i < dofs_; ++i) z += p_[i] * Complex(y[2 * i], y[2 * i + 1]);
-  return z;
-}
-
-StatorDynamics::Complex StatorDynamics::Velocity(const double* y) const {
-  Complex v = 0;
-  for (int i = 0; i < dofs_; ++i) v += p_[i] * Complex(y[2 * dofs_ + 2 * i], y[2 * dofs_ + 2 * i + 1]);
-  return v;
-}
-
 void StatorDynamics::Derivative(const double* y, Complex f, double massless_rate, double* dy) const {
   if (massless_) {
     dy[0] = massless_rate;
@@ -83,6 +71,15 @@ void StatorDynamics::Derivative(const double* y, Complex f, double massless_rate
     return;
   }
   const int n = dofs_;
+  if (n == 1) {  // the point mass: m_s Z_s'' = f_s - c_s Z_s' - k_s Z_s
+    const Complex z(y[0], y[1]), v(y[2], y[3]);
+    const Complex a = (f - c_diag_[0] * v - k_diag_[0] * z) / mass_[0];
+    dy[0] = y[2];
+    dy[1] = y[3];
+    dy[2] = a.real();
+    dy[3] = a.imag();
+    return;
+  }
   auto q = [&](int i) { return Complex(y[2 * i], y[2 * i + 1]); };
   auto v = [&](int i) { return Complex(y[2 * n + 2 * i], y[2 * n + 2 * i + 1]); };
   for (int i = 0; i < n; ++i) {

@@ -39,9 +39,14 @@ class StatorDynamics {
   double stiffness() const { return stiffness_; }  ///< k_s of the massless stator
   double damping() const { return damping_; }      ///< c_s of the massless stator
 
-  /// Z_s = p^T q and Z_s' = p^T q' (not for the massless stator).
-  Complex Position(const double* slots) const;
-  Complex Velocity(const double* slots) const;
+  /// Z_s = p^T q and Z_s' = p^T q' (not for the massless stator). Inline:
+  /// called at every right-hand-side evaluation.
+  Complex Position(const double* slots) const {
+    Complex z = 0;
+    for (int i = 0; i < dofs_; ++i) z += p_[i] * Complex(slots[2 * i], slots[2 * i + 1]);
+    return z;
+  }
+  Complex Velocity(const double* slots) const { return Position(slots + 2 * dofs_); }
 
   /// d slots / dt under the force on the stator f_s = -F_r; the massless
   /// stator's rate y' is given (solved with the contact).
