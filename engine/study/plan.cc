@@ -47,8 +47,14 @@ Plan::Plan(const Study& study)
   if (static_cast<double>(grid_size_) * static_cast<double>(zip_size) > static_cast<double>(kMaxCases))
     throw InputError({{study.file, study.zip.front().mark, "sweep",
                        fmt::format("the sweep has more than {} cases (grid x zip)", kMaxCases)}});
-  size_ = grid_size_ * zip_size;
+  const size_t sample_size = study.sample.empty() ? 1 : study.sample.front().values.size();
+  if (static_cast<double>(grid_size_) * static_cast<double>(zip_size) * static_cast<double>(sample_size) >
+      static_cast<double>(kMaxCases))
+    throw InputError({{study.file, study.design ? study.design->mark : SourceMark{}, "sweep",
+                       fmt::format("the sweep has more than {} cases (grid x zip x sample)", kMaxCases)}});
+  size_ = grid_size_ * zip_size * sample_size;
   for (const auto& axis : study.zip) swept_.push_back(&axis);
+  for (const auto& axis : study.sample) swept_.push_back(&axis);
   Validate();
 }
 
@@ -59,10 +65,16 @@ model::ParameterSet Plan::RawCase(size_t i) const {
 }
 
 void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
+  // Plan order: the grid fastest, then the zip, then the sample's points.
   size_t grid_index = i % grid_size_;
+  const size_t zip_size = study_.zip.empty() ? 1 : study_.zip.front().values.size();
   if (!study_.zip.empty()) {
-    const size_t z = i / grid_size_;
+    const size_t z = (i / grid_size_) % zip_size;
     for (const auto& axis : study_.zip) axis.AssignInto(v, axis.values[z]);
+  }
+  if (!study_.sample.empty()) {
+    const size_t k = i / (grid_size_ * zip_size);
+    for (const auto& axis : study_.sample) axis.AssignInto(v, axis.values[k]);
   }
   for (size_t a = study_.grid.size(); a-- > 0;) {
     const auto& axis = study_.grid[a];
@@ -198,7 +210,7 @@ void Plan::CheckMasslessStatorDamping() const {
     SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
     for (size_t p : {mass, damping})
       if (study_.base_marks[p]) mark = *study_.base_marks[p];
-    for (const auto* axes : {&study_.grid, &study_.zip})
+    for (const auto* axes : {&study_.grid, &study_.zip, &study_.sample})
       for (const auto& axis : *axes)
         if (axis.parameter == mass || axis.parameter == damping) mark = axis.mark;
     throw InputError({{study_.file, mark, "model.stator.damping",
@@ -272,6 +284,7 @@ void Plan::Validate() {
   std::map<size_t, SourceMark> axis_marks;
   for (const auto& axis : study_.grid) axis_marks[axis.parameter] = axis.mark;
   for (const auto& axis : study_.zip) axis_marks[axis.parameter] = axis.mark;
+  for (const auto& axis : study_.sample) axis_marks[axis.parameter] = axis.mark;
   auto mark_of = [&](size_t p) {
     if (auto it = axis_marks.find(p); it != axis_marks.end()) return it->second;
     if (study_.base_marks[p]) return *study_.base_marks[p];

@@ -1,7 +1,7 @@
 #pragma once
 // The plan of a study: its ordered list of cases. Case i is computed on demand
 // (mixed radix over the sweep axes), so a plan of millions of cases costs no
-// memory. Order: the zip axes vary slowest, then the grid axes in file order
+// memory. Order: the sample's points vary slowest, then the zip axes, then the grid axes in file order
 // with the last one fastest. Each case has a content hash over every model
 // parameter, every analysis setting and the model version, so re-planning the
 // same file gives the same cases, and a changed file only adds new ones.
@@ -29,7 +29,7 @@ class Plan {
   void CaseInto(size_t i, model::ParameterSet& values) const;
   /// Content hash of a case's parameter set (kHashHexDigits hex digits).
   std::string Hash(const model::ParameterSet& values) const;
-  /// The axes that vary across the plan: the grid's in file order, then the zip's.
+  /// The axes that vary across the plan: the grid's in file order, then the zip's, then the sample's.
   const std::vector<const SweepAxis*>& swept() const { return swept_; }
   const Study& study() const { return study_; }
   /// What is valid but worth knowing before a run (e.g. transient runs that

@@ -11,6 +11,7 @@
 #include "engine/analytic/modal_analysis.h"
 #include "engine/model/parameters.h"
 #include "engine/study/diagnostics.h"
+#include "engine/study/sampling.h"
 #include "engine/transient/config.h"
 
 namespace studyrun::study {
@@ -57,6 +58,21 @@ struct SweepAxis {
   }
 };
 
+/// A space-filling design (sweep.sample). Its axes are held in Study::sample
+/// as value lists of equal length (one value per design point), varied
+/// together like zip axes; this keeps how they were drawn.
+struct SampleDesign {
+  SampleMethod method = SampleMethod::kSobol;
+  size_t count = 0;  ///< as written (saltelli: the base count N)
+  uint64_t seed = 0;
+  struct Range {
+    double low = 0, high = 0;
+    bool log_scale = false;
+  };
+  std::vector<Range> ranges;  ///< one per axis of Study::sample, in its order
+  SourceMark mark;            ///< where sweep.sample is written
+};
+
 struct Study {
   std::string file;         ///< path as given
   std::string text;         ///< the file's full text (stored with the run)
@@ -73,6 +89,11 @@ struct Study {
   std::vector<SettingAxis> setting_axes;     ///< swept analysis settings, in the order of their values in a case
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together
+  /// sweep.sample: the design's points, one value per point on each axis;
+  /// a product with grid and zip (the design outermost, so that raising a
+  /// Sobol count appends cases after the earlier ones).
+  std::vector<SweepAxis> sample;
+  std::optional<SampleDesign> design;
   /// Where each analysis setting is written, by key path ("analyses.transient.duration_s").
   std::map<std::string, SourceMark> setting_marks;
   /// Mark of a setting, or of its analysis section when it is not written.

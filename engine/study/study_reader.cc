@@ -66,6 +66,15 @@ class Reader {
   /// `allowed` lists the valid keys (for the suggestion).
   void ForEachEntry(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed,
                     const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& visit) {
+    ForEachEntry(map, path, &allowed, visit);
+  }
+  /// The same for a map whose keys are paths checked by the visitor (sample axes).
+  void ForEachEntryOpen(const YAML::Node& map, const std::string& path,
+                        const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& visit) {
+    ForEachEntry(map, path, nullptr, visit);
+  }
+  void ForEachEntry(const YAML::Node& map, const std::string& path, const std::vector<std::string>* allowed_keys,
+                    const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& visit) {
     if (map.IsNull()) return;
     if (!map.IsMap()) {
       Error(map, path, fmt::format("must be a map of keys, got {}", TypeName(map)));
@@ -84,7 +93,8 @@ class Reader {
         Error(entry.first, full, "duplicate key");
         continue;
       }
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      if (allowed_keys && std::find(allowed_keys->begin(), allowed_keys->end(), key) == allowed_keys->end()) {
+        const std::vector<std::string>& allowed = *allowed_keys;
         const std::string near = NearestWord(key, allowed);
         Error(entry.first, full,
               near.empty() ? fmt::format("unknown key (valid keys here: {})", fmt::join(allowed, ", "))
@@ -645,12 +655,27 @@ void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip
 }
 
 // The number of cases a sweep asks for, from the lengths of its value lists
-// alone (nothing is expanded): the grid's product times the zip's length.
+// alone (nothing is expanded): the grid's product times the zip's length,
+// times the sample's points.
 double SweepSize(const YAML::Node& node) {
   double grid = 1, zip = 1;
   if (!node.IsMap()) return 1;
   for (const auto& form : node) {
     if (!form.second.IsMap()) continue;
+    if (form.first.Scalar() == "sample") {
+      const YAML::Node count = form.second["count"], axes = form.second["axes"], method = form.second["method"];
+      double n = 1;
+      if (count && count.IsScalar()) {
+        try {
+          n = std::max(1.0, count.as<double>());
+        } catch (const YAML::Exception&) {
+        }
+      }
+      if (method && method.IsScalar() && method.Scalar() == "saltelli" && axes && axes.IsMap())
+        n *= static_cast<double>(axes.size()) + 2;
+      grid *= n;
+      continue;
+    }
     const bool is_zip = form.first.Scalar() == "zip";
     for (const auto& axis : form.second) {
       const double n = Reader::ListLength(axis.second);
@@ -664,6 +689,102 @@ double SweepSize(const YAML::Node& node) {
   return grid * zip;
 }
 
+// sweep.sample: a design over ranges. Its points become value lists (one
+// per axis, all of the design's length) read as ordinary axes, so every rule
+// of an axis (kind, sign, path) holds for them too.
+void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
+  const std::string here = "sweep.sample";
+  SampleDesign design;
+  design.mark = MarkOf(node);
+  bool have_method = false, have_count = false;
+  struct Pending {
+    std::string key;
+    YAML::Node key_node;
+    SampleDesign::Range range;
+  };
+  std::vector<Pending> axes;
+  const size_t errors = r.diagnostics().size();
+  r.ForEachEntry(node, here, {"method", "count", "seed", "axes"}, [&](const std::string& key, const YAML::Node&,
+                                                                      const YAML::Node& v) {
+    const std::string full = here + "." + key;
+    if (key == "method") {
+      have_method = v.IsScalar() && ParseSampleMethod(v.Scalar(), design.method);
+      if (!have_method)
+        r.Error(v, full, "must be one of sobol, latin_hypercube, halton, random, saltelli");
+    } else if (key == "count") {
+      double n = 0;
+      r.NumberInto(v, full, n, [](double x) { return x >= 1 && x == std::floor(x) && x <= 1e8; },
+                   "a whole number >= 1 (at most 1e8)");
+      design.count = static_cast<size_t>(n);
+      have_count = n >= 1;
+    } else if (key == "seed") {
+      double x = 0;
+      r.NumberInto(v, full, x, [](double y) { return y >= 0 && y == std::floor(y) && y < 9.007199254740992e15; },
+                   "a whole number >= 0");
+      design.seed = static_cast<uint64_t>(x);
+    } else {
+      r.ForEachEntryOpen(v, full, [&](const std::string& axis, const YAML::Node& axis_node, const YAML::Node& spec) {
+        Pending p{axis, axis_node, {}};
+        bool have_range = false;
+        r.ForEachEntry(spec, axis, {"range", "scale"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+          if (k == "scale") {
+            if (!x.IsScalar() || (x.Scalar() != "linear" && x.Scalar() != "log"))
+              r.Error(x, axis + ".scale", "must be linear or log");
+            p.range.log_scale = x.IsScalar() && x.Scalar() == "log";
+            return;
+          }
+          if (!x.IsSequence() || x.size() != 2) {
+            r.Error(x, axis + ".range", "must be [low, high]");
+            return;
+          }
+          double lo = 0, hi = 0;
+          r.NumberInto(x[0], axis + ".range", lo, [](double) { return true; }, "");
+          r.NumberInto(x[1], axis + ".range", hi, [](double) { return true; }, "");
+          if (!(lo < hi)) r.Error(x, axis + ".range", fmt::format("needs low < high, got [{:g}, {:g}]", lo, hi));
+          p.range.low = lo;
+          p.range.high = hi;
+          have_range = true;
+        });
+        if (!have_range) r.Error(axis_node, axis, "needs a range: [low, high]");
+        axes.push_back(std::move(p));
+      });
+    }
+  });
+  if (!have_method && r.diagnostics().size() == errors) r.Error(node, here, "needs a method");
+  if (!have_count && r.diagnostics().size() == errors) r.Error(node, here, "needs a count");
+  if (axes.empty() && r.diagnostics().size() == errors) r.Error(node, here, "needs axes: {path: {range: [low, high]}}");
+  if (axes.size() > kMaxSampleAxes) r.Error(node, here, fmt::format("has {} axes, at most {}", axes.size(), kMaxSampleAxes));
+  for (const auto& a : axes) {
+    if (a.range.log_scale && !(a.range.low > 0))
+      r.Error(a.key_node, a.key,
+              fmt::format("a log scale needs a range above 0, got [{:g}, {:g}]", a.range.low, a.range.high));
+    if (a.key.rfind("model.", 0) == 0 && a.key.find('[') == std::string::npos) {
+      if (auto index = model::FindParameter(a.key.substr(6));
+          index && ModelParameters()[*index].kind != ParameterKind::kReal &&
+          ModelParameters()[*index].kind != ParameterKind::kRealOrList)
+        r.Error(a.key_node, a.key, "a sample axis must be a real-valued parameter (sweep whole numbers and words on the grid)");
+    }
+  }
+  if (r.diagnostics().size() > errors) return;
+  const size_t dims = axes.size();
+  const std::vector<double> unit = UnitDesign(design.method, design.count, dims, design.seed);
+  const size_t points = DesignPoints(design.method, design.count, dims);
+  for (size_t j = 0; j < dims; ++j) {
+    YAML::Node values(YAML::NodeType::Sequence);
+    for (size_t k = 0; k < points; ++k)
+      values.push_back(MapToRange(unit[k * dims + j], axes[j].range.low, axes[j].range.high, axes[j].range.log_scale));
+    const size_t before = s.sample.size();
+    // Values inside a valid range obey the parameter's own rule only if the
+    // range's ends do: check them where the range is written.
+    ReadAxis(r, axes[j].key, axes[j].key_node, values, s, s.sample);
+    if (s.sample.size() > before) {
+      s.sample.back().values_mark = MarkOf(axes[j].key_node);
+      design.ranges.push_back(axes[j].range);
+    }
+  }
+  if (s.sample.size() == dims) s.design = design;
+}
+
 void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
   if (const double cases = SweepSize(node); cases > static_cast<double>(kMaxCases)) {
     r.Error(node, "sweep",
@@ -672,7 +793,11 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
     return;
   }
   std::set<std::pair<size_t, int>> swept;
-  r.ForEachEntry(node, "sweep", {"grid", "zip"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
+  r.ForEachEntry(node, "sweep", {"grid", "zip", "sample"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
+    if (form == "sample") {
+      ReadSample(r, axes, s);
+      return;
+    }
     std::vector<SweepAxis>& target = form == "grid" ? s.grid : s.zip;
     if (!axes.IsMap()) {
       r.Error(axes, "sweep." + form, fmt::format("must be a map of parameter paths to value lists, got {}", TypeName(axes)));
@@ -700,6 +825,13 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
   }
   CheckRepeatedPoints(r, s.grid, /*zip=*/false);
   if (equal_lengths) CheckRepeatedPoints(r, s.zip, /*zip=*/true);
+  for (const auto& axis : s.sample)
+    for (const auto* other : {&s.grid, &s.zip})
+      for (const auto& a : *other)
+        if (a.parameter == axis.parameter && a.element == axis.element)
+          r.Error(axis.mark, axis.Key(),
+                  fmt::format("is both a sample axis and a {} axis (each parameter may be one axis only)",
+                              other == &s.grid ? "grid" : "zip"));
 }
 
 }  // namespace
