@@ -55,7 +55,7 @@ studyrun_module(study
           study/value_forms.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt Boost::headers Threads::Threads)
 studyrun_module(results
-  SOURCES results/case_result.cc
+  SOURCES results/case_result.cc results/sensitivity.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
   SOURCES run/evaluate_case.cc run/runner.cc
