@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/cli/commands.h"
+#include "engine/cli/sensitivity.h"
 #include "engine/cli/submit.h"
 #include "engine/study/diagnostics.h"
 #include "engine/common/version.h"
@@ -44,7 +45,7 @@ Exit status:
   130  interrupted by Ctrl-C (143: SIGTERM) after storing the cases in flight;
        run again to resume)EX";
 
-const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit"};
+const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit", "sensitivity"};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -117,6 +118,22 @@ int main(int argc, char** argv) {
   query->add_option("SQL", query_sql, "SQL statement (writes are refused)")->required();
   query->add_flag("--csv", csv, "print CSV instead of a table");
 
+  studyrun::cli::SensitivityArguments sensitivity_args;
+  double sensitivity_speed = 0;
+  auto* sensitivity = app.add_subcommand(
+      "sensitivity", "Sobol indices (first order and total, with 95 % intervals) of one output over a Saltelli design");
+  sensitivity->add_option("DB", sensitivity_args.database, "results database of a study with sweep.sample method: saltelli")
+      ->required();
+  sensitivity->add_option("--output", sensitivity_args.output,
+                          "the output: a column (whip_hz, onset_rpm, friction_threshold) or VIEW.COLUMN (whip.onset_rpm)")
+      ->required();
+  sensitivity->add_option("--by", sensitivity_args.by, "the view the column is read from (default: whip, analytic, then cases)");
+  auto* speed_option =
+      sensitivity->add_option("--speed", sensitivity_speed, "for a transient column: the speed [rpm] whose runs are read");
+  sensitivity->footer(
+      "Example: studyrun sensitivity whip-onset.db --output whip.onset_rpm\n"
+      "Prints a table and writes it to the database's `sensitivity` table (one row per parameter).");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -136,5 +153,9 @@ int main(int argc, char** argv) {
   if (*status) return studyrun::cli::Status(status_dbs);
   if (*submit) return studyrun::cli::Submit(submit_args);
   if (*merge) return studyrun::cli::MergeCommand(merge_out, merge_in);
+  if (*sensitivity) {
+    if (*speed_option) sensitivity_args.speed_rpm = sensitivity_speed;
+    return studyrun::cli::Sensitivity(sensitivity_args);
+  }
   return studyrun::cli::Query(query_db, query_sql, csv);
 }

@@ -31,7 +31,7 @@ Estimate Estimators(const std::vector<double>& f, size_t n, size_t d, const std:
   for (size_t i = 0; i < d; ++i) {
     double s = 0, t = 0;
     for (size_t j : rows) {
-      s += b(j) * (ab(i, j) - a(j));
+      s += (b(j) - mean) * (ab(i, j) - a(j));  // centred: the same mean, far less variance
       t += (a(j) - ab(i, j)) * (a(j) - ab(i, j));
     }
     const double m = static_cast<double>(rows.size());

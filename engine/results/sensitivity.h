@@ -2,7 +2,7 @@
 // Sobol sensitivity indices from a Saltelli design (sweep.sample with
 // method: saltelli): with f_A, f_B the output at the rows of matrices A and B
 // and f_ABi at A with column i taken from B,
-//   first order  S_i  = mean(f_B (f_ABi - f_A)) / V          (Saltelli et al. 2010)
+//   first order  S_i  = mean((f_B - f0) (f_ABi - f_A)) / V    (Saltelli et al. 2010, centred by the mean f0)
 //   total        ST_i = mean((f_A - f_ABi)^2) / (2 V)         (Jansen 1999)
 // V the variance of f_A and f_B together. 95 % confidence intervals by
 // bootstrap over the N base rows (a fixed seed: the same data give the same

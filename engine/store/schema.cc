@@ -314,14 +314,28 @@ void CurrentPlanViews(Database& db) {
 }
 
 // Version 6: the stator types (point_mass, rotor_only, nested, modal) and
-// their lists get their `study_cases` columns, and `cases` shows them. A case
+// their lists get their `study_cases` columns, and `cases` shows them; the
+// `sensitivity` table holds what studyrun sensitivity computes. A case
 // stored before with a stator mass was a point-mass stator and keeps its
 // hash; one with mass 0 (Yu et al.'s model in its transient then) keeps a
 // NULL stator_type, and no new case shares its hash.
 const char* StatorTypesSql() {
   static const std::string sql =
       AddParameterColumnsSql(model::kFiniteElementParameters, model::ModelParameters().size()) +
-      "UPDATE study_cases SET stator_type = 'point_mass' WHERE stator_mass > 0;\n";
+      "UPDATE study_cases SET stator_type = 'point_mass' WHERE stator_mass > 0;\n" + std::string(R"SQL(
+-- studyrun sensitivity: Sobol indices of an output over a Saltelli design's axes.
+CREATE TABLE IF NOT EXISTS sensitivity (
+  output      TEXT NOT NULL,     -- view.column, e.g. whip.onset_rpm
+  parameter   TEXT NOT NULL,     -- the sample axis, e.g. model.contact.friction
+  first_order REAL NOT NULL,     -- S_i (Saltelli 2010)
+  first_low   REAL, first_high REAL,   -- 95 % bootstrap interval
+  total       REAL NOT NULL,     -- ST_i (Jansen)
+  total_low   REAL, total_high REAL,
+  rows        INTEGER NOT NULL,  -- base rows used (those with the output everywhere)
+  speed_rpm   REAL,              -- the speed of a transient output, else NULL
+  PRIMARY KEY (output, parameter)
+) WITHOUT ROWID;
+)SQL");
   return sql.c_str();
 }
 
