@@ -31,6 +31,7 @@ Examples:
   studyrun run study.yaml --shard 2/4                     # the cases whose plan index is 1 mod 4
   studyrun merge study.db study-shard-*-of-4.db           # one database, as if one machine ran them
   studyrun submit study.yaml --tasks 8 --time 02:00:00    # the same as a Slurm job array + merge job
+  studyrun sensitivity study.db --output whip.onset_rpm   # Sobol indices of a sweep.sample saltelli design
 
 Views: cases, whirl_ranges, whip, analytic, friction_curve, synchronous_rub,
 transient, series, precession_track, whirl_whip_map, rotor_modes, modes

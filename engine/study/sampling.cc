@@ -87,7 +87,10 @@ std::vector<double> Random(size_t count, size_t dims, uint64_t seed) {
 }
 
 std::vector<double> Saltelli(size_t n, size_t dims, uint64_t seed) {
-  const std::vector<double> ab = Sobol(n, 2 * dims, seed);  // row k: A_k then B_k
+  // Always digitally shifted (seed + 1 is never 0): unshifted Sobol points
+  // share coordinates across dimensions (the first is all 0.5), which would
+  // make A_k = B_k in a column and AB_i a copy of A, the same case twice.
+  const std::vector<double> ab = Sobol(n, 2 * dims, seed + 1);  // row k: A_k then B_k
   std::vector<double> out;
   out.reserve(n * (dims + 2) * dims);
   auto a = [&](size_t k, size_t j) { return ab[k * 2 * dims + j]; };

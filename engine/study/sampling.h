@@ -13,7 +13,8 @@
 //   random           independent uniform points (mt19937_64).
 //   saltelli         Saltelli's (2010) design for Sobol indices: with base
 //                    count N, matrices A and B from a 2d-dimensional Sobol
-//                    sequence, then AB_i (A with column i from B): N (d + 2)
+//                    sequence (always digitally shifted, so that no point
+//                    repeats), then AB_i (A with column i from B): N (d + 2)
 //                    points, in the order A, B, AB_1 ... AB_d.
 #include <cstdint>
 #include <string_view>

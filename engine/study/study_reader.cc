@@ -825,6 +825,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
   }
   CheckRepeatedPoints(r, s.grid, /*zip=*/false);
   if (equal_lengths) CheckRepeatedPoints(r, s.zip, /*zip=*/true);
+  CheckRepeatedPoints(r, s.sample, /*zip=*/true);  // a design point twice would be one case twice
   for (const auto& axis : s.sample)
     for (const auto* other : {&s.grid, &s.zip})
       for (const auto& a : *other)

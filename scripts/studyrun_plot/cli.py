@@ -28,6 +28,9 @@ KIND
                   running speed, forward and backward branches, the 1x line,
                   and the critical speeds where a branch crosses it (marked,
                   listed on the plot and printed). Needs analyses.modal.
+  sensitivity     [--value OUTPUT]: the first-order and total Sobol indices of
+                  one output (default: the first in the table) as bars with
+                  their 95 % intervals. Needs `studyrun sensitivity` first.
 
 Every plot has units on its axes and a title naming the study and the case;
 --output takes a .png or .svg path (default: <study>-case<N>-<kind>.png in the
@@ -40,16 +43,17 @@ Examples
   scripts/plot orbit transient.db --case 1 --speed 360
   scripts/plot cascade rundown.db --case 1
   scripts/plot campbell two-disk-rotor.db --case 1
+  scripts/plot sensitivity whip-onset.db --value whip.onset_rpm
 """
 import argparse
 import sqlite3
 import sys
 
-from . import campbell, cascade, friction_curve, orbit, regime_map
+from . import campbell, cascade, friction_curve, orbit, regime_map, sensitivity
 from .common import MissingData, connect
 
 KINDS = {"friction-curve": friction_curve.plot, "map": regime_map.plot, "orbit": orbit.plot, "cascade": cascade.plot,
-         "campbell": campbell.plot}
+         "campbell": campbell.plot, "sensitivity": sensitivity.plot}
 
 
 def main(argv):
@@ -62,7 +66,8 @@ def main(argv):
     parser.add_argument("--x", help="column for the x axis (map)")
     parser.add_argument("--y", help="column for the y axis (map)")
     parser.add_argument("--where", help="map: an SQL condition on the cases columns, e.g. \"contact_friction = 0.2\"")
-    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold")
+    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold; "
+                        "sensitivity: the output (whip.onset_rpm)")
     parser.add_argument("--output", help="output .png or .svg")
     args = parser.parse_args(argv)
     try:

@@ -40,6 +40,9 @@ STUDIES = {
 analyses:
   modal: {speeds_rpm: {range: [0, 12000, 1000]}, modes: 3}
 """,
+    "saltelli": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\nsweep:\n  sample:\n    method: saltelli\n"
+    "    count: 64\n    axes:\n      model.stator.stiffness: {range: [2.0e6, 5.0e6]}\n"
+    "      model.contact.friction: {range: [0.3, 0.5]}\n",
     "rundown": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speed_profile: {from_rpm: 300, to_rpm: 60}\n"
     "    duration_s: 8\n    store_series: 8000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n",
 }
@@ -120,6 +123,15 @@ class PlotTest(unittest.TestCase):
         r = self.plot("campbell", self.db("modal"), "--case", "1", "--output", os.path.join(self.dir, "c.png"))
         self.assertIn("critical speed", r.stdout)  # listed
         self.check_refuses("campbell", self.db("plain"), ["--case", "1"], ["analyses.modal"])
+
+    def test_sensitivity(self):
+        self.check_refuses("sensitivity", self.db("saltelli"), [], ["studyrun sensitivity"])
+        r = subprocess.run([STUDYRUN, "sensitivity", self.db("saltelli"), "--output", "whip.whip_hz"], capture_output=True,
+                           text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.check_writes("sensitivity", self.db("saltelli"), ["--value", "whip.whip_hz"],
+                          ["stator.stiffness", "contact.friction", "Sobol index"])
+        self.check_refuses("sensitivity", self.db("saltelli"), ["--value", "whip.onset_rpm"], ["whip.whip_hz"])
 
     def test_map_of_onset_and_threshold_and_where(self):
         self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",

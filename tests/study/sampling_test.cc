@@ -73,6 +73,14 @@ TEST(Saltelli, HoldsABAndEachABi) {
   for (size_t i = 0; i < d; ++i)
     for (size_t k = 0; k < n; ++k)
       for (size_t j = 0; j < d; ++j) EXPECT_EQ(at(2 + i, k, j), j == i ? at(1, k, j) : at(0, k, j));
+  // No point twice (it would be one case twice), whatever the seed: the
+  // unshifted Sobol sequence's first point is all 0.5, so A_0 = B_0 there.
+  for (uint64_t seed : {0, 1, 7}) {
+    const auto y = UnitDesign(SampleMethod::kSaltelli, 64, 2, seed);
+    std::set<std::pair<double, double>> points;
+    for (size_t k = 0; k < y.size() / 2; ++k) points.insert({y[2 * k], y[2 * k + 1]});
+    EXPECT_EQ(points.size(), y.size() / 2) << seed;
+  }
 }
 
 TEST(SampleStudy, PlansTheDesignTimesTheGridAndIsStableAcrossRereads) {

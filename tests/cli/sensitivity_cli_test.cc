@@ -1,0 +1,70 @@
+// studyrun sensitivity on a Jeffcott rotor with a point-mass stator: the whip
+// frequency sqrt((k_r + k_s)/(m_r + m_s)) does not depend on friction above its
+// threshold, nor (to first order) on damping; the stator stiffness drives it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/test_support.h"
+
+namespace studyrun {
+namespace {
+
+constexpr const char* kStudy = R"(study: jeffcott-sensitivity
+model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25}
+analyses:
+  analytic: {max_frequency_hz: 30}
+sweep:
+  sample:
+    method: saltelli
+    count: 256
+    seed: 3
+    axes:
+      model.contact.friction: {range: [0.3, 0.5]}
+      model.stator.stiffness: {range: [2.0e6, 5.0e6]}
+      model.rotor.damping: {range: [100, 300]}
+)";
+
+TEST(SensitivityCommand, FrictionAboveItsThresholdDoesNotDriveTheWhipFrequency) {
+  const std::string dir = testing::TempDir("sensitivity");
+  testing::WriteFile(dir + "/s.yaml", kStudy);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  const auto r = testing::RunStudyrun("sensitivity s.db --output whip.whip_hz", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("model.contact.friction"), std::string::npos) << r.output;
+  const std::string db = dir + "/s.db";
+  auto index = [&](const char* column, const char* parameter) {
+    return testing::QueryReal(db, std::string("SELECT ") + column + " FROM sensitivity WHERE output = 'whip.whip_hz' AND "
+                                  "parameter = '" + parameter + "'");
+  };
+  EXPECT_LT(index("total", "model.contact.friction"), 0.01);
+  EXPECT_LT(index("total", "model.rotor.damping"), 0.01);
+  EXPECT_GT(index("total", "model.stator.stiffness"), 0.95);
+  EXPECT_GT(index("first_order", "model.stator.stiffness"), 0.9);
+  // Rerunning replaces the rows of that output.
+  ASSERT_EQ(testing::RunStudyrun("sensitivity s.db --output whip_hz", dir).exit_code, 0);
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM sensitivity"), 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SensitivityCommand, RefusesWhatItCannotRead) {
+  const std::string dir = testing::TempDir("sensitivity-bad");
+  std::string sobol = kStudy;
+  sobol.replace(sobol.find("saltelli"), 8, "sobol");
+  testing::WriteFile(dir + "/s.yaml", sobol);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  auto r = testing::RunStudyrun("sensitivity s.db --output whip_hz", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("method: saltelli"), std::string::npos) << r.output;
+  r = testing::RunStudyrun("sensitivity missing.db --output whip_hz", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  r = testing::RunStudyrun("sensitivity s.db --output 'whip_hz; DROP TABLE runs'", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace studyrun
