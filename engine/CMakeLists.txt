@@ -58,7 +58,7 @@ studyrun_module(results
   SOURCES results/case_result.cc results/sensitivity.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
-  SOURCES run/evaluate_case.cc run/runner.cc
+  SOURCES run/evaluate_case.cc run/refine.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
 studyrun_module(store
   SOURCES store/merge.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc

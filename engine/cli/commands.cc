@@ -22,6 +22,7 @@
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
+#include "engine/run/refine.h"
 #include "engine/run/runner.h"
 #include "engine/study/study_reader.h"
 
@@ -228,6 +229,19 @@ int Run(const RunArguments& args) {
             "or raise initial.eccentricity above 1\n",
             runs, runs == 1 ? "" : "s");
     }
+    if (s.refine && !r.interrupted) {
+      const run::RefineSummary f = run::RefineSpeeds(plan, sink, options.jobs, &g_stop);
+      if (!args.quiet)
+        std::cerr << fmt::format(
+            "refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, f.runs,
+            f.runs == 1 ? "" : "s", f.rounds, f.rounds == 1 ? "" : "s", f.boundaries, f.boundaries == 1 ? "y" : "ies",
+            f.open == 0 ? fmt::format("each bracketed within {:g}", s.refine->tolerance)
+                        : fmt::format("{} still wider than {:g}", f.open, s.refine->tolerance),
+            f.budget_exhausted ? fmt::format(" (max_runs = {} spent: raise it and run again to go on)", s.refine->max_runs)
+            : f.interrupted    ? " (interrupted: run again to go on)"
+                               : "");
+      if (f.interrupted) return kExitInterrupted + g_signal.load();
+    }
     if (!args.quiet && sink.final_failures() > 0)
       std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "
                                "(the same code would fail the same way; --retry-failed runs them)\n",
@@ -382,6 +396,22 @@ int Status(const std::vector<std::string>& databases) {
       if (total.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
                                  total.superseded);
+      {
+        // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
+        store::Database db(databases.front(), store::Database::Mode::kReadOnly);
+        if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'refinements'") > 0 &&
+            db.QueryInt("SELECT count(*) FROM refinements") > 0) {
+          const int64_t boundaries = db.QueryInt("SELECT count(*) FROM regime_boundaries");
+          const int64_t open = db.QueryInt("SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0");
+          const int64_t exhausted = db.QueryInt("SELECT count(*) FROM refinements WHERE budget_exhausted = 1");
+          const int64_t added = db.QueryInt("SELECT coalesce(sum(runs), 0) FROM refinements");
+          std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", boundaries,
+                                   added, boundaries - open, open,
+                                   exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", exhausted,
+                                                               exhausted == 1 ? "" : "s")
+                                                 : "");
+        }
+      }
       const auto runs = store::ReadRuns(databases.front());
       if (runs.size() > 1) {
         std::vector<std::vector<std::string>> table;

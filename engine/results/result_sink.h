@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/model/parameters.h"
@@ -57,6 +59,31 @@ class ResultSink {
   virtual void Write(std::vector<CaseResult>& batch, int64_t run_id) = 0;
   /// Ends the run.
   virtual void FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) = 0;
+
+  // Adaptive refinement (sweep.refine) after the plan's cases are done; a
+  // sink that cannot refine throws std::logic_error.
+  /// The id of a case of `study` by content hash (0: none).
+  virtual int64_t CaseIdOf(const std::string& study, const std::string& hash);
+  /// A case's stored transient runs: (speed [rpm], regime), by speed.
+  virtual std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id);
+  /// Adds transient runs at new speeds to a done case, in one transaction.
+  virtual void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs);
+  /// Records how a case's refinement ended: its tolerance, the runs it added,
+  /// and whether the budget stopped it before every boundary was bracketed.
+  virtual void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted);
 };
+
+inline int64_t ResultSink::CaseIdOf(const std::string&, const std::string&) {
+  throw std::logic_error("this result sink cannot refine");
+}
+inline std::vector<std::pair<double, std::string>> ResultSink::TransientRegimes(int64_t) {
+  throw std::logic_error("this result sink cannot refine");
+}
+inline void ResultSink::AddTransientRuns(int64_t, const std::vector<transient::TransientRunResult>&) {
+  throw std::logic_error("this result sink cannot refine");
+}
+inline void ResultSink::RecordRefinement(int64_t, const std::string&, double, size_t, bool) {
+  throw std::logic_error("this result sink cannot refine");
+}
 
 }  // namespace studyrun::results

@@ -41,6 +41,14 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   return c;
 }
 
+transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::ParameterSet& values) {
+  // A swept start setting: this case's value, held after the model parameters.
+  transient::TransientConfig own = *study.transient;
+  for (size_t k = 0; k < study.setting_axes.size(); ++k)
+    own.*(study.setting_axes[k].member) = std::get<double>(values[model::ModelParameters().size() + k]);
+  return own;
+}
+
 results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated) {
   const auto start = std::chrono::steady_clock::now();
   results::CaseResult r;
@@ -61,10 +69,7 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::Paramet
       // cases and many speeds still uses every core. Each run writes its own
       // slot: the order and the numbers do not depend on scheduling.
       r.transient.resize(speeds.size());
-      // A swept start setting: this case's value, held after the model parameters.
-      transient::TransientConfig own = *study.transient;
-      for (size_t k = 0; k < study.setting_axes.size(); ++k)
-        own.*(study.setting_axes[k].member) = std::get<double>(values[model::ModelParameters().size() + k]);
+      const transient::TransientConfig own = CaseTransientConfig(study, values);
       std::vector<transient::TransientConfig> configs(speeds.size(), own);
       if (study.transient->initial_from_analytic) {
         // The analytic solution of this same case (the study's own, or one

@@ -15,6 +15,10 @@ namespace studyrun::run {
 transient::TransientConfig AnalyticStart(const transient::TransientConfig& given, const analytic::AnalyticCaseResult& a,
                                          const model::Model& m, const model::ModalRotor& rotor, double speed_rpm);
 
+/// The transient settings of one case: the study's, with the case's values of
+/// any swept start setting (held after its model parameters).
+transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::ParameterSet& values);
+
 /// `validated`: the values passed ValidateParameters already (a planned case).
 results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false);
 

@@ -333,37 +333,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.whirl_mode.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, std::string_view(p.forward ? "forward" : "backward"));
       st.whirl_mode.Bind(4, static_cast<int64_t>(p.k)).Bind(5, p.frequency_hz).Bind(6, p.damping_ratio).Run();
     }
-  auto& transient = st.transient;
-  for (const auto& t : r.transient) {
-    transient.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? results::kStatusFailed : results::kStatusDone));
-    transient.Bind(6, std::string_view(transient::Name(t.regime)));
-    if (t.failed) {
-      // What a failed run did not compute stays NULL (columns 5, 7-15).
-      transient.Bind(4, std::string_view(t.error));
-    } else {
-      transient.BindNull(4);
-      // NaN marks a quantity a run does not define (no contact): NULL.
-      BindOptional(transient, 5, std::isnan(t.precession_hz) ? std::nullopt : std::optional(t.precession_hz));
-      BindOptional(transient, 7, std::isnan(t.slip_ratio) ? std::nullopt : std::optional(t.slip_ratio));
-      transient.Bind(8, t.contact_fraction);
-      transient.Bind(9, t.mean_eccentricity).Bind(10, t.peak_normal_force_n).Bind(11, t.mean_normal_force_n);
-      transient.Bind(12, t.spectrum_forward_hz).Bind(13, t.spectrum_backward_hz).Bind(14, t.dominant_hz);
-      transient.Bind(15, t.end_speed_rpm);
-    }
-    transient.Bind(16, static_cast<int64_t>(t.steps)).Bind(17, static_cast<int64_t>(t.rejected_steps));
-    transient.Bind(18, t.wall_s).Run();
-    int i = 0;
-    for (const auto& p : t.series) {
-      st.series.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);
-      st.series.Bind(7, p.stator_x).Bind(8, p.stator_y).Bind(9, p.normal_force).Bind(10, p.slip_velocity).Bind(11, p.speed_rpm);
-      st.series.Run();
-    }
-    int j = 0;
-    for (const auto& p : t.track) {
-      st.track.Bind(1, r.case_id).Bind(2, t.speed_rpm).Bind(3, ++j).Bind(4, p.t_s).Bind(5, p.speed_rpm).Bind(6, p.precession_hz);
-      st.track.Bind(7, p.contact_fraction).Bind(8, p.mean_normal_force_n).Run();
-    }
-  }
+  for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
   outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? results::kStatusFailed : results::kStatusDone));  // analytic columns bound above
   if (failed)
@@ -371,6 +341,66 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   else
     outcome.BindNull(3);
   outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
+}
+
+void ResultStore::WriteTransientRun(int64_t case_id, const transient::TransientRunResult& t) {
+  Statements& st = *statements_;
+  auto& transient = st.transient;
+  transient.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, std::string_view(t.failed ? results::kStatusFailed : results::kStatusDone));
+  transient.Bind(6, std::string_view(transient::Name(t.regime)));
+  if (t.failed) {
+    // What a failed run did not compute stays NULL (columns 5, 7-15).
+    transient.Bind(4, std::string_view(t.error));
+  } else {
+    transient.BindNull(4);
+    // NaN marks a quantity a run does not define (no contact): NULL.
+    BindOptional(transient, 5, std::isnan(t.precession_hz) ? std::nullopt : std::optional(t.precession_hz));
+    BindOptional(transient, 7, std::isnan(t.slip_ratio) ? std::nullopt : std::optional(t.slip_ratio));
+    transient.Bind(8, t.contact_fraction);
+    transient.Bind(9, t.mean_eccentricity).Bind(10, t.peak_normal_force_n).Bind(11, t.mean_normal_force_n);
+    transient.Bind(12, t.spectrum_forward_hz).Bind(13, t.spectrum_backward_hz).Bind(14, t.dominant_hz);
+    transient.Bind(15, t.end_speed_rpm);
+  }
+  transient.Bind(16, static_cast<int64_t>(t.steps)).Bind(17, static_cast<int64_t>(t.rejected_steps));
+  transient.Bind(18, t.wall_s).Run();
+  int i = 0;
+  for (const auto& p : t.series) {
+    st.series.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);
+    st.series.Bind(7, p.stator_x).Bind(8, p.stator_y).Bind(9, p.normal_force).Bind(10, p.slip_velocity).Bind(11, p.speed_rpm);
+    st.series.Run();
+  }
+  int j = 0;
+  for (const auto& p : t.track) {
+    st.track.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, ++j).Bind(4, p.t_s).Bind(5, p.speed_rpm).Bind(6, p.precession_hz);
+    st.track.Bind(7, p.contact_fraction).Bind(8, p.mean_normal_force_n).Run();
+  }
+}
+
+int64_t ResultStore::CaseIdOf(const std::string& study, const std::string& hash) {
+  Statement s(*db_, "SELECT case_id FROM study_cases WHERE study = ? AND hash = ?");
+  s.Bind(1, std::string_view(study)).Bind(2, std::string_view(hash));
+  return s.Step() ? s.Int(0) : 0;
+}
+
+std::vector<std::pair<double, std::string>> ResultStore::TransientRegimes(int64_t case_id) {
+  std::vector<std::pair<double, std::string>> out;
+  Statement s(*db_, "SELECT speed_rpm, regime FROM transient_runs WHERE case_id = ? ORDER BY speed_rpm");
+  s.Bind(1, case_id);
+  while (s.Step()) out.emplace_back(s.Double(0), s.Text(1));
+  return out;
+}
+
+void ResultStore::AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) {
+  Transaction txn(*db_);
+  for (const auto& t : runs) WriteTransientRun(case_id, t);
+  txn.Commit();
+}
+
+void ResultStore::RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted) {
+  Statement s(*db_,
+              "INSERT OR REPLACE INTO refinements (case_id, axis, tolerance, runs, budget_exhausted) VALUES (?,?,?,?,?)");
+  s.Bind(1, case_id).Bind(2, std::string_view(axis)).Bind(3, tolerance).Bind(4, static_cast<int64_t>(runs));
+  s.Bind(5, static_cast<int64_t>(exhausted ? 1 : 0)).Run();
 }
 
 void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {

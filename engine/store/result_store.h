@@ -48,6 +48,10 @@ class ResultStore final : public results::ResultSink {
   /// batch is stored. A failure of the database itself throws StoreError.
   void Write(std::vector<results::CaseResult>& batch, int64_t run_id) override;
   void FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) override;
+  int64_t CaseIdOf(const std::string& study, const std::string& hash) override;
+  std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id) override;
+  void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) override;
+  void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted) override;
 
   Database& db() { return *db_; }
 
@@ -61,6 +65,7 @@ class ResultStore final : public results::ResultSink {
  private:
   struct Statements;
   void WriteCase(const results::CaseResult& r, int64_t run_id);
+  void WriteTransientRun(int64_t case_id, const transient::TransientRunResult& t);
   void WriteFailure(const results::CaseResult& r, int64_t run_id);
   void ResetStatements();
 

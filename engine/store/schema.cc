@@ -335,6 +335,35 @@ CREATE TABLE IF NOT EXISTS sensitivity (
   speed_rpm   REAL,              -- the speed of a transient output, else NULL
   PRIMARY KEY (output, parameter)
 ) WITHOUT ROWID;
+-- sweep.refine: how each case's refinement ended.
+CREATE TABLE IF NOT EXISTS refinements (
+  case_id          INTEGER PRIMARY KEY REFERENCES study_cases(case_id),
+  axis             TEXT NOT NULL,     -- analyses.transient.speeds_rpm
+  tolerance        REAL NOT NULL,     -- axis units
+  runs             INTEGER NOT NULL,  -- runs the refinement added to the case
+  budget_exhausted INTEGER NOT NULL   -- 1: max_runs ended it with a boundary still wider than the tolerance
+);
+-- Where the regime changes between neighbouring speeds of a case, with the
+-- analytic model's value for that boundary: the first band's lower edge
+-- (no contact -> rolling whirl) or the whip onset (whirl -> whip).
+CREATE VIEW IF NOT EXISTS all_regime_boundaries AS
+  SELECT b.case_id, 'analyses.transient.speeds_rpm' AS axis, b.below_value, b.above_value, b.regime_below, b.regime_above,
+         CASE
+           WHEN 'backward_whip' IN (b.regime_below, b.regime_above) THEN a.onset_rpm
+           WHEN 'backward_whirl' IN (b.regime_below, b.regime_above) THEN w.low_rpm
+         END AS analytic_value,
+         b.above_value - b.below_value AS width,
+         CASE WHEN r.tolerance IS NULL THEN NULL ELSE (b.above_value - b.below_value <= r.tolerance) END AS within_tolerance,
+         r.budget_exhausted
+  FROM (SELECT case_id, lag(speed_rpm) OVER win AS below_value, speed_rpm AS above_value,
+               lag(regime) OVER win AS regime_below, regime AS regime_above
+        FROM transient_runs WINDOW win AS (PARTITION BY case_id ORDER BY speed_rpm)) b
+  LEFT JOIN case_results a ON a.case_id = b.case_id
+  LEFT JOIN whirl_bands w ON w.case_id = b.case_id AND w.k = 1
+  LEFT JOIN refinements r ON r.case_id = b.case_id
+  WHERE b.regime_below IS NOT NULL AND b.regime_below <> b.regime_above;
+CREATE VIEW IF NOT EXISTS regime_boundaries AS
+  SELECT v.* FROM all_regime_boundaries v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
 )SQL");
   return sql.c_str();
 }

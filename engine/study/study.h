@@ -73,6 +73,15 @@ struct SampleDesign {
   SourceMark mark;            ///< where sweep.sample is written
 };
 
+/// sweep.refine: locate the boundaries between regimes along one axis, in
+/// rounds after the plan's cases are done (engine/run/refine.h).
+struct RefineSpec {
+  std::string axis;       ///< "analyses.transient.speeds_rpm"
+  double tolerance = 0;   ///< axis units: each boundary bracketed at least this tightly
+  size_t max_runs = 0;    ///< runs the refinement may add over the whole study
+  SourceMark mark;
+};
+
 struct Study {
   std::string file;         ///< path as given
   std::string text;         ///< the file's full text (stored with the run)
@@ -94,6 +103,7 @@ struct Study {
   /// Sobol count appends cases after the earlier ones).
   std::vector<SweepAxis> sample;
   std::optional<SampleDesign> design;
+  std::optional<RefineSpec> refine;
   /// Where each analysis setting is written, by key path ("analyses.transient.duration_s").
   std::map<std::string, SourceMark> setting_marks;
   /// Mark of a setting, or of its analysis section when it is not written.

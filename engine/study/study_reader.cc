@@ -785,7 +785,57 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
   if (s.sample.size() == dims) s.design = design;
 }
 
-void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
+// sweep.refine: the axis (the transient speeds), the tolerance and the budget.
+void ReadRefine(Reader& r, const YAML::Node& node, Study& s) {
+  const std::string here = "sweep.refine";
+  RefineSpec spec;
+  spec.mark = MarkOf(node);
+  const size_t errors = r.diagnostics().size();
+  bool have_axis = false, have_tolerance = false, have_budget = false;
+  YAML::Node axis_node;
+  r.ForEachEntry(node, here, {"axis", "tolerance", "max_runs"}, [&](const std::string& key, const YAML::Node&,
+                                                                   const YAML::Node& v) {
+    const std::string full = here + "." + key;
+    if (key == "axis") {
+      axis_node = v;
+      have_axis = v.IsScalar();
+      if (!have_axis) r.Error(v, full, "must be an axis path, e.g. analyses.transient.speeds_rpm");
+      spec.axis = have_axis ? v.Scalar() : "";
+    } else if (key == "tolerance") {
+      r.NumberInto(v, full, spec.tolerance, [](double x) { return x > 0; }, "> 0");
+      have_tolerance = true;
+    } else {
+      double n = 0;
+      r.NumberInto(v, full, n, [](double x) { return x >= 1 && x == std::floor(x) && x <= 1e8; }, "a whole number >= 1");
+      spec.max_runs = static_cast<size_t>(n);
+      have_budget = true;
+    }
+  });
+  if (r.diagnostics().size() > errors) return;
+  if (!have_axis || !have_tolerance || !have_budget) {
+    r.Error(node, here, "needs axis, tolerance and max_runs");
+    return;
+  }
+  const std::string speeds = "analyses.transient.speeds_rpm";
+  if (spec.axis == speeds) {
+    if (!s.transient || s.transient->speed_profile || s.transient->speeds_rpm.empty()) {
+      r.Error(axis_node, here + ".axis", "refines the transient speeds: it needs analyses.transient with speeds_rpm (no speed_profile)");
+      return;
+    }
+  } else {
+    bool swept = false;
+    for (const auto* axes : {&s.grid, &s.zip, &s.sample})
+      for (const auto& a : *axes) swept = swept || a.Key() == spec.axis;
+    r.Error(axis_node, here + ".axis",
+            swept ? fmt::format("{}: refinement along a model parameter is not built yet; refine {} (the transient speeds)",
+                                spec.axis, speeds)
+                  : fmt::format("{} is not swept: refine {} (the transient speeds)", spec.axis, speeds));
+    return;
+  }
+  s.refine = spec;
+}
+
+void ReadSweep(Reader& r, const YAML::Node& node, Study& s, std::optional<YAML::Node>& refine) {
   if (const double cases = SweepSize(node); cases > static_cast<double>(kMaxCases)) {
     r.Error(node, "sweep",
             fmt::format("asks for {:.3g} cases, more than the limit of {:g}: split the study or narrow its axes", cases,
@@ -793,9 +843,13 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s) {
     return;
   }
   std::set<std::pair<size_t, int>> swept;
-  r.ForEachEntry(node, "sweep", {"grid", "zip", "sample"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
+  r.ForEachEntry(node, "sweep", {"grid", "zip", "sample", "refine"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
     if (form == "sample") {
       ReadSample(r, axes, s);
+      return;
+    }
+    if (form == "refine") {
+      refine = axes;  // read after the whole file: it names an axis and needs analyses.transient
       return;
     }
     std::vector<SweepAxis>& target = form == "grid" ? s.grid : s.zip;
@@ -871,6 +925,7 @@ Study ParseStudy(const std::string& text, const std::string& file) {
 
   bool has_model = false, has_analyses = false, has_speeds = false;
   YAML::Node transient_node;
+  std::optional<YAML::Node> refine_node;
   r.ForEachEntry(root, "", TopLevelKeys(),
                  [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
                    if (key == "study") {
@@ -901,9 +956,10 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                                       ReadSettings(r, body, "analyses." + a + ".", s);
                                     });
                    } else if (key == "sweep") {
-                     ReadSweep(r, v, s);
+                     ReadSweep(r, v, s, refine_node);
                    }
                  });
+  if (refine_node) ReadRefine(r, *refine_node, s);
   CheckRecordAxes(r, s);
   CompleteSettingAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");

@@ -1,0 +1,140 @@
+#include "engine/run/refine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/analytic/analysis.h"
+#include "engine/model/modal_rotor.h"
+#include "engine/run/evaluate_case.h"
+#include "engine/transient/simulate.h"
+
+namespace studyrun::run {
+
+namespace {
+
+// What a case needs to run at a new speed, built once.
+struct CaseToRefine {
+  int64_t case_id = 0;
+  model::Model model;
+  std::shared_ptr<const transient::RubModel> rub;
+  analytic::AnalyticCaseResult analytic;
+  transient::TransientConfig config;
+  size_t initial_runs = 0;  // the study's own speeds
+};
+
+struct Job {
+  size_t item;
+  double speed_rpm;
+};
+
+// The analytic model's value for a boundary between two regimes (the
+// regime_boundaries view's analytic_value): the whip onset when one side
+// whips, the first band's lower edge when one side whirls.
+std::optional<double> AnalyticGuess(const analytic::AnalyticCaseResult& a, const std::string& below, const std::string& above) {
+  auto is = [&](const char* r) { return below == r || above == r; };
+  if (is("backward_whip") && a.onset_rpm && std::isfinite(*a.onset_rpm)) return a.onset_rpm;
+  if (is("backward_whirl") && !a.band_rpm.empty()) return a.band_rpm.front().first;
+  return std::nullopt;
+}
+
+// The open brackets of a case's stored runs and the speed to try in each.
+std::vector<double> NextSpeeds(const std::vector<std::pair<double, std::string>>& runs, const analytic::AnalyticCaseResult& a,
+                               double tolerance, size_t& boundaries, size_t& open) {
+  std::vector<double> out;
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const auto& [lo, below] = runs[i - 1];
+    const auto& [hi, above] = runs[i];
+    if (below == above) continue;
+    ++boundaries;
+    if (hi - lo <= tolerance) continue;
+    ++open;
+    const auto guess = AnalyticGuess(a, below, above);
+    // The guess first, if it lies inside (not at an end: once tried it is one).
+    const double margin = 1e-9 * std::max(std::abs(lo), std::abs(hi));
+    out.push_back(guess && *guess > lo + margin && *guess < hi - margin ? *guess : 0.5 * (lo + hi));
+  }
+  return out;
+}
+
+}  // namespace
+
+RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, int jobs, const std::atomic<bool>* stop) {
+  const study::Study& s = plan.study();
+  if (!s.refine || !s.transient) throw std::logic_error("RefineSpeeds needs sweep.refine and analyses.transient");
+  const study::RefineSpec& spec = *s.refine;
+  std::vector<CaseToRefine> items;
+  size_t added_before = 0;  // runs earlier calls added (a resumed refinement)
+  model::ParameterSet values;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    plan.CaseInto(i, values);
+    CaseToRefine c;
+    c.case_id = sink.CaseIdOf(s.name, plan.Hash(values));
+    if (c.case_id == 0) continue;  // not in this database (another shard's)
+    c.model = model::BuildValidModel(values);
+    c.rub = std::make_shared<transient::RubModel>(transient::MakeRubModel(c.model, model::MakeModalRotor(c.model.rotor)));
+    c.analytic = analytic::EvaluateAnalytic(s.analytic ? *s.analytic : analytic::AnalyticConfig{}, c.model, c.rub->rotor);
+    c.config = CaseTransientConfig(s, values);
+    c.initial_runs = s.transient->speeds_rpm.size();
+    const size_t stored = sink.TransientRegimes(c.case_id).size();
+    added_before += stored > c.initial_runs ? stored - c.initial_runs : 0;
+    items.push_back(std::move(c));
+  }
+  RefineSummary out;
+  size_t budget = spec.max_runs > added_before ? spec.max_runs - added_before : 0;
+  std::vector<bool> open_at_end(items.size(), false);
+  for (;;) {
+    std::vector<Job> round;
+    out.boundaries = out.open = 0;
+    for (size_t k = 0; k < items.size(); ++k) {
+      size_t b = 0, o = 0;
+      for (double speed : NextSpeeds(sink.TransientRegimes(items[k].case_id), items[k].analytic, spec.tolerance, b, o))
+        round.push_back({k, speed});
+      out.boundaries += b;
+      out.open += o;
+      open_at_end[k] = o > 0;
+    }
+    if (round.empty()) break;
+    if (budget == 0) {
+      out.budget_exhausted = true;
+      break;
+    }
+    if (stop && stop->load()) {
+      out.interrupted = true;
+      break;
+    }
+    if (round.size() > budget) round.resize(budget);  // in plan order: the same cut whatever --jobs
+    std::vector<transient::TransientRunResult> results(round.size());
+    const auto n = static_cast<long>(round.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, jobs))
+    for (long j = 0; j < n; ++j) {
+      const Job& job = round[static_cast<size_t>(j)];
+      const CaseToRefine& c = items[job.item];
+      transient::TransientConfig config = c.config;
+      if (config.initial_from_analytic) config = AnalyticStart(config, c.analytic, c.model, c.rub->rotor, job.speed_rpm);
+      results[static_cast<size_t>(j)] = transient::SimulateRun(*c.rub, config, job.speed_rpm);
+    }
+    for (size_t k = 0; k < items.size(); ++k) {
+      std::vector<transient::TransientRunResult> mine;
+      for (size_t j = 0; j < round.size(); ++j)
+        if (round[j].item == k) mine.push_back(std::move(results[j]));
+      if (!mine.empty()) sink.AddTransientRuns(items[k].case_id, mine);
+    }
+    budget -= round.size();
+    out.runs += round.size();
+    ++out.rounds;
+  }
+  for (size_t k = 0; k < items.size(); ++k) {
+    const size_t stored = sink.TransientRegimes(items[k].case_id).size();
+    sink.RecordRefinement(items[k].case_id, spec.axis, spec.tolerance,
+                          stored > items[k].initial_runs ? stored - items[k].initial_runs : 0,
+                          out.budget_exhausted && open_at_end[k]);
+  }
+  return out;
+}
+
+}  // namespace studyrun::run

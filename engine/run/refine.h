@@ -1,0 +1,36 @@
+#pragma once
+// Adaptive refinement of regime boundaries along the transient speeds
+// (sweep.refine, contract section "Sampling designs and adaptive
+// refinement"). After the plan's cases are done, in rounds: wherever two
+// neighbouring speeds of a case differ in regime and lie more than
+// `tolerance` apart, one new speed goes between them (the analytic model's
+// value for that boundary when it lies inside the bracket, the first band's
+// lower edge or the whip onset; else the midpoint), until every boundary is
+// bracketed within the tolerance or `max_runs` runs have been added.
+//
+// Each round is computed from the stored runs alone and stored before the
+// next: a killed run resumes where it stopped, and since each bracket's next
+// speed depends only on its own two ends, the final boundaries do not depend
+// on where it was killed, nor on --jobs.
+#include <atomic>
+#include <cstddef>
+
+#include "engine/results/result_sink.h"
+#include "engine/study/plan.h"
+
+namespace studyrun::run {
+
+struct RefineSummary {
+  size_t rounds = 0;
+  size_t runs = 0;               ///< runs added by this call
+  size_t boundaries = 0;         ///< regime changes between neighbouring speeds at the end
+  size_t open = 0;               ///< of them, still wider than the tolerance
+  bool budget_exhausted = false; ///< max_runs stopped it with boundaries open
+  bool interrupted = false;
+};
+
+/// Refines every case of the plan (all of them registered and done).
+RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, int jobs,
+                           const std::atomic<bool>* stop = nullptr);
+
+}  // namespace studyrun::run

@@ -1,0 +1,101 @@
+// sweep.refine on a Jeffcott rotor with a point-mass stator over 30-360 rpm,
+// the first whirl band (75.8-249 rpm analytic) inside: both boundaries (no
+// contact -> rolling whirl, whirl -> whip) to 0.5 % of the range (1.65 rpm).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "tests/test_support.h"
+
+namespace studyrun {
+namespace {
+
+std::string Study(int max_runs) {
+  return fmt::format(R"(study: refine
+model:
+  rotor: {{type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}}
+  stator: {{mass: 139, stiffness: 3.361e6, damping: 216}}
+  contact: {{clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}}
+analyses:
+  analytic: {{max_frequency_hz: 20}}
+  transient:
+    speeds_rpm: {{linspace: [30, 360, 5]}}
+    duration_s: 10
+    initial: {{from: analytic}}
+sweep:
+  refine:
+    axis: analyses.transient.speeds_rpm
+    tolerance: 1.65
+    max_runs: {}
+)",
+                     max_runs);
+}
+
+struct Boundaries {
+  std::string text;  // every boundary's bracket and regimes, exactly
+  int64_t runs = 0, open = 0;
+};
+
+Boundaries Read(const std::string& db) {
+  Boundaries b;
+  const auto r = testing::RunStudyrun(
+      "query '" + db + "' \"SELECT below_value, above_value, regime_below, regime_above FROM regime_boundaries\" --csv", ".");
+  b.text = r.output;
+  b.runs = testing::QueryCount(db, "SELECT count(*) FROM transient");
+  b.open = testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0");
+  return b;
+}
+
+TEST(Refine, FindsBothBoundariesToHalfAPercentInUnderThirtyRuns) {
+  const std::string dir = testing::TempDir("refine");
+  testing::WriteFile(dir + "/s.yaml", Study(40));
+  const auto r = testing::RunStudyrun("run s.yaml --db s.db", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("each bracketed within 1.65"), std::string::npos) << r.output;
+  const std::string db = dir + "/s.db";
+  const Boundaries b = Read(db);
+  EXPECT_LE(b.runs, 30);  // a uniform grid at 1.65 rpm over 330 rpm needs 201
+  EXPECT_EQ(b.open, 0);
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries"), 2) << b.text;
+  // The first: where rolling whirl starts, at the analytic band's lower edge (tried first, inside the bracket).
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries WHERE regime_below = 'no_contact' AND "
+                                    "regime_above = 'backward_whirl' AND analytic_value BETWEEN below_value AND above_value"),
+            1)
+      << b.text;
+  // The second: whirl -> whip, observed above the analytic onset (the transient keeps rolling past it).
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries WHERE regime_below = 'backward_whirl' AND "
+                                    "regime_above = 'backward_whip' AND above_value - below_value <= 1.65"),
+            1)
+      << b.text;
+  const auto status = testing::RunStudyrun("status s.db", dir);
+  EXPECT_NE(status.output.find("2 within tolerance, 0 wider"), std::string::npos) << status.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Refine, AnExhaustedBudgetSaysSoAndARaisedOneResumesToTheSameBoundariesWhateverTheJobs) {
+  const std::string dir = testing::TempDir("refine-budget");
+  testing::WriteFile(dir + "/a.yaml", Study(40));
+  ASSERT_EQ(testing::RunStudyrun("run a.yaml --db a.db --jobs 1 --quiet", dir).exit_code, 0);
+  const Boundaries whole = Read(dir + "/a.db");
+  // Stopped by the budget after 4 added runs (as a killed refinement stops after a round) ...
+  testing::WriteFile(dir + "/b.yaml", Study(4));
+  const auto r = testing::RunStudyrun("run b.yaml --db b.db --jobs 2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("max_runs = 4 spent"), std::string::npos) << r.output;
+  EXPECT_GT(testing::QueryCount(dir + "/b.db", "SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0"), 0);
+  EXPECT_EQ(testing::QueryCount(dir + "/b.db", "SELECT max(budget_exhausted) FROM regime_boundaries"), 1);
+  EXPECT_NE(testing::RunStudyrun("status b.db", dir).output.find("the budget max_runs ran out"), std::string::npos);
+  // ... then resumed with the full budget on two threads: the same boundaries, bit for bit.
+  testing::WriteFile(dir + "/b.yaml", Study(40));
+  ASSERT_EQ(testing::RunStudyrun("run b.yaml --db b.db --jobs 2 --quiet", dir).exit_code, 0);
+  const Boundaries resumed = Read(dir + "/b.db");
+  EXPECT_EQ(resumed.text, whole.text);
+  EXPECT_EQ(resumed.runs, whole.runs);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace studyrun
