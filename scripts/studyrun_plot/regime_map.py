@@ -41,9 +41,25 @@ def plot(con, args):
         xs = sorted({r[1] for r in rows})
         fig, ax = plt.subplots(figsize=(9, 2.2 + 0.5 * len(ys)))
         dx = np.diff(xs).min() if len(xs) > 1 else 1.0
-        for y, x, regime, _ in rows:
-            j = ys.index(y)
-            ax.add_patch(plt.Rectangle((x - dx / 2, j - 0.4), dx, 0.8, color=regime_colour(regime)))
+        # Each run's cell reaches halfway to its neighbours on its row, so the
+        # uneven speeds of a refined study (sweep.refine) tile the row.
+        for j, y in enumerate(ys):
+            row = sorted((x, regime) for yy, x, regime, _ in rows if yy == y)
+            row_x = [x for x, _ in row]
+            for i, (x, regime) in enumerate(row):
+                left = (row_x[i - 1] + x) / 2 if i > 0 else x - dx / 2
+                right = (x + row_x[i + 1]) / 2 if i + 1 < len(row) else x + dx / 2
+                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, color=regime_colour(regime)))
+            ax.plot(row_x, [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
+        refined = con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'regime_boundaries'").fetchone()[0]
+        if refined:
+            for j, y in enumerate(ys):
+                found = con.execute(
+                    f'SELECT b.below_value, b.above_value FROM regime_boundaries b JOIN cases c USING (case_id) '
+                    f'WHERE c."{args.y}" = ?{where}', (y,)).fetchall()
+                for k, (lo, hi) in enumerate(found):
+                    ax.errorbar([(lo + hi) / 2], [j + 0.45], xerr=[[(hi - lo) / 2], [(hi - lo) / 2]], fmt="v", color="crimson",
+                                ms=6, capsize=3, label="observed boundary (bracket)" if j == 0 and k == 0 else None)
         for j, y in enumerate(ys):
             band = con.execute(
                 f'SELECT r.low_rpm, r.high_rpm, w.onset_rpm FROM cases c LEFT JOIN whirl_ranges r ON r.case_id = c.case_id '
@@ -55,7 +71,7 @@ def plot(con, args):
             if band and band[2] is not None:
                 ax.plot([band[2]], [j], marker=">", color="k", ms=9, label="analytic whip onset" if j == 0 else None)
         ax.set_xlim(min(xs) - dx, max(xs) + dx)
-        ax.set_ylim(-0.6, len(ys) - 0.4)
+        ax.set_ylim(-0.6, len(ys) - 0.2)
         ax.set_yticks(range(len(ys)))
         ax.set_yticklabels([f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
         ax.set_xlabel("running speed [rpm]")
@@ -66,7 +82,8 @@ def plot(con, args):
         leg1 = ax.legend(handles, names, fontsize=7, ncol=6, loc="upper center", bbox_to_anchor=(0.5, -0.18),
                          title="observed regime", title_fontsize=7)
         ax.add_artist(leg1)
-        ax.legend(fontsize=7, loc="upper right")
+        leg2 = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside: boundaries sit at the top
+        extra = [leg1, leg2]
         ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines)")
     else:
         for c in (args.x, args.y):
@@ -117,6 +134,6 @@ def plot(con, args):
         ax.set_title(f"{study_name(con)}: {VALUES[value].split(' [')[0]}{averaged}; blank: none predicted"
                      + ("; 'k of n': only k of the cell's n cases have one" if (counts < cases).any() and cases.max() > 1 else ""),
                      fontsize=9)
-    save(fig, args.output or default_output(con, "map", []), extra=[leg1] if args.x == "speed_rpm" else [])
+    save(fig, args.output or default_output(con, "map", []), extra=extra if args.x == "speed_rpm" else [])
 
 

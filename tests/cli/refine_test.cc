@@ -97,5 +97,29 @@ TEST(Refine, AnExhaustedBudgetSaysSoAndARaisedOneResumesToTheSameBoundariesWhate
   std::filesystem::remove_all(dir);
 }
 
+TEST(Refine, KilledInTheMiddleAndRerunGivesTheSameBoundaries) {
+  // Longer runs (200 s of simulated time, about 1 s each), so that a kill -9
+  // lands inside the refinement's rounds.
+  std::string text = Study(40);
+  text.replace(text.find("duration_s: 10"), 14, "duration_s: 200");
+  const std::string dir = testing::TempDir("refine-kill");
+  testing::WriteFile(dir + "/s.yaml", text);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db whole.db --quiet", dir).exit_code, 0);
+  // Killed once the refinement has stored a round (more runs than the plan's 5), polled with
+  // `studyrun query` beside the writer, so that the kill lands in the rounds however loaded the machine.
+  const auto killed = testing::RunShell(
+      "\"$STUDYRUN\" run s.yaml --db cut.db --quiet & pid=$!; "
+      "for i in $(seq 600); do n=$(\"$STUDYRUN\" query cut.db 'SELECT count(*) FROM transient_runs' --csv 2>/dev/null | tail -1); "
+      "[ \"${n:-0}\" -gt 6 ] 2>/dev/null && break; sleep 0.1; done; kill -9 $pid; wait $pid; echo killed",
+      dir);
+  const int64_t before = testing::QueryCount(dir + "/cut.db", "SELECT count(*) FROM transient");
+  EXPECT_GT(before, 5) << "the kill came before the refinement began";
+  EXPECT_LT(before, Read(dir + "/whole.db").runs) << "the kill came after the refinement ended: lengthen the runs";
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db cut.db --quiet", dir).exit_code, 0);
+  EXPECT_EQ(Read(dir + "/cut.db").text, Read(dir + "/whole.db").text);
+  EXPECT_EQ(Read(dir + "/cut.db").runs, Read(dir + "/whole.db").runs);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
