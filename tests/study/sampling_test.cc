@@ -101,5 +101,25 @@ TEST(SampleStudy, PlansTheDesignTimesTheGridAndIsStableAcrossRereads) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SampleStudy, ARaisedSobolCountRunsOnlyTheNewPoints) {
+  const std::string dir = testing::TempDir("sample-raise");
+  auto write = [&](int count) {
+    testing::WriteFile(dir + "/s.yaml", "study: s\n" + testing::SimpleShaftModelYaml() +
+                                            "analyses:\n  analytic: {max_frequency_hz: 30}\nsweep:\n  sample:\n"
+                                            "    method: sobol\n    count: " + std::to_string(count) +
+                                            "\n    seed: 7\n    axes:\n      model.contact.friction: {range: [0.05, 0.4]}\n"
+                                            "      model.stator.stiffness: {range: [1.0e6, 1.0e7], scale: log}\n");
+  };
+  write(16);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --jobs 1", dir).exit_code, 0);
+  write(64);
+  const auto r = testing::RunStudyrun("run s.yaml --db s.db --jobs 2", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("64 cases planned, 16 already done, 48 run"), std::string::npos) << r.output;
+  // The first 16 cases are the first 16 points of the larger design, in plan order.
+  EXPECT_EQ(testing::QueryCount(dir + "/s.db", "SELECT count(*) FROM cases WHERE case_id <= 16 AND plan_index < 16"), 16);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun::study
