@@ -46,7 +46,7 @@ studyrun_module(analytic
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc
-          transient/stator_dynamics.cc
+          transient/massless_stator.cc transient/stator_dynamics.cc
           transient/spectrum.cc
   PUBLIC studyrun::model PRIVATE fmt::fmt)
 target_compile_definitions(studyrun_model PUBLIC EIGEN_MPL2_ONLY)
