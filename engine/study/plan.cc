@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/analytic/analysis.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/model/model.h"
 #include "engine/study/analysis_settings.h"
@@ -261,7 +262,16 @@ void Plan::CollectPlausibilityWarnings() {
       const double fastest = t.speed_profile ? std::max(t.speed_profile->from_rpm, t.speed_profile->to_rpm)
                                              : *std::max_element(t.speeds_rpm.begin(), t.speeds_rpm.end());
       const double rolling_hz = fastest / 60 * r / c;  // omega r / C_r
-      if (rolling_hz > study_.analytic->max_frequency_hz)
+      // Above the whip onset whip is the prediction whatever the rolling rate:
+      // only a sweep that finds no whip leaves such a speed uncovered.
+      auto whip_found = [&] {
+        try {
+          return analytic::EvaluateAnalytic(*study_.analytic, model::BuildModel(v)).whirl.whip_hz.has_value();
+        } catch (const std::exception&) {
+          return false;
+        }
+      };
+      if (rolling_hz > study_.analytic->max_frequency_hz && !said.count("rolling") && !whip_found())
         warn("rolling", fmt::format("at {:g} rpm rolling precesses at {:.3g} Hz (omega r / C_r), beyond "
                                     "analyses.analytic.max_frequency_hz = {:g} Hz: the analytic prediction cannot "
                                     "cover that speed",
