@@ -1,6 +1,8 @@
 #include "engine/run/refine.h"
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -133,6 +135,48 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
     sink.RecordRefinement(items[k].case_id, spec.axis, spec.tolerance,
                           stored > items[k].initial_runs ? stored - items[k].initial_runs : 0,
                           out.budget_exhausted && open_at_end[k]);
+  }
+  return out;
+}
+
+AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, size_t grid_axis, size_t budget_runs) {
+  const study::Study& s = plan.study();
+  const study::SweepAxis& axis = s.grid.at(grid_axis);
+  const double tolerance = s.refine->tolerance;
+  // The points with every other parameter (and the speed) equal, each a row along the axis.
+  std::map<std::string, std::vector<std::pair<double, std::string>>> rows;
+  model::ParameterSet values;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    plan.CaseInto(i, values);
+    const int64_t id = sink.CaseIdOf(s.name, plan.Hash(values));
+    if (id == 0) continue;
+    std::string key;
+    for (size_t p = 0; p < values.size(); ++p)
+      if (p != axis.parameter) key += model::CanonicalText(values[p]) + "\n";
+    const double x = std::get<double>(values[axis.parameter]);
+    for (const auto& [speed, regime] : sink.TransientRegimes(id))
+      rows[key + model::CanonicalText(model::ParameterValue(speed))].emplace_back(x, regime);
+  }
+  AxisRound out;
+  std::set<double> wanted;
+  for (auto& [key, row] : rows) {
+    std::sort(row.begin(), row.end());
+    for (size_t k = 1; k < row.size(); ++k) {
+      if (row[k - 1].second == row[k].second) continue;
+      ++out.boundaries;
+      if (row[k].first - row[k - 1].first <= tolerance) continue;
+      ++out.open;
+      wanted.insert(0.5 * (row[k - 1].first + row[k].first));
+    }
+  }
+  const size_t runs_per_value = plan.size() / axis.values.size() * s.transient->speeds_rpm.size();
+  for (double x : wanted) {
+    if (out.runs + runs_per_value > budget_runs) {
+      out.budget_exhausted = true;
+      break;
+    }
+    out.values.push_back(x);
+    out.runs += runs_per_value;
   }
   return out;
 }

@@ -14,6 +14,7 @@
 // on where it was killed, nor on --jobs.
 #include <atomic>
 #include <cstddef>
+#include <vector>
 
 #include "engine/results/result_sink.h"
 #include "engine/study/plan.h"
@@ -32,5 +33,22 @@ struct RefineSummary {
 /// Refines every case of the plan (all of them registered and done).
 RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, int jobs,
                            const std::atomic<bool>* stop = nullptr);
+
+/// Refinement along a real-valued model axis of the grid (sweep.refine.axis =
+/// model.<path>): one round's new values of that axis. Wherever two
+/// neighbouring values on the axis, every other parameter equal, end in
+/// different transient regimes at the same speed and lie more than the
+/// tolerance apart, their midpoint. A new value adds a case at every
+/// combination of the other axes (a grid stays a grid), each with every
+/// speed: values are taken in ascending order while `budget_runs` allows.
+/// The caller adds them to the grid and runs the enlarged plan (a resumable
+/// run like any other), then asks again.
+struct AxisRound {
+  std::vector<double> values;     ///< to add, ascending (none: done)
+  size_t runs = 0;                ///< transient runs they cost
+  size_t boundaries = 0, open = 0;
+  bool budget_exhausted = false;
+};
+AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, size_t grid_axis, size_t budget_runs);
 
 }  // namespace studyrun::run

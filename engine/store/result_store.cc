@@ -172,6 +172,11 @@ ResultStore::~ResultStore() {
 }
 
 int64_t ResultStore::BeginRun(const results::RunInfo& run) {
+  // Each run registers its plan afresh (a refinement runs several plans on one store).
+  study_checked_ = false;
+  study_rows_ = 0;
+  matched_ = 0;
+  scanned_case_id_ = 0;
   AddRecordAxes(*db_, run.axis_paths);
   AddSettingAxes(*db_, run.setting_paths);
   setting_columns_.clear();

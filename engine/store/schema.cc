@@ -47,6 +47,32 @@ std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
                           fmt::format("$[{}].{}", m[2].str(), m[3].str())};
 }
 
+void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted) {
+  // Neighbours along the axis column with every other model column and the
+  // speed equal, among the current cases of each study.
+  std::string others;
+  for (const auto& spec : model::ModelParameters())
+    if (model::ColumnName(spec) != column) others += ", c." + model::ColumnName(spec);
+  db.Exec("DROP VIEW IF EXISTS regime_boundaries; DROP VIEW IF EXISTS all_regime_boundaries_along_model");
+  db.Exec(fmt::format(
+      "CREATE VIEW all_regime_boundaries_along_model AS "
+      "SELECT b.case_id, '{0}' AS axis, b.below_value, b.above_value, b.regime_below, b.regime_above, "
+      "NULL AS analytic_value, b.above_value - b.below_value AS width, "
+      "(b.above_value - b.below_value <= {2:.17g}) AS within_tolerance, {3} AS budget_exhausted, b.speed_rpm "
+      "FROM (SELECT t.case_id, t.speed_rpm, lag(c.{1}) OVER win AS below_value, c.{1} AS above_value, "
+      "lag(t.regime) OVER win AS regime_below, t.regime AS regime_above "
+      "FROM transient_runs t JOIN study_cases c ON c.case_id = t.case_id "
+      "WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = t.case_id) "
+      "WINDOW win AS (PARTITION BY c.study{4}, t.speed_rpm ORDER BY c.{1})) b "
+      "WHERE b.regime_below IS NOT NULL AND b.regime_below <> b.regime_above",
+      axis, column, tolerance, exhausted ? 1 : 0, others));
+  // The speed axis's boundaries, then the model axis's (with the speed they hold at).
+  db.Exec("CREATE VIEW regime_boundaries AS "
+          "SELECT v.*, NULL AS speed_rpm FROM all_regime_boundaries v "
+          "WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id) "
+          "UNION ALL SELECT * FROM all_regime_boundaries_along_model");
+}
+
 void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges) {
   Statement insert(db, "INSERT OR REPLACE INTO plan_ranges (study_hash, lo, hi) VALUES (?,?,?)");
   for (const auto& [lo, hi] : ranges) insert.Bind(1, std::string_view(study_hash)).Bind(2, lo).Bind(3, hi).Run();

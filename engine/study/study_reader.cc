@@ -823,14 +823,36 @@ void ReadRefine(Reader& r, const YAML::Node& node, Study& s) {
       return;
     }
   } else {
+    const SweepAxis* on_grid = nullptr;
     bool swept = false;
     for (const auto* axes : {&s.grid, &s.zip, &s.sample})
-      for (const auto& a : *axes) swept = swept || a.Key() == spec.axis;
-    r.Error(axis_node, here + ".axis",
-            swept ? fmt::format("{}: refinement along a model parameter is not built yet; refine {} (the transient speeds)",
-                                spec.axis, speeds)
-                  : fmt::format("{} is not swept: refine {} (the transient speeds)", spec.axis, speeds));
-    return;
+      for (const auto& a : *axes)
+        if (a.Key() == spec.axis) {
+          swept = true;
+          if (axes == &s.grid) on_grid = &a;
+        }
+    if (!swept) {
+      r.Error(axis_node, here + ".axis",
+              fmt::format("{} is not swept: refine {} (the transient speeds) or a real-valued axis of the grid", spec.axis,
+                          speeds));
+      return;
+    }
+    const bool real = on_grid && on_grid->element < 0 && on_grid->parameter < ModelParameters().size() &&
+                      ModelParameters()[on_grid->parameter].kind == ParameterKind::kReal;
+    if (!real) {
+      r.Error(axis_node, here + ".axis",
+              fmt::format("{}: refinement along a model parameter needs a real-valued axis of the grid (not the zip, "
+                          "the sample, a whole number or a field of a list)",
+                          spec.axis));
+      return;
+    }
+    if (!s.transient || s.transient->speed_profile) {
+      r.Error(axis_node, here + ".axis",
+              fmt::format("{}: refinement along a model parameter reads the transient regimes: it needs "
+                          "analyses.transient with speeds_rpm",
+                          spec.axis));
+      return;
+    }
   }
   s.refine = spec;
 }

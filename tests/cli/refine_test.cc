@@ -121,5 +121,34 @@ TEST(Refine, KilledInTheMiddleAndRerunGivesTheSameBoundaries) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Refine, AlongAModelAxisBracketsTheStiffnessWhereWhipGivesWayToWhirl) {
+  // At 300 rpm a soft stator whips (its onset is lower), a stiff one rolls:
+  // refine model.stator.stiffness between 1e6 and 2e7 N/m to 1e5 N/m.
+  const std::string dir = testing::TempDir("refine-axis");
+  std::string text = Study(40);
+  auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  replace("speeds_rpm: {linspace: [30, 360, 5]}", "speeds_rpm: [300]");
+  replace("sweep:\n", "sweep:\n  grid:\n    model.stator.stiffness: [1.0e6, 2.0e7]\n");
+  replace("axis: analyses.transient.speeds_rpm", "axis: model.stator.stiffness");
+  replace("tolerance: 1.65", "tolerance: 1.0e5");
+  testing::WriteFile(dir + "/s.yaml", text);
+  const auto r = testing::RunStudyrun("run s.yaml --db s.db", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 boundary found, each bracketed within 100000"), std::string::npos) << r.output;
+  const std::string db = dir + "/s.db";
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries WHERE axis = 'model.stator.stiffness' AND "
+                                    "regime_below = 'backward_whip' AND regime_above = 'backward_whirl' AND "
+                                    "within_tolerance = 1 AND speed_rpm = 300"),
+            1);
+  const int64_t cases = testing::QueryCount(db, "SELECT count(*) FROM cases");
+  EXPECT_LE(cases, 2 + 10);  // bisection: (2e7 - 1e6) / 1e5 = 190 values a uniform grid would need
+  // A rerun resumes: the rounds are re-derived from the stored runs, nothing is computed again.
+  const auto again = testing::RunStudyrun("run s.yaml --db s.db", dir);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM cases"), cases);
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries WHERE axis = 'model.stator.stiffness'"), 1);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
