@@ -262,7 +262,7 @@ int Run(const RunArguments& args) {
         }
       }
       store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(enlarged.grid[g].path), s.refine->tolerance,
-                               round.budget_exhausted);
+                               round.budget_exhausted, !s.transient);
       if (!args.quiet)
         std::cerr << fmt::format("refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, added,
                                  added == 1 ? "" : "s", rounds, rounds == 1 ? "" : "s", round.boundaries,

@@ -66,6 +66,10 @@ class ResultSink {
   virtual int64_t CaseIdOf(const std::string& study, const std::string& hash);
   /// A case's stored transient runs: (speed [rpm], regime), by speed.
   virtual std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id);
+  /// The analytic model's regime of a case (a case without speeds):
+  /// backward_whip when it predicts whip, backward_whirl when it has bands but
+  /// no whip, none when it has no band; "" when the case has no analytic result.
+  virtual std::string AnalyticRegime(int64_t case_id);
   /// Adds transient runs at new speeds to a done case, in one transaction.
   virtual void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs);
   /// Records how a case's refinement ended: its tolerance, the runs it added,
@@ -79,6 +83,7 @@ inline int64_t ResultSink::CaseIdOf(const std::string&, const std::string&) {
 inline std::vector<std::pair<double, std::string>> ResultSink::TransientRegimes(int64_t) {
   throw std::logic_error("this result sink cannot refine");
 }
+inline std::string ResultSink::AnalyticRegime(int64_t) { throw std::logic_error("this result sink cannot refine"); }
 inline void ResultSink::AddTransientRuns(int64_t, const std::vector<transient::TransientRunResult>&) {
   throw std::logic_error("this result sink cannot refine");
 }

@@ -154,6 +154,10 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
     for (size_t p = 0; p < values.size(); ++p)
       if (p != axis.parameter) key += model::CanonicalText(values[p]) + "\n";
     const double x = std::get<double>(values[axis.parameter]);
+    if (!s.transient) {  // the analytic regime of the case
+      if (std::string regime = sink.AnalyticRegime(id); !regime.empty()) rows[key].emplace_back(x, regime);
+      continue;
+    }
     for (const auto& [speed, regime] : sink.TransientRegimes(id))
       rows[key + model::CanonicalText(model::ParameterValue(speed))].emplace_back(x, regime);
   }
@@ -169,7 +173,8 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
       wanted.insert(0.5 * (row[k - 1].first + row[k].first));
     }
   }
-  const size_t runs_per_value = plan.size() / axis.values.size() * s.transient->speeds_rpm.size();
+  // A transient study counts runs, an analytic one cases.
+  const size_t runs_per_value = plan.size() / axis.values.size() * (s.transient ? s.transient->speeds_rpm.size() : 1);
   for (double x : wanted) {
     if (out.runs + runs_per_value > budget_runs) {
       out.budget_exhausted = true;

@@ -37,10 +37,12 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
 /// Refinement along a real-valued model axis of the grid (sweep.refine.axis =
 /// model.<path>): one round's new values of that axis. Wherever two
 /// neighbouring values on the axis, every other parameter equal, end in
-/// different transient regimes at the same speed and lie more than the
-/// tolerance apart, their midpoint. A new value adds a case at every
-/// combination of the other axes (a grid stays a grid), each with every
-/// speed: values are taken in ascending order while `budget_runs` allows.
+/// different transient regimes at the same speed (without a transient
+/// analysis: different analytic regimes, ResultSink::AnalyticRegime) and lie
+/// more than the tolerance apart, their midpoint. A new value adds a case at
+/// every combination of the other axes (a grid stays a grid), each with every
+/// speed: values are taken in ascending order while `budget_runs` (runs, or
+/// cases for an analytic study) allows.
 /// The caller adds them to the grid and runs the enlarged plan (a resumable
 /// run like any other), then asks again.
 struct AxisRound {

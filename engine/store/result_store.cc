@@ -395,6 +395,12 @@ std::vector<std::pair<double, std::string>> ResultStore::TransientRegimes(int64_
   return out;
 }
 
+std::string ResultStore::AnalyticRegime(int64_t case_id) {
+  Statement s(*db_, std::string("SELECT ") + kAnalyticRegimeSql + " FROM case_results o WHERE o.case_id = ? AND o.band_count IS NOT NULL");
+  s.Bind(1, case_id);
+  return s.Step() ? s.Text(0) : "";
+}
+
 void ResultStore::AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) {
   Transaction txn(*db_);
   for (const auto& t : runs) WriteTransientRun(case_id, t);

@@ -50,6 +50,7 @@ class ResultStore final : public results::ResultSink {
   void FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) override;
   int64_t CaseIdOf(const std::string& study, const std::string& hash) override;
   std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id) override;
+  std::string AnalyticRegime(int64_t case_id) override;
   void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) override;
   void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted) override;
 

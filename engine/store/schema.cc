@@ -47,12 +47,17 @@ std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
                           fmt::format("$[{}].{}", m[2].str(), m[3].str())};
 }
 
-void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted) {
-  // Neighbours along the axis column with every other model column and the
-  // speed equal, among the current cases of each study.
+void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted,
+                       bool analytic) {
+  // Neighbours along the axis column with every other model column (and the
+  // speed) equal, among the current cases of each study.
   std::string others;
   for (const auto& spec : model::ModelParameters())
     if (model::ColumnName(spec) != column) others += ", c." + model::ColumnName(spec);
+  const std::string source =
+      analytic ? fmt::format("SELECT o.case_id, NULL AS speed_rpm, {} AS regime FROM case_results o WHERE o.band_count IS NOT NULL",
+                             kAnalyticRegimeSql)
+               : std::string("SELECT case_id, speed_rpm, regime FROM transient_runs");
   db.Exec("DROP VIEW IF EXISTS regime_boundaries; DROP VIEW IF EXISTS all_regime_boundaries_along_model");
   db.Exec(fmt::format(
       "CREATE VIEW all_regime_boundaries_along_model AS "
@@ -61,11 +66,11 @@ void AddAxisBoundaries(Database& db, const std::string& axis, const std::string&
       "(b.above_value - b.below_value <= {2:.17g}) AS within_tolerance, {3} AS budget_exhausted, b.speed_rpm "
       "FROM (SELECT t.case_id, t.speed_rpm, lag(c.{1}) OVER win AS below_value, c.{1} AS above_value, "
       "lag(t.regime) OVER win AS regime_below, t.regime AS regime_above "
-      "FROM transient_runs t JOIN study_cases c ON c.case_id = t.case_id "
+      "FROM ({5}) t JOIN study_cases c ON c.case_id = t.case_id "
       "WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = t.case_id) "
       "WINDOW win AS (PARTITION BY c.study{4}, t.speed_rpm ORDER BY c.{1})) b "
       "WHERE b.regime_below IS NOT NULL AND b.regime_below <> b.regime_above",
-      axis, column, tolerance, exhausted ? 1 : 0, others));
+      axis, column, tolerance, exhausted ? 1 : 0, others, source));
   // The speed axis's boundaries, then the model axis's (with the speed they hold at).
   db.Exec("CREATE VIEW regime_boundaries AS "
           "SELECT v.*, NULL AS speed_rpm FROM all_regime_boundaries v "

@@ -48,9 +48,16 @@ void AddRecordAxes(Database& db, const std::vector<std::string>& paths);
 /// Records that the plan of the study text `study_hash` holds the case ids
 /// of `ranges` (inclusive), making them current once a run of that text is
 /// its study's latest.
+/// The analytic regime of a case_results row `o`, as SQL: backward_whip
+/// (whip predicted), backward_whirl (bands, no whip) or none.
+inline constexpr const char* kAnalyticRegimeSql =
+    "CASE WHEN o.whip_hz IS NOT NULL THEN 'backward_whip' WHEN o.band_count > 0 THEN 'backward_whirl' ELSE 'none' END";
+
 /// sweep.refine along a model axis: the regime_boundaries view gains the
-/// boundaries along that axis's column (`axis` its key, model.<path>).
-void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted);
+/// boundaries along that axis's column (`axis` its key, model.<path>), by the
+/// transient regime at each speed, or (`analytic`) by the analytic regime.
+void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted,
+                       bool analytic = false);
 void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges);
 /// Consecutive ids as inclusive ranges: {1, 2, 3, 7} -> {1..3, 7..7}.
 std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>& ids);

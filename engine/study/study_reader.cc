@@ -846,10 +846,10 @@ void ReadRefine(Reader& r, const YAML::Node& node, Study& s) {
                           spec.axis));
       return;
     }
-    if (!s.transient || s.transient->speed_profile) {
+    if (s.transient ? s.transient->speed_profile.has_value() : !s.analytic) {
       r.Error(axis_node, here + ".axis",
-              fmt::format("{}: refinement along a model parameter reads the transient regimes: it needs "
-                          "analyses.transient with speeds_rpm",
+              fmt::format("{}: refinement along a model parameter reads the transient regimes (analyses.transient "
+                          "with speeds_rpm) or, without a transient, the analytic ones (analyses.analytic)",
                           spec.axis));
       return;
     }

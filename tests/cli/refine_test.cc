@@ -150,5 +150,34 @@ TEST(Refine, AlongAModelAxisBracketsTheStiffnessWhereWhipGivesWayToWhirl) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Refine, WithoutATransientTheAnalyticRegimeLocatesTheFrictionThreshold) {
+  // Along the friction factor the analytic regime goes from none (no band)
+  // to backward_whip at the friction threshold, min mu* over the first band.
+  const std::string dir = testing::TempDir("refine-analytic");
+  testing::WriteFile(dir + "/s.yaml", R"(study: s
+model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25}
+analyses:
+  analytic: {max_frequency_hz: 30}
+sweep:
+  grid:
+    model.contact.friction: [0.001, 0.1]
+  refine:
+    axis: model.contact.friction
+    tolerance: 1.0e-4
+    max_runs: 40
+)");
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  const std::string db = dir + "/s.db";
+  const double threshold = testing::QueryReal(db, "SELECT min(friction_threshold) FROM analytic");
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM regime_boundaries"), 1);
+  EXPECT_LE(testing::QueryReal(db, "SELECT below_value FROM regime_boundaries WHERE regime_below = 'none'"), threshold);
+  EXPECT_GE(testing::QueryReal(db, "SELECT above_value FROM regime_boundaries WHERE regime_above = 'backward_whip'"), threshold);
+  EXPECT_LE(testing::QueryReal(db, "SELECT width FROM regime_boundaries"), 1e-4);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
