@@ -60,6 +60,16 @@ def plot(con, args):
                 for k, (lo, hi) in enumerate(found):
                     ax.errorbar([(lo + hi) / 2], [j + 0.45], xerr=[[(hi - lo) / 2], [(hi - lo) / 2]], fmt="v", color="crimson",
                                 ms=6, capsize=3, label="observed boundary (bracket)" if j == 0 and k == 0 else None)
+            # Boundaries found along the --y parameter (sweep.refine on a model axis): between its rows, at their speed.
+            column = [c for c in con.execute("PRAGMA table_info(regime_boundaries)")]
+            if any(c[1] == "speed_rpm" for c in column):
+                for n, (lo, hi, speed) in enumerate(con.execute(
+                        "SELECT b.below_value, b.above_value, b.speed_rpm FROM regime_boundaries b "
+                        "JOIN parameters p ON p.path = b.axis WHERE p.column_name = ? AND b.speed_rpm IS NOT NULL",
+                        (args.y,)).fetchall()):
+                    if lo in ys and hi in ys:
+                        ax.plot([speed], [(ys.index(lo) + ys.index(hi)) / 2], marker="D", color="crimson", ms=6,
+                                label="observed boundary along the y axis" if n == 0 else None)
         for j, y in enumerate(ys):
             band = con.execute(
                 f'SELECT r.low_rpm, r.high_rpm, w.onset_rpm FROM cases c LEFT JOIN whirl_ranges r ON r.case_id = c.case_id '

@@ -43,6 +43,17 @@ analyses:
     "saltelli": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\nsweep:\n  sample:\n    method: saltelli\n"
     "    count: 64\n    axes:\n      model.stator.stiffness: {range: [2.0e6, 5.0e6]}\n"
     "      model.contact.friction: {range: [0.3, 0.5]}\n",
+    "refined": """model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient: {speeds_rpm: [250, 350], duration_s: 10, initial: {from: analytic}}
+sweep:
+  grid: {model.stator.stiffness: [1.0e6, 2.0e7]}
+  refine: {axis: model.stator.stiffness, tolerance: 2.0e6, max_runs: 20}
+""",
     "rundown": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speed_profile: {from_rpm: 300, to_rpm: 60}\n"
     "    duration_s: 8\n    store_series: 8000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n",
 }
@@ -132,6 +143,10 @@ class PlotTest(unittest.TestCase):
         self.check_writes("sensitivity", self.db("saltelli"), ["--value", "whip.whip_hz"],
                           ["stator.stiffness", "contact.friction", "Sobol index"])
         self.check_refuses("sensitivity", self.db("saltelli"), ["--value", "whip.onset_rpm"], ["whip.whip_hz"])
+
+    def test_regime_map_of_a_refined_axis_marks_runs_and_boundaries(self):
+        self.check_writes("map", self.db("refined"), ["--x", "speed_rpm", "--y", "stator_stiffness"],
+                          ["run", "observed boundary along the y axis"])
 
     def test_map_of_onset_and_threshold_and_where(self):
         self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
