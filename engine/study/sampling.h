@@ -33,6 +33,10 @@ bool ParseSampleMethod(std::string_view word, SampleMethod& out);
 /// more axes than this is not a parameter study any more).
 inline constexpr size_t kMaxSampleAxes = 64;
 
+/// Most points of one design: they are drawn when the study is read and held
+/// in memory (a value per point and axis; about 850 bytes each while read).
+inline constexpr size_t kMaxSamplePoints = 250'000;
+
 /// The design's points in [0, 1)^dims, row-major: point k's coordinate j at
 /// [k * dims + j]. `count` is the number of points (for saltelli: the base N,
 /// and the result has N (dims + 2) points).

@@ -767,6 +767,13 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
   }
   if (r.diagnostics().size() > errors) return;
   const size_t dims = axes.size();
+  if (const size_t points = DesignPoints(design.method, design.count, dims); points > kMaxSamplePoints) {
+    r.Error(node, here + ".count",
+            fmt::format("asks for {} design points, more than {}: a design's points are drawn when the study is read "
+                        "and held in memory; split the study (another seed or a grid axis) or lower count",
+                        points, kMaxSamplePoints));
+    return;
+  }
   const std::vector<double> unit = UnitDesign(design.method, design.count, dims, design.seed);
   const size_t points = DesignPoints(design.method, design.count, dims);
   for (size_t j = 0; j < dims; ++j) {
