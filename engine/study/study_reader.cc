@@ -701,6 +701,7 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
     std::string key;
     YAML::Node key_node;
     SampleDesign::Range range;
+    YAML::Node range_node;
   };
   std::vector<Pending> axes;
   const size_t errors = r.diagnostics().size();
@@ -724,7 +725,7 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
       design.seed = static_cast<uint64_t>(x);
     } else {
       r.ForEachEntryOpen(v, full, [&](const std::string& axis, const YAML::Node& axis_node, const YAML::Node& spec) {
-        Pending p{axis, axis_node, {}};
+        Pending p{axis, axis_node, {}, {}};
         bool have_range = false;
         r.ForEachEntry(spec, axis, {"range", "scale"}, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
           if (k == "scale") {
@@ -743,6 +744,7 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
           if (!(lo < hi)) r.Error(x, axis + ".range", fmt::format("needs low < high, got [{:g}, {:g}]", lo, hi));
           p.range.low = lo;
           p.range.high = hi;
+          p.range_node = x;
           have_range = true;
         });
         if (!have_range) r.Error(axis_node, axis, "needs a range: [low, high]");
@@ -759,10 +761,18 @@ void ReadSample(Reader& r, const YAML::Node& node, Study& s) {
       r.Error(a.key_node, a.key,
               fmt::format("a log scale needs a range above 0, got [{:g}, {:g}]", a.range.low, a.range.high));
     if (a.key.rfind("model.", 0) == 0 && a.key.find('[') == std::string::npos) {
-      if (auto index = model::FindParameter(a.key.substr(6));
-          index && ModelParameters()[*index].kind != ParameterKind::kReal &&
-          ModelParameters()[*index].kind != ParameterKind::kRealOrList)
+      const auto index = model::FindParameter(a.key.substr(6));
+      if (index && ModelParameters()[*index].kind != ParameterKind::kReal &&
+          ModelParameters()[*index].kind != ParameterKind::kRealOrList) {
         r.Error(a.key_node, a.key, "a sample axis must be a real-valued parameter (sweep whole numbers and words on the grid)");
+      } else if (index && a.range_node) {
+        // Every point lies in [low, high]: the ends obey the parameter's rule, or points will not.
+        for (double end : {a.range.low, a.range.high})
+          if (auto rule = model::CheckValue(ModelParameters()[*index], end); !rule.empty()) {
+            r.Error(a.range_node, a.key + ".range", "an end of the range " + rule);
+            break;
+          }
+      }
     }
   }
   if (r.diagnostics().size() > errors) return;
