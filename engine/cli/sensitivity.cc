@@ -13,6 +13,7 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/table_printer.h"
 #include "engine/results/sensitivity.h"
+#include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
@@ -51,9 +52,13 @@ int Sensitivity(const SensitivityArguments& args) {
     return kExitInvalidInput;
   }
   try {
-    store::Database db(args.database, store::Database::Mode::kReadWriteCreate);
-    store::CheckStudyrunDatabase(db, /*allow_empty=*/false);
-    store::EnsureSchema(db);
+    {
+      store::Database check(args.database, store::Database::Mode::kReadOnly);
+      store::CheckStudyrunDatabase(check, /*allow_empty=*/false);
+    }
+    // The writer's lock, as a run takes it: refused while a run writes this database.
+    store::ResultStore writer(args.database);
+    store::Database& db = writer.db();
     // The design: the latest run's study, planned again (the same text gives the same cases).
     store::Statement run(db, "SELECT study_text, coalesce(study_file, '') FROM runs ORDER BY run_id DESC LIMIT 1");
     if (!run.Step()) throw std::invalid_argument(args.database + " holds no run");
@@ -91,7 +96,8 @@ int Sensitivity(const SensitivityArguments& args) {
     store::Statement value(db, sql);
     const study::Plan plan(s);
     std::vector<double> outputs(plan.size(), NAN);
-    size_t missing = 0;
+    size_t missing = 0, absent = 0;
+    store::Statement known(db, "SELECT 1 FROM study_cases WHERE study = ? AND hash = ?");
     model::ParameterSet v;
     for (size_t k = 0; k < plan.size(); ++k) {
       plan.CaseInto(k, v);
@@ -100,7 +106,14 @@ int Sensitivity(const SensitivityArguments& args) {
       if (per_speed) value.Bind(3, *args.speed_rpm);
       if (value.Step() && value.ColumnKind(0) != store::Statement::Kind::kNull) outputs[k] = value.Double(0);
       if (!std::isfinite(outputs[k])) ++missing;
+      known.Reset();
+      known.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(plan.Hash(v)));
+      if (!known.Step()) ++absent;
     }
+    if (absent > 0)
+      throw std::invalid_argument(fmt::format("{} of {} design points have no case in {}: run the study into it first "
+                                              "(studyrun run), with this studyrun",
+                                              absent, plan.size(), args.database));
     const auto r = results::SobolIndices(outputs, s.sample.size());
     const std::string output = view + "." + column;
     {
