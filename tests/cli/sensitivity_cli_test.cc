@@ -66,5 +66,22 @@ TEST(SensitivityCommand, RefusesWhatItCannotRead) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SensitivityCommand, IsRefusedWhileARunWritesTheDatabase) {
+  // One writer per database: sensitivity writes its table, so it takes the run's lock.
+  const std::string dir = testing::TempDir("sensitivity-lock");
+  std::string slow = kStudy;
+  const std::string analyses = "  analytic: {max_frequency_hz: 30}\n";
+  slow.insert(slow.find(analyses) + analyses.size(), "  transient: {speeds_rpm: [150], duration_s: 400}\n");
+  testing::WriteFile(dir + "/s.yaml", slow);
+  const auto r = testing::RunShell(
+      "\"$STUDYRUN\" run s.yaml --db s.db --quiet --jobs 1 & pid=$!; "
+      "for i in $(seq 300); do [ -f s.db ] && break; sleep 0.05; done; sleep 0.5; "
+      "\"$STUDYRUN\" sensitivity s.db --output whip_hz; echo \"exit $?\"; kill $pid; wait $pid",
+      dir);
+  EXPECT_NE(r.output.find("exit 3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("another studyrun run is writing"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
