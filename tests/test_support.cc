@@ -76,4 +76,12 @@ std::string SimpleShaftModelYaml() {
 )";
 }
 
+std::string PaperJeffcottModelYaml() {
+  return R"(model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+)";
+}
+
 }  // namespace studyrun::testing

@@ -63,5 +63,8 @@ void WriteFile(const std::string& path, const std::string& text);
 
 /// The simple-shaft model section of a study file (YAML text, 2-space indent).
 std::string SimpleShaftModelYaml();
+/// The model section of the paper's Jeffcott rotor (Black's: 1171 kg,
+/// 2.832e5 N/m, 182 N s/m, its 139 kg stator, mu = 0.25), as SimpleJeffcott().
+std::string PaperJeffcottModelYaml();
 
 }  // namespace studyrun::testing

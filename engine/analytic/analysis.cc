@@ -56,8 +56,9 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   // grows without bound at an edge where the amplitude diverges.
   auto rolling_rpm = [&](double hz, bool diverges) {
     if (!config.contact_compliance) return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius);
+    if (diverges) return HUGE_VAL;
     const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
-    if (diverges || !n) return HUGE_VAL;
+    if (!n) return HUGE_VAL;
     return RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius);
   };
   for (const auto& band : out.whirl.bands)

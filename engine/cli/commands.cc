@@ -229,52 +229,14 @@ int Run(const RunArguments& args) {
             "or raise initial.eccentricity above 1\n",
             runs, runs == 1 ? "" : "s");
     }
-    if (s.refine && !r.interrupted && s.refine->axis != "analyses.transient.speeds_rpm") {
-      // Along a model axis: rounds of enlarged plans, each a run like any other.
-      study::Study enlarged = s;
-      size_t g = 0;
-      while (enlarged.grid[g].Key() != s.refine->axis) ++g;
-      size_t budget = s.refine->max_runs, added = 0, rounds = 0;
-      run::AxisRound round;
-      bool stopped = false;
-      for (;;) {
-        const study::Plan p(enlarged);
-        if (rounds > 0) stopped = run::RunStudy(p, sink, options).interrupted;
-        if (stopped) break;
-        round = run::NextAxisValues(p, sink, g, budget);
-        if (round.values.empty()) break;
-        auto& values = enlarged.grid[g].values;
-        for (double x : round.values) values.emplace_back(x);
-        std::sort(values.begin(), values.end(),
-                  [](const model::ParameterValue& a, const model::ParameterValue& b) { return std::get<double>(a) < std::get<double>(b); });
-        budget -= round.runs;
-        added += round.runs;
-        ++rounds;
-      }
+    if (s.refine && !r.interrupted) {
+      const bool along_speeds = s.refine->axis == "analyses.transient.speeds_rpm";
+      const run::RefineSummary f =
+          along_speeds ? run::RefineSpeeds(plan, sink, options.jobs, &g_stop) : run::RefineAxis(s, sink, options);
       progress.Finish();
-      {
-        const study::Plan final_plan(enlarged);
-        model::ParameterSet v;
-        for (size_t i = 0; i < final_plan.size(); ++i) {
-          final_plan.CaseInto(i, v);
-          if (const int64_t id = sink.CaseIdOf(s.name, final_plan.Hash(v)))
-            sink.RecordRefinement(id, s.refine->axis, s.refine->tolerance, 0, round.budget_exhausted);
-        }
-      }
-      store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(enlarged.grid[g].path), s.refine->tolerance,
-                               round.budget_exhausted, !s.transient);
-      if (!args.quiet)
-        std::cerr << fmt::format("refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, added,
-                                 added == 1 ? "" : "s", rounds, rounds == 1 ? "" : "s", round.boundaries,
-                                 round.boundaries == 1 ? "y" : "ies",
-                                 round.open == 0 ? fmt::format("each bracketed within {:g}", s.refine->tolerance)
-                                                 : fmt::format("{} still wider than {:g}", round.open, s.refine->tolerance),
-                                 round.budget_exhausted
-                                     ? fmt::format(" (max_runs = {} spent: raise it and run again to go on)", s.refine->max_runs)
-                                     : "");
-      if (stopped) return kExitInterrupted + g_signal.load();
-    } else if (s.refine && !r.interrupted) {
-      const run::RefineSummary f = run::RefineSpeeds(plan, sink, options.jobs, &g_stop);
+      if (!along_speeds)  // the view gains the boundaries along that axis's column
+        store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(s.refine->axis.substr(6)),
+                                 s.refine->tolerance, f.budget_exhausted, !s.transient);
       if (!args.quiet)
         std::cerr << fmt::format(
             "refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, f.runs,

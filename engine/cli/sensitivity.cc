@@ -101,13 +101,14 @@ int Sensitivity(const SensitivityArguments& args) {
     model::ParameterSet v;
     for (size_t k = 0; k < plan.size(); ++k) {
       plan.CaseInto(k, v);
+      const std::string hash = plan.Hash(v);
       value.Reset();
-      value.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(plan.Hash(v)));
+      value.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
       if (per_speed) value.Bind(3, *args.speed_rpm);
       if (value.Step() && value.ColumnKind(0) != store::Statement::Kind::kNull) outputs[k] = value.Double(0);
       if (!std::isfinite(outputs[k])) ++missing;
       known.Reset();
-      known.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(plan.Hash(v)));
+      known.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
       if (!known.Step()) ++absent;
     }
     if (absent > 0)

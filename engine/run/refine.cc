@@ -139,6 +139,16 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
   return out;
 }
 
+namespace {
+
+// One round of RefineAxis: the values to add (ascending; none: done).
+struct AxisRound {
+  std::vector<double> values;
+  size_t runs = 0;  // transient runs (or analytic cases) they cost
+  size_t boundaries = 0, open = 0;
+  bool budget_exhausted = false;
+};
+
 AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, size_t grid_axis, size_t budget_runs) {
   const study::Study& s = plan.study();
   const study::SweepAxis& axis = s.grid.at(grid_axis);
@@ -184,6 +194,46 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
     out.runs += runs_per_value;
   }
   return out;
+}
+
+}  // namespace
+
+RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const RunOptions& options) {
+  study::Study enlarged = s;
+  size_t g = 0;
+  while (enlarged.grid.at(g).Key() != s.refine->axis) ++g;
+  size_t budget = s.refine->max_runs;
+  RefineSummary out;
+  AxisRound round;
+  for (;;) {
+    const study::Plan plan(enlarged);
+    // Round 0 is the study's own plan, which the caller has just run.
+    if (out.rounds > 0 && RunStudy(plan, sink, options).interrupted) {
+      out.interrupted = true;
+      return out;
+    }
+    round = NextAxisValues(plan, sink, g, budget);
+    out.boundaries = round.boundaries;
+    out.open = round.open;
+    out.budget_exhausted = round.budget_exhausted;
+    if (round.values.empty()) {
+      model::ParameterSet v;
+      for (size_t i = 0; i < plan.size(); ++i) {
+        plan.CaseInto(i, v);
+        if (const int64_t id = sink.CaseIdOf(s.name, plan.Hash(v)))
+          sink.RecordRefinement(id, s.refine->axis, s.refine->tolerance, 0, round.budget_exhausted);
+      }
+      return out;
+    }
+    auto& values = enlarged.grid[g].values;
+    values.insert(values.end(), round.values.begin(), round.values.end());
+    std::sort(values.begin(), values.end(), [](const model::ParameterValue& a, const model::ParameterValue& b) {
+      return std::get<double>(a) < std::get<double>(b);
+    });
+    budget -= round.runs;
+    out.runs += round.runs;
+    ++out.rounds;
+  }
 }
 
 }  // namespace studyrun::run

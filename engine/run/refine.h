@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/results/result_sink.h"
+#include "engine/run/runner.h"
 #include "engine/study/plan.h"
 
 namespace studyrun::run {
@@ -35,22 +36,16 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
                            const std::atomic<bool>* stop = nullptr);
 
 /// Refinement along a real-valued model axis of the grid (sweep.refine.axis =
-/// model.<path>): one round's new values of that axis. Wherever two
-/// neighbouring values on the axis, every other parameter equal, end in
+/// model.<path>), in rounds. Each round's new values are midpoints wherever
+/// two neighbouring values on the axis, every other parameter equal, end in
 /// different transient regimes at the same speed (without a transient
 /// analysis: different analytic regimes, ResultSink::AnalyticRegime) and lie
-/// more than the tolerance apart, their midpoint. A new value adds a case at
-/// every combination of the other axes (a grid stays a grid), each with every
-/// speed: values are taken in ascending order while `budget_runs` (runs, or
-/// cases for an analytic study) allows.
-/// The caller adds them to the grid and runs the enlarged plan (a resumable
-/// run like any other), then asks again.
-struct AxisRound {
-  std::vector<double> values;     ///< to add, ascending (none: done)
-  size_t runs = 0;                ///< transient runs they cost
-  size_t boundaries = 0, open = 0;
-  bool budget_exhausted = false;
-};
-AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, size_t grid_axis, size_t budget_runs);
+/// more than the tolerance apart. A new value adds a case at every
+/// combination of the other axes (a grid stays a grid), each with every
+/// speed: values are taken in ascending order while the budget (runs, or
+/// cases for an analytic study) allows. Each round runs the enlarged plan
+/// with RunStudy, a resumable run like any other, after `options`' run of the
+/// study's own plan. Every case of the final plan gets its refinements row.
+RefineSummary RefineAxis(const study::Study& study, results::ResultSink& sink, const RunOptions& options);
 
 }  // namespace studyrun::run

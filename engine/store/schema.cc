@@ -346,11 +346,12 @@ void CurrentPlanViews(Database& db) {
 
 // Version 6: the stator types (point_mass, rotor_only, nested, modal) and
 // their lists get their `study_cases` columns, and `cases` shows them; the
-// `sensitivity` table holds what studyrun sensitivity computes. A case
+// `sensitivity` table holds what studyrun sensitivity computes, and
+// `refinements` with the `regime_boundaries` view what sweep.refine found. A case
 // stored before with a stator mass was a point-mass stator and keeps its
 // hash; one with mass 0 (Yu et al.'s model in its transient then) keeps a
 // NULL stator_type, and no new case shares its hash.
-const char* StatorTypesSql() {
+const char* StatorTypesAndStudyToolsSql() {
   static const std::string sql =
       AddParameterColumnsSql(model::kFiniteElementParameters, model::ModelParameters().size()) +
       "UPDATE study_cases SET stator_type = 'point_mass' WHERE stator_mass > 0;\n" + std::string(R"SQL(
@@ -409,7 +410,7 @@ const std::vector<Migration>& Migrations() {
                                                {RegistryTablesSql},
                                                {ShardColumnsSql},
                                                {FiniteElementSql, CurrentPlanViews},
-                                               {StatorTypesSql, RebuildCasesView}};
+                                               {StatorTypesAndStudyToolsSql, RebuildCasesView}};
   return steps;
 }
 

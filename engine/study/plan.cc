@@ -237,6 +237,7 @@ void Plan::CollectPlausibilityWarnings() {
   };
   auto real = [](const model::ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : NAN; };
   model::ParameterSet v;
+  bool rolling_checked = false;
   for (size_t i = 0; i < std::min(size_, kPlausibilityCases); ++i) {
     CaseInto(i, v);
     const double c = real(v[clearance]), r = real(v[radius]);
@@ -264,6 +265,7 @@ void Plan::CollectPlausibilityWarnings() {
       const double rolling_hz = fastest / 60 * r / c;  // omega r / C_r
       // Above the whip onset whip is the prediction whatever the rolling rate:
       // only a sweep that finds no whip leaves such a speed uncovered.
+      // Looked at once, on the first case the speed outruns (an FE case's analysis costs milliseconds).
       auto whip_found = [&] {
         try {
           return analytic::EvaluateAnalytic(*study_.analytic, model::BuildModel(v)).whirl.whip_hz.has_value();
@@ -271,11 +273,14 @@ void Plan::CollectPlausibilityWarnings() {
           return false;
         }
       };
-      if (rolling_hz > study_.analytic->max_frequency_hz && !said.count("rolling") && !whip_found())
-        warn("rolling", fmt::format("at {:g} rpm rolling precesses at {:.3g} Hz (omega r / C_r), beyond "
-                                    "analyses.analytic.max_frequency_hz = {:g} Hz: the analytic prediction cannot "
-                                    "cover that speed",
-                                    fastest, rolling_hz, study_.analytic->max_frequency_hz));
+      if (rolling_hz > study_.analytic->max_frequency_hz && !rolling_checked) {
+        rolling_checked = true;
+        if (!whip_found())
+          warn("rolling", fmt::format("at {:g} rpm rolling precesses at {:.3g} Hz (omega r / C_r), beyond "
+                                      "analyses.analytic.max_frequency_hz = {:g} Hz: the analytic prediction cannot "
+                                      "cover that speed",
+                                      fastest, rolling_hz, study_.analytic->max_frequency_hz));
+      }
     }
   }
 }

@@ -11,6 +11,18 @@ namespace studyrun::transient {
 
 using model::StatorType;
 
+namespace {
+
+// The stator's degrees of freedom, within the fixed-size state's room.
+int CheckedDofs(size_t count, const char* what) {
+  if (count > static_cast<size_t>(kMaxStatorDofs))
+    throw std::invalid_argument(
+        fmt::format("the transient keeps at most {} stator {}, the stator has {}", kMaxStatorDofs, what, count));
+  return static_cast<int>(count);
+}
+
+}  // namespace
+
 StatorDynamics::StatorDynamics(const model::Stator& s) {
   switch (s.type) {
     case StatorType::kRotorOnly: return;
@@ -28,10 +40,7 @@ StatorDynamics::StatorDynamics(const model::Stator& s) {
       p_[0] = 1;
       return;
     case StatorType::kModal:
-      if (s.modes.size() > static_cast<size_t>(kMaxStatorDofs))
-        throw std::invalid_argument(fmt::format("the transient keeps at most {} stator modes, the stator has {}",
-                                                kMaxStatorDofs, s.modes.size()));
-      dofs_ = static_cast<int>(s.modes.size());
+      dofs_ = CheckedDofs(s.modes.size(), "modes");
       for (int j = 0; j < dofs_; ++j) {
         const auto& m = s.modes[static_cast<size_t>(j)];
         const double w = kTwoPi * m.frequency_hz;
@@ -42,10 +51,7 @@ StatorDynamics::StatorDynamics(const model::Stator& s) {
       }
       return;
     case StatorType::kNested:
-      if (s.layers.size() > static_cast<size_t>(kMaxStatorDofs))
-        throw std::invalid_argument(fmt::format("the transient keeps at most {} stator layers, the stator has {}",
-                                                kMaxStatorDofs, s.layers.size()));
-      dofs_ = static_cast<int>(s.layers.size());
+      dofs_ = CheckedDofs(s.layers.size(), "layers");
       for (int i = 0; i < dofs_; ++i) {
         const auto& l = s.layers[static_cast<size_t>(i)];
         mass_[i] = l.mass;

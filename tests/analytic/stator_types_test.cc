@@ -31,6 +31,19 @@ WhirlAnalysis Analyze(const model::Model& m, double max_hz = 50) {
   return EvaluateAnalytic(config, m).whirl;
 }
 
+// Two analyses with the same bands (edges within `relative`), and the same whip when both have one.
+void ExpectSameBands(const WhirlAnalysis& a, const WhirlAnalysis& b, double relative) {
+  ASSERT_EQ(a.bands.size(), b.bands.size());
+  for (size_t k = 0; k < a.bands.size(); ++k) {
+    EXPECT_NEAR(a.bands[k].low_hz, b.bands[k].low_hz, relative * b.bands[k].low_hz) << "band " << k + 1;
+    EXPECT_NEAR(a.bands[k].high_hz, b.bands[k].high_hz, relative * b.bands[k].high_hz) << "band " << k + 1;
+  }
+  ASSERT_EQ(a.whip_hz.has_value(), b.whip_hz.has_value());
+  if (a.whip_hz) {
+    EXPECT_NEAR(*a.whip_hz, *b.whip_hz, relative * *b.whip_hz);
+  }
+}
+
 Receptance Receptances(const model::Model& m) {
   return Receptance(model::MakeModalRotor(m.rotor), m.stator, m.contact.clearance / m.rotor.radius);
 }
@@ -134,13 +147,9 @@ TEST(ModalStator, OneModeIsThePointMassStatorToRoundOff) {
     const Complex a = sp.Stator(-kTwoPi * hz), b = sm.Stator(-kTwoPi * hz);
     EXPECT_NEAR(std::abs(a - b), 0, 1e-13 * std::abs(a)) << hz;
   }
-  const auto wp = Analyze(point), wm = Analyze(one_mode);
-  ASSERT_EQ(wp.bands.size(), wm.bands.size());
-  for (size_t k = 0; k < wp.bands.size(); ++k) {
-    EXPECT_NEAR(wm.bands[k].low_hz, wp.bands[k].low_hz, 1e-11 * wp.bands[k].low_hz);
-    EXPECT_NEAR(wm.bands[k].high_hz, wp.bands[k].high_hz, 1e-11 * wp.bands[k].high_hz);
-  }
-  EXPECT_NEAR(*wm.whip_hz, *wp.whip_hz, 1e-11 * *wp.whip_hz);
+  const auto wp = Analyze(point);
+  ASSERT_TRUE(wp.whip_hz);
+  ExpectSameBands(Analyze(one_mode), wp, 1e-11);
 }
 
 TEST(ModalStator, BetaIsTheSumOfItsModes) {
@@ -185,13 +194,9 @@ TEST(NestedStator, ARigidSecondLayerIsThePointMassStator) {
   const double ms = 139, ks = 3.361e6, cs = 216;
   const auto point = Analyze(Jeffcott(model::PointMassStator(ms, ks, cs)));
   const auto nested = Analyze(Jeffcott(Nested({{ms, ks, cs}, {1000, 1e9 * ks, 0}})));
-  ASSERT_EQ(point.bands.size(), nested.bands.size());
   ASSERT_FALSE(point.bands.empty());
-  for (size_t k = 0; k < point.bands.size(); ++k) {  // differences of order k_s / k_2 = 1e-9
-    EXPECT_NEAR(nested.bands[k].low_hz, point.bands[k].low_hz, 1e-7 * point.bands[k].low_hz);
-    EXPECT_NEAR(nested.bands[k].high_hz, point.bands[k].high_hz, 1e-7 * point.bands[k].high_hz);
-  }
-  EXPECT_NEAR(*nested.whip_hz, *point.whip_hz, 1e-7 * *point.whip_hz);
+  ASSERT_TRUE(point.whip_hz);
+  ExpectSameBands(nested, point, 1e-7);  // differences of order k_s / k_2 = 1e-9
 }
 
 TEST(NestedStator, AnUndampedChainHasItsPolesHandled) {
@@ -199,11 +204,7 @@ TEST(NestedStator, AnUndampedChainHasItsPolesHandled) {
   // rotor's damping still makes bands, found as for a damped chain in the limit.
   const auto undamped = Analyze(Jeffcott(Nested({{139, 3.361e6, 0}, {400, 8e6, 0}})), 60);
   const auto nearly = Analyze(Jeffcott(Nested({{139, 3.361e6, 1e-6}, {400, 8e6, 1e-6}})), 60);
-  ASSERT_EQ(undamped.bands.size(), nearly.bands.size());
-  for (size_t k = 0; k < undamped.bands.size(); ++k) {
-    EXPECT_NEAR(undamped.bands[k].low_hz, nearly.bands[k].low_hz, 1e-6 * nearly.bands[k].low_hz);
-    EXPECT_NEAR(undamped.bands[k].high_hz, nearly.bands[k].high_hz, 1e-6 * nearly.bands[k].high_hz);
-  }
+  ExpectSameBands(undamped, nearly, 1e-6);
 }
 
 TEST(ContactCompliance, AStiffContactGivesTheRigidAnswer) {

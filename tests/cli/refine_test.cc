@@ -14,12 +14,7 @@ namespace studyrun {
 namespace {
 
 std::string Study(int max_runs) {
-  return fmt::format(R"(study: refine
-model:
-  rotor: {{type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}}
-  stator: {{mass: 139, stiffness: 3.361e6, damping: 216}}
-  contact: {{clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}}
-analyses:
+  return "study: refine\n" + testing::PaperJeffcottModelYaml() + fmt::format(R"(analyses:
   analytic: {{max_frequency_hz: 20}}
   transient:
     speeds_rpm: {{linspace: [30, 360, 5]}}
@@ -31,7 +26,7 @@ sweep:
     tolerance: 1.65
     max_runs: {}
 )",
-                     max_runs);
+                                                                                  max_runs);
 }
 
 struct Boundaries {
@@ -154,12 +149,7 @@ TEST(Refine, WithoutATransientTheAnalyticRegimeLocatesTheFrictionThreshold) {
   // Along the friction factor the analytic regime goes from none (no band)
   // to backward_whip at the friction threshold, min mu* over the first band.
   const std::string dir = testing::TempDir("refine-analytic");
-  testing::WriteFile(dir + "/s.yaml", R"(study: s
-model:
-  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
-  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
-  contact: {clearance: 0.04445, friction: 0.25}
-analyses:
+  testing::WriteFile(dir + "/s.yaml", "study: s\n" + testing::PaperJeffcottModelYaml() + R"(analyses:
   analytic: {max_frequency_hz: 30}
 sweep:
   grid:

@@ -10,12 +10,7 @@
 namespace studyrun {
 namespace {
 
-constexpr const char* kStudy = R"(study: jeffcott-sensitivity
-model:
-  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
-  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
-  contact: {clearance: 0.04445, friction: 0.25}
-analyses:
+const std::string kStudy = "study: jeffcott-sensitivity\n" + testing::PaperJeffcottModelYaml() + R"(analyses:
   analytic: {max_frequency_hz: 30}
 sweep:
   sample:
