@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/cli/commands.h"
 #include "engine/cli/table_printer.h"
@@ -88,8 +89,18 @@ int Sensitivity(const SensitivityArguments& args) {
     if (columns.empty()) throw std::invalid_argument(fmt::format("no view {}", view));
     if (!Has(columns, column)) throw std::invalid_argument(fmt::format("view {} has no column {}", view, column));
     const bool per_speed = Has(columns, "speed_rpm");
-    if (per_speed && !args.speed_rpm)
-      throw std::invalid_argument(fmt::format("view {} has a row per speed: give --speed RPM", view));
+    if (per_speed) {
+      std::vector<std::string> speeds;
+      bool stored = false;
+      store::Statement list(db, fmt::format("SELECT DISTINCT speed_rpm FROM {} ORDER BY speed_rpm", view));
+      while (list.Step()) {
+        speeds.push_back(fmt::format("{:g}", list.Double(0)));
+        stored = stored || (args.speed_rpm && std::abs(list.Double(0) - *args.speed_rpm) < 1e-9);
+      }
+      if (!args.speed_rpm || !stored)
+        throw std::invalid_argument(fmt::format("view {} has a row per speed: give --speed RPM, one of {}", view,
+                                                speeds.empty() ? std::string("(none stored)") : fmt::format("{}", fmt::join(speeds, ", "))));
+    }
     std::string sql = fmt::format("SELECT v.{} FROM {} v JOIN study_cases c ON c.case_id = v.case_id "
                                   "WHERE c.study = ? AND c.hash = ?{}",
                                   column, view, per_speed ? " AND abs(v.speed_rpm - ?) < 1e-9" : "");

@@ -61,6 +61,35 @@ TEST(SensitivityCommand, RefusesWhatItCannotRead) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SensitivityCommand, ReadsATransientColumnAtOneSpeed) {
+  // Whip at 400 rpm precesses at the pinned rotor-stator frequency: the stator
+  // stiffness drives it, friction above its threshold does not.
+  const std::string dir = testing::TempDir("sensitivity-transient");
+  std::string study = kStudy;
+  const std::string analyses = "  analytic: {max_frequency_hz: 30}\n";
+  study.insert(study.find(analyses) + analyses.size(),
+               "  transient: {speeds_rpm: [400], duration_s: 4, initial: {from: analytic}}\n");
+  study.replace(study.find("count: 256"), 10, "count: 8");
+  testing::WriteFile(dir + "/s.yaml", study);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  auto r = testing::RunStudyrun("sensitivity s.db --output transient.precession_hz", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("give --speed RPM, one of 400"), std::string::npos) << r.output;
+  r = testing::RunStudyrun("sensitivity s.db --output transient.precession_hz --speed 123", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  r = testing::RunStudyrun("sensitivity s.db --output precession_hz --by transient --speed 400", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string db = dir + "/s.db";
+  EXPECT_GT(testing::QueryReal(db, "SELECT total FROM sensitivity WHERE output = 'transient.precession_hz' AND "
+                                   "parameter = 'model.stator.stiffness'"),
+            0.9);
+  EXPECT_LT(testing::QueryReal(db, "SELECT total FROM sensitivity WHERE output = 'transient.precession_hz' AND "
+                                   "parameter = 'model.contact.friction'"),
+            0.05);
+  EXPECT_EQ(testing::QueryReal(db, "SELECT max(speed_rpm) FROM sensitivity"), 400);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SensitivityCommand, IsRefusedWhileARunWritesTheDatabase) {
   // One writer per database: sensitivity writes its table, so it takes the run's lock.
   const std::string dir = testing::TempDir("sensitivity-lock");
