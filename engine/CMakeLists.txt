@@ -72,5 +72,5 @@ target_link_libraries(studyrun_engine INTERFACE ${STUDYRUN_MODULES})
 set_target_properties(studyrun_engine PROPERTIES EXPORT_NAME engine)
 set(STUDYRUN_MODULES ${STUDYRUN_MODULES} PARENT_SCOPE)
 
-add_executable(studyrun cli/main.cc cli/commands.cc cli/sensitivity.cc cli/submit.cc cli/table_printer.cc)
+add_executable(studyrun cli/main.cc cli/commands.cc cli/program.cc cli/sensitivity.cc cli/submit.cc cli/table_printer.cc)
 target_link_libraries(studyrun PRIVATE studyrun::engine CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)

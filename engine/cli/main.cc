@@ -100,7 +100,9 @@ int main(int argc, char** argv) {
   auto* submit = app.add_subcommand("submit", "Submit a study to Slurm: a job array of shards and a merge job after them");
   submit->add_option("STUDY", submit_args.study_file, "study file (YAML)")->required()->check(CLI::ExistingFile);
   submit->add_option("--tasks", submit_args.tasks, "number N of shard tasks (array tasks)")->required();
-  submit->add_option("--cpus-per-task", submit_args.cpus_per_task, "cores per task, its --jobs (default: the cores here)");
+  std::string cpus_text;
+  auto* cpus_option =
+      submit->add_option("--cpus-per-task", cpus_text, "cores per task, 1 to 1024, its --jobs (default: the cores here)");
   submit->add_option("--partition", submit_args.partition, "Slurm partition (default: the cluster's)");
   submit->add_option("--time", submit_args.time_limit, "time limit per task, as sbatch --time");
   submit->add_option("--dir", submit_args.dir, "job folder: scripts, shards/, logs/, <study>.db (default slurm-<study>)");
@@ -152,7 +154,15 @@ int main(int argc, char** argv) {
   }
   if (*plan) return studyrun::cli::PlanCommand(plan_file, plan_rows, plan_format == "json");
   if (*status) return studyrun::cli::Status(status_dbs);
-  if (*submit) return studyrun::cli::Submit(submit_args);
+  if (*submit) {
+    if (*cpus_option) {
+      if (const std::string error = studyrun::cli::ParseCpusPerTask(cpus_text, submit_args.cpus_per_task); !error.empty()) {
+        std::cerr << "error: " << error << "\n";
+        return studyrun::cli::kExitInvalidInput;
+      }
+    }
+    return studyrun::cli::Submit(submit_args);
+  }
   if (*merge) return studyrun::cli::MergeCommand(merge_out, merge_in);
   if (*sensitivity) {
     if (*speed_option) sensitivity_args.speed_rpm = sensitivity_speed;

@@ -1,17 +1,19 @@
 #include "engine/cli/submit.h"
 
 #include <omp.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "engine/cli/commands.h"
+#include "engine/cli/program.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 
@@ -21,10 +23,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Quoted(const std::string& s) {
+constexpr int kMaxCpusPerTask = 1024;  // run --jobs accepts at most 1024 threads
+
+// A word of a bash line: single-quoted, a quote inside as '\''.
+std::string ShellQuoted(const std::string& s) {
   std::string out = "'";
   for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
+}
+
+// A value of an #SBATCH line. sbatch splits these lines itself (no shell):
+// a word ends at a blank unless quoted, an unquoted '#' starts a comment, and
+// a backslash escapes the next character, inside quotes too. So: double
+// quotes, with '\' and '"' escaped. A newline cannot be quoted at all (it ends
+// the line, and bash runs the next one): values holding one are refused first.
+std::string SbatchQuoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '\\' || c == '"') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+bool HasControlCharacter(const std::string& s) {
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return true;
+  return false;
 }
 
 std::string SelfPath() {
@@ -33,24 +58,46 @@ std::string SelfPath() {
   return error ? std::string("studyrun") : self.string();
 }
 
-// Runs a command, returns its standard output (trimmed) and exit status.
-std::pair<int, std::string> Capture(const std::string& command) {
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, ""};
-  std::string out;
-  std::array<char, 512> buffer{};
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+// sbatch --parsable prints "id" or "id;cluster" on its last line (a site's
+// plugins may print notes before it): the id, if that line holds one.
+std::optional<std::string> JobId(const std::string& output) {
+  std::string line;
+  size_t end = output.size();
+  while (end > 0 && line.empty()) {
+    const size_t begin = output.rfind('\n', end - 1);
+    const size_t from = begin == std::string::npos ? 0 : begin + 1;
+    line = output.substr(from, end - from);
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    end = begin == std::string::npos ? 0 : begin;
+  }
+  const std::string id = line.substr(0, line.find(';'));
+  if (id.empty() || id.size() > 20) return std::nullopt;
+  for (const char c : id)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+  return id;
 }
 
-bool OnPath(const std::string& program) {
-  return Capture("command -v " + program + " >/dev/null 2>&1 && echo yes").second == "yes";
+std::string Trimmed(std::string s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+  return s;
 }
 
 }  // namespace
+
+std::string ParseCpusPerTask(const std::string& text, int& cpus) {
+  size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || value < 1 || value > kMaxCpusPerTask)
+    return fmt::format("--cpus-per-task must be a whole number of cores from 1 to {} (each task's --jobs), got '{}'",
+                       kMaxCpusPerTask, Printable(text));
+  cpus = static_cast<int>(value);
+  return {};
+}
 
 int Submit(const SubmitArguments& args) {
   study::Study s;
@@ -66,39 +113,72 @@ int Submit(const SubmitArguments& args) {
     std::cerr << "error: --tasks must be a whole number from 1 to 1000000\n";
     return kExitInvalidInput;
   }
+  if (args.cpus_per_task < 0 || args.cpus_per_task > kMaxCpusPerTask) {
+    std::cerr << fmt::format("error: --cpus-per-task must be a whole number of cores from 1 to {}, got {}\n",
+                             kMaxCpusPerTask, args.cpus_per_task);
+    return kExitInvalidInput;
+  }
   const int cpus = args.cpus_per_task > 0 ? args.cpus_per_task : omp_get_num_procs();
-  const fs::path dir = fs::absolute(args.dir.empty() ? "slurm-" + s.name : args.dir);
-  const std::string study = fs::absolute(args.study_file).string(), self = SelfPath();
+  std::error_code error;
+  const fs::path dir = fs::absolute(args.dir.empty() ? "slurm-" + s.name : args.dir, error);
+  const std::string study = fs::absolute(args.study_file, error).string(), self = SelfPath();
+  // Every value below reaches a job script. A control character (a newline
+  // above all) cannot be carried by an #SBATCH line: refuse it, naming where
+  // it came from, before anything is written.
+  const std::pair<const char*, std::string> values[] = {
+      {"--partition", args.partition},
+      {"--time", args.time_limit},
+      {"--dir", args.dir},
+      {"--dir (the job folder, from the current directory)", dir.string()},
+      {"STUDY (the study file's path)", study},
+      {"the studyrun binary's own path", self},
+  };
+  for (const auto& [what, value] : values) {
+    if (HasControlCharacter(value)) {
+      std::cerr << fmt::format(
+          "error: {} '{}' holds a control character: a Slurm job script cannot carry it (a newline would end "
+          "the #SBATCH line and become a command); nothing was written\n",
+          what, Printable(value));
+      return kExitInvalidInput;
+    }
+  }
   const std::string shards = (dir / "shards").string(), logs = (dir / "logs").string();
   const std::string merged = (dir / (s.name + ".db")).string();
-  std::error_code error;
   fs::create_directories(shards, error);
   fs::create_directories(logs, error);
   if (error) {
     std::cerr << "error: " << dir.string() << ": cannot create the job folder: " << error.message() << "\n";
     return kExitEnvironment;
   }
-  // #SBATCH lines are read by sbatch, not a shell: their paths go unquoted.
+  // #SBATCH values are quoted for sbatch's own splitting (SbatchQuoted). The
+  // job runs in the job folder (--chdir), so the log names hold no user text:
+  // Slurm reads '%' and '\' in them as patterns.
   auto header = [&](const std::string& name) {
-    std::string h = fmt::format("#!/bin/bash\n#SBATCH --job-name={}\n", name);
-    if (!args.partition.empty()) h += "#SBATCH --partition=" + args.partition + "\n";
-    if (!args.time_limit.empty()) h += "#SBATCH --time=" + args.time_limit + "\n";
+    std::string h = fmt::format("#!/bin/bash\n#SBATCH --job-name={}\n#SBATCH --chdir={}\n", SbatchQuoted(name),
+                                SbatchQuoted(dir.string()));
+    if (!args.partition.empty()) h += "#SBATCH --partition=" + SbatchQuoted(args.partition) + "\n";
+    if (!args.time_limit.empty()) h += "#SBATCH --time=" + SbatchQuoted(args.time_limit) + "\n";
     return h;
   };
   // Each task writes its own shard database; a task run again resumes it.
+  // Shell words are single-quoted; only the task id and the glob are not.
+  const std::string shard_prefix = shards + "/" + s.name + "-shard-", shard_suffix = fmt::format("-of-{}.db", args.tasks);
   const std::string array_script = header(s.name + "-shards") +
-      fmt::format("#SBATCH --array=1-{0}\n#SBATCH --cpus-per-task={1}\n#SBATCH --output={8}/shard-%a.out\n"
-                  "# {3} cases in {0} shards: task K runs the cases whose plan index is K-1 mod {0}.\n"
+      fmt::format("#SBATCH --array=1-{0}\n#SBATCH --cpus-per-task={1}\n#SBATCH --output=logs/shard-%a.out\n"
+                  "# {2} cases in {0} shards: task K runs the cases whose plan index is K-1 mod {0}.\n"
                   "set -euo pipefail\n"
-                  "exec {4} run {5} --shard \"$SLURM_ARRAY_TASK_ID/{0}\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" \\\n"
-                  "  --db {6}/{7}-shard-\"$SLURM_ARRAY_TASK_ID\"-of-{0}.db --quiet\n",
-                  args.tasks, cpus, Quoted(logs), cases, Quoted(self), Quoted(study), Quoted(shards), s.name, logs);
+                  "exec {3} run {4} --shard \"$SLURM_ARRAY_TASK_ID/{0}\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" \\\n"
+                  "  --db {5}\"$SLURM_ARRAY_TASK_ID\"{6} --quiet\n",
+                  args.tasks, cpus, cases, ShellQuoted(self), ShellQuoted(study), ShellQuoted(shard_prefix),
+                  ShellQuoted(shard_suffix));
+  const std::string merge_command =
+      fmt::format("{} merge {} {}*{}", ShellQuoted(self), ShellQuoted(merged), ShellQuoted(shard_prefix), ShellQuoted(shard_suffix));
   const std::string merge_script = header(s.name + "-merge") +
-      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output={6}/merge.out\n"
+      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output=logs/merge.out\n"
                   "# Runs once every shard task succeeded (afterok); merging again adds late shards.\n"
                   "set -euo pipefail\n"
-                  "exec {1} merge {2} {3}/{4}-shard-*-of-{5}.db\n",
-                  Quoted(logs), Quoted(self), Quoted(merged), Quoted(shards), s.name, args.tasks, logs);
+                  "exec {}\n",
+                  merge_command);
   const std::string array_path = (dir / (s.name + "-shards.sbatch")).string();
   const std::string merge_path = (dir / (s.name + "-merge.sbatch")).string();
   std::ofstream(array_path) << array_script;
@@ -106,30 +186,53 @@ int Submit(const SubmitArguments& args) {
   if (args.dry_run) {
     std::cout << "# " << array_path << "\n" << array_script << "\n# " << merge_path << "\n" << merge_script;
     std::cout << fmt::format("\n# submit with: sbatch --parsable {}  then  sbatch --dependency=afterok:<id> {}\n",
-                             Quoted(array_path), Quoted(merge_path));
+                             ShellQuoted(array_path), ShellQuoted(merge_path));
     return kExitOk;
   }
-  if (!OnPath("sbatch")) {
+  // sbatch runs without a shell (argv): nothing it prints is ever parsed as a command.
+  const auto array = RunProgram({"sbatch", "--parsable", array_path});
+  if (!array.started && array.spawn_error != ENOENT) {
+    std::cerr << "error: cannot run sbatch: " << std::strerror(array.spawn_error) << "; nothing was submitted\n";
+    return kExitEnvironment;
+  }
+  if (!array.started) {
     std::cerr << "error: sbatch not found: studyrun submit needs Slurm's client commands (Debian: apt-get install "
                  "slurm-client, on a machine of the cluster). Without a scheduler, run `studyrun run "
               << args.study_file << " --shard K/" << args.tasks << "` for each K and `studyrun merge` the shards.\n";
     return kExitEnvironment;
   }
-  const auto array = Capture("sbatch --parsable " + Quoted(array_path));
-  if (array.first != 0 || array.second.empty()) {
-    std::cerr << "error: sbatch refused " << array_path << ": " << array.second << "\n";
+  const auto array_id = JobId(array.output);
+  if (array.exit_code != 0) {
+    std::cerr << fmt::format("error: sbatch refused {} (exit {}){}; nothing was submitted\n", array_path,
+                             array.exit_code, Trimmed(array.output).empty() ? "" : ": " + Printable(Trimmed(array.output)));
     return kExitEnvironment;
   }
-  const std::string array_id = array.second.substr(0, array.second.find(';'));
-  const auto merge = Capture("sbatch --parsable --dependency=afterok:" + array_id + " " + Quoted(merge_path));
-  if (merge.first != 0 || merge.second.empty()) {
-    std::cerr << "error: sbatch refused " << merge_path << ": " << merge.second << "\n";
+  if (!array_id) {
+    std::cerr << fmt::format("error: sbatch accepted {} but its last line '{}' is not a job id: the array job may be "
+                             "queued (see squeue --me); the merge job was not submitted\n",
+                             array_path, Printable(Trimmed(array.output)));
     return kExitEnvironment;
   }
-  const std::string merge_id = merge.second.substr(0, merge.second.find(';'));
-  std::cout << fmt::format("array job {} ({} shard tasks), merge job {} (afterok:{}) -> {}\n", array_id, args.tasks,
-                           merge_id, array_id, merged);
-  std::cout << fmt::format("watch: squeue -j {},{}    shards: studyrun status {}/*.db\n", array_id, merge_id, shards);
+  const auto merge = RunProgram({"sbatch", "--parsable", "--dependency=afterok:" + *array_id, merge_path});
+  const auto merge_id = merge.started && merge.exit_code == 0 ? JobId(merge.output) : std::nullopt;
+  if (!merge_id) {
+    const std::string why =
+        !merge.started ? "could not start sbatch again"
+        : merge.exit_code != 0
+            ? fmt::format("sbatch refused {} (exit {}){}", merge_path, merge.exit_code,
+                          Trimmed(merge.output).empty() ? "" : ": " + Printable(Trimmed(merge.output)))
+            : fmt::format("sbatch printed no job id for {} (last line '{}'; see squeue --me)", merge_path,
+                          Printable(Trimmed(merge.output)));
+    std::cerr << fmt::format(
+        "error: {}; the array job {} was already submitted: cancel it with `scancel {}`, or let it run and merge its "
+        "shards yourself once it is done: {}\n",
+        why, *array_id, *array_id, merge_command);
+    return kExitEnvironment;
+  }
+  std::cout << fmt::format("array job {} ({} shard tasks), merge job {} (afterok:{}) -> {}\n", *array_id, args.tasks,
+                           *merge_id, *array_id, merged);
+  std::cout << fmt::format("watch: squeue -j {},{}    shards: studyrun status {}/*.db\n", *array_id, *merge_id,
+                           ShellQuoted(shards));
   return kExitOk;
 }
 

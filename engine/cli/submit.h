@@ -8,7 +8,7 @@ namespace studyrun::cli {
 struct SubmitArguments {
   std::string study_file;
   int tasks = 0;            ///< N shards, one array task each
-  int cpus_per_task = 0;    ///< 0: the number of cores here
+  int cpus_per_task = 0;    ///< 0: not given, the number of cores here
   std::string partition;    ///< "" = the cluster's default
   std::string time_limit;   ///< sbatch --time, "" = the partition's default
   std::string dir;          ///< "" = slurm-<study> in the current directory
@@ -16,5 +16,8 @@ struct SubmitArguments {
 };
 
 int Submit(const SubmitArguments& args);
+
+/// Parses --cpus-per-task (1 to 1024); "" on success, else the message.
+std::string ParseCpusPerTask(const std::string& text, int& cpus);
 
 }  // namespace studyrun::cli

@@ -134,8 +134,8 @@ TEST_F(ShardMerge, SubmitWritesTheJobScriptsAndNamesWhatToInstallWithoutSlurm) {
   WriteFile(dir_ + "/s.yaml", Study(kAnalytic, "    model.contact.friction: [0.2, 0.25]\n"));
   const auto dry = RunStudyrun("submit s.yaml --tasks 3 --cpus-per-task 2 --time 01:00:00 --dir jobs --dry-run", dir_);
   EXPECT_EQ(dry.exit_code, 0) << dry.output;
-  for (const char* part : {"#SBATCH --array=1-3", "#SBATCH --cpus-per-task=2", "#SBATCH --time=01:00:00",
-                           "--shard \"$SLURM_ARRAY_TASK_ID/3\"", "sharded-shard-*-of-3.db", "--dependency=afterok:"})
+  for (const char* part : {"#SBATCH --array=1-3", "#SBATCH --cpus-per-task=2", "#SBATCH --time=\"01:00:00\"",
+                           "--shard \"$SLURM_ARRAY_TASK_ID/3\"", "sharded-shard-'*'-of-3.db", "--dependency=afterok:"})
     EXPECT_NE(dry.output.find(part), std::string::npos) << part << "\n" << dry.output;
   EXPECT_TRUE(fs::exists(dir_ + "/jobs/sharded-shards.sbatch"));
   EXPECT_TRUE(fs::exists(dir_ + "/jobs/sharded-merge.sbatch"));
