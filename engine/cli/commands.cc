@@ -44,15 +44,18 @@ std::string Duration(double seconds) {
   return fmt::format("{:.0f}h{:02.0f}m", std::floor(seconds / 3600), std::fmod(seconds / 60, 60));
 }
 
-// SIGINT / SIGTERM during a run: the first asks the run to stop after the
-// cases in flight (SA_RESETHAND: a second one kills at once).
+// SIGINT / SIGTERM during a run: the first asks the run to stop (the
+// integrator reads the flag every few steps, so within a fraction of a
+// second); SA_RESETHAND: a second one kills at once, SA_NODEFER: even while
+// the first one's handler is still writing its line.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 
 void OnStopSignal(int signal_number) {
   g_signal.store(signal_number);
   g_stop.store(true);
-  const char message[] = "\nstudyrun: stopping after the cases in flight (again to abort at once)\n";
+  const char message[] =
+      "\nstudyrun: stopping now: finished cases are kept, unfinished ones run again on resume (again to abort at once)\n";
   [[maybe_unused]] const auto ignored = write(STDERR_FILENO, message, sizeof message - 1);
 }
 
@@ -60,9 +63,13 @@ void InstallStopHandlers() {
   struct sigaction action {};
   action.sa_handler = OnStopSignal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
+  action.sa_flags = SA_RESETHAND | SA_NODEFER;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+const char* SignalName(int signal_number) {
+  return signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "a signal";
 }
 
 int ReportEnvironmentError(const std::exception& e) {
@@ -195,6 +202,14 @@ int Run(const RunArguments& args) {
     sink.set_retry_failed(args.retry_failed);
     const run::RunSummary r = run::RunStudy(plan, sink, options);
     progress.Finish();
+    // Said even with --quiet: an interrupted run is not a normal end.
+    if (r.interrupted)
+      std::cerr << fmt::format(
+          "interrupted ({}): {} case{} finished by this run and stored{}; {} of {} cases left: run again to resume. "
+          "The run's end is recorded (runs.interrupted = 1).\n",
+          SignalName(g_signal.load()), r.run, r.run == 1 ? "" : "s",
+          r.discarded > 0 ? fmt::format(", {} stopped in flight and discarded", r.discarded) : "",
+          r.planned - r.skipped - r.run, r.planned);
     if (!args.quiet)
       std::cerr << fmt::format(
           "{}{}: {} cases planned, {} already done{}, {} run ({} failed){} in {:.2f} s on {} job{}{} "
@@ -244,7 +259,8 @@ int Run(const RunArguments& args) {
             f.open == 0 ? fmt::format("each bracketed within {:g}", s.refine->tolerance)
                         : fmt::format("{} still wider than {:g}", f.open, s.refine->tolerance),
             f.budget_exhausted ? fmt::format(" (max_runs = {} spent: raise it and run again to go on)", s.refine->max_runs)
-            : f.interrupted    ? " (interrupted: run again to go on)"
+            : f.interrupted    ? fmt::format(" (interrupted{}: run again to go on)",
+                                             f.discarded > 0 ? fmt::format(", the {} runs of the round in flight discarded", f.discarded) : "")
                                : "");
       if (f.interrupted) return kExitInterrupted + g_signal.load();
     }

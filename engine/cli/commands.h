@@ -3,8 +3,8 @@
 // contract: 0 all done, 1 finished with failed cases, 2 invalid input
 // (nothing written), 3 the environment refused (the database is not
 // studyrun's, locked by another run, on a full disk or read-only, ...: the
-// message names the file), 130 / 143 interrupted by SIGINT / SIGTERM after
-// storing the cases in flight.
+// message names the file), 130 / 143 interrupted by SIGINT / SIGTERM (the
+// finished cases stored, a case stopped in flight discarded).
 #include <string>
 #include <vector>
 

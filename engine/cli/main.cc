@@ -43,8 +43,8 @@ Exit status:
   2    invalid input: the study file, an option or the SQL (nothing written)
   3    the environment refused: the database is not studyrun's, another run is
        writing it, the disk is full or read-only, ... (the message names the file)
-  130  interrupted by Ctrl-C (143: SIGTERM) after storing the cases in flight;
-       run again to resume)EX";
+  130  interrupted by Ctrl-C (143: SIGTERM): finished cases are stored, a case
+       stopped in flight is discarded; run again to resume)EX";
 
 const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit", "sensitivity"};
 }  // namespace
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   run->add_option("--db", run_args.database, "results database (default: <study>.db in the current directory)");
   run->add_option("--jobs,-j", jobs_text,
                   "worker threads, 1 to 4 per core (default: one per core); results do not depend on it");
-  run->add_flag("--quiet,-q", run_args.quiet, "no progress or summary");
+  run->add_flag("--quiet,-q", run_args.quiet, "no progress or summary (an interruption is still reported)");
   run->add_flag("--add-study", run_args.add_study,
                 "allow a database that already holds another study (by default one database is one study)");
   run->add_flag("--retry-failed", run_args.retry_failed,

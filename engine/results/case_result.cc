@@ -18,4 +18,10 @@ std::string CaseResult::FailureReason() const {
   return {};
 }
 
+bool CaseResult::Interrupted() const {
+  for (const auto& t : transient)
+    if (t.interrupted) return true;
+  return false;
+}
+
 }  // namespace studyrun::results

@@ -38,6 +38,9 @@ struct CaseResult {
   bool Failed() const;
   /// Why it failed: its own error, else that of its first failed run; "" when it did not.
   std::string FailureReason() const;
+  /// A transient run of it was stopped by a signal: the case is unfinished,
+  /// not a result, and is never stored (it runs again on resume).
+  bool Interrupted() const;
 };
 
 }  // namespace studyrun::results

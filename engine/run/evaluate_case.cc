@@ -49,7 +49,8 @@ transient::TransientConfig CaseTransientConfig(const study::Study& study, const 
   return own;
 }
 
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated) {
+results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated,
+                                 const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
   results::CaseResult r;
   try {
@@ -81,7 +82,7 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::Paramet
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)
       for (long i = 0; i < n; ++i)
-        r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, configs[static_cast<size_t>(i)], speeds[static_cast<size_t>(i)]);
+        r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, configs[static_cast<size_t>(i)], speeds[static_cast<size_t>(i)], stop);
     }
   } catch (const std::exception& e) {
     r.failed = true;

@@ -3,6 +3,8 @@
 // (invalid model, numerical breakdown) comes back as a failed CaseResult with
 // its reason, so the study goes on. The rotor is reduced to its modal
 // description once, and that one description feeds both analyses.
+#include <atomic>
+
 #include "engine/results/case_result.h"
 #include "engine/study/study.h"
 
@@ -20,6 +22,9 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
 transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::ParameterSet& values);
 
 /// `validated`: the values passed ValidateParameters already (a planned case).
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false);
+/// `stop` (Ctrl-C) ends its transient runs at once: the result is then
+/// Interrupted(), unfinished, and must not be stored.
+results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false,
+                                 const std::atomic<bool>* stop = nullptr);
 
 }  // namespace studyrun::run

@@ -118,7 +118,15 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
       const CaseToRefine& c = items[job.item];
       transient::TransientConfig config = c.config;
       if (config.initial_from_analytic) config = AnalyticStart(config, c.analytic, c.model, c.rub->rotor, job.speed_rpm);
-      results[static_cast<size_t>(j)] = transient::SimulateRun(*c.rub, config, job.speed_rpm);
+      results[static_cast<size_t>(j)] = transient::SimulateRun(*c.rub, config, job.speed_rpm, stop);
+    }
+    // A round a signal cut short is dropped whole: stored, its finished runs
+    // would change the next round's brackets and the budget's cut, so the
+    // final boundaries would depend on when Ctrl-C came. Resumed, it reruns.
+    if (std::any_of(results.begin(), results.end(), [](const auto& r) { return r.interrupted; })) {
+      out.interrupted = true;
+      out.discarded = round.size();
+      break;
     }
     for (size_t k = 0; k < items.size(); ++k) {
       std::vector<transient::TransientRunResult> mine;

@@ -29,6 +29,7 @@ struct RefineSummary {
   size_t open = 0;               ///< of them, still wider than the tolerance
   bool budget_exhausted = false; ///< max_runs stopped it with boundaries open
   bool interrupted = false;
+  size_t discarded = 0;          ///< runs of the round a signal cut short (not stored: they rerun on resume)
 };
 
 /// Refines every case of the plan (all of them registered and done).

@@ -278,13 +278,13 @@ class WorkQueue {
   double register_seconds_ = 0;
 };
 
-CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
+CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending, const std::atomic<bool>* stop) {
   CaseResult result;
   try {
     // The plan validated every case when it was built.
     thread_local model::ParameterSet values;
     plan.CaseInto(pending.plan_index, values);
-    result = EvaluateCase(plan.study(), values, /*validated=*/true);
+    result = EvaluateCase(plan.study(), values, /*validated=*/true, stop);
   } catch (const std::exception& e) {
     result.failed = true;
     result.error = e.what();
@@ -314,11 +314,22 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   Writer writer(db, run_id, options, cases);
   WorkQueue work(plan, writer, options);
   const size_t chunk = plan.study().transient ? 1 : kAnalyticChunk;
+  // A case whose transient runs a signal cut short is unfinished: it is
+  // dropped, never stored, so the database holds only whole cases and a
+  // resume runs it again from its start (the same numbers as an
+  // uninterrupted run, whatever --jobs).
+  std::atomic<size_t> discarded{0};
 #pragma omp parallel num_threads(std::max(1, options.jobs))
   {
     std::vector<CaseResult> results;
     for (auto taken = work.Take(chunk); !taken.empty(); taken = work.Take(chunk)) {
-      for (const auto& c : taken) results.push_back(Evaluate(plan, c));
+      for (const auto& c : taken) {
+        CaseResult r = Evaluate(plan, c, options.stop);
+        if (r.Interrupted())
+          ++discarded;
+        else
+          results.push_back(std::move(r));
+      }
       writer.Add(results);
     }
   }
@@ -330,6 +341,7 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   summary.skipped = work.already_done();
   summary.run = writer.written();
   summary.failed = writer.failed_cases();
+  summary.discarded = discarded.load();
   // Stopped with cases left: a signal after the last case changes nothing.
   summary.interrupted = options.stop && options.stop->load() && summary.skipped + summary.run < cases;
   summary.register_s = work.register_seconds();

@@ -34,8 +34,9 @@ struct RunOptions {
   /// index is shard_index mod shard_count (interleaved, so that the costly
   /// corners of a grid spread over the shards).
   size_t shard_index = 0, shard_count = 1;
-  /// When set (by a signal), no new case starts; those in flight finish and
-  /// are stored, and the run ends as interrupted.
+  /// When set (by a signal), no new case starts; a transient case in flight
+  /// stops within a few integration steps and is discarded (it reruns on
+  /// resume), the finished ones are stored, and the run ends as interrupted.
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -44,6 +45,7 @@ struct RunSummary {
   size_t skipped = 0;  ///< already done in the database
   size_t run = 0;
   size_t failed = 0;
+  size_t discarded = 0;  ///< cases a signal stopped in flight: not stored, they run on resume
   bool interrupted = false;
   double wall_s = 0;
   double register_s = 0;  ///< hashing the plan and matching it with the database

@@ -10,7 +10,12 @@
 // and InContact(y). The observer is called on every accepted step with the
 // step's dense output and returns an empty string to go on, or the reason to
 // stop (a diverging motion, say), which ends the run as failed.
+//
+// A stop flag (set by Ctrl-C) is read every kStopCheckSteps attempted steps:
+// a run of millions of steps then ends within a fraction of a second,
+// marked interrupted (it is not a result).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -24,10 +29,17 @@ struct IntegratorOptions {
   double initial_step = 1e-5;  ///< [s]
   double max_step = 1e-2;      ///< [s]
   long max_steps = 50'000'000;
+  const std::atomic<bool>* stop = nullptr;  ///< when set, the run ends at once as interrupted
 };
+
+/// Attempted steps between two reads of the stop flag: a relaxed load every
+/// 64 steps of 7 derivative evaluations costs nothing, and 64 steps take
+/// well under a millisecond.
+inline constexpr long kStopCheckSteps = 64;
 
 struct IntegrationOutcome {
   bool ok = true;
+  bool interrupted = false;  ///< stopped by the stop flag before t1 (not ok)
   std::string error;
   double t_end = 0;
   long steps = 0, rejected = 0, events = 0;
@@ -103,6 +115,12 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
   };
 
   while (t < t1) {
+    if (o.stop && (out.steps + out.rejected) % kStopCheckSteps == 0 && o.stop->load(std::memory_order_relaxed)) {
+      out.ok = false;
+      out.interrupted = true;
+      out.error = "interrupted at t = " + std::to_string(t) + " s";
+      break;
+    }
     if (out.steps + out.rejected >= o.max_steps) {
       out.ok = false;
       out.error = "too many integration steps (" + std::to_string(o.max_steps) + ") at t = " + std::to_string(t) + " s";

@@ -36,6 +36,7 @@ struct TrackPoint {
 struct TransientRunResult {
   double speed_rpm = 0;
   bool failed = false;
+  bool interrupted = false;  ///< stopped by a signal before its end (failed too): not a result
   std::string error;
   Regime regime = Regime::kFailed;
   double precession_hz = 0, slip_ratio = 0;  ///< NaN (stored NULL) for a run without contact in its window

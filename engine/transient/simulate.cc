@@ -211,10 +211,16 @@ TransientRunResult SimulateRun(const model::Model& m, const TransientConfig& con
   }
 }
 
-TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config, double speed_rpm) {
+TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config, double speed_rpm,
+                               const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   TransientRunResult r;
   r.speed_rpm = speed_rpm;
+  if (stop && stop->load()) {  // a run not yet started when the stop came
+    r.failed = r.interrupted = true;
+    r.error = "interrupted before it started";
+    return r;
+  }
   try {
     SpeedSchedule speed;
     speed.start_rad_s = speed_rpm * kRpmToRadS;
@@ -227,6 +233,7 @@ TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config,
     options.absolute_scale = system.ErrorScale(config.absolute_tolerance);
     options.max_step = MaxStep(m, config, speed_rpm);
     options.initial_step = options.max_step * 1e-3;
+    options.stop = stop;
     const State y0 = config.orbit_start ? system.OrbitState(*config.orbit_start)
                                         : system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
     WindowStatistics stats(system, config);
@@ -240,6 +247,7 @@ TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config,
     r.rejected_steps = outcome.rejected;
     if (!outcome.ok) {
       r.failed = true;
+      r.interrupted = outcome.interrupted;
       r.error = outcome.error;
       r.regime = Regime::kFailed;
     } else {

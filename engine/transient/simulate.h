@@ -2,6 +2,8 @@
 // One transient run: a case at one running speed, integrated from the
 // contract's initial state, post-processed over the settled window into the
 // observed precession, slip, contact and regime.
+#include <atomic>
+
 #include "engine/model/model.h"
 #include "engine/transient/config.h"
 #include "engine/transient/rub_system.h"
@@ -37,8 +39,11 @@ RunEstimate EstimateRun(const RubModel& model, const TransientConfig& config, do
 inline constexpr double kMinWindowPeriods = 1;
 
 /// Never throws: a failure (invalid model for the transient, divergence,
-/// integrator breakdown) is returned as a failed run with its reason.
-TransientRunResult SimulateRun(const RubModel& model, const TransientConfig& config, double speed_rpm);
+/// integrator breakdown) is returned as a failed run with its reason. When
+/// `stop` is set (before or during the run) the run ends within a few
+/// integration steps, failed and `interrupted`: not a result, never to be stored.
+TransientRunResult SimulateRun(const RubModel& model, const TransientConfig& config, double speed_rpm,
+                               const std::atomic<bool>* stop = nullptr);
 /// The same for a model not yet reduced to its modes (reduces it first).
 TransientRunResult SimulateRun(const model::Model& model, const TransientConfig& config, double speed_rpm);
 
