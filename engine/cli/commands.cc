@@ -262,7 +262,13 @@ int Run(const RunArguments& args) {
             : f.interrupted    ? fmt::format(" (interrupted{}: run again to go on)",
                                              f.discarded > 0 ? fmt::format(", the {} runs of the round in flight discarded", f.discarded) : "")
                                : "");
-      if (f.interrupted) return kExitInterrupted + g_signal.load();
+      if (f.interrupted) {
+        // The refinement is part of this run: its row ends now, interrupted.
+        sink.FinishRun(r.run_id, r.run, r.failed, /*interrupted=*/true);
+        if (args.quiet)  // else the refine line above says it
+          std::cerr << fmt::format("interrupted ({}) while refining: run again to go on.\n", SignalName(g_signal.load()));
+        return kExitInterrupted + g_signal.load();
+      }
     }
     if (!args.quiet && sink.final_failures() > 0)
       std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "

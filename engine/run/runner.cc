@@ -337,6 +337,7 @@ RunSummary RunStudy(const study::Plan& plan, results::ResultSink& db, const RunO
   if (writer.error()) std::rethrow_exception(writer.error());
 
   RunSummary summary;
+  summary.run_id = run_id;
   summary.planned = cases;
   summary.skipped = work.already_done();
   summary.run = writer.written();

@@ -41,6 +41,7 @@ struct RunOptions {
 };
 
 struct RunSummary {
+  int64_t run_id = 0;  ///< its row in the sink's runs (FinishRun again to record a later end)
   size_t planned = 0;  ///< cases of the plan (of the shard, when sharded)
   size_t skipped = 0;  ///< already done in the database
   size_t run = 0;

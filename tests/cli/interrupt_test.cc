@@ -176,6 +176,49 @@ TEST_F(Interrupt, AResumeAfterCtrlCGivesTheResultsOfAnUninterruptedRun) {
   EXPECT_EQ(whole.QueryInt("SELECT count(*) FROM (" + b + " EXCEPT " + a + ")"), 0);
 }
 
+TEST_F(Interrupt, CtrlCInARefinementRoundDiscardsTheRoundAndTheResumeFindsTheSameBoundaries) {
+  // sweep.refine along the speeds (tests/cli/refine_test.cc's Jeffcott study):
+  // a round stopped in flight is dropped whole, since its finished runs would
+  // change the next round's brackets and the budget's cut.
+  WriteFile(dir_ + "/s.yaml", "study: refine\n" + testing::PaperJeffcottModelYaml() +
+                                  "analyses:\n  analytic: {max_frequency_hz: 20}\n  transient:\n"
+                                  "    speeds_rpm: {linspace: [30, 360, 5]}\n    duration_s: 10\n"
+                                  "    initial: {from: analytic}\n"
+                                  "sweep:\n  refine: {axis: analyses.transient.speeds_rpm, tolerance: 1.65, max_runs: 40}\n");
+  const std::string boundaries =
+      "SELECT group_concat(below_value || ' ' || above_value || ' ' || regime_below || ' ' || regime_above, '; ') "
+      "FROM (SELECT * FROM regime_boundaries ORDER BY below_value)";
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --jobs 2 --quiet", dir_).exit_code, 0);
+  const std::string db = dir_ + "/cut.db";
+  const pid_t pid = Start({"run", dir_ + "/s.yaml", "--db", db, "--jobs", "2"});
+  ASSERT_TRUE(WaitFor(db, "SELECT count(*) FROM case_results WHERE status = 'done'", 60)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the first rounds
+  const auto sent = Clock::now();
+  kill(pid, SIGINT);
+  int status = WaitExit(pid, 8);
+  const double took = std::chrono::duration<double>(Clock::now() - sent).count();
+  if (status == -1) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "still running 8 s after SIGINT\n" << Log();
+  }
+  EXPECT_LT(took, 5);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130) << "the refinement ended before the signal: " << Log();
+  EXPECT_NE(Log().find("interrupted"), std::string::npos) << Log();
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE finished_at IS NOT NULL AND interrupted = 1"), 1);
+  const auto resumed = RunStudyrun("run s.yaml --db cut.db --jobs 1", dir_);
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  const auto text = [&](const std::string& file) {
+    store::Database d(file, store::Database::Mode::kReadOnly);
+    store::Statement q(d, boundaries);
+    return q.Step() ? q.Text(0) : std::string();
+  };
+  EXPECT_EQ(text(db), text(dir_ + "/whole.db"));
+  EXPECT_FALSE(text(db).empty());
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient"), Count(dir_ + "/whole.db", "SELECT count(*) FROM transient"));
+}
+
 TEST_F(Interrupt, ASecondCtrlCAbortsAtOnce) {
   // Held between the two signals deterministically: stderr is a full pipe
   // nobody reads, so the first SIGINT's handler blocks writing its line (and
