@@ -142,6 +142,15 @@ int Submit(const SubmitArguments& args) {
       return kExitInvalidInput;
     }
   }
+  // Slurm reads the log names as patterns (%a: the task), the folder's part
+  // too: a '%' is written %%, but a '\' turns every pattern off (the tasks
+  // would share one log, tested on Slurm 22.05).
+  if (dir.string().find('\\') != std::string::npos) {
+    std::cerr << fmt::format("error: --dir '{}' holds a '\\': Slurm would then read the log names literally (a '\\' "
+                             "turns off its %a patterns); choose a job folder without one; nothing was written\n",
+                             dir.string());
+    return kExitInvalidInput;
+  }
   const std::string shards = (dir / "shards").string(), logs = (dir / "logs").string();
   const std::string merged = (dir / (s.name + ".db")).string();
   fs::create_directories(shards, error);
@@ -150,9 +159,10 @@ int Submit(const SubmitArguments& args) {
     std::cerr << "error: " << dir.string() << ": cannot create the job folder: " << error.message() << "\n";
     return kExitEnvironment;
   }
-  // #SBATCH values are quoted for sbatch's own splitting (SbatchQuoted). The
-  // job runs in the job folder (--chdir), so the log names hold no user text:
-  // Slurm reads '%' and '\' in them as patterns.
+  std::string log_pattern;  // the logs folder as a Slurm file-name pattern
+  for (const char c : logs) log_pattern += c == '%' ? std::string("%%") : std::string(1, c);
+  // #SBATCH values are quoted for sbatch's own splitting (SbatchQuoted); the
+  // jobs run in the job folder (--chdir).
   auto header = [&](const std::string& name) {
     std::string h = fmt::format("#!/bin/bash\n#SBATCH --job-name={}\n#SBATCH --chdir={}\n", SbatchQuoted(name),
                                 SbatchQuoted(dir.string()));
@@ -164,21 +174,21 @@ int Submit(const SubmitArguments& args) {
   // Shell words are single-quoted; only the task id and the glob are not.
   const std::string shard_prefix = shards + "/" + s.name + "-shard-", shard_suffix = fmt::format("-of-{}.db", args.tasks);
   const std::string array_script = header(s.name + "-shards") +
-      fmt::format("#SBATCH --array=1-{0}\n#SBATCH --cpus-per-task={1}\n#SBATCH --output=logs/shard-%a.out\n"
+      fmt::format("#SBATCH --array=1-{0}\n#SBATCH --cpus-per-task={1}\n#SBATCH --output={7}\n"
                   "# {2} cases in {0} shards: task K runs the cases whose plan index is K-1 mod {0}.\n"
                   "set -euo pipefail\n"
                   "exec {3} run {4} --shard \"$SLURM_ARRAY_TASK_ID/{0}\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" \\\n"
                   "  --db {5}\"$SLURM_ARRAY_TASK_ID\"{6} --quiet\n",
                   args.tasks, cpus, cases, ShellQuoted(self), ShellQuoted(study), ShellQuoted(shard_prefix),
-                  ShellQuoted(shard_suffix));
+                  ShellQuoted(shard_suffix), SbatchQuoted(log_pattern + "/shard-%a.out"));
   const std::string merge_command =
       fmt::format("{} merge {} {}*{}", ShellQuoted(self), ShellQuoted(merged), ShellQuoted(shard_prefix), ShellQuoted(shard_suffix));
   const std::string merge_script = header(s.name + "-merge") +
-      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output=logs/merge.out\n"
+      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output={}\n"
                   "# Runs once every shard task succeeded (afterok); merging again adds late shards.\n"
                   "set -euo pipefail\n"
                   "exec {}\n",
-                  merge_command);
+                  SbatchQuoted(log_pattern + "/merge.out"), merge_command);
   const std::string array_path = (dir / (s.name + "-shards.sbatch")).string();
   const std::string merge_path = (dir / (s.name + "-merge.sbatch")).string();
   std::ofstream(array_path) << array_script;

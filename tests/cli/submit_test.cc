@@ -149,6 +149,10 @@ TEST_F(Submit, AControlCharacterInAnyValueThatReachesAScriptIsRefusedAndNothingI
   const auto cwd = RunShell("cd " + Sh("a\nb") + " && \"$STUDYRUN\" submit s.yaml --tasks 2 --dry-run", dir_);
   EXPECT_EQ(cwd.exit_code, 2) << cwd.output;
   EXPECT_NE(cwd.output.find("current directory"), std::string::npos) << cwd.output;
+  // A '\' in the job folder turns off Slurm's patterns: the tasks would share one log.
+  const auto backslash = RunShell("\"$STUDYRUN\" submit s.yaml --tasks 2 --dry-run --dir 'jobs\\x'", dir_);
+  EXPECT_EQ(backslash.exit_code, 2) << backslash.output;
+  EXPECT_NE(backslash.output.find("error: --dir '" + dir_ + "/jobs\\x' holds a '\\'"), std::string::npos) << backslash.output;
   std::vector<std::string> left;
   for (const auto& e : fs::recursive_directory_iterator(dir_)) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
@@ -158,7 +162,7 @@ TEST_F(Submit, AControlCharacterInAnyValueThatReachesAScriptIsRefusedAndNothingI
 TEST_F(Submit, EveryValueIsQuotedForSbatchAndForBash) {
   // Blanks, both quotes, '#', '$(...)', '%' and '\': sbatch must read each value
   // whole, bash must run none of it, and the tasks and the merge must work.
-  const std::string folder = "job s'\"#$(touch Y)%a\\";
+  const std::string folder = "job s'\"#$(touch Y)%a";
   const std::string partition = "de\"b ug#x'y\\";
   const auto r = RunShell("\"$STUDYRUN\" submit s.yaml --tasks 2 --cpus-per-task 1 --dry-run --dir " + Sh(folder) +
                               " --partition " + Sh(partition) + " --time '1:00 #'",
@@ -174,7 +178,10 @@ TEST_F(Submit, EveryValueIsQuotedForSbatchAndForBash) {
   const auto shards = SbatchOptions(jobs + "/jobs-shards.sbatch");
   EXPECT_TRUE(Has(shards, "--array=1-2"));
   EXPECT_TRUE(Has(shards, "--cpus-per-task=1"));
-  EXPECT_TRUE(Has(shards, "--output=logs/shard-%a.out")) << "no user text in a Slurm file pattern";
+  // The log names are Slurm file-name patterns: the folder's '%' doubled
+  // (tested on Slurm 22.05: "%a" in a folder's name became the task id).
+  EXPECT_TRUE(Has(shards, "--output=" + dir_ + "/job s'\"#$(touch Y)%%a/logs/shard-%a.out")) << r.output;
+  EXPECT_TRUE(Has(SbatchOptions(jobs + "/jobs-merge.sbatch"), "--output=" + dir_ + "/job s'\"#$(touch Y)%%a/logs/merge.out"));
   // bash runs the scripts as Slurm would (in the job folder).
   for (const char* task : {"1", "2"}) {
     const auto t = RunShell("cd " + Sh(folder) + " && SLURM_ARRAY_TASK_ID=" + task + " bash jobs-shards.sbatch", dir_);
