@@ -199,9 +199,10 @@ Regime ClassifyRegime(double contact_fraction, double precession_hz, double slip
   return slip_ratio < kWhirlSlipRatio ? Regime::kBackwardWhirl : Regime::kBackwardWhip;
 }
 
-TransientRunResult SimulateRun(const model::Model& m, const TransientConfig& config, double speed_rpm) {
+TransientRunResult SimulateRun(const model::Model& m, const TransientConfig& config, double speed_rpm,
+                               const std::atomic<bool>* stop) {
   try {
-    return SimulateRun(MakeRubModel(m, model::MakeModalRotor(m.rotor)), config, speed_rpm);
+    return SimulateRun(MakeRubModel(m, model::MakeModalRotor(m.rotor)), config, speed_rpm, stop);
   } catch (const std::exception& e) {
     TransientRunResult r;
     r.speed_rpm = speed_rpm;

@@ -45,6 +45,7 @@ inline constexpr double kMinWindowPeriods = 1;
 TransientRunResult SimulateRun(const RubModel& model, const TransientConfig& config, double speed_rpm,
                                const std::atomic<bool>* stop = nullptr);
 /// The same for a model not yet reduced to its modes (reduces it first).
-TransientRunResult SimulateRun(const model::Model& model, const TransientConfig& config, double speed_rpm);
+TransientRunResult SimulateRun(const model::Model& model, const TransientConfig& config, double speed_rpm,
+                               const std::atomic<bool>* stop = nullptr);
 
 }  // namespace studyrun::transient
