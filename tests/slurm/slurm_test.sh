@@ -48,7 +48,10 @@ YAML
 for study in analytic transient; do
   cd "$work"
   "$bin" run "$study.yaml" --db "single-$study.db" --quiet
-  out="$("$bin" submit "$study.yaml" --tasks 4 --dir "$work/$study")"
+  # A job folder with a blank, a quote, '#', '$(...)' and '%': sbatch must read
+  # the quoted #SBATCH lines whole and bash must run none of it.
+  jobs="$work/$study job's #\$(touch INJECTED) %a"
+  out="$("$bin" submit "$study.yaml" --tasks 4 --dir "$jobs" --partition debug --time 30:00)"
   merge_job="$(sed -n 's/.*merge job \([0-9]*\).*/\1/p' <<<"$out")"
   [ -n "$merge_job" ] || { echo "slurm test: FAIL: submit printed no merge job: $out"; exit 1; }
   for _ in $(seq 1 600); do
@@ -56,9 +59,11 @@ for study in analytic transient; do
     sleep 0.2
   done
   state="$(scontrol show job "$merge_job" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')"
-  [ "$state" = COMPLETED ] || { echo "slurm test: FAIL: $study merge job $merge_job ended $state"; cat "$work/$study/logs/"*; exit 1; }
+  [ "$state" = COMPLETED ] || { echo "slurm test: FAIL: $study merge job $merge_job ended $state"; cat "$jobs/logs/"*; exit 1; }
+  [ -z "$(find "$work" -name INJECTED)" ] || { echo "slurm test: FAIL: a job script ran text of the job folder's name"; exit 1; }
+  [ -e "$jobs/logs/shard-4.out" ] || { echo "slurm test: FAIL: no log $jobs/logs/shard-4.out"; ls -R "$jobs"; exit 1; }
   name="slurm-$study"
-  if ! diff <("$root/scripts/dump-views" "single-$study.db") <("$root/scripts/dump-views" "$work/$study/$name.db") >/dev/null; then
+  if ! diff <("$root/scripts/dump-views" "single-$study.db") <("$root/scripts/dump-views" "$jobs/$name.db") >/dev/null; then
     echo "slurm test: FAIL: the merged $study database differs from the single-machine run"
     exit 1
   fi
