@@ -15,9 +15,32 @@ add_custom_target(studyrun_git_revision
   BYPRODUCTS ${generated}/git_revision.cc VERBATIM)
 
 configure_file(common/version.cc.in ${generated}/version.cc @ONLY)
-# schemas/results.sql is the single source of the database schema: embed it.
-file(READ ${PROJECT_SOURCE_DIR}/schemas/results.sql STUDYRUN_RESULTS_SQL)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/results.sql)
+# schemas/migrations/NNN-name.sql, one file per schema step, are the single
+# source of the database schema: embed them in order (step N is file N, no
+# gaps). Their count is the schema version; a new file re-runs this at build.
+file(GLOB STUDYRUN_SCHEMA_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/schemas/migrations/*.sql)
+list(SORT STUDYRUN_SCHEMA_FILES)
+set(STUDYRUN_SCHEMA_STEPS "")
+set(STUDYRUN_SCHEMA_VERSION 0)
+foreach(step_file IN LISTS STUDYRUN_SCHEMA_FILES)
+  get_filename_component(step_name ${step_file} NAME)
+  math(EXPR STUDYRUN_SCHEMA_VERSION "${STUDYRUN_SCHEMA_VERSION} + 1")
+  math(EXPR step_number "${STUDYRUN_SCHEMA_VERSION} + 1000")  # 1000 + N: N with leading zeros
+  string(SUBSTRING ${step_number} 1 3 step_number)
+  if(NOT step_name MATCHES "^${step_number}-[a-z0-9-]+\\.sql$")
+    message(FATAL_ERROR "schemas/migrations/${step_name}: schema step ${STUDYRUN_SCHEMA_VERSION} must be named "
+                        "${step_number}-<name>.sql (lower case, digits, '-'), the steps numbered 001, 002, ... without gaps")
+  endif()
+  file(READ ${step_file} step_sql)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${step_file})
+  if(step_sql MATCHES "\\)STUDYRUN_SQL")
+    message(FATAL_ERROR "schemas/migrations/${step_name} holds ')STUDYRUN_SQL', the delimiter of its embedding")
+  endif()
+  string(APPEND STUDYRUN_SCHEMA_STEPS "    {\"${step_name}\", R\"STUDYRUN_SQL(${step_sql})STUDYRUN_SQL\"},\n")
+endforeach()
+if(STUDYRUN_SCHEMA_VERSION EQUAL 0)
+  message(FATAL_ERROR "schemas/migrations holds no schema step")
+endif()
 configure_file(store/schema_sql.cc.in ${generated}/schema_sql.cc @ONLY)
 
 set(STUDYRUN_MODULES)

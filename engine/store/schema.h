@@ -9,11 +9,19 @@
 
 namespace studyrun::store {
 
-/// Text of schemas/results.sql, embedded at build time.
+/// A step of the database schema: schemas/migrations/NNN-name.sql (step N),
+/// embedded at build time. A step is frozen once released: databases exist
+/// that it wrote, so a change is a new step (schemas/migrations/README.md).
+struct SchemaStep {
+  const char* file;  ///< "005-finite-element.sql"
+  const char* sql;   ///< its text, run as one script
+};
+/// Schema version written to PRAGMA user_version: the number of steps.
+extern const int kSchemaVersion;
+/// The steps in order: SchemaSteps()[i] brings user_version i to i + 1.
+const SchemaStep* SchemaSteps();
+/// Text of step 1 (schemas/migrations/001-first-release.sql).
 const char* ResultsSchemaSql();
-
-/// Schema version written to PRAGMA user_version.
-inline constexpr int kSchemaVersion = 6;
 /// PRAGMA application_id of a studyrun database ("srun"), set from version 2.
 inline constexpr int64_t kApplicationId = 0x7372756e;
 
@@ -23,8 +31,14 @@ inline constexpr int64_t kApplicationId = 0x7372756e;
 void CheckStudyrunDatabase(Database& db, bool allow_empty);
 
 /// Creates the schema in an empty database, or migrates an older one step by
-/// step to kSchemaVersion; refuses a database written by a newer studyrun.
+/// step to kSchemaVersion (all steps in one transaction), then rebuilds the
+/// `cases` view; refuses a database written by a newer studyrun. Throws
+/// std::logic_error when a model parameter has no `study_cases` column after
+/// the last step (a parameter added without its step file).
 void EnsureSchema(Database& db);
+/// The model parameters' `study_cases` columns that `db` lacks (none once
+/// EnsureSchema has run, unless a step file is missing).
+std::vector<std::string> MissingParameterColumns(Database& db);
 
 /// A swept field of a list of records, as a column of the `cases` view.
 struct RecordAxisColumn {

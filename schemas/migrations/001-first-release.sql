@@ -1,4 +1,5 @@
--- studyrun results database: schema step 1 (PRAGMA user_version 1); later steps are in engine/store/schema.cc.
+-- studyrun results database, schema step 1 (PRAGMA user_version 0 -> 1): the first release's tables and views.
+-- Later steps are the other files of schemas/migrations (README.md there).
 -- Tables hold the data; the views are the published interface
 -- (../shared/spec/interface.md): cases, whirl_ranges, whip, transient,
 -- whirl_whip_map, and more. Units are in the column names.
@@ -60,7 +61,7 @@ CREATE TABLE IF NOT EXISTS study_cases (
   contact_friction_direction TEXT,
   contact_slip_velocity      REAL
 );
--- Schema step 2 (engine/store/schema.cc) adds a UNIQUE index on (study, hash):
+-- Schema step 2 (002-unique-case-hash.sql) adds a UNIQUE index on (study, hash):
 -- a case is registered once, whatever runs write the database.
 
 -- The outcome of a case, appended when it has run (a case without a row here
