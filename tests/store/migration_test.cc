@@ -173,6 +173,28 @@ TEST(SchemaSteps, StepSixMakesAStoredStatorMassAPointMassStator) {
   fs::remove_all(dir);
 }
 
+// Step 6 writes its own `cases`; the runner's rebuild after the last step
+// brings back the columns of the database's record axes and swept settings.
+TEST(SchemaSteps, MigratingKeepsTheAxisColumnsOfCases) {
+  const std::string dir = TempDir("schema-steps");
+  {
+    Database db(dir + "/t.db", Database::Mode::kReadWriteCreate);
+    CreateAtStep(db, 5);
+    db.Exec("INSERT INTO record_axes (column_name, path, list_column, json_path) VALUES"
+            " ('rotor_disks_0_mass', 'model.rotor.disks[0].mass', 'rotor_disks', '$[0].mass');"
+            "INSERT INTO setting_axes (column_name, path) VALUES"
+            " ('transient_initial_eccentricity', 'analyses.transient.initial.eccentricity');");
+    RebuildCasesView(db);
+    EnsureSchema(db);
+    std::vector<std::string> columns;
+    Statement s(db, "SELECT name FROM pragma_table_info('cases')");
+    while (s.Step()) columns.push_back(s.Text(0));
+    for (const char* c : {"rotor_disks_0_mass", "transient_initial_eccentricity", "stator_type", "rotor_gyroscopic"})
+      EXPECT_TRUE(std::find(columns.begin(), columns.end(), c) != columns.end()) << c;
+  }
+  fs::remove_all(dir);
+}
+
 // A view's rows as scripts/dump-views prints them: the header, then the rows sorted.
 struct ViewDump {
   std::string header;
