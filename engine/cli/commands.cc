@@ -443,6 +443,10 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
     const auto m = store::Merge(output, shards);
     std::cerr << fmt::format("merged {} shard database{}: {} cases, {} new -> {}\n", m.inputs, m.inputs == 1 ? "" : "s",
                              m.cases, m.added, output);
+    for (const auto& run : m.unfinished)
+      std::cerr << fmt::format("note: {} had not finished when it was copied (its shard still running, or killed): its "
+                               "cases stored so far are merged, the rest are missing; merge again once it has finished\n",
+                               run);
     return kExitOk;
   } catch (const store::MergeRefused& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -1,8 +1,11 @@
 #include "engine/store/merge.h"
 
+#include <sqlite3.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,9 +36,13 @@ Identity ReadIdentity(const std::string& path) {
     Statement s(db, "SELECT DISTINCT study, study_hash, model_version FROM runs");
     std::vector<Identity> found;
     while (s.Step()) found.push_back({s.Text(0), s.Text(1), s.Text(2)});
-    if (found.size() != 1)
-      throw MergeRefused(fmt::format("{}: holds {} study texts; a shard holds the runs of one study text", path,
-                                     found.size()));
+    if (found.size() > 1)
+      throw MergeRefused(fmt::format(
+          "{}: holds the runs of {} study texts (the study file, if only its description, changed between runs into "
+          "it); a shard holds the runs of one: run the shards of the current study file into new databases (move this "
+          "one away first; after studyrun submit, remove DIR/shards/*.db and submit again)",
+          path, found.size()));
+    if (found.empty()) throw MergeRefused(fmt::format("{}: holds no run: nothing to merge", path));
     return found.front();
   } catch (const StoreError& e) {
     throw MergeRefused(e.what());
@@ -44,6 +51,10 @@ Identity ReadIdentity(const std::string& path) {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
+void RemoveWithCompanions(const std::string& path) {
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path + suffix).c_str());
+}
+
 // ATTACH a source as `src`, by a plain file name (never a URI).
 void AttachAsSrc(Database& db, const std::string& path) {
   Statement attach(db, "ATTACH ? AS src");
@@ -51,168 +62,306 @@ void AttachAsSrc(Database& db, const std::string& path) {
   attach.Run();
 }
 
-// Columns of a table, but the first (the case id, or the run id).
-std::vector<std::string> ColumnsAfterFirst(Database& db, const std::string& table) {
+std::vector<std::string> Columns(Database& db, const std::string& schema, const std::string& table) {
   std::vector<std::string> out;
-  Statement s(db, "SELECT name FROM pragma_table_info('" + table + "') ORDER BY cid");
-  bool first = true;
-  while (s.Step()) {
-    if (!first) out.push_back(s.Text(0));
-    first = false;
+  Statement s(db, fmt::format("SELECT name FROM pragma_table_info('{}', '{}') ORDER BY cid", table, schema));
+  while (s.Step()) out.push_back(s.Text(0));
+  return out;
+}
+
+bool IsRunId(const std::string& column) { return column == "run_id" || column == "planned_by"; }
+
+// How one table of the schema reaches the output.
+struct TableCopy {
+  std::string name;
+  std::vector<std::string> columns;
+  bool by_case = false;  ///< has a case_id: the kept copies' rows, ids mapped through temp.merge_ids
+};
+
+// Every table of the schema (the fresh output's sqlite_master), but `runs`
+// and `plan_ranges` (their own steps) and the registries (tables the new
+// store has already filled from the engine's registries): so a table added
+// to the schema is carried without a change here.
+std::vector<TableCopy> CarriedTables(Database& db) {
+  std::vector<std::string> names;
+  Statement s(db, "SELECT name FROM main.sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY rowid");
+  while (s.Step()) names.push_back(s.Text(0));
+  std::vector<TableCopy> out;
+  for (const auto& name : names) {
+    if (name == "runs" || name == "plan_ranges") continue;
+    if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM main.\"{}\")", name)) != 0) continue;  // a registry: rebuilt
+    TableCopy t{name, Columns(db, "main", name)};
+    for (const auto& c : t.columns) t.by_case = t.by_case || c == "case_id";
+    out.push_back(std::move(t));
   }
   return out;
 }
 
-// SELECT list copying `columns` of alias `a`, with a run id (run_id /
-// planned_by) mapped to the output's through temp.merge_runs (alias mr).
-std::string CopyList(const std::vector<std::string>& columns, const std::string& a) {
-  std::string list;
-  for (const auto& c : columns) list += ", " + ((c == "run_id" || c == "planned_by") ? std::string("mr.new_id") : a + "." + c);
-  return list;
+// INSERT ... SELECT of one source's rows of `t`: the case id mapped to the
+// kept copy's new id (rows of copies not kept are left), run ids to the
+// output's runs (temp.merge_runs).
+std::string CopySql(const TableCopy& t, size_t source) {
+  std::string into, select, from = fmt::format(" FROM src.\"{}\" t", t.name);
+  for (const auto& c : t.columns) {
+    into += (into.empty() ? "" : ", ") + c;
+    std::string value = "t." + c;
+    if (c == "case_id") value = "i.new_id";
+    if (IsRunId(c)) {
+      value = "r_" + c + ".new_id";
+      from += fmt::format(" LEFT JOIN temp.merge_runs r_{0} ON r_{0}.old_id = t.{0}", c);
+    }
+    select += (select.empty() ? "" : ", ") + value;
+  }
+  if (t.by_case) from += fmt::format(" JOIN temp.merge_ids i ON i.source = {} AND i.old_id = t.case_id", source);
+  return fmt::format("INSERT {}INTO main.\"{}\" ({}) SELECT {}{}", t.by_case ? "" : "OR IGNORE ", t.name, into, select, from);
 }
 
-// The join that CopyList's mapped run id needs ("" when the table has none).
-std::string RunJoin(const std::vector<std::string>& columns, const std::string& a) {
-  for (const auto& c : columns)
-    if (c == "run_id" || c == "planned_by") return fmt::format(" LEFT JOIN temp.merge_runs mr ON mr.old_id = {}.{}", a, c);
-  return "";
+// Views a run defines beyond the schema (the regime_boundaries of a
+// model-axis refinement, the cases view's axis columns) are carried: the
+// first source's definition of each view that differs from the new schema's.
+void CollectChangedViews(Database& db, std::vector<std::pair<std::string, std::string>>& views) {
+  Statement s(db,
+              "SELECT v.name, v.sql FROM src.sqlite_master v WHERE v.type = 'view' AND v.sql IS NOT"
+              " (SELECT m.sql FROM main.sqlite_master m WHERE m.type = 'view' AND m.name = v.name) ORDER BY v.rowid");
+  while (s.Step()) {
+    bool known = false;
+    for (const auto& [name, sql] : views) known = known || name == s.Text(0);
+    if (!known) views.emplace_back(s.Text(0), s.Text(1));
+  }
 }
 
-std::string Joined(const std::vector<std::string>& columns) {
-  std::string out;
-  for (const auto& c : columns) out += ", " + c;
-  return out;
+// Writes the database of `from` into the file `to` through SQLite, in one
+// transaction: a reader of `to` sees its old content or the new one.
+void CopyDatabaseInto(Database& from, const std::string& to) {
+  Database dest(to, Database::Mode::kReadWriteCreate);
+  const int64_t page = dest.QueryInt("PRAGMA page_size");
+  if (page != from.QueryInt("PRAGMA page_size")) {  // a WAL database keeps its page size: match it
+    from.Exec(fmt::format("PRAGMA page_size = {}", page));
+    from.Exec("VACUUM");
+  }
+  sqlite3_backup* backup = sqlite3_backup_init(dest.handle(), "main", from.handle(), "main");
+  if (!backup) dest.Fail("cannot write the merged database into it");
+  int rc = SQLITE_OK;
+  for (int attempt = 0; attempt < 600; ++attempt) {
+    rc = sqlite3_backup_step(backup, -1);  // every page at once: one write transaction
+    if (rc != SQLITE_BUSY && rc != SQLITE_LOCKED) break;
+    sqlite3_sleep(100);
+  }
+  sqlite3_backup_finish(backup);
+  if (rc != SQLITE_DONE)
+    throw StoreError(fmt::format("{}: cannot write the merged database into it: {}", to, sqlite3_errstr(rc)), rc);
+  try {
+    dest.Exec("PRAGMA wal_checkpoint(TRUNCATE)");  // best effort: a reader may hold the log
+  } catch (const StoreError&) {
+  }
+}
+
+// The writer's lock on OUT, taken before OUT is read: of two merges into
+// one OUT, the second is refused here, before it has read or written it.
+struct OutLock {
+  int fd = -1;
+  bool created = false;  ///< OUT did not exist: a failed merge removes it again
+  bool empty = false;    ///< OUT holds nothing yet (new, or an empty file)
+  explicit OutLock(const std::string& path) {
+    const bool existed = Exists(path);
+    fd = LockDatabaseFile(path);
+    created = !existed;
+    struct stat st {};
+    empty = fstat(fd, &st) == 0 && st.st_size == 0;
+  }
+  ~OutLock() {
+    if (fd >= 0) close(fd);
+  }
+  OutLock(const OutLock&) = delete;
+  OutLock& operator=(const OutLock&) = delete;
+};
+
+// Builds the merged database of `sources` in the new file `temp` and installs it as `output`.
+MergeSummary BuildAndInstall(const std::string& output, const std::string& temp, const std::vector<std::string>& sources,
+                             bool output_is_source, bool fresh) {
+  MergeSummary summary;
+  ResultStore store(temp);  // the schema and registries, locked for this merge
+  Database& db = store.db();
+  // SQLite attaches outside transactions: one transaction per source. The
+  // whole merge is still all or nothing for OUT (it is written at the end),
+  // so the temporary file needs no journal, and its hash index is built once
+  // at the end (a sort) instead of row by row.
+  db.Exec("PRAGMA journal_mode = OFF");
+  db.Exec("PRAGMA synchronous = OFF");
+  db.Exec("DROP INDEX study_cases_by_hash");
+  db.Exec("PRAGMA temp.cache_size = -65536");
+  const std::vector<TableCopy> tables = CarriedTables(db);
+  // Pass 1: every stored copy of every case, appended (the choice is one sort
+  // below). Its position is the registration order one machine gives: a
+  // source registers each plan in plan order, so a plan index that does not
+  // grow starts a new plan (a refinement round: several cases share one plan
+  // index), counted in the high bits.
+  db.Exec("CREATE TEMP TABLE merge_cases (study TEXT, hash TEXT, position INTEGER, source INTEGER, old_id INTEGER,"
+          " rank INTEGER)");
+  for (size_t source = 0; source < sources.size(); ++source) {
+    AttachAsSrc(db, sources[source]);
+    Transaction txn(db);
+    db.Exec(fmt::format(
+        "INSERT INTO temp.merge_cases SELECT study, hash,"
+        " (sum(restart) OVER (ORDER BY case_id ROWS UNBOUNDED PRECEDING) << 32) + plan_index, {}, case_id, rank FROM"
+        " (SELECT c.case_id, c.study, c.hash, c.plan_index,"
+        "   CASE WHEN c.study IS lag(c.study) OVER w AND c.plan_index > lag(c.plan_index) OVER w THEN 0 ELSE 1 END AS restart,"
+        "   CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END AS rank"
+        "  FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id WINDOW w AS (ORDER BY c.case_id))",
+        source));
+    txn.Commit();
+    db.Exec("DETACH src");
+  }
+  // One copy of each case (study, hash) is kept: done before failed before
+  // pending, the first source on a tie. Case ids follow the earliest position
+  // of any copy; the map is keyed by (source, old id), filled in key order.
+  db.Exec("CREATE TEMP TABLE merge_ids (source INTEGER, old_id INTEGER, new_id INTEGER, PRIMARY KEY (source, old_id))"
+          " WITHOUT ROWID");
+  db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY first, study, hash) FROM"
+          " (SELECT study, hash, source, old_id, row_number() OVER w AS copy,"
+          "   min(position) OVER (w ROWS BETWEEN UNBOUNDED PRECEDING AND UNBOUNDED FOLLOWING) AS first"
+          "  FROM temp.merge_cases WINDOW w AS (PARTITION BY study, hash ORDER BY rank, source))"
+          " WHERE copy = 1 ORDER BY source, old_id");
+  summary.cases = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids"));
+  summary.added =
+      summary.cases -
+      (output_is_source ? static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_cases WHERE source = 0")) : 0);
+  db.Exec("DROP TABLE temp.merge_cases");
+
+  const auto run_columns = Columns(db, "main", "runs");
+  std::string run_list, run_values, run_updates;
+  for (size_t k = 1; k < run_columns.size(); ++k) {  // all but run_id
+    run_list += (k > 1 ? ", " : "") + run_columns[k];
+    run_values += (k > 1 ? ", r." : "r.") + run_columns[k];
+    run_updates += fmt::format("{}{} = r.{}", k > 1 ? ", " : "", run_columns[k], run_columns[k]);
+  }
+  const std::string same_run =
+      "m.started_at = r.started_at AND m.host IS r.host AND m.study_hash = r.study_hash AND m.jobs IS r.jobs"
+      " AND m.shard_index IS r.shard_index AND m.shard_count IS r.shard_count";
+  std::vector<std::pair<std::string, std::string>> views;
+  // Pass 2: every source's runs (once each, however often it is merged) and
+  // its rows of the kept cases, table by table.
+  for (size_t source = 0; source < sources.size(); ++source) {
+    AttachAsSrc(db, sources[source]);
+    Transaction txn(db);
+    db.Exec(fmt::format("INSERT INTO main.runs ({0}) SELECT {1} FROM src.runs r"
+                        " WHERE NOT EXISTS (SELECT 1 FROM main.runs m WHERE {2}) ORDER BY r.run_id",
+                        run_list, run_values, same_run));
+    // A run copied before it had finished (a shard still running) gets its end from a later copy.
+    db.Exec(fmt::format("UPDATE main.runs AS m SET {} FROM src.runs r WHERE m.finished_at IS NULL"
+                        " AND r.finished_at IS NOT NULL AND {}",
+                        run_updates, same_run));
+    db.Exec("DROP TABLE IF EXISTS temp.merge_runs");
+    db.Exec("CREATE TEMP TABLE merge_runs (old_id INTEGER PRIMARY KEY, new_id INTEGER)");
+    db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM main.runs m WHERE {})"
+                        " FROM src.runs r",
+                        same_run));
+    for (const auto& table : tables) {
+      // An empty table costs a probe per kept case otherwise (the join runs from the id map).
+      if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM src.\"{}\")", table.name)) == 0) continue;
+      db.Exec(CopySql(table, source));
+    }
+    CollectChangedViews(db, views);
+    txn.Commit();
+    db.Exec("DETACH src");
+  }
+  for (const auto& view : views) db.Exec(fmt::format("DROP VIEW IF EXISTS \"{}\"", view.first));
+  for (const auto& view : views) db.Exec(view.second);
+  RebuildCasesView(db);
+  // The runs still without an end: copied while their shard was running (or killed).
+  db.Exec(fmt::format("UPDATE runs SET interrupted = {} WHERE finished_at IS NULL", kCopiedWhileRunning));
+  {
+    Statement s(db, "SELECT run_id, started_at, coalesce(host, '?'), shard_index, shard_count FROM runs"
+                    " WHERE finished_at IS NULL ORDER BY run_id");
+    while (s.Step())
+      summary.unfinished.push_back(fmt::format("run {}{} (started {} on {})", s.Int(0),
+                                               s.Text(4).empty() ? "" : fmt::format(", shard {}/{}", s.Int(3), s.Int(4)),
+                                               s.Text(1), s.Text(2)));
+  }
+  // The merged plan is current: every case of each study, under the shards' study text.
+  Statement studies(db, "SELECT DISTINCT study FROM study_cases");
+  std::vector<std::string> names;
+  while (studies.Step()) names.push_back(studies.Text(0));
+  for (const auto& study : names) {
+    Statement hash(db, "SELECT study_hash FROM runs WHERE study = ? ORDER BY run_id DESC LIMIT 1");
+    hash.Bind(1, std::string_view(study));
+    if (!hash.Step()) continue;
+    const std::string study_hash = hash.Text(0);
+    Statement ids(db, "SELECT case_id FROM study_cases WHERE study = ? ORDER BY case_id");
+    ids.Bind(1, std::string_view(study));
+    std::vector<int64_t> all;
+    while (ids.Step()) all.push_back(ids.Int(0));
+    Transaction txn(db);
+    AddPlanRanges(db, study_hash, CompressIds(all));
+    txn.Commit();
+  }
+  db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
+  if (fresh) {
+    db.Exec("PRAGMA journal_mode = WAL");  // as every study database
+  } else {
+    CopyDatabaseInto(db, output);
+  }
+  return summary;
 }
 
 }  // namespace
 
 MergeSummary Merge(const std::string& output, const std::vector<std::string>& shards) {
   // Check every input before writing anything.
-  std::vector<std::string> sources;
-  if (Exists(output)) sources.push_back(output);
-  for (const auto& s : shards) sources.push_back(s);
   if (shards.empty()) throw MergeRefused("merge needs at least one shard database");
-  for (const auto& s : sources)
+  const std::string temp = output + ".merging";
+  try {
+    CheckDatabasePath(output);
+    CheckDatabasePath(temp);
+  } catch (const StoreError& e) {
+    throw MergeRefused(fmt::format("merge OUT: {}", e.what()));
+  }
+  struct stat st {};
+  if (stat(output.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw MergeRefused(fmt::format("{}: not a file (the merged database OUT is a file, new or a merge of the same study)",
+                                   output));
+  for (const auto& s : shards)
     if (!Exists(s)) throw MergeRefused(fmt::format("{}: no such database", s));
-  const Identity identity = ReadIdentity(sources.front());
-  for (size_t k = 1; k < sources.size(); ++k) {
-    const std::string& s = sources[k];
-    const Identity other = ReadIdentity(s);
+  const Identity identity = ReadIdentity(shards.front());
+  for (size_t k = 1; k < shards.size(); ++k) {
+    const Identity other = ReadIdentity(shards[k]);
     if (!(other == identity))
-      throw MergeRefused(fmt::format("{}: holds study '{}' of another study text or model version than {} ({}, {})", s,
-                                     other.study, sources.front(), other.study_hash.substr(0, 12), other.model_version));
+      throw MergeRefused(fmt::format("{}: holds study '{}' of another study text or model version than {} ({}, {})",
+                                     shards[k], other.study, shards.front(), other.study_hash.substr(0, 12),
+                                     other.model_version));
   }
 
-  // OUT must not change under a run writing it while it is replaced.
-  struct Lock {
-    int fd;
-    ~Lock() {
-      if (fd >= 0) close(fd);
+  // OUT must not change under a run or another merge while this one writes it.
+  OutLock lock(output);
+  std::vector<std::string> sources;
+  if (!lock.empty) {
+    const Identity held = ReadIdentity(output);
+    if (!(held == identity))
+      throw MergeRefused(fmt::format("{}: holds study '{}' of another study text or model version than {} ({}, {})",
+                                     shards.front(), identity.study, output, identity.study_hash.substr(0, 12),
+                                     identity.model_version));
+    sources.push_back(output);
+  }
+  for (const auto& s : shards) sources.push_back(s);
+  RemoveWithCompanions(temp);
+  try {
+    MergeSummary summary = BuildAndInstall(output, temp, sources, !lock.empty, lock.empty);
+    summary.inputs = shards.size();
+    if (lock.empty) {
+      // OUT was empty: nothing can hold a log of it that is still true, so a
+      // -wal/-shm beside it is left from a removed database. The rename is atomic.
+      for (const char* suffix : {"-wal", "-shm"}) std::remove((output + suffix).c_str());
+      if (std::rename(temp.c_str(), output.c_str()) != 0)
+        throw StoreError(fmt::format("{}: cannot replace it with the merged database {}", output, temp));
+    } else {
+      RemoveWithCompanions(temp);
     }
-  } out_lock{Exists(output) ? LockDatabaseFile(output) : -1};
-  const std::string temp = output + ".merging";
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((temp + suffix).c_str());
-  MergeSummary summary;
-  summary.inputs = shards.size();
-  {
-    ResultStore store(temp);  // the schema and registries, locked for this merge
-    Database& db = store.db();
-    // SQLite attaches outside transactions: one transaction per source. The
-    // whole merge is still all or nothing for OUT, by the final rename; so the
-    // temporary file needs no journal, and its hash index is built once at the
-    // end (a sort) instead of row by row.
-    db.Exec("PRAGMA journal_mode = OFF");
-    db.Exec("PRAGMA synchronous = OFF");
-    db.Exec("DROP INDEX study_cases_by_hash");
-    db.Exec("PRAGMA temp.cache_size = -65536");
-    db.Exec("CREATE TEMP TABLE merge_cases (plan_index INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
-    // Pass 1: every stored copy of every case, appended (the choice is one sort below).
-    for (size_t source = 0; source < sources.size(); ++source) {
-      AttachAsSrc(db, sources[source]);
-      Transaction txn(db);
-      db.Exec(fmt::format(
-          "INSERT INTO temp.merge_cases SELECT c.plan_index, {}, c.case_id,"
-          " CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END"
-          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
-          source));
-      txn.Commit();
-      db.Exec("DETACH src");
-    }
-    // One copy of each case is kept: done before failed before pending, the
-    // first source on a tie. One study text is one plan, so the plan index
-    // stands for the content hash. Case ids follow plan order, as one machine
-    // numbers them; the map is keyed by (source, old id), filled in key order.
-    db.Exec("CREATE TEMP TABLE merge_ids (source INTEGER, old_id INTEGER, new_id INTEGER, PRIMARY KEY (source, old_id))"
-            " WITHOUT ROWID");
-    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY plan_index) FROM"
-            " (SELECT plan_index, source, old_id, row_number() OVER (PARTITION BY plan_index ORDER BY rank, source) AS copy"
-            "  FROM temp.merge_cases) WHERE copy = 1 ORDER BY source, old_id");
-    db.Exec("DROP TABLE temp.merge_cases");
-    summary.cases = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids"));
-    if (Exists(output))
-      summary.added = summary.cases - static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids WHERE source = 0"));
-    else
-      summary.added = summary.cases;
-
-    const auto run_columns = ColumnsAfterFirst(db, "runs");
-    const auto case_columns = ColumnsAfterFirst(db, "study_cases");
-    const std::vector<std::string> result_tables = {"case_results",    "whirl_bands",    "friction_curve_points",
-                                                    "synchronous_points", "transient_runs", "series_points",
-                                                    "track_points",    "rotor_mode_sets", "whirl_mode_rows", "case_settings"};
-    // Pass 2: every source's runs (once each, however often it is merged) and its kept cases.
-    for (size_t source = 0; source < sources.size(); ++source) {
-      AttachAsSrc(db, sources[source]);
-      Transaction txn(db);
-      const std::string same_run =
-          "m.started_at = r.started_at AND m.host IS r.host AND m.study_hash = r.study_hash AND m.jobs IS r.jobs"
-          " AND m.shard_index IS r.shard_index AND m.shard_count IS r.shard_count";
-      db.Exec(fmt::format("INSERT INTO main.runs ({0}) SELECT {1} FROM src.runs r"
-                          " WHERE NOT EXISTS (SELECT 1 FROM main.runs m WHERE {2}) ORDER BY r.run_id",
-                          Joined(run_columns).substr(2), CopyList(run_columns, "r").substr(2), same_run));
-      db.Exec("DROP TABLE IF EXISTS temp.merge_runs");
-      db.Exec("CREATE TEMP TABLE merge_runs (old_id INTEGER PRIMARY KEY, new_id INTEGER)");
-      db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM main.runs m WHERE {})"
-                          " FROM src.runs r",
-                          same_run));
-      db.Exec(fmt::format("INSERT INTO main.study_cases (case_id{0}) SELECT i.new_id{1} FROM src.study_cases c"
-                          " JOIN temp.merge_ids i ON i.source = {2} AND i.old_id = c.case_id{3}",
-                          Joined(case_columns), CopyList(case_columns, "c"), source, RunJoin(case_columns, "c")));
-      for (const auto& table : result_tables) {
-        // An empty table costs a probe per kept case otherwise (the join runs from the id map).
-        if (db.QueryInt("SELECT EXISTS (SELECT 1 FROM src." + table + ")") == 0) continue;
-        const auto columns = ColumnsAfterFirst(db, table);
-        db.Exec(fmt::format("INSERT INTO main.{0} (case_id{1}) SELECT i.new_id{2} FROM src.{0} t"
-                            " JOIN temp.merge_ids i ON i.source = {3} AND i.old_id = t.case_id{4}",
-                            table, Joined(columns), CopyList(columns, "t"), source, RunJoin(columns, "t")));
-      }
-      db.Exec("INSERT OR IGNORE INTO main.record_axes SELECT * FROM src.record_axes");
-      db.Exec("INSERT OR IGNORE INTO main.setting_axes SELECT * FROM src.setting_axes");
-      txn.Commit();
-      db.Exec("DETACH src");
-    }
-    RebuildCasesView(db);
-    // The merged plan is current: every case of each study, under the shards' study text.
-    Statement studies(db, "SELECT DISTINCT study FROM study_cases");
-    std::vector<std::string> names;
-    while (studies.Step()) names.push_back(studies.Text(0));
-    for (const auto& study : names) {
-      Statement hash(db, "SELECT study_hash FROM runs WHERE study = ? ORDER BY run_id DESC LIMIT 1");
-      hash.Bind(1, std::string_view(study));
-      if (!hash.Step()) continue;
-      const std::string study_hash = hash.Text(0);
-      Statement ids(db, "SELECT case_id FROM study_cases WHERE study = ? ORDER BY case_id");
-      ids.Bind(1, std::string_view(study));
-      std::vector<int64_t> all;
-      while (ids.Step()) all.push_back(ids.Int(0));
-      Transaction txn(db);
-      AddPlanRanges(db, study_hash, CompressIds(all));
-      txn.Commit();
-    }
-    db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
-    db.Exec("PRAGMA journal_mode = WAL");  // as every study database
-  }  // closed
-  if (std::rename(temp.c_str(), output.c_str()) != 0) throw StoreError(fmt::format("{}: cannot replace it with the merged database {}", output, temp));
-  return summary;
+    return summary;
+  } catch (...) {
+    RemoveWithCompanions(temp);
+    if (lock.created && lock.empty) std::remove(output.c_str());
+    throw;
+  }
 }
 
 }  // namespace studyrun::store
