@@ -418,15 +418,32 @@ int Status(const std::vector<std::string>& databases) {
                                                  : "");
         }
       }
+      // A merge of some shards only: its counts are those of the shards it holds.
+      for (const auto& gap : store::ReadShardGaps(databases.front())) {
+        std::vector<std::string> missing;
+        for (const auto& [lo, hi] : store::CompressIds(gap.missing))
+          missing.push_back(lo == hi ? std::to_string(lo) : fmt::format("{}-{}", lo, hi));
+        std::cout << fmt::format("shards {} of {} of study {} are here, {} missing ({}): the counts above leave out "
+                                 "the cases of the missing shards; studyrun merge them in\n",
+                                 gap.present.size(), gap.shard_count, gap.study, gap.missing.size(), fmt::join(missing, ", "));
+      }
       const auto runs = store::ReadRuns(databases.front());
-      if (runs.size() > 1) {
+      bool copied = false;
+      for (const auto& r : runs) copied = copied || r.copied_while_running;
+      if (runs.size() > 1 || copied) {
         std::vector<std::vector<std::string>> table;
         for (const auto& r : runs)
           table.push_back({std::to_string(r.run_id), r.study, r.started_at, r.current ? "current" : "superseded",
-                           std::to_string(r.planned), std::to_string(r.run), std::to_string(r.failed),
-                           r.interrupted ? "yes" : ""});
+                           std::to_string(r.planned), r.finished ? std::to_string(r.run) : "?", std::to_string(r.failed),
+                           r.interrupted            ? "yes"
+                           : r.copied_while_running ? "copied while running"
+                           : !r.finished            ? "no end recorded"
+                                                    : ""});
         std::cout << "\n";
         PrintTable(std::cout, {"run", "study", "started", "plan", "planned", "run", "failed", "interrupted"}, table, false);
+        if (copied)
+          std::cout << "copied while running: merge copied that shard before it had finished (still running, or "
+                       "killed); merge it again once it has finished\n";
       }
     } else {
       rows.push_back({"total", std::to_string(total.done), std::to_string(total.failed), std::to_string(total.pending)});

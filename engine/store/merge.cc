@@ -235,26 +235,42 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
     run_values += (k > 1 ? ", r." : "r.") + run_columns[k];
     run_updates += fmt::format("{}{} = r.{}", k > 1 ? ", " : "", run_columns[k], run_columns[k]);
   }
-  const std::string same_run =
-      "m.started_at = r.started_at AND m.host IS r.host AND m.study_hash = r.study_hash AND m.jobs IS r.jobs"
-      " AND m.shard_index IS r.shard_index AND m.shard_count IS r.shard_count";
+  // A run is the same run in another database when all that its start wrote
+  // is equal; runs equal in all of that (the rounds of a refinement start in
+  // one second) are told apart by their order (occurrence).
+  const std::vector<std::string> identity_columns = {"study",         "study_file",   "study_hash",  "engine_version",
+                                                     "git_revision",  "model_version", "started_at", "jobs",
+                                                     "host",          "cases_planned", "shard_index", "shard_count"};
+  std::string identity_list, same_run;
+  for (const auto& c : identity_columns) {
+    identity_list += (identity_list.empty() ? "" : ", ") + c;
+    same_run += fmt::format("{0}m.{1} IS r.{1}", same_run.empty() ? "" : " AND ", c);
+  }
+  same_run += " AND m.occurrence = r.occurrence";
+  const std::string numbered = fmt::format("row_number() OVER (PARTITION BY {} ORDER BY run_id) AS occurrence", identity_list);
   std::vector<std::pair<std::string, std::string>> views;
   // Pass 2: every source's runs (once each, however often it is merged) and
   // its rows of the kept cases, table by table.
   for (size_t source = 0; source < sources.size(); ++source) {
     AttachAsSrc(db, sources[source]);
     Transaction txn(db);
-    db.Exec(fmt::format("INSERT INTO main.runs ({0}) SELECT {1} FROM src.runs r"
-                        " WHERE NOT EXISTS (SELECT 1 FROM main.runs m WHERE {2}) ORDER BY r.run_id",
+    db.Exec("DROP TABLE IF EXISTS temp.src_runs; DROP TABLE IF EXISTS temp.out_runs; DROP TABLE IF EXISTS temp.merge_runs");
+    db.Exec(fmt::format("CREATE TEMP TABLE src_runs AS SELECT *, {} FROM src.runs", numbered));
+    db.Exec(fmt::format("CREATE TEMP TABLE out_runs AS SELECT run_id, finished_at, {}, {} FROM main.runs", identity_list,
+                        numbered));
+    db.Exec(fmt::format("INSERT INTO main.runs ({0}) SELECT {1} FROM temp.src_runs r"
+                        " WHERE NOT EXISTS (SELECT 1 FROM temp.out_runs m WHERE {2}) ORDER BY r.run_id",
                         run_list, run_values, same_run));
+    db.Exec("DROP TABLE temp.out_runs");
+    db.Exec(fmt::format("CREATE TEMP TABLE out_runs AS SELECT run_id, finished_at, {}, {} FROM main.runs", identity_list,
+                        numbered));
     // A run copied before it had finished (a shard still running) gets its end from a later copy.
-    db.Exec(fmt::format("UPDATE main.runs AS m SET {} FROM src.runs r WHERE m.finished_at IS NULL"
-                        " AND r.finished_at IS NOT NULL AND {}",
+    db.Exec(fmt::format("UPDATE main.runs AS o SET {} FROM temp.src_runs r, temp.out_runs m WHERE m.run_id = o.run_id"
+                        " AND o.finished_at IS NULL AND r.finished_at IS NOT NULL AND {}",
                         run_updates, same_run));
-    db.Exec("DROP TABLE IF EXISTS temp.merge_runs");
     db.Exec("CREATE TEMP TABLE merge_runs (old_id INTEGER PRIMARY KEY, new_id INTEGER)");
-    db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM main.runs m WHERE {})"
-                        " FROM src.runs r",
+    db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM temp.out_runs m WHERE {})"
+                        " FROM temp.src_runs r",
                         same_run));
     for (const auto& table : tables) {
       // An empty table costs a probe per kept case otherwise (the join runs from the id map).

@@ -498,12 +498,52 @@ std::vector<RunStatus> ReadRuns(const std::string& path) {
   CheckStudyrunDatabase(db, /*allow_empty=*/false);
   Statement s(db,
               "SELECT r.run_id, r.study, r.started_at, r.study_hash = p.study_hash, coalesce(r.cases_planned, 0),"
-              " coalesce(r.cases_run, 0), coalesce(r.cases_failed, 0), coalesce(r.interrupted, 0)"
+              " coalesce(r.cases_run, 0), coalesce(r.cases_failed, 0), coalesce(r.interrupted, 0),"
+              " r.finished_at IS NOT NULL"
               " FROM runs r JOIN current_plans p ON p.study = r.study ORDER BY r.run_id");
   std::vector<RunStatus> out;
-  while (s.Step())
-    out.push_back({s.Int(0), s.Text(1), s.Text(2), s.Int(3) != 0, s.Int(4), s.Int(5), s.Int(6), s.Int(7) != 0});
+  while (s.Step()) {
+    const int64_t interrupted = s.Int(7);
+    out.push_back({s.Int(0), s.Text(1), s.Text(2), s.Int(3) != 0, s.Int(4), s.Int(5), s.Int(6), interrupted == 1,
+                   s.Int(8) != 0, interrupted == 2});
+  }
   return out;
+}
+
+std::vector<ShardGap> ReadShardGaps(const std::string& path) {
+  Database db(path, Database::Mode::kReadOnly);
+  CheckStudyrunDatabase(db, /*allow_empty=*/false);
+  // The shards of each current plan, per way of splitting it (N).
+  Statement s(db,
+              "SELECT p.study, r.shard_count, group_concat(DISTINCT r.shard_index) FROM current_plans p"
+              " JOIN runs r ON r.study_hash = p.study_hash AND r.study = p.study WHERE r.shard_count IS NOT NULL"
+              " AND NOT EXISTS (SELECT 1 FROM runs w WHERE w.study_hash = p.study_hash AND w.study = p.study"
+              "                 AND w.shard_count IS NULL)"
+              " GROUP BY p.study, r.shard_count ORDER BY p.study, r.shard_count");
+  std::vector<ShardGap> gaps;
+  std::vector<std::string> complete;  // studies with every shard of some N
+  while (s.Step()) {
+    ShardGap g{s.Text(0), s.Int(1), {}, {}};
+    std::vector<bool> here(static_cast<size_t>(g.shard_count) + 1, false);
+    const std::string list = s.Text(2);
+    for (size_t at = 0; at < list.size();) {
+      const size_t comma = std::min(list.find(',', at), list.size());
+      const int64_t k = std::stoll(list.substr(at, comma - at));
+      if (k >= 1 && k <= g.shard_count) here[static_cast<size_t>(k)] = true;
+      at = comma + 1;
+    }
+    for (int64_t k = 1; k <= g.shard_count; ++k) (here[static_cast<size_t>(k)] ? g.present : g.missing).push_back(k);
+    if (g.missing.empty())
+      complete.push_back(g.study);
+    else
+      gaps.push_back(std::move(g));
+  }
+  gaps.erase(std::remove_if(gaps.begin(), gaps.end(),
+                            [&](const ShardGap& g) {
+                              return std::find(complete.begin(), complete.end(), g.study) != complete.end();
+                            }),
+             gaps.end());
+  return gaps;
 }
 
 }  // namespace studyrun::store

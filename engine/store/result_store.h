@@ -106,7 +106,18 @@ struct RunStatus {
   bool current = false;
   int64_t planned = 0, run = 0, failed = 0;
   bool interrupted = false;
+  bool finished = true;             ///< its end is recorded (finished_at)
+  bool copied_while_running = false;  ///< merge copied it before it had finished (runs.interrupted = 2)
 };
 std::vector<RunStatus> ReadRuns(const std::string& path);
+
+/// A study whose current plan this database holds only some shards of: its
+/// runs of that plan are shards K of N, and no run ran the whole plan.
+struct ShardGap {
+  std::string study;
+  int64_t shard_count = 0;
+  std::vector<int64_t> present, missing;  ///< shard numbers K (1-based)
+};
+std::vector<ShardGap> ReadShardGaps(const std::string& path);
 
 }  // namespace studyrun::store
