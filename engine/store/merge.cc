@@ -151,7 +151,7 @@ void CopyDatabaseInto(Database& from, const std::string& to) {
   if (rc != SQLITE_DONE)
     throw StoreError(fmt::format("{}: cannot write the merged database into it: {}", to, sqlite3_errstr(rc)), rc);
   try {
-    dest.Exec("PRAGMA wal_checkpoint(TRUNCATE)");  // best effort: a reader may hold the log
+    dest.Exec("PRAGMA wal_checkpoint(PASSIVE)");  // what no reader holds; the last connection to close does the rest
   } catch (const StoreError&) {
   }
 }
@@ -164,7 +164,14 @@ struct OutLock {
   bool empty = false;    ///< OUT holds nothing yet (new, or an empty file)
   explicit OutLock(const std::string& path) {
     const bool existed = Exists(path);
-    fd = LockDatabaseFile(path);
+    try {
+      fd = LockDatabaseFile(path);
+    } catch (const StoreError& e) {
+      if (std::string(e.what()).find("another studyrun run is writing") == std::string::npos) throw;
+      throw StoreError(fmt::format("{}: another studyrun run is writing this database (a run, or another merge); nothing "
+                                   "was merged: merge again once it has finished",
+                                   path));
+    }
     created = !existed;
     struct stat st {};
     empty = fstat(fd, &st) == 0 && st.st_size == 0;
