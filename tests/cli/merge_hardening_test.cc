@@ -225,6 +225,34 @@ TEST_F(MergeHardening, OfTwoMergesIntoANewOutputOneWinsAndTheOtherIsRefusedUntou
   }
 }
 
+TEST_F(MergeHardening, AMergeKilledAtAnyMomentLeavesTheOutputOldOrNewAndReadable) {
+  WriteFile(Path("s.yaml"), "study: big\n" + testing::SimpleShaftModelYaml() +
+                                "analyses:\n  analytic:\n    max_frequency_hz: 50\n    curve_points: 20\nsweep:\n  grid:\n"
+                                "    model.rotor.contact_location: {linspace: [1, 11, 1000]}\n"
+                                "    model.contact.friction: [0.2, 0.3]\n");
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --shard ") + k + "/2 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("merge out.db big-shard-1-of-2.db", dir_).exit_code, 0);
+  // A reader holds out.db throughout, as a query beside the merge would.
+  store::Database reader(Path("out.db"), store::Database::Mode::kReadOnly);
+  for (const char* delay : {"0.05", "0.2", "0.4", "0.6", "0.8", "1.0"}) {
+    const auto killed = RunShell(std::string("\"$STUDYRUN\" merge out.db big-shard-2-of-2.db & p=$!; sleep ") + delay +
+                                     "; kill -9 $p; wait $p; echo \"exit $?\"",
+                                 dir_);
+    const int64_t cases = QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'");
+    EXPECT_TRUE(cases == 1000 || cases == 2000) << delay << " s: " << cases << "\n" << killed.output;
+    EXPECT_EQ(RunStudyrun("query out.db 'PRAGMA integrity_check' --csv", dir_).output.find("ok"), 16u) << delay;
+    const int64_t seen = reader.QueryInt("SELECT count(*) FROM cases");
+    EXPECT_TRUE(seen == 1000 || seen == 2000) << seen;
+    if (cases == 2000) break;  // the merge finished before the kill
+    ASSERT_EQ(QueryCount(Path("out.db"), "SELECT count(*) FROM runs"), 1);
+  }
+  ASSERT_EQ(RunStudyrun("merge out.db big-shard-2-of-2.db", dir_).exit_code, 0);
+  EXPECT_EQ(QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'"), 2000);
+  EXPECT_EQ(reader.QueryInt("SELECT count(*) FROM cases"), 2000);
+  EXPECT_FALSE(fs::exists(Path("out.db.merging")));
+}
+
 TEST_F(MergeHardening, NamesThatAreNoFileAreRefusedAndAFailedMergeRemovesItsTemporaryFile) {
   WriteFile(Path("s.yaml"), "study: big\n" + testing::SimpleShaftModelYaml() +
                                 "analyses:\n  analytic:\n    max_frequency_hz: 50\n    curve_points: 20\nsweep:\n  grid:\n"
