@@ -51,6 +51,11 @@ Identity ReadIdentity(const std::string& path) {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
+bool SameFile(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  return stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
 void RemoveWithCompanions(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path + suffix).c_str());
 }
@@ -343,8 +348,12 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
   if (stat(output.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
     throw MergeRefused(fmt::format("{}: not a file (the merged database OUT is a file, new or a merge of the same study)",
                                    output));
-  for (const auto& s : shards)
+  for (const auto& s : shards) {
     if (!Exists(s)) throw MergeRefused(fmt::format("{}: no such database", s));
+    if (SameFile(s, temp))
+      throw MergeRefused(fmt::format("{}: the temporary file of a merge into {} (left by one that was killed), not a shard",
+                                     s, output));
+  }
   const Identity identity = ReadIdentity(shards.front());
   for (size_t k = 1; k < shards.size(); ++k) {
     const Identity other = ReadIdentity(shards[k]);

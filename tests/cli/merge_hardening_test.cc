@@ -269,6 +269,13 @@ TEST_F(MergeHardening, NamesThatAreNoFileAreRefusedAndAFailedMergeRemovesItsTemp
     const std::string name = entry.path().filename().string();
     EXPECT_TRUE(name == "s.yaml" || name == "s.db" || name == "folder") << name << " was written";
   }
+  // A killed merge's temporary file is no shard (the next merge removes it).
+  fs::copy_file(Path("s.db"), Path("out.db.merging"));
+  const auto temp = RunStudyrun("merge out.db out.db.merging", dir_);
+  EXPECT_EQ(temp.exit_code, 2) << temp.output;
+  EXPECT_TRUE(fs::exists(Path("out.db.merging")));
+  EXPECT_FALSE(fs::exists(Path("out.db")));
+  fs::remove(Path("out.db.merging"));
   // A disk that fills up (a file size limit: writes fail with EFBIG) fails
   // the merge (exit 3) and leaves neither the temporary file nor a new OUT.
   const auto full = RunShell("(trap '' XFSZ; ulimit -f 600; \"$STUDYRUN\" merge out.db s.db); echo \"exit $?\"", dir_);
