@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -36,12 +37,25 @@ Identity ReadIdentity(const std::string& path) {
     Statement s(db, "SELECT DISTINCT study, study_hash, model_version FROM runs");
     std::vector<Identity> found;
     while (s.Step()) found.push_back({s.Text(0), s.Text(1), s.Text(2)});
+    bool studies = false;
+    for (const auto& f : found) studies = studies || f.study != found.front().study;
+    if (studies)
+      throw MergeRefused(fmt::format("{}: holds several studies (run with --add-study); merge joins the shards of one "
+                                     "study: give each study its own shard databases",
+                                     path));
+    std::vector<std::string> texts;
+    for (const auto& f : found)
+      if (std::find(texts.begin(), texts.end(), f.study_hash) == texts.end()) texts.push_back(f.study_hash);
+    if (found.size() > 1 && texts.size() == 1)
+      throw MergeRefused(fmt::format("{}: holds runs of {} model versions (studyrun was upgraded between runs into it); a "
+                                     "shard holds the runs of one: run the shard again into a new database",
+                                     path, found.size()));
     if (found.size() > 1)
       throw MergeRefused(fmt::format(
           "{}: holds the runs of {} study texts (the study file, if only its description, changed between runs into "
           "it); a shard holds the runs of one: run the shards of the current study file into new databases (move this "
           "one away first; after studyrun submit, remove DIR/shards/*.db and submit again)",
-          path, found.size()));
+          path, texts.size()));
     if (found.empty()) throw MergeRefused(fmt::format("{}: holds no run: nothing to merge", path));
     return found.front();
   } catch (const StoreError& e) {
