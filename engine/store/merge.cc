@@ -217,37 +217,58 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
   db.Exec("DROP INDEX study_cases_by_hash");
   db.Exec("PRAGMA temp.cache_size = -65536");
   const std::vector<TableCopy> tables = CarriedTables(db);
+  // A source registers each plan in plan order, so a plan index that does
+  // not grow (in case-id order) starts another plan: a refinement round, whose
+  // new cases share plan indexes with the first plan's. Without one in any
+  // source, every case is of the study text's one plan and its plan index
+  // stands for its hash (the fast path: integers sorted, not hashes).
+  std::vector<bool> rounds(sources.size(), false);
+  for (size_t source = 0; source < sources.size(); ++source) {
+    AttachAsSrc(db, sources[source]);
+    rounds[source] = db.QueryInt(
+                         "SELECT EXISTS (SELECT 1 FROM src.study_cases a WHERE a.plan_index >= (SELECT b.plan_index FROM"
+                         " src.study_cases b WHERE b.case_id > a.case_id ORDER BY b.case_id LIMIT 1))") != 0;
+    db.Exec("DETACH src");
+  }
+  const bool refined = std::find(rounds.begin(), rounds.end(), true) != rounds.end();
   // Pass 1: every stored copy of every case, appended (the choice is one sort
-  // below). Its position is the registration order one machine gives: a
-  // source registers each plan in plan order, so a plan index that does not
-  // grow starts a new plan (a refinement round: several cases share one plan
-  // index), counted in the high bits.
-  db.Exec("CREATE TEMP TABLE merge_cases (study TEXT, hash TEXT, position INTEGER, source INTEGER, old_id INTEGER,"
-          " rank INTEGER)");
+  // below), with its position in registration order: the plan it came with
+  // (counted in the high bits), then its plan index.
+  db.Exec("CREATE TEMP TABLE merge_cases (hash TEXT, position INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
+  const std::string rank = "CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END";
   for (size_t source = 0; source < sources.size(); ++source) {
     AttachAsSrc(db, sources[source]);
     Transaction txn(db);
-    db.Exec(fmt::format(
-        "INSERT INTO temp.merge_cases SELECT study, hash,"
-        " (sum(restart) OVER (ORDER BY case_id ROWS UNBOUNDED PRECEDING) << 32) + plan_index, {}, case_id, rank FROM"
-        " (SELECT c.case_id, c.study, c.hash, c.plan_index,"
-        "   CASE WHEN c.study IS lag(c.study) OVER w AND c.plan_index > lag(c.plan_index) OVER w THEN 0 ELSE 1 END AS restart,"
-        "   CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END AS rank"
-        "  FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id WINDOW w AS (ORDER BY c.case_id))",
-        source));
+    if (!rounds[source])
+      db.Exec(fmt::format("INSERT INTO temp.merge_cases SELECT {0}, (1 << 32) + c.plan_index, {1}, c.case_id, {2}"
+                          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
+                          refined ? "c.hash" : "NULL", source, rank));
+    else
+      db.Exec(fmt::format(
+          "INSERT INTO temp.merge_cases SELECT g.hash, g.position, {}, g.case_id, {} FROM"
+          " (SELECT case_id, hash, (sum(restart) OVER (ORDER BY case_id) << 32) + plan_index AS position FROM"
+          "  (SELECT case_id, hash, plan_index,"
+          "   CASE WHEN plan_index > lag(plan_index) OVER (ORDER BY case_id) THEN 0 ELSE 1 END AS restart"
+          "   FROM src.study_cases)) g LEFT JOIN src.case_results o ON o.case_id = g.case_id",
+          source, rank));
     txn.Commit();
     db.Exec("DETACH src");
   }
-  // One copy of each case (study, hash) is kept: done before failed before
-  // pending, the first source on a tie. Case ids follow the earliest position
-  // of any copy; the map is keyed by (source, old id), filled in key order.
+  // One copy of each case is kept: done before failed before pending, the
+  // first source on a tie. Case ids follow the earliest position of any copy;
+  // the map is keyed by (source, old id), filled in key order.
   db.Exec("CREATE TEMP TABLE merge_ids (source INTEGER, old_id INTEGER, new_id INTEGER, PRIMARY KEY (source, old_id))"
           " WITHOUT ROWID");
-  db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY first, study, hash) FROM"
-          " (SELECT study, hash, source, old_id, row_number() OVER w AS copy,"
-          "   min(position) OVER (w ROWS BETWEEN UNBOUNDED PRECEDING AND UNBOUNDED FOLLOWING) AS first"
-          "  FROM temp.merge_cases WINDOW w AS (PARTITION BY study, hash ORDER BY rank, source))"
-          " WHERE copy = 1 ORDER BY source, old_id");
+  if (!refined)
+    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY position) FROM"
+            " (SELECT position, source, old_id, row_number() OVER (PARTITION BY position ORDER BY rank, source) AS copy"
+            "  FROM temp.merge_cases) WHERE copy = 1 ORDER BY source, old_id");
+  else
+    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY first, hash) FROM"
+            " (SELECT hash, source, old_id, row_number() OVER w AS copy,"
+            "   min(position) OVER (w ROWS BETWEEN UNBOUNDED PRECEDING AND UNBOUNDED FOLLOWING) AS first"
+            "  FROM temp.merge_cases WINDOW w AS (PARTITION BY hash ORDER BY rank, source))"
+            " WHERE copy = 1 ORDER BY source, old_id");
   summary.cases = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids"));
   summary.added =
       summary.cases -
