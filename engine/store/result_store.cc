@@ -483,6 +483,7 @@ void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_faile
 StatusCounts ReadStatus(const std::string& path) {
   Database db(path, Database::Mode::kReadOnly);
   CheckStudyrunDatabase(db, /*allow_empty=*/false);
+  RequireCurrentSchema(db);
   StatusCounts c;
   Statement s(db, "SELECT status, count(*) FROM cases GROUP BY status");
   while (s.Step()) {
@@ -496,6 +497,7 @@ StatusCounts ReadStatus(const std::string& path) {
 std::vector<RunStatus> ReadRuns(const std::string& path) {
   Database db(path, Database::Mode::kReadOnly);
   CheckStudyrunDatabase(db, /*allow_empty=*/false);
+  RequireCurrentSchema(db);
   Statement s(db,
               "SELECT r.run_id, r.study, r.started_at, r.study_hash = p.study_hash, coalesce(r.cases_planned, 0),"
               " coalesce(r.cases_run, 0), coalesce(r.cases_failed, 0), coalesce(r.interrupted, 0),"
@@ -513,6 +515,7 @@ std::vector<RunStatus> ReadRuns(const std::string& path) {
 std::vector<ShardGap> ReadShardGaps(const std::string& path) {
   Database db(path, Database::Mode::kReadOnly);
   CheckStudyrunDatabase(db, /*allow_empty=*/false);
+  RequireCurrentSchema(db);
   // The shards of each current plan, per way of splitting it (N).
   Statement s(db,
               "SELECT p.study, r.shard_count, group_concat(DISTINCT r.shard_index) FROM current_plans p"

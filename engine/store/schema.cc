@@ -155,6 +155,17 @@ void CheckStudyrunDatabase(Database& db, bool allow_empty) {
                                db.path(), tables.size() == 1 ? "" : "s", fmt::join(tables, ", ")));
 }
 
+void RequireCurrentSchema(Database& db) {
+  const int64_t version = db.QueryInt("PRAGMA user_version");
+  if (version < kSchemaVersion)
+    throw StoreError(fmt::format("{}: a database of schema step {}, older than this studyrun's {} (status only reads, it "
+                                 "upgrades nothing): studyrun run STUDY.yaml --db {} brings it up to date, its cases kept",
+                                 db.path(), version, kSchemaVersion, db.path()));
+  if (version > kSchemaVersion)
+    throw StoreError(fmt::format("{}: database schema version {} is newer than this studyrun ({}); upgrade studyrun",
+                                 db.path(), version, kSchemaVersion));
+}
+
 std::vector<std::string> MissingParameterColumns(Database& db) {
   std::vector<std::string> have, missing;
   Statement s(db, "SELECT name FROM pragma_table_info('study_cases')");

@@ -30,6 +30,11 @@ inline constexpr int64_t kApplicationId = 0x7372756e;
 /// accepted only when `allow_empty` (a run creates its schema in it).
 void CheckStudyrunDatabase(Database& db, bool allow_empty);
 
+/// Refuses (StoreError naming the file and the command that upgrades it) a
+/// database of another schema version than this studyrun's: the read-only
+/// commands read the current views and never migrate.
+void RequireCurrentSchema(Database& db);
+
 /// Creates the schema in an empty database, or migrates an older one step by
 /// step to kSchemaVersion (all steps in one transaction), then rebuilds the
 /// `cases` view; refuses a database written by a newer studyrun. Throws

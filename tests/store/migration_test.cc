@@ -307,5 +307,30 @@ TEST(ReleaseDatabases, OpenResumeWithNoNewCaseAndReadTheSameViews) {
   fs::remove_all(dir);
 }
 
+// status only reads (it never migrates): on a database of an older step it
+// says so and names the command that brings it up to date, never an SQL error
+// about a view that step did not have; the file is left as it was.
+TEST(ReleaseDatabases, StatusOfAnOlderDatabaseSaysRunBringsItUpToDate) {
+  const std::string dir = TempDir("older-status");
+  for (const auto& fixture : ReleaseFixtures()) {
+    if (fixture.step >= kSchemaVersion) continue;
+    SCOPED_TRACE(fixture.name);
+    const std::string db = fixture.name + ".db";
+    fs::copy_file(kReleases + "/" + fixture.name + "/schema-fixture.db", dir + "/" + db);
+    const auto before = SchemaOf(dir + "/" + db);
+    const auto r = RunStudyrun("status " + db, dir);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_EQ(r.output.find("SQL error"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(fmt::format("{}: a database of schema step {}, older than this studyrun's {}", db,
+                                        fixture.step, kSchemaVersion)),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("studyrun run STUDY.yaml --db " + db + " brings it up to date"), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+    EXPECT_EQ(SchemaOf(dir + "/" + db), before) << "status changes nothing";
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun::store
