@@ -273,7 +273,9 @@ std::string SlowStudy(const std::string& name) {
          "sweep:\n  grid:\n    model.contact.friction: {linspace: [0.1, 0.3, 400]}\n";
 }
 
-TEST_F(Hardening, SigintStoresTheCasesInFlightAndTheRunResumes) {
+// Each case is one transient run: the case in flight at the Ctrl-C is discarded
+// whole (no transient row, still pending) and rerun on resume.
+TEST_F(Hardening, SigintKeepsFinishedCasesDiscardsTheTransientInFlightWholeAndTheRunResumes) {
   WriteFile(dir_ + "/t.yaml", SlowStudy("sig"));
   const auto r = RunShell("\"$STUDYRUN\" run t.yaml --db s.db --jobs 1 & p=$!; sleep 1.5; kill -INT $p; wait $p; "
                           "echo \"exit $?\"",
@@ -286,6 +288,8 @@ TEST_F(Hardening, SigintStoresTheCasesInFlightAndTheRunResumes) {
   EXPECT_LT(done, 400);
   EXPECT_EQ(Count(db, "SELECT interrupted FROM runs"), 1);
   EXPECT_EQ(Count(db, "SELECT count(*) FROM runs WHERE finished_at IS NOT NULL"), 1);
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient"), done) << "a transient row for each done case, none for the rest";
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM transient t JOIN cases c USING (case_id) WHERE c.status <> 'done'"), 0);
   const auto resumed = RunStudyrun("run t.yaml --db s.db --jobs 2", dir_);
   EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find(std::to_string(done) + " already done"), std::string::npos) << resumed.output;
