@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <iostream>
 
@@ -51,15 +52,21 @@ std::string Duration(double seconds) {
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 
+// What the first Ctrl-C says (written from the handler: a fixed text).
+const char kRunStopMessage[] =
+    "\nstudyrun: stopping now: finished cases are kept, unfinished ones run again on resume (again to abort at once)\n";
+const char kMergeStopMessage[] =
+    "\nstudyrun: stopping the merge: OUT is left as it was (again to abort at once, leaving OUT.merging)\n";
+const char* g_stop_message = kRunStopMessage;
+
 void OnStopSignal(int signal_number) {
   g_signal.store(signal_number);
   g_stop.store(true);
-  const char message[] =
-      "\nstudyrun: stopping now: finished cases are kept, unfinished ones run again on resume (again to abort at once)\n";
-  [[maybe_unused]] const auto ignored = write(STDERR_FILENO, message, sizeof message - 1);
+  [[maybe_unused]] const auto ignored = write(STDERR_FILENO, g_stop_message, std::strlen(g_stop_message));
 }
 
-void InstallStopHandlers() {
+void InstallStopHandlers(const char* message = kRunStopMessage) {
+  g_stop_message = message;
   struct sigaction action {};
   action.sa_handler = OnStopSignal;
   sigemptyset(&action.sa_mask);
@@ -479,7 +486,8 @@ int Status(const std::vector<std::string>& databases) {
 
 int MergeCommand(const std::string& output, const std::vector<std::string>& shards) {
   try {
-    const auto m = store::Merge(output, shards);
+    InstallStopHandlers(kMergeStopMessage);  // Ctrl-C: OUT as it was, no temporary file left
+    const auto m = store::Merge(output, shards, &g_stop);
     std::cerr << fmt::format("merged {} shard database{}: {} cases, {} new -> {}\n", m.inputs, m.inputs == 1 ? "" : "s",
                              m.cases, m.added, output);
     for (const auto& run : m.unfinished)
@@ -490,6 +498,9 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
   } catch (const store::MergeRefused& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitInvalidInput;
+  } catch (const store::MergeInterrupted& e) {
+    std::cerr << fmt::format("interrupted ({}): {}; merge again to finish\n", SignalName(g_signal.load()), e.what());
+    return kExitInterrupted + g_signal.load();
   } catch (const std::exception& e) {
     return ReportEnvironmentError(e);
   }

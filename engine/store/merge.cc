@@ -204,10 +204,16 @@ struct OutLock {
 
 // Builds the merged database of `sources` in the new file `temp` and installs it as `output`.
 MergeSummary BuildAndInstall(const std::string& output, const std::string& temp, const std::vector<std::string>& sources,
-                             bool output_is_source, bool fresh) {
+                             bool output_is_source, bool fresh, const std::atomic<bool>* stop) {
   MergeSummary summary;
   ResultStore store(temp);  // the schema and registries, locked for this merge
   Database& db = store.db();
+  // Ctrl-C: SQLite calls this every 1000 steps of a statement; nonzero
+  // interrupts it (SQLITE_INTERRUPT), and Merge removes the temporary file.
+  if (stop)
+    sqlite3_progress_handler(
+        db.handle(), 1000, [](void* flag) { return static_cast<const std::atomic<bool>*>(flag)->load() ? 1 : 0; },
+        const_cast<std::atomic<bool>*>(stop));
   // SQLite attaches outside transactions: one transaction per source. The
   // whole merge is still all or nothing for OUT (it is written at the end),
   // so the temporary file needs no journal, and its hash index is built once
@@ -359,6 +365,9 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
     txn.Commit();
   }
   db.Exec("CREATE UNIQUE INDEX study_cases_by_hash ON study_cases (study, hash)");
+  // The last moment a Ctrl-C stops the merge: installing OUT is not interrupted.
+  sqlite3_progress_handler(db.handle(), 0, nullptr, nullptr);
+  if (stop && stop->load()) throw MergeInterrupted("stopped before installing the merged database");
   if (fresh) {
     db.Exec("PRAGMA journal_mode = WAL");  // as every study database
   } else {
@@ -369,7 +378,7 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
 
 }  // namespace
 
-MergeSummary Merge(const std::string& output, const std::vector<std::string>& shards) {
+MergeSummary Merge(const std::string& output, const std::vector<std::string>& shards, const std::atomic<bool>* stop) {
   // Check every input before writing anything.
   if (shards.empty()) throw MergeRefused("merge needs at least one shard database");
   const std::string temp = output + ".merging";
@@ -412,7 +421,7 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
   for (const auto& s : shards) sources.push_back(s);
   RemoveWithCompanions(temp);
   try {
-    MergeSummary summary = BuildAndInstall(output, temp, sources, !lock.empty, lock.empty);
+    MergeSummary summary = BuildAndInstall(output, temp, sources, !lock.empty, lock.empty, stop);
     summary.inputs = shards.size();
     if (lock.empty) {
       // OUT was empty: nothing can hold a log of it that is still true, so a
@@ -427,6 +436,8 @@ MergeSummary Merge(const std::string& output, const std::vector<std::string>& sh
   } catch (...) {
     RemoveWithCompanions(temp);
     if (lock.created && lock.empty) std::remove(output.c_str());
+    if (stop && stop->load())
+      throw MergeInterrupted(fmt::format("nothing was merged, {} is as it was", output));
     throw;
   }
 }

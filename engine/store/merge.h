@@ -12,7 +12,9 @@
 // a new OUT is that file renamed, an existing OUT is overwritten through
 // SQLite in one transaction (the backup API), so a reader holding OUT (and its
 // -wal/-shm) sees the old content or the new, never a mix. An interrupted or
-// failed merge leaves OUT as it was and removes its temporary file.
+// failed merge leaves OUT as it was and removes its temporary file; so does
+// a Ctrl-C (`stop` set) before OUT is installed (after that, it finishes).
+#include <atomic>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,6 +25,13 @@ namespace studyrun::store {
 /// not a studyrun database, a name that is no file): refused before anything
 /// is written.
 class MergeRefused : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A merge stopped (its `stop` flag set, by Ctrl-C) before it installed OUT:
+/// nothing was merged, OUT is as it was, the temporary file is removed.
+class MergeInterrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -40,6 +49,9 @@ struct MergeSummary {
 /// runs.interrupted of a run that merge copied before it had finished.
 inline constexpr int kCopiedWhileRunning = 2;
 
-MergeSummary Merge(const std::string& output, const std::vector<std::string>& shards);
+/// `stop` (may be null): when it becomes true, the SQL under way is
+/// interrupted and MergeInterrupted thrown, unless OUT is being installed.
+MergeSummary Merge(const std::string& output, const std::vector<std::string>& shards,
+                   const std::atomic<bool>* stop = nullptr);
 
 }  // namespace studyrun::store

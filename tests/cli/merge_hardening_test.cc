@@ -253,6 +253,59 @@ TEST_F(MergeHardening, AMergeKilledAtAnyMomentLeavesTheOutputOldOrNewAndReadable
   EXPECT_FALSE(fs::exists(Path("out.db.merging")));
 }
 
+// Ctrl-C of a merge (into a new OUT, then into an existing one) at several
+// moments: it exits 130 saying nothing was merged, leaves no OUT.merging and
+// no empty OUT behind (status would call it "not a studyrun database"), and
+// an existing OUT is as it was; or the merge had finished (exit 0, all there).
+TEST_F(MergeHardening, CtrlCOfAMergeLeavesNoTemporaryFileAndOutAsItWas) {
+  WriteFile(Path("s.yaml"), "study: big\n" + testing::SimpleShaftModelYaml() +
+                                "analyses:\n  analytic:\n    max_frequency_hz: 50\n    curve_points: 20\n"
+                                "sweep:\n  grid:\n"
+                                "    model.rotor.contact_location: {linspace: [1, 11, 1000]}\n"
+                                "    model.contact.friction: [0.2, 0.3]\n");
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --shard ") + k + "/2 --quiet", dir_).exit_code, 0);
+  // --default-signal: a background job of a script otherwise ignores SIGINT (a terminal's Ctrl-C does not).
+  const auto interrupt = [&](const std::string& shards, const char* delay) {
+    return RunShell("env --default-signal=INT \"$STUDYRUN\" merge out.db " + shards + " & p=$!; sleep " + delay +
+                        "; kill -INT $p; wait $p; echo \"exit $?\"",
+                    dir_);
+  };
+  int interrupted = 0;
+  for (const char* delay : {"0.02", "0.05", "0.1", "0.2", "0.3"}) {
+    SCOPED_TRACE(std::string("new OUT, SIGINT after ") + delay + " s");
+    fs::remove(Path("out.db"));
+    const auto r = interrupt("big-shard-1-of-2.db big-shard-2-of-2.db", delay);
+    EXPECT_FALSE(fs::exists(Path("out.db.merging"))) << r.output;
+    if (r.output.find("exit 0") != std::string::npos) {
+      EXPECT_EQ(QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'"), 2000);
+      continue;
+    }
+    EXPECT_NE(r.output.find("exit 130"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(Path("out.db"))) << r.output;
+    if (r.output.find("stopping the merge") == std::string::npos) continue;  // killed before its handler was set
+    ++interrupted;
+    EXPECT_NE(r.output.find("interrupted (SIGINT): nothing was merged, out.db is as it was; merge again to finish"),
+              std::string::npos)
+        << r.output;
+  }
+  EXPECT_GT(interrupted, 0) << "no SIGINT landed during a merge";
+  fs::remove(Path("out.db"));
+  ASSERT_EQ(RunStudyrun("merge out.db big-shard-1-of-2.db", dir_).exit_code, 0);
+  for (const char* delay : {"0.02", "0.05", "0.1", "0.2"}) {
+    SCOPED_TRACE(std::string("existing OUT, SIGINT after ") + delay + " s");
+    const auto r = interrupt("big-shard-2-of-2.db", delay);
+    EXPECT_FALSE(fs::exists(Path("out.db.merging"))) << r.output;
+    const int64_t cases = QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'");
+    if (r.output.find("exit 0") != std::string::npos) {
+      EXPECT_EQ(cases, 2000);
+      break;
+    }
+    EXPECT_NE(r.output.find("exit 130"), std::string::npos) << r.output;
+    EXPECT_EQ(cases, 1000) << r.output;
+  }
+}
+
 TEST_F(MergeHardening, NamesThatAreNoFileAreRefusedAndAFailedMergeRemovesItsTemporaryFile) {
   WriteFile(Path("s.yaml"), "study: big\n" + testing::SimpleShaftModelYaml() +
                                 "analyses:\n  analytic:\n    max_frequency_hz: 50\n    curve_points: 20\nsweep:\n  grid:\n"
