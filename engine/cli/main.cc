@@ -1,5 +1,7 @@
 // studyrun: dry-friction whirl and whip parameter studies. main() only parses
 // the command line; the work is in commands.cc and the engine library.
+#include <signal.h>
+
 #include <algorithm>
 #include <iostream>
 #include <string>
@@ -50,6 +52,10 @@ const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "m
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit (ulimit -f) is then a failed write (EFBIG), reported as
+  // a full disk with the file's name, cleaned up, exit 3; SIGXFSZ's default
+  // would kill studyrun without a word (a merge's OUT.merging left behind).
+  signal(SIGXFSZ, SIG_IGN);
   CLI::App app{kDescription, "studyrun"};
   app.footer(kExamples);
   app.set_version_flag("--version", std::string("studyrun ") + studyrun::EngineVersion() + " (" +

@@ -317,6 +317,25 @@ TEST_F(Hardening, AFullDiskExitsThreeNamingTheFileAndLeavesItSound) {
   RunShell("umount tiny", dir_);
 }
 
+// A file size limit (ulimit -f, as a batch system sets one) is a full disk
+// too: SIGXFSZ would kill studyrun without a word, leaving a merge's
+// OUT.merging and an empty OUT; it is an error naming the file, exit 3.
+TEST_F(Hardening, AFileSizeLimitIsAFullDiskNotAKill) {
+  WriteFile(dir_ + "/s.yaml", AnalyticStudy("limit", "    model.rotor.contact_location: {linspace: [0.5, 11.5, 100]}\n"
+                                                     "    model.rotor.damping_ratio: {logspace: [0.001, 0.05, 30]}\n"));
+  const auto run = RunShell("ulimit -f 200; \"$STUDYRUN\" run s.yaml --db f.db --quiet; echo \"exit $?\"", dir_);
+  EXPECT_NE(run.output.find("exit 3"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("error: f.db: SQL error: "), std::string::npos) << run.output;
+  EXPECT_EQ(Count(dir_ + "/f.db", "SELECT count(*) FROM pragma_integrity_check WHERE integrity_check = 'ok'"), 1);
+
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  const auto merge = RunShell("ulimit -f 200; \"$STUDYRUN\" merge out.db whole.db; echo \"exit $?\"", dir_);
+  EXPECT_NE(merge.output.find("exit 3"), std::string::npos) << merge.output;
+  EXPECT_NE(merge.output.find("error: "), std::string::npos) << merge.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/out.db")) << merge.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/out.db.merging")) << merge.output;
+}
+
 TEST_F(Hardening, PlanWarnsAboutATransientThatNeedsFarMoreStepsThanUsual) {
   WriteFile(dir_ + "/t.yaml", "study: long\n" + testing::SimpleShaftModelYaml() +
                                   "analyses:\n  transient:\n    speeds_rpm: [120]\n    duration_s: 1e6\n");
