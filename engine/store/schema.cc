@@ -1,5 +1,7 @@
 #include "engine/store/schema.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <optional>
 #include <regex>
@@ -144,6 +146,11 @@ void CheckStudyrunDatabase(Database& db, bool allow_empty) {
   const auto tables = TableNames(db);
   if (application == 0 && tables.empty()) {
     if (allow_empty) return;
+    // merge locks a new OUT by creating it empty, and builds it beside it.
+    if (access((db.path() + ".merging").c_str(), F_OK) == 0)
+      throw StoreError(fmt::format("{}: empty: a merge into it is under way or was killed ({}.merging beside it): wait "
+                                   "for it to finish, or merge again",
+                                   db.path(), db.path()));
     throw StoreError(fmt::format("{}: not a studyrun database (it is empty)", db.path()));
   }
   // Version 1 databases predate application_id: recognise them by their tables.

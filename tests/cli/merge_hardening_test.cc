@@ -306,6 +306,25 @@ TEST_F(MergeHardening, CtrlCOfAMergeLeavesNoTemporaryFileAndOutAsItWas) {
   }
 }
 
+// kill -9 of a merge into a new OUT leaves OUT empty (its lock) beside
+// OUT.merging: status says a merge is under way or was killed and what to do,
+// not "not a studyrun database"; merging again gives the whole OUT.
+TEST_F(MergeHardening, StatusOfTheEmptyOutputOfAKilledMergeSaysMergeAgain) {
+  WriteFile(Path("s.yaml"), kJeff);
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  WriteFile(Path("out.db"), "");  // what a merge killed with -9 leaves
+  WriteFile(Path("out.db.merging"), "partial");
+  const auto status = RunStudyrun("status out.db", dir_);
+  EXPECT_EQ(status.exit_code, 3) << status.output;
+  EXPECT_EQ(status.output,
+            "error: out.db: empty: a merge into it is under way or was killed (out.db.merging beside it): wait for it to "
+            "finish, or merge again\n");
+  const auto merge = RunStudyrun("merge out.db whole.db", dir_);
+  EXPECT_EQ(merge.exit_code, 0) << merge.output;
+  EXPECT_EQ(QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'"), 18);
+  EXPECT_FALSE(fs::exists(Path("out.db.merging")));
+}
+
 TEST_F(MergeHardening, NamesThatAreNoFileAreRefusedAndAFailedMergeRemovesItsTemporaryFile) {
   WriteFile(Path("s.yaml"), "study: big\n" + testing::SimpleShaftModelYaml() +
                                 "analyses:\n  analytic:\n    max_frequency_hz: 50\n    curve_points: 20\nsweep:\n  grid:\n"
