@@ -110,9 +110,22 @@ void Database::PrepareForWriting() {
 
 Database::~Database() { sqlite3_close(db_); }
 
+namespace {
+// SQLITE_BUSY after the busy timeout: SQLite's "database is locked" does not
+// say who; studyrun's own writers are refused earlier by their lock, so it is
+// another program (in rollback-journal mode, as an older release's database
+// is until a run migrates it, even a reader blocks a writer).
+std::string Explained(int code, const std::string& message) {
+  if ((code & 0xff) != SQLITE_BUSY) return message;
+  return message + " (another program has held the file for 10 s, a sqlite3 shell or a query still reading it: close it "
+                   "and run again)";
+}
+}  // namespace
+
 void Database::Fail(const std::string& what) const {
-  throw StoreError(fmt::format("{}: {}: {}", path_, what, db_ ? sqlite3_errmsg(db_) : "out of memory"),
-                   db_ ? sqlite3_extended_errcode(db_) : SQLITE_NOMEM);
+  const int code = db_ ? sqlite3_extended_errcode(db_) : SQLITE_NOMEM;
+  throw StoreError(fmt::format("{}: {}: {}", path_, what, Explained(code, db_ ? sqlite3_errmsg(db_) : "out of memory")),
+                   code);
 }
 
 void Database::Exec(const std::string& sql) {
@@ -120,7 +133,7 @@ void Database::Exec(const std::string& sql) {
   if (const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &message); rc != SQLITE_OK) {
     std::string text = message ? message : "unknown error";
     sqlite3_free(message);
-    throw StoreError(fmt::format("{}: SQL error: {}", path_, text), sqlite3_extended_errcode(db_));
+    throw StoreError(fmt::format("{}: SQL error: {}", path_, Explained(rc, text)), sqlite3_extended_errcode(db_));
   }
 }
 

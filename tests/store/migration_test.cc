@@ -332,5 +332,31 @@ TEST(ReleaseDatabases, StatusOfAnOlderDatabaseSaysRunBringsItUpToDate) {
   fs::remove_all(dir);
 }
 
+// A database of an older release is in rollback-journal mode until a run
+// migrates it: a reader holding it (a sqlite3 shell, an unfinished query)
+// blocks that run's write. After SQLite's 10 s wait the run refuses (exit 3)
+// saying another program holds the file and to close it, with nothing
+// written; once the reader is gone the run migrates it.
+TEST(ReleaseDatabases, AReaderHoldingAnOlderDatabaseIsNamedAsWhyTheRunWaitedAndStopped) {
+  const std::string dir = TempDir("older-reader");
+  fs::copy_file(kReleases + "/schema-fixture.yaml", dir + "/schema-fixture.yaml");
+  fs::copy_file(kReleases + "/step5-21c0252/schema-fixture.db", dir + "/old.db");
+  {
+    Database reader(dir + "/old.db", Database::Mode::kReadOnly);
+    Statement held(reader, "SELECT hash FROM study_cases");
+    ASSERT_TRUE(held.Step());  // an open read transaction: the file's shared lock
+    const auto r = RunStudyrun("run schema-fixture.yaml --db old.db --quiet", dir);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("error: old.db: SQL error: database is locked (another program has held the file for 10 s, "
+                            "a sqlite3 shell or a query still reading it: close it and run again)"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(reader.QueryInt("PRAGMA user_version"), 5) << "nothing migrated";
+  }
+  const auto again = RunStudyrun("run schema-fixture.yaml --db old.db --quiet", dir);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun::store
