@@ -31,6 +31,10 @@ Identity ReadIdentity(const std::string& path) {
     Database db(path, Database::Mode::kReadOnly);
     CheckStudyrunDatabase(db, /*allow_empty=*/false);
     const int64_t version = db.QueryInt("PRAGMA user_version");
+    if (version > kSchemaVersion)  // this studyrun's run refuses it too: only a newer one helps
+      throw MergeRefused(fmt::format("{}: schema version {} is newer than this studyrun's ({}): merge it with a newer "
+                                     "studyrun",
+                                     path, version, kSchemaVersion));
     if (version != kSchemaVersion)
       throw MergeRefused(fmt::format("{}: schema version {}, this studyrun writes {}: run it with this studyrun first", path,
                                      version, kSchemaVersion));

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "tests/test_support.h"
 
@@ -323,6 +324,26 @@ TEST_F(MergeHardening, StatusOfTheEmptyOutputOfAKilledMergeSaysMergeAgain) {
   EXPECT_EQ(merge.exit_code, 0) << merge.output;
   EXPECT_EQ(QueryCount(Path("out.db"), "SELECT count(*) FROM cases WHERE status = 'done'"), 18);
   EXPECT_FALSE(fs::exists(Path("out.db.merging")));
+}
+
+// A shard or OUT written by a newer studyrun: the remedy is a newer studyrun
+// (running it with this one is refused too), named; nothing is written.
+TEST_F(MergeHardening, ADatabaseOfANewerSchemaSaysUpgradeStudyrun) {
+  WriteFile(Path("s.yaml"), kJeff);
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  fs::copy_file(Path("whole.db"), Path("newer.db"));
+  {
+    store::Database db(Path("newer.db"), store::Database::Mode::kReadWriteCreate);
+    db.Exec("PRAGMA user_version = 99");
+  }
+  for (const char* args : {"merge out.db newer.db", "merge newer.db whole.db"}) {
+    SCOPED_TRACE(args);
+    const auto r = RunStudyrun(args, dir_);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(r.output, "error: newer.db: schema version 99 is newer than this studyrun's (" +
+                            std::to_string(store::kSchemaVersion) + "): merge it with a newer studyrun\n");
+    EXPECT_FALSE(fs::exists(Path("out.db")));
+  }
 }
 
 TEST_F(MergeHardening, NamesThatAreNoFileAreRefusedAndAFailedMergeRemovesItsTemporaryFile) {
