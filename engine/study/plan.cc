@@ -7,6 +7,7 @@
 #include <thread>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -312,6 +313,8 @@ void Plan::Validate() {
   std::vector<Diagnostic> diagnostics;
   std::set<std::string> seen;  // key + rule: each distinct issue reported once
   const size_t modes = model::ParameterIndex("rotor.modes");
+  const size_t stator_type = model::ParameterIndex("stator.type"), stator_layers = model::ParameterIndex("stator.layers"),
+               stator_modes = model::ParameterIndex("stator.modes");
   auto case_context = [&](size_t i, const model::ParameterSet& values) {
     if (size_ <= 1) return std::string();
     std::string context = fmt::format(" (case {}:", i + 1);
@@ -327,6 +330,20 @@ void Plan::Validate() {
       if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
         issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
                                              transient::kMaxTransientModes, *n)});
+      // The transient's state has room for kMaxStatorDofs stator coordinates
+      // (a layer or a mode each); the analytic receptance has no such limit.
+      const std::string& type = std::get<std::string>(values[stator_type]);
+      for (const auto& [kind, list, what] :
+           {std::tuple{model::StatorType::kNested, stator_layers, "layers"},
+            std::tuple{model::StatorType::kModal, stator_modes, "modes"}}) {
+        const auto* flat = std::get_if<std::vector<double>>(&values[list]);
+        if (type != model::ToString(kind) || !flat) continue;
+        const size_t count = flat->size() / model::ModelParameters()[list].fields.size();
+        if (count > static_cast<size_t>(transient::kMaxStatorDofs))
+          issues.push_back({list, fmt::format("the transient keeps at most {} stator {}, got {} (the analytic "
+                                              "analysis alone takes any number)",
+                                              transient::kMaxStatorDofs, what, count)});
+      }
     }
     if (study_.transient && issues.empty()) {
       // Runs that cannot produce a settled window, and runs far longer than usual.

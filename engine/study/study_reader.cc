@@ -1007,6 +1007,16 @@ Study ParseStudy(const std::string& text, const std::string& file) {
     r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal");
   if (s.transient && s.transient->series_rate_hz && s.transient->store_series > 0)
     r.Error(transient_node, "analyses.transient", "give either store_series (points) or series_rate_hz (a sample rate), not both");
+  // series_rate_hz x duration_s points are stored per run, at most kMaxSeriesPoints
+  // (a higher rate would be silently thinned).
+  if (s.transient && s.transient->series_rate_hz &&
+      std::ceil(*s.transient->series_rate_hz * s.transient->duration_s) > kMaxSeriesPoints)
+    r.Error(s.SettingMark("analyses.transient.series_rate_hz"), "analyses.transient.series_rate_hz",
+            fmt::format("series_rate_hz x duration_s = {:g} Hz x {:g} s asks for {:.0f} points per run, more than {}: "
+                        "lower the rate to at most {:g} Hz",
+                        *s.transient->series_rate_hz, s.transient->duration_s,
+                        std::ceil(*s.transient->series_rate_hz * s.transient->duration_s), kMaxSeriesPoints,
+                        kMaxSeriesPoints / s.transient->duration_s));
   if (s.transient && has_speeds && s.transient->speed_profile)
     r.Error(transient_node, "analyses.transient",
             "give either speeds_rpm (constant speeds) or speed_profile (one ramped run), not both");

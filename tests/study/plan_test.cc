@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/study/analysis_settings.h"
@@ -171,6 +172,23 @@ TEST(Plan, AHugeSweepIsRefusedBeforeAnyListIsExpanded) {
     EXPECT_NE(std::string(e.what()).find("asks for 2e+14 cases"), std::string::npos) << e.what();
   }
   EXPECT_EQ(never, nullptr);
+}
+
+// The transient's limit of 8 stator coordinates is the transient's alone:
+// the analytic receptance of a 9-layer or 9-mode stator plans and evaluates.
+TEST(Plan, AStatorBeyondTheTransientsLimitPlansForTheAnalyticAnalysis) {
+  std::string layers, modes;
+  for (int i = 0; i < 9; ++i) {
+    layers += fmt::format("{}{{mass: 10, stiffness: 1e7}}", i ? ", " : "");
+    modes += fmt::format("{}{{frequency_hz: {}, modal_mass: 100}}", i ? ", " : "", 20 + i);
+  }
+  const std::string rotor = "  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}\n";
+  const std::string rest = "  contact: {clearance: 0.04445, friction: 0.25}\nanalyses:\n  analytic: {}\n";
+  for (const std::string& stator : {"  stator: {type: nested, layers: [" + layers + "]}\n",
+                                    "  stator: {type: modal, modes: [" + modes + "]}\n"}) {
+    const Study s = ParseStudy("study: s\nmodel:\n" + rotor + stator + rest, "t.yaml");
+    EXPECT_EQ(Plan(s).size(), 1u);
+  }
 }
 
 }  // namespace
