@@ -129,6 +129,29 @@ class Reader {
     return x;
   }
 
+  /// A switch: the plain (unquoted) YAML words true or false (also True, TRUE,
+  /// False, FALSE, the YAML 1.2 core schema). A quoted 'true' is a string, and
+  /// YAML 1.1's yes/no/on/off are words in YAML 1.2 (and in the JSON schema):
+  /// both are refused rather than guessed.
+  std::optional<bool> Boolean(const YAML::Node& node, const std::string& key) {
+    if (!node.IsScalar()) {
+      Error(node, key, fmt::format("must be true or false, got {}", TypeName(node)));
+      return std::nullopt;
+    }
+    const std::string& text = node.Scalar();
+    const bool quoted = node.Tag() == "!";  // yaml-cpp tags a quoted scalar "!", a plain one "?"
+    for (const char* word : {"true", "True", "TRUE"})
+      if (!quoted && text == word) return true;
+    for (const char* word : {"false", "False", "FALSE"})
+      if (!quoted && text == word) return false;
+    bool b = false;
+    const bool meant = YAML::convert<bool>::decode(node, b);  // yes, on, 'true': what was meant, to say how to write it
+    Error(node, key,
+          fmt::format("must be true or false, got {}{}", quoted ? "the quoted string '" + text + "'" : "'" + text + "'",
+                      meant ? fmt::format(" (write {} unquoted)", b ? "true" : "false") : ""));
+    return std::nullopt;
+  }
+
   template <class Check>
   void NumberInto(const YAML::Node& node, const std::string& key, double& out, Check check, const char* rule) {
     if (auto x = Number(node, key)) {
@@ -310,14 +333,9 @@ class Reader {
           value = *x;
         }
         break;
-      case ParameterKind::kBoolean: {
-        bool b = false;
-        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, b))
-          Error(node, key, fmt::format("must be true or false, got {}", node.IsScalar() ? "'" + node.Scalar() + "'" : TypeName(node)));
-        else
-          value = b ? 1.0 : 0.0;
+      case ParameterKind::kBoolean:
+        if (auto b = Boolean(node, key)) value = *b ? 1.0 : 0.0;
         break;
-      }
       case ParameterKind::kRecords:
         return Records(spec, node, key);
     }
@@ -415,11 +433,7 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
           r.CountInto(v, full, value, setting.max_count);
         } else if constexpr (std::is_same_v<V, bool>) {
           if (setting.kind == SettingKind::kBoolean) {
-            bool b = false;
-            if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b))
-              r.Error(v, full, "must be true or false");
-            else
-              value = b;
+            if (auto b = r.Boolean(v, full)) value = *b;
           } else if (!v.IsScalar() || (v.Scalar() != "analytic" && v.Scalar() != "default"))
             r.Error(v, full, "must be analytic or default");
           else
@@ -552,7 +566,13 @@ void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_no
 void CompleteSettingAxes(Reader& r, Study& s) {
   if (s.setting_axes.empty()) return;
   if (!s.transient) {
-    r.Error(SourceMark{}, s.setting_axes.front().path, "a swept transient setting needs analyses.transient");
+    // Where the first such axis is written (its parameter index follows the model's).
+    SourceMark mark;
+    for (const auto* axes : {&s.grid, &s.zip, &s.sample})
+      for (const auto& axis : *axes)
+        if (axis.parameter == model::ModelParameters().size() && !mark.line) mark = axis.mark;
+    r.Error(mark, s.setting_axes.front().path,
+            "a swept transient setting needs analyses.transient (add it, with its speeds_rpm, or remove the axis)");
     return;
   }
   for (const auto& axis : s.setting_axes) {
@@ -621,9 +641,11 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
 }
 
 // A point twice in a sweep would be the same case twice: refuse it. On a grid
-// axis a repeated value does that; in a zip, a repeated tuple across the axes
-// (a value may repeat on one zip axis while another varies).
-void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip) {
+// axis a repeated value does that; in a zip or a sample, a repeated tuple
+// across the axes (a value may repeat on one axis while another varies).
+enum class PointsOf { kGrid, kZip, kSample };
+void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, PointsOf of) {
+  const bool zip = of != PointsOf::kGrid;
   // The groups whose points must differ: each grid axis alone, or all zip axes together.
   std::vector<std::vector<const SweepAxis*>> groups;
   for (const auto& axis : axes) {
@@ -644,11 +666,18 @@ void CheckRepeatedPoints(Reader& r, const std::vector<SweepAxis>& axes, bool zip
     for (size_t i = 1; i < seen.size(); ++i) {
       if (seen[i].first != seen[i - 1].first) continue;
       const SweepAxis& first = *members.front();
-      r.Error(first.values_mark, first.Key(),
-              fmt::format("{} {} is given more than once (entries {} and {}): the sweep would run the same case twice",
-                          zip ? "the zip point of entry" : "value",
-                          zip ? std::to_string(seen[i].second + 1) : model::DisplayText(first.values[seen[i].second]),
-                          seen[i - 1].second + 1, seen[i].second + 1));
+      if (of == PointsOf::kSample)  // drawn points equal after rounding to doubles: the range is too narrow
+        r.Error(first.values_mark, first.Key(),
+                fmt::format("the sample's points {} and {} are the same after rounding (the range is too narrow for "
+                            "distinct values at this count): the sweep would run the same case twice; widen the range "
+                            "or lower count",
+                            seen[i - 1].second + 1, seen[i].second + 1));
+      else
+        r.Error(first.values_mark, first.Key(),
+                fmt::format("{} {} is given more than once (entries {} and {}): the sweep would run the same case twice",
+                            zip ? "the zip point of entry" : "value",
+                            zip ? std::to_string(seen[i].second + 1) : model::DisplayText(first.values[seen[i].second]),
+                            seen[i - 1].second + 1, seen[i].second + 1));
       break;
     }
   }
@@ -823,7 +852,8 @@ void ReadRefine(Reader& r, const YAML::Node& node, Study& s) {
       have_tolerance = true;
     } else {
       double n = 0;
-      r.NumberInto(v, full, n, [](double x) { return x >= 1 && x == std::floor(x) && x <= 1e8; }, "a whole number >= 1");
+      r.NumberInto(v, full, n, [](double x) { return x >= 1 && x == std::floor(x) && x <= 1e8; },
+                   "a whole number in [1, 1e8]");
       spec.max_runs = static_cast<size_t>(n);
       have_budget = true;
     }
@@ -916,9 +946,9 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s, std::optional<YAML::
                           s.zip[i].values.size()));
     }
   }
-  CheckRepeatedPoints(r, s.grid, /*zip=*/false);
-  if (equal_lengths) CheckRepeatedPoints(r, s.zip, /*zip=*/true);
-  CheckRepeatedPoints(r, s.sample, /*zip=*/true);  // a design point twice would be one case twice
+  CheckRepeatedPoints(r, s.grid, PointsOf::kGrid);
+  if (equal_lengths) CheckRepeatedPoints(r, s.zip, PointsOf::kZip);
+  CheckRepeatedPoints(r, s.sample, PointsOf::kSample);  // a design point twice would be one case twice
   for (const auto& axis : s.sample)
     for (const auto* other : {&s.grid, &s.zip})
       for (const auto& a : *other)

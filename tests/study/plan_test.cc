@@ -191,5 +191,14 @@ TEST(Plan, AStatorBeyondTheTransientsLimitPlansForTheAnalyticAnalysis) {
   }
 }
 
+// A switch is the plain word true or false (any YAML 1.2 case); the quoted
+// and YAML 1.1 forms are refused (fixtures boolean-*.yaml).
+TEST(Plan, SwitchesAreThePlainWordsTrueAndFalse) {
+  for (const auto& [word, on] : {std::pair{"true", true}, {"True", true}, {"TRUE", true}, {"false", false}, {"False", false}}) {
+    const Study s = ParseStudy(StudyText("", std::string("analyses:\n  analytic:\n    contact_compliance: ") + word + "\n"), "t.yaml");
+    EXPECT_EQ(s.analytic->contact_compliance, on) << word;
+  }
+}
+
 }  // namespace
 }  // namespace studyrun::study
