@@ -53,13 +53,14 @@ target_compile_definitions(studyrun_model PUBLIC EIGEN_MPL2_ONLY)
 studyrun_module(study
   SOURCES study/analysis_settings.cc study/diagnostics.cc study/plan.cc study/sampling.cc study/study_reader.cc
           study/value_forms.cc
-  PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt Boost::headers Threads::Threads)
+  PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt Boost::headers OpenMP::OpenMP_CXX)
 studyrun_module(results
   SOURCES results/case_result.cc results/sensitivity.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
-  SOURCES run/evaluate_case.cc run/refine.cc run/runner.cc
-  PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
+  SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_transient.cc
+          run/refine.cc run/runner.cc
+  PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)

@@ -13,15 +13,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "engine/analytic/analysis.h"
 #include "engine/cli/table_printer.h"
-#include "engine/common/units.h"
-#include "engine/model/modal_rotor.h"
 #include "engine/store/merge.h"
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
+#include "engine/run/preflight.h"
 #include "engine/run/refine.h"
 #include "engine/run/runner.h"
 #include "engine/study/study_reader.h"
@@ -176,8 +174,9 @@ int Run(const RunArguments& args) {
     const study::Study s = study::ReadStudyFile(args.study_file);
     progress = Progress(!args.quiet && isatty(STDERR_FILENO), RunsPerCase(s));
     const study::Plan plan(s);
+    const run::PreflightReport preflight = run::Preflight(plan);
     if (!args.quiet)
-      for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
+      for (const auto& w : preflight.warnings) std::cerr << "warning: " << w << "\n";
     run::RunOptions options;
     // Each shard has its own database: <study>-shard-K-of-N.db by default.
     const std::string database =
@@ -272,20 +271,17 @@ int Run(const RunArguments& args) {
 // keep), so that a user sees at once whether max_frequency_hz covers them.
 void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   if (plan.size() == 0) return;
-  const model::Model m = model::BuildModel(plan.Case(0));
-  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  const run::FirstCase first = run::DescribeFirstCase(plan);
   std::vector<std::string> hz;
   size_t above = 0;
-  const double sweep_hz = !s.analytic                           ? 0
-                          : s.analytic->max_frequency_hz > 0 ? s.analytic->max_frequency_hz
-                                                              : analytic::DerivedMaxFrequencyHz(rotor, m.stator);
-  for (const auto& mode : rotor.modes) {
-    const double f = mode.natural_frequency / kTwoPi;
+  const double sweep_hz = first.sweep_hz;
+  for (const double f : first.natural_frequencies_hz) {
     hz.push_back(fmt::format("{:.4g}", f));
     if (s.analytic && f > sweep_hz) ++above;
   }
-  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", rotor.modes.size(),
-                           rotor.modes.size() == 1 ? "" : "s", fmt::join(hz, ", "));
+  const size_t modes = first.natural_frequencies_hz.size();
+  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", modes,
+                           modes == 1 ? "" : "s", fmt::join(hz, ", "));
   if (s.analytic && !(s.analytic->max_frequency_hz > 0))
     std::cout << fmt::format("analytic sweep of case 1 to {:.4g} Hz (derived: analyses.analytic.max_frequency_hz not given)\n",
                              sweep_hz);
@@ -310,13 +306,13 @@ std::string JsonString(const std::string& text) {
 }
 
 // plan --format json: the same facts for scripts, one object.
-void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
+void PrintPlanJson(const study::Study& s, const study::Plan& plan, const std::vector<std::string>& plan_warnings, int rows) {
   const size_t runs = !s.transient ? 0 : s.transient->speed_profile ? plan.size() : plan.size() * s.transient->speeds_rpm.size();
   std::vector<std::string> warnings, columns, cases, frequencies, analyses;
   if (s.analytic) analyses.push_back("\"analytic\"");
   if (s.transient) analyses.push_back("\"transient\"");
   if (s.modal) analyses.push_back("\"modal\"");
-  for (const auto& w : plan.warnings()) warnings.push_back(JsonString(w));
+  for (const auto& w : plan_warnings) warnings.push_back(JsonString(w));
   for (const study::SweepAxis* axis : plan.swept()) columns.push_back(JsonString(model::ColumnName(axis->path)));
   for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
     const auto values = plan.Case(i);
@@ -326,11 +322,8 @@ void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
     cases.push_back(fmt::format("{{\"case\": {}, \"hash\": {}, \"values\": {{{}}}}}", i + 1, JsonString(plan.Hash(values)),
                                 fmt::join(swept, ", ")));
   }
-  if (plan.size() > 0) {
-    const model::Model m = model::BuildModel(plan.Case(0));
-    for (const auto& mode : model::MakeModalRotor(m.rotor).modes)
-      frequencies.push_back(fmt::format("{}", mode.natural_frequency / kTwoPi));
-  }
+  if (plan.size() > 0)
+    for (const double f : run::DescribeFirstCase(plan).natural_frequencies_hz) frequencies.push_back(fmt::format("{}", f));
   std::cout << fmt::format(
       "{{\"study\": {}, \"database\": {}, \"cases\": {}, \"transient_runs\": {}, \"analyses\": [{}], "
       "\"natural_frequencies_hz\": [{}], \"swept_columns\": [{}], \"warnings\": [{}], \"first_cases\": [{}]}}\n",
@@ -345,11 +338,12 @@ int PlanCommand(const std::string& study_file, int rows, bool json) {
   try {
     const study::Study s = study::ReadStudyFile(study_file);
     const study::Plan plan(s);
+    const run::PreflightReport preflight = run::Preflight(plan);
     if (json) {
-      PrintPlanJson(s, plan, rows);
+      PrintPlanJson(s, plan, preflight.warnings, rows);
       return kExitOk;
     }
-    for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : preflight.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
     if (s.analytic)
       std::cout << (s.analytic->max_frequency_hz > 0 ? fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz)

@@ -17,6 +17,7 @@
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
+#include "engine/run/preflight.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 
@@ -106,6 +107,7 @@ int Sensitivity(const SensitivityArguments& args) {
                                   column, view, per_speed ? " AND abs(v.speed_rpm - ?) < 1e-9" : "");
     store::Statement value(db, sql);
     const study::Plan plan(s);
+    run::Preflight(plan);  // the study `run` accepts, refused as it would be
     std::vector<double> outputs(plan.size(), NAN);
     size_t missing = 0, absent = 0;
     store::Statement known(db, "SELECT 1 FROM study_cases WHERE study = ? AND hash = ?");

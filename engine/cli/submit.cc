@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "engine/cli/commands.h"
+#include "engine/run/preflight.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 
@@ -57,7 +58,9 @@ int Submit(const SubmitArguments& args) {
   size_t cases = 0;
   try {
     s = study::ReadStudyFile(args.study_file);
-    cases = study::Plan(s).size();
+    const study::Plan plan(s);
+    run::Preflight(plan);  // what `run` would refuse, refused before anything is submitted
+    cases = plan.size();
   } catch (const study::InputError& e) {
     for (const auto& d : e.diagnostics()) std::cerr << "error: " << study::Format(d) << "\n";
     return kExitInvalidInput;

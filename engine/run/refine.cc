@@ -13,6 +13,7 @@
 #include "engine/analytic/analysis.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/run/evaluate_case.h"
+#include "engine/run/preflight.h"
 #include "engine/transient/simulate.h"
 
 namespace studyrun::run {
@@ -207,6 +208,7 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
   AxisRound round;
   for (;;) {
     const study::Plan plan(enlarged);
+    Preflight(plan);  // a new value along the axis may give runs that cannot settle
     // Round 0 is the study's own plan, which the caller has just run.
     if (out.rounds > 0 && RunStudy(plan, sink, options).interrupted) {
       out.interrupted = true;

@@ -2,31 +2,23 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cstring>
-#include <thread>
-#include <map>
 #include <set>
+#include <thread>
 #include <tuple>
 
 #include <fmt/format.h>
 
-#include "engine/analytic/analysis.h"
-#include "engine/model/modal_rotor.h"
 #include "engine/model/model.h"
 #include "engine/study/analysis_settings.h"
 #include "engine/common/sha256.h"
-#include "engine/transient/rub_system.h"
-#include "engine/transient/simulate.h"
 #include "engine/common/version.h"
+#include "engine/transient/rub_system.h"
 
 namespace studyrun::study {
 
 namespace {
 constexpr size_t kMaxReportedCaseIssues = 20;
-// A transient run expected to need more steps than this gets a warning: the
-// usual runs take 1e4-1e5 steps, and 5e7 took a minute before failing.
-constexpr double kManyStepsWarning = 2e6;
 
 int SectionOf(std::string_view path) {
   if (path.rfind("rotor.", 0) == 0) return 1;
@@ -156,22 +148,50 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
   return sha.HexDigest().substr(0, kHashHexDigits);
 }
 
-// Whether every case passes the model's rules, checked on all cores: each
-// thread reuses one parameter set and rewrites only the swept values.
+// The model's rules, and what the study's analyses can hold of it: the
+// transient's fixed-size state has room for kMaxTransientModes rotor modes
+// and kMaxStatorDofs stator coordinates (a layer or a mode each); the
+// analytic analysis has no such limit.
+std::vector<model::ParameterIssue> Plan::CaseIssues(const model::ParameterSet& values) const {
+  auto issues = model::ValidateParameters(values);
+  if (!study_.transient || !issues.empty()) return issues;
+  static const size_t modes = model::ParameterIndex("rotor.modes"), stator_type = model::ParameterIndex("stator.type"),
+                      stator_layers = model::ParameterIndex("stator.layers"),
+                      stator_modes = model::ParameterIndex("stator.modes");
+  if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
+    issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
+                                         transient::kMaxTransientModes, *n)});
+  const std::string& type = std::get<std::string>(values[stator_type]);
+  for (const auto& [kind, list, what] : {std::tuple{model::StatorType::kNested, stator_layers, "layers"},
+                                         std::tuple{model::StatorType::kModal, stator_modes, "modes"}}) {
+    const auto* flat = std::get_if<std::vector<double>>(&values[list]);
+    if (type != model::ToString(kind) || !flat) continue;
+    const size_t count = flat->size() / model::ModelParameters()[list].fields.size();
+    if (count > static_cast<size_t>(transient::kMaxStatorDofs))
+      issues.push_back({list, fmt::format("the transient keeps at most {} stator {}, got {} (the analytic analysis "
+                                          "alone takes any number)",
+                                          transient::kMaxStatorDofs, what, count)});
+  }
+  return issues;
+}
+
+// Whether every case passes the model's rules, checked on all cores with the
+// runner's OpenMP runtime (one pool of threads per process): each thread
+// reuses one parameter set and rewrites only the swept values.
 bool Plan::AllCasesValid() const {
-  const size_t threads = std::max<size_t>(1, std::min<size_t>(8, std::thread::hardware_concurrency()));
+  const int threads = static_cast<int>(std::max<size_t>(1, std::min<size_t>(8, std::thread::hardware_concurrency())));
   std::atomic<bool> valid{true};
-  auto check = [&](size_t first) {
+  const long long cases = static_cast<long long>(size_);
+#pragma omp parallel num_threads(threads)
+  {
     model::ParameterSet values = study_.base;
-    for (size_t i = first; i < size_ && valid.load(std::memory_order_relaxed); i += threads) {
-      AssignAxes(i, values);
-      if (!model::ValidateParameters(values).empty()) valid = false;
+#pragma omp for schedule(static, 256)
+    for (long long i = 0; i < cases; ++i) {
+      if (!valid.load(std::memory_order_relaxed)) continue;  // an OpenMP loop cannot break: the rest is skipped
+      AssignAxes(static_cast<size_t>(i), values);
+      if (!CaseIssues(values).empty()) valid = false;
     }
-  };
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < threads; ++t) pool.emplace_back(check, t);
-  check(0);
-  for (auto& thread : pool) thread.join();
+  }
   return valid;
 }
 
@@ -224,167 +244,44 @@ void Plan::CheckMasslessStatorDamping() const {
   }
 }
 
-// Values that are valid but implausible, the usual slips of a new user
-// (millimetres typed as metres, a contact softer than its stator): warned,
-// never refused. The first kPlausibilityCases cases are looked at.
-void Plan::CollectPlausibilityWarnings() {
-  constexpr size_t kPlausibilityCases = 2000;
-  static const size_t clearance = model::ParameterIndex("contact.clearance"), radius = model::ParameterIndex("rotor.radius"),
-                      contact_k = model::ParameterIndex("contact.stiffness"), law = model::ParameterIndex("contact.law"),
-                      stator_k = model::ParameterIndex("stator.stiffness"), zeta = model::ParameterIndex("rotor.damping_ratio");
-  std::set<std::string> said;
-  auto warn = [&](const std::string& what, const std::string& text) {
-    if (said.insert(what).second) warnings_.push_back(text);
-  };
-  auto real = [](const model::ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : NAN; };
-  model::ParameterSet v;
-  bool rolling_checked = false;
-  for (size_t i = 0; i < std::min(size_, kPlausibilityCases); ++i) {
-    CaseInto(i, v);
-    const double c = real(v[clearance]), r = real(v[radius]);
-    if (c > 0.1 * r)
-      warn("clearance", fmt::format("model.contact.clearance = {:g} m is {:.0f} % of model.rotor.radius = {:g} m; "
-                                    "machines rarely exceed 10 % (the paper's simple shaft has 50 % by design): "
-                                    "millimetres typed as metres? (study files are SI: m, kg, s)",
-                                    c, 100 * c / r, r));
-    if (std::get<std::string>(v[law]) == "linear" && real(v[contact_k]) < real(v[stator_k]))
-      warn("contact", fmt::format("model.contact.stiffness = {:g} N/m is below model.stator.stiffness = {:g} N/m: the "
-                                  "contact spring, not the stator, then sets the whirl frequencies",
-                                  real(v[contact_k]), real(v[stator_k])));
-    double largest_zeta = 0;
-    if (const auto* z = std::get_if<double>(&v[zeta])) largest_zeta = *z;
-    if (const auto* l = std::get_if<std::vector<double>>(&v[zeta]))
-      for (double z : *l) largest_zeta = std::max(largest_zeta, z);
-    if (largest_zeta > 0.3)
-      warn("zeta", fmt::format("model.rotor.damping_ratio {:g} is above 0.3: rotor modes are rarely damped that much "
-                               "(a percentage typed as a fraction?)",
-                               largest_zeta));
-    if (study_.analytic && study_.analytic->max_frequency_hz > 0 && study_.transient && r > 0 && c > 0) {
-      const auto& t = *study_.transient;
-      const double fastest = t.speed_profile ? std::max(t.speed_profile->from_rpm, t.speed_profile->to_rpm)
-                                             : *std::max_element(t.speeds_rpm.begin(), t.speeds_rpm.end());
-      const double rolling_hz = fastest / 60 * r / c;  // omega r / C_r
-      // Above the whip onset whip is the prediction whatever the rolling rate:
-      // only a sweep that finds no whip leaves such a speed uncovered.
-      // Looked at once, on the first case the speed outruns (an FE case's analysis costs milliseconds).
-      auto whip_found = [&] {
-        try {
-          return analytic::EvaluateAnalytic(*study_.analytic, model::BuildModel(v)).whirl.whip_hz.has_value();
-        } catch (const std::exception&) {
-          return false;
-        }
-      };
-      if (rolling_hz > study_.analytic->max_frequency_hz && !rolling_checked) {
-        rolling_checked = true;
-        if (!whip_found())
-          warn("rolling", fmt::format("at {:g} rpm rolling precesses at {:.3g} Hz (omega r / C_r), beyond "
-                                      "analyses.analytic.max_frequency_hz = {:g} Hz: the analytic prediction cannot "
-                                      "cover that speed",
-                                      fastest, rolling_hz, study_.analytic->max_frequency_hz));
-      }
-    }
-  }
+SourceMark Plan::MarkOf(size_t p) const {
+  for (const auto* axes : {&study_.sample, &study_.zip, &study_.grid})  // a later axis of one parameter is refused
+    for (const auto& axis : *axes)
+      if (axis.parameter == p) return axis.mark;
+  if (study_.base_marks[p]) return *study_.base_marks[p];
+  const std::string_view path = model::ModelParameters()[p].path;
+  if (auto g = study_.group_marks.find(std::string(path.substr(0, path.rfind('.')))); g != study_.group_marks.end())
+    return g->second;  // a missing key of a written group (rotor.material)
+  const SourceMark& section = study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))];
+  return section.line > 0 ? section : study_.section_marks[0];
+}
+
+std::string Plan::CaseContext(size_t i, const model::ParameterSet& values) const {
+  if (size_ <= 1) return std::string();
+  std::string context = fmt::format(" (case {}:", i + 1);
+  for (const SweepAxis* axis : swept_) context += fmt::format(" {}={}", axis->path, model::DisplayText(axis->ValueIn(values)));
+  return context + ")";
 }
 
 void Plan::Validate() {
-  // The common case, a valid analytic study, is confirmed in parallel; the
-  // diagnostics of an invalid one (and the transient estimates) come from the
-  // sequential pass below, in plan order.
-  if (!study_.transient && size_ > 1 && AllCasesValid()) {
+  // The common case, a valid study, is confirmed in parallel; the diagnostics
+  // of an invalid one come from the sequential pass below, in plan order.
+  if (size_ > 1 && AllCasesValid()) {
     CheckAnalysisNeeds();
-    CollectPlausibilityWarnings();
     return;
   }
-  // Where a parameter's value in a case came from: its sweep axis, its base
-  // key, or (missing) its model section.
-  std::map<size_t, SourceMark> axis_marks;
-  for (const auto& axis : study_.grid) axis_marks[axis.parameter] = axis.mark;
-  for (const auto& axis : study_.zip) axis_marks[axis.parameter] = axis.mark;
-  for (const auto& axis : study_.sample) axis_marks[axis.parameter] = axis.mark;
-  auto mark_of = [&](size_t p) {
-    if (auto it = axis_marks.find(p); it != axis_marks.end()) return it->second;
-    if (study_.base_marks[p]) return *study_.base_marks[p];
-    const std::string_view path = model::ModelParameters()[p].path;
-    if (auto g = study_.group_marks.find(std::string(path.substr(0, path.rfind('.')))); g != study_.group_marks.end())
-      return g->second;  // a missing key of a written group (rotor.material)
-    const SourceMark& section = study_.section_marks[static_cast<size_t>(SectionOf(model::ModelParameters()[p].path))];
-    return section.line > 0 ? section : study_.section_marks[0];
-  };
   std::vector<Diagnostic> diagnostics;
   std::set<std::string> seen;  // key + rule: each distinct issue reported once
-  const size_t modes = model::ParameterIndex("rotor.modes");
-  const size_t stator_type = model::ParameterIndex("stator.type"), stator_layers = model::ParameterIndex("stator.layers"),
-               stator_modes = model::ParameterIndex("stator.modes");
-  auto case_context = [&](size_t i, const model::ParameterSet& values) {
-    if (size_ <= 1) return std::string();
-    std::string context = fmt::format(" (case {}:", i + 1);
-    for (const SweepAxis* axis : swept_) context += fmt::format(" {}={}", axis->path, model::DisplayText(axis->ValueIn(values)));
-    return context + ")";
-  };
-  double most_steps = 0, most_steps_fastest_hz = 0;
-  std::string most_steps_text;
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
     const model::ParameterSet values = RawCase(i);
-    auto issues = model::ValidateParameters(values);
-    if (study_.transient && issues.empty()) {
-      if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
-        issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
-                                             transient::kMaxTransientModes, *n)});
-      // The transient's state has room for kMaxStatorDofs stator coordinates
-      // (a layer or a mode each); the analytic receptance has no such limit.
-      const std::string& type = std::get<std::string>(values[stator_type]);
-      for (const auto& [kind, list, what] :
-           {std::tuple{model::StatorType::kNested, stator_layers, "layers"},
-            std::tuple{model::StatorType::kModal, stator_modes, "modes"}}) {
-        const auto* flat = std::get_if<std::vector<double>>(&values[list]);
-        if (type != model::ToString(kind) || !flat) continue;
-        const size_t count = flat->size() / model::ModelParameters()[list].fields.size();
-        if (count > static_cast<size_t>(transient::kMaxStatorDofs))
-          issues.push_back({list, fmt::format("the transient keeps at most {} stator {}, got {} (the analytic "
-                                              "analysis alone takes any number)",
-                                              transient::kMaxStatorDofs, what, count)});
-      }
-    }
-    if (study_.transient && issues.empty()) {
-      // Runs that cannot produce a settled window, and runs far longer than usual.
-      const transient::TransientConfig& t = *study_.transient;
-      const model::Model built = model::BuildModel(values);
-      const transient::RubModel m = transient::MakeRubModel(built, model::MakeModalRotor(built.rotor));
-      const auto speeds = t.speed_profile ? std::vector<double>{t.speed_profile->from_rpm} : t.speeds_rpm;
-      for (double rpm : speeds) {
-        const transient::RunEstimate e = transient::EstimateRun(m, t, rpm);
-        if (e.expected_steps > most_steps) {
-          most_steps = e.expected_steps;
-          most_steps_fastest_hz = e.fastest_hz;
-          most_steps_text = fmt::format("{:g} rpm{}", rpm, case_context(i, values));
-        }
-        if (e.window_periods() >= transient::kMinWindowPeriods) continue;
-        const std::string key = e.rolling_limits && !t.speed_profile ? "analyses.transient.speeds_rpm"
-                                                                      : "analyses.transient.duration_s";
-        const std::string message = fmt::format(
-            "at {:g} rpm the slowest expected precession is {:.3g} Hz ({}); the settled window, duration_s x (1 - "
-            "settle_fraction) = {:.3g} s, holds {:.3g} of its periods, fewer than {:g}: raise {}{}",
-            rpm, e.precession_hz,
-            e.rolling_limits ? "rolling, omega r / C_r" : "the lowest natural frequency", e.window_s, e.window_periods(),
-            transient::kMinWindowPeriods, e.rolling_limits ? "the speed or duration_s" : "duration_s",
-            case_context(i, values));
-        if (seen.insert(key + "window").second) diagnostics.push_back({study_.file, study_.SettingMark(key), key, message});
-      }
-    }
-    for (const auto& issue : issues) {
+    for (const auto& issue : CaseIssues(values)) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
       if (!seen.insert(key + issue.message).second) continue;
-      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + case_context(i, values)});
+      diagnostics.push_back({study_.file, MarkOf(issue.parameter), key, issue.message + CaseContext(i, values)});
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));
   CheckAnalysisNeeds();
-  CollectPlausibilityWarnings();
-  if (most_steps > kManyStepsWarning)
-    warnings_.push_back(fmt::format(
-        "analyses.transient: the longest run ({}) needs at least {:.2g} integrator steps (fastest motion {:.3g} Hz over "
-        "{:g} s), far above the usual 1e4-1e5: each such run may take minutes",
-        most_steps_text, most_steps, most_steps_fastest_hz, study_.transient->duration_s));
 }
 
 }  // namespace studyrun::study

@@ -20,6 +20,8 @@ class Plan {
  public:
   /// Validates every case (per-case rules such as a swept contact location
   /// beyond a swept length); throws InputError with file:line:col of the keys.
+  /// The plan evaluates no physics: what needs a case's model before a run
+  /// (the transient's limits, warnings) is run::Preflight's.
   explicit Plan(const Study& study);
 
   size_t size() const { return size_; }
@@ -32,27 +34,29 @@ class Plan {
   /// The axes that vary across the plan: the grid's in file order, then the zip's, then the sample's.
   const std::vector<const SweepAxis*>& swept() const { return swept_; }
   const Study& study() const { return study_; }
-  /// What is valid but worth knowing before a run (e.g. transient runs that
-  /// need far more steps than usual), one line each.
-  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// Where a parameter's value in the cases comes from, for a diagnostic: its
+  /// sweep axis, its key, the group or the model section that lacks it.
+  SourceMark MarkOf(size_t parameter) const;
+  /// " (case 3: rotor.modes=7 ...)": the case and its swept values, empty for
+  /// a plan of one case (the tail of a per-case diagnostic).
+  std::string CaseContext(size_t i, const model::ParameterSet& values) const;
 
  private:
   model::ParameterSet RawCase(size_t i) const;
   /// Writes the swept values of case i into `values` (which holds the base).
   void AssignAxes(size_t i, model::ParameterSet& values) const;
+  /// The model's rules broken by a case, and what its analyses cannot hold.
+  std::vector<model::ParameterIssue> CaseIssues(const model::ParameterSet& values) const;
   bool AllCasesValid() const;
   void Validate();
   /// Refuses a study whose analyses need what its model lacks.
   void CheckAnalysisNeeds() const;
   void CheckMasslessStatorDamping() const;
-  /// Adds a warning for each kind of implausible value among the first cases.
-  void CollectPlausibilityWarnings();
 
   const Study& study_;
   size_t size_ = 1;
   size_t grid_size_ = 1;
   std::vector<const SweepAxis*> swept_;
-  std::vector<std::string> warnings_;
   std::string analyses_digest_;
   Sha256 prefix_;  // SHA-256 state after the digest: every case hash starts from it  // SHA-256 of the model version and analysis settings (part of every hash)
 };

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/run/preflight.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 #include "tests/test_support.h"
@@ -55,6 +56,7 @@ TEST_P(InvalidStudy, IsRefusedWithFileLineColumnKeyAndRule) {
   try {
     const Study s = ReadStudyFile(file.string());
     const Plan plan(s);
+    run::Preflight(plan);  // what needs the cases' physics (the transient's limits)
     FAIL() << file << " was accepted";
   } catch (const InputError& error) {
     const std::string report = error.what();
