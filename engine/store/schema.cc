@@ -79,8 +79,37 @@ void AddAxisBoundaries(Database& db, const std::string& axis, const std::string&
 }
 
 void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges) {
-  Statement insert(db, "INSERT OR REPLACE INTO plan_ranges (study_hash, lo, hi) VALUES (?,?,?)");
-  for (const auto& [lo, hi] : ranges) insert.Bind(1, std::string_view(study_hash)).Bind(2, lo).Bind(3, hi).Run();
+  // The ranges of one study text stay disjoint (current_cases takes a case's
+  // range to be the one with the largest lo <= its id), and a plan registered
+  // again only ever adds to them: a shard of the plan (1, 4, 7, ...) run into
+  // a database that holds the whole plan (1..18) must not replace 1..18 by
+  // 1..1. Each new range absorbs the stored ranges it overlaps or touches.
+  const std::string_view hash(study_hash);
+  Statement before(db, "SELECT lo, hi FROM plan_ranges WHERE study_hash = ? AND lo <= ? ORDER BY lo DESC LIMIT 1");
+  Statement reach(db, "SELECT max(hi) FROM plan_ranges WHERE study_hash = ? AND lo BETWEEN ? AND ?");
+  Statement erase(db, "DELETE FROM plan_ranges WHERE study_hash = ? AND lo BETWEEN ? AND ?");
+  Statement insert(db, "INSERT INTO plan_ranges (study_hash, lo, hi) VALUES (?,?,?)");
+  for (auto [lo, hi] : ranges) {
+    before.Bind(1, hash).Bind(2, lo);
+    const bool touches = before.Step() && before.Int(1) >= lo - 1;
+    const bool covered = touches && before.Int(1) >= hi;  // a resume: nothing to write
+    if (touches) {
+      hi = std::max(hi, before.Int(1));
+      lo = before.Int(0);
+    }
+    before.Reset();
+    if (covered) continue;
+    for (;;) {  // ranges that start inside or right after this one extend it
+      reach.Bind(1, hash).Bind(2, lo).Bind(3, hi + 1);
+      const bool longer = reach.Step() && reach.ColumnKind(0) != Statement::Kind::kNull && reach.Int(0) > hi;
+      const int64_t reached = longer ? reach.Int(0) : hi;
+      reach.Reset();
+      if (!longer) break;
+      hi = reached;
+    }
+    erase.Bind(1, hash).Bind(2, lo).Bind(3, hi + 1).Run();
+    insert.Bind(1, hash).Bind(2, lo).Bind(3, hi).Run();
+  }
 }
 
 std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>& ids) {

@@ -45,9 +45,6 @@ void AddSettingAxes(Database& db, const std::vector<std::string>& paths);
 /// Records the record axes among `paths` (sweep paths below `model`) and
 /// rebuilds the `cases` view when one is new.
 void AddRecordAxes(Database& db, const std::vector<std::string>& paths);
-/// Records that the plan of the study text `study_hash` holds the case ids
-/// of `ranges` (inclusive), making them current once a run of that text is
-/// its study's latest.
 /// The analytic regime of a case_results row `o`, as SQL: backward_whip
 /// (whip predicted), backward_whirl (bands, no whip) or none.
 inline constexpr const char* kAnalyticRegimeSql =
@@ -58,6 +55,10 @@ inline constexpr const char* kAnalyticRegimeSql =
 /// transient regime at each speed, or (`analytic`) by the analytic regime.
 void AddAxisBoundaries(Database& db, const std::string& axis, const std::string& column, double tolerance, bool exhausted,
                        bool analytic = false);
+/// Records that the plan of the study text `study_hash` holds the case ids
+/// of `ranges` (inclusive), making them current once a run of that text is
+/// its study's latest. The ranges add to those the text has (a shard
+/// run of a plan never shrinks it).
 void AddPlanRanges(Database& db, const std::string& study_hash, const std::vector<std::pair<int64_t, int64_t>>& ranges);
 /// Consecutive ids as inclusive ranges: {1, 2, 3, 7} -> {1..3, 7..7}.
 std::vector<std::pair<int64_t, int64_t>> CompressIds(const std::vector<int64_t>& ids);

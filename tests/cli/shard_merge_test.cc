@@ -89,6 +89,31 @@ TEST_F(ShardMerge, TransientShardsMergeToTheSingleRun) {
   EXPECT_NE(views.find("== series"), std::string::npos);
 }
 
+TEST_F(ShardMerge, AShardRunIntoTheCompleteStudySupersedesNothing) {
+  // Issue 19 item 6: shard 1/3 of the same plan run into a database holding
+  // the whole study hid two thirds of the done cases ("superseded 12").
+  WriteFile(dir_ + "/s.yaml", Study(kAnalytic, "    model.rotor.modes: [1, 3, 5, 7, 9, 11]\n"
+                                              "    model.contact.friction: [0.2, 0.25, 0.3]\n"));  // 18 cases
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  const std::string whole = Views("whole.db");
+  for (const char* k : {"1", "3", "2"}) {
+    const auto r = RunStudyrun(std::string("run s.yaml --db whole.db --shard ") + k + "/3", dir_);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("6 cases planned, 6 already done, 0 run"), std::string::npos) << r.output;
+    const auto status = RunStudyrun("status whole.db", dir_);
+    EXPECT_NE(status.output.find("done 18\n"), std::string::npos) << status.output;
+    EXPECT_EQ(status.output.find("superseded"), std::string::npos) << status.output;
+  }
+  EXPECT_EQ(Views("whole.db"), whole);
+  // The same the other way round: the shards first, the whole plan over them.
+  for (const char* k : {"2", "1"}) ASSERT_EQ(RunStudyrun(std::string("run s.yaml --db parts.db --quiet --shard ") + k + "/3", dir_).exit_code, 0);
+  EXPECT_EQ(testing::QueryCount(dir_ + "/parts.db", "SELECT count(*) FROM cases"), 12);
+  ASSERT_EQ(RunStudyrun("run s.yaml --db parts.db --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(RunStudyrun("run s.yaml --db parts.db --quiet --shard 2/3", dir_).exit_code, 0);
+  EXPECT_EQ(testing::QueryCount(dir_ + "/parts.db", "SELECT count(*) FROM cases WHERE status = 'done'"), 18);
+  EXPECT_EQ(testing::QueryCount(dir_ + "/parts.db", "SELECT count(*) FROM all_cases"), 18);
+}
+
 TEST_F(ShardMerge, RefusesAShardOfAChangedStudyFileAndFilesThatAreNotOursLeavingTheOutputAsItWas) {
   WriteFile(dir_ + "/s.yaml", Study(kAnalytic, "    model.contact.friction: [0.2, 0.25, 0.3]\n"));
   ASSERT_EQ(RunStudyrun("run s.yaml --shard 1/2 --quiet", dir_).exit_code, 0);
