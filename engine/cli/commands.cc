@@ -229,7 +229,16 @@ int Run(const RunArguments& args) {
             "or raise initial.eccentricity above 1\n",
             runs, runs == 1 ? "" : "s");
     }
-    if (s.refine && !r.interrupted) {
+    if (s.refine && shard_count > 1 && !args.quiet)
+      // A shard holds every N-th case of the plan, so its neighbours along an
+      // axis are not the plan's, and max_runs is the whole study's budget:
+      // shards refine nothing, and a plain run of the merged database does
+      // (it finds the plan's cases done and runs only the refinement's).
+      std::cerr << fmt::format(
+          "refine {}: not in a shard run (a shard does not hold the plan's neighbouring points); merge the shards, "
+          "then `studyrun run {} --db MERGED.db` refines the merged study, running only the cases it adds\n",
+          s.refine->axis, args.study_file);
+    if (s.refine && shard_count == 1 && !r.interrupted) {
       const bool along_speeds = s.refine->axis == "analyses.transient.speeds_rpm";
       const run::RefineSummary f =
           along_speeds ? run::RefineSpeeds(plan, sink, options.jobs, &g_stop) : run::RefineAxis(s, sink, options);

@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
                 "run again the cases that failed under this same studyrun build (by default such a failure is final)");
   run->add_option("--shard", run_args.shard,
                   "K/N: only the cases whose plan index is K-1 mod N, into their own database "
-                  "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards");
+                  "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards. A shard refines nothing "
+                  "(sweep.refine): run the study on the merged database to refine it");
 
   std::string plan_file;
   int plan_rows = 10;

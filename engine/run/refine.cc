@@ -205,12 +205,19 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
   size_t budget = s.refine->max_runs;
   RefineSummary out;
   AxisRound round;
+  // Runs a case makes: the summary counts what this call ran (a resumed
+  // refinement finds its earlier rounds' cases done and runs none of them).
+  const size_t runs_per_case = s.transient ? s.transient->speeds_rpm.size() : 1;
   for (;;) {
     const study::Plan plan(enlarged);
     // Round 0 is the study's own plan, which the caller has just run.
-    if (out.rounds > 0 && RunStudy(plan, sink, options).interrupted) {
-      out.interrupted = true;
-      return out;
+    if (out.rounds > 0) {
+      const RunSummary ran = RunStudy(plan, sink, options);
+      out.runs += ran.run * runs_per_case;
+      if (ran.interrupted) {
+        out.interrupted = true;
+        return out;
+      }
     }
     round = NextAxisValues(plan, sink, g, budget);
     out.boundaries = round.boundaries;
@@ -231,7 +238,6 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
       return std::get<double>(a) < std::get<double>(b);
     });
     budget -= round.runs;
-    out.runs += round.runs;
     ++out.rounds;
   }
 }

@@ -24,7 +24,7 @@ namespace studyrun::run {
 
 struct RefineSummary {
   size_t rounds = 0;
-  size_t runs = 0;               ///< runs added by this call
+  size_t runs = 0;               ///< runs added by this call (none for rounds a resumed call finds done)
   size_t boundaries = 0;         ///< regime changes between neighbouring speeds at the end
   size_t open = 0;               ///< of them, still wider than the tolerance
   bool budget_exhausted = false; ///< max_runs stopped it with boundaries open
