@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <regex>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -128,6 +129,15 @@ bool RequireDatabase(const std::string& database) {
   if (access(database.c_str(), R_OK) == 0) return true;
   std::cerr << "error: no database " << database << "\n";
   return false;
+}
+
+// sqlite3_stmt_readonly() counts `PRAGMA journal_mode` as a write even in
+// its query form (no value), which only reports the mode: that form, and only
+// that form, reads. Every other read-only pragma passes the general check;
+// `journal_mode = X`, wal_checkpoint and incremental_vacuum stay refused.
+bool JournalModeQuery(const std::string& sql) {
+  static const std::regex form(R"(\s*pragma\s+(?:(?:\w+|"[^"]*")\s*\.\s*)?journal_mode\s*;?\s*)", std::regex::icase);
+  return std::regex_match(sql, form);
 }
 
 }  // namespace
@@ -474,7 +484,8 @@ int Query(const std::string& database, const std::string& sql, bool csv) {
     const auto s = store::PrepareSingleStatement(*db, sql);
     // Refused before it runs: a statement that could write (VACUUM INTO
     // would create its file even when query_only stops the rest).
-    if (!s->ReadOnly()) throw std::invalid_argument("query is read-only: the statement would write");
+    if (!s->ReadOnly() && !JournalModeQuery(sql))
+      throw std::invalid_argument("query is read-only: the statement would write");
     std::vector<std::string> header;
     for (int i = 0; i < s->ColumnCount(); ++i) header.push_back(s->ColumnName(i));
     TableStream table(std::cout, header, csv);

@@ -129,9 +129,12 @@ int main(int argc, char** argv) {
   sensitivity->add_option("--output", sensitivity_args.output,
                           "the output: a column (whip_hz, onset_rpm, friction_threshold) or VIEW.COLUMN (whip.onset_rpm)")
       ->required();
-  sensitivity->add_option("--by", sensitivity_args.by, "the view the column is read from (default: whip, analytic, then cases)");
+  sensitivity->add_option("--by", sensitivity_args.by,
+                          "the view the column is read from, one with a row per case (default: whip, analytic, then cases)");
   auto* speed_option =
       sensitivity->add_option("--speed", sensitivity_speed, "for a transient column: the speed [rpm] whose runs are read");
+  sensitivity->add_option("--study", sensitivity_args.study,
+                          "the study whose design is read, in a database holding several (default: the latest run's)");
   sensitivity->footer(
       "Example: studyrun sensitivity whip-onset.db --output whip.onset_rpm\n"
       "Prints a table and writes it to the database's `sensitivity` table (one row per parameter).");

@@ -45,6 +45,39 @@ bool Has(const std::vector<std::string>& xs, const std::string& x) {
   return false;
 }
 
+// The views an output can be read from: the published views of case
+// results (a case_id column; not the all_* history, not current_cases). A
+// table, sqlite_master or a name that is no such view is an option error
+// naming them, never an SQL error.
+std::vector<std::string> CaseViews(store::Database& db) {
+  std::vector<std::string> out;
+  store::Statement s(db,
+                     "SELECT m.name FROM sqlite_master m WHERE m.type = 'view' AND m.name NOT LIKE 'all\\_%' ESCAPE '\\'"
+                     " AND m.name <> 'current_cases' AND EXISTS "
+                     "(SELECT 1 FROM pragma_table_info(m.name) p WHERE p.name = 'case_id') ORDER BY m.name");
+  while (s.Step()) out.push_back(s.Text(0));
+  return out;
+}
+
+// The study whose design is read: --study, else the latest run's; `note`
+// names it when the database holds others.
+std::string ChooseStudy(store::Database& db, const std::string& path, const std::string& wanted, std::string& note) {
+  std::vector<std::string> studies;
+  store::Statement list(db, "SELECT study FROM runs GROUP BY study ORDER BY max(run_id) DESC");
+  while (list.Step()) studies.push_back(list.Text(0));
+  if (studies.empty()) throw std::invalid_argument(path + " holds no run");
+  if (!wanted.empty()) {
+    if (!Has(studies, wanted))
+      throw std::invalid_argument(fmt::format("--study {}: {} holds no run of it; its studies: {}", wanted, path,
+                                              fmt::join(studies, ", ")));
+    return wanted;
+  }
+  if (studies.size() > 1)
+    note = fmt::format("note: {} holds {} studies ({}); reading {}, the latest run's: --study NAME reads another\n", path,
+                       studies.size(), fmt::join(studies, ", "), studies.front());
+  return studies.front();
+}
+
 }  // namespace
 
 int Sensitivity(const SensitivityArguments& args) {
@@ -61,7 +94,10 @@ int Sensitivity(const SensitivityArguments& args) {
     store::ResultStore writer(args.database);
     store::Database& db = writer.db();
     // The design: the latest run's study, planned again (the same text gives the same cases).
-    store::Statement run(db, "SELECT study_text, coalesce(study_file, '') FROM runs ORDER BY run_id DESC LIMIT 1");
+    std::string note;
+    const std::string study = ChooseStudy(db, args.database, args.study, note);
+    store::Statement run(db, "SELECT study_text, coalesce(study_file, '') FROM runs WHERE study = ? ORDER BY run_id DESC LIMIT 1");
+    run.Bind(1, std::string_view(study));
     if (!run.Step()) throw std::invalid_argument(args.database + " holds no run");
     const study::Study s = study::ParseStudy(run.Text(0), run.Text(1));
     if (!s.design || s.design->method != study::SampleMethod::kSaltelli)
@@ -85,9 +121,12 @@ int Sensitivity(const SensitivityArguments& args) {
       if (view.empty())
         throw std::invalid_argument(fmt::format("no column {} in whip, analytic or cases: give --by VIEW (e.g. transient)", column));
     }
+    const auto views = CaseViews(db);
+    if (!Has(views, view))
+      throw std::invalid_argument(fmt::format("--by {}: not a view of case results; one of {}", view, fmt::join(views, ", ")));
     const auto columns = Columns(db, view);
-    if (columns.empty()) throw std::invalid_argument(fmt::format("no view {}", view));
-    if (!Has(columns, column)) throw std::invalid_argument(fmt::format("view {} has no column {}", view, column));
+    if (!Has(columns, column))
+      throw std::invalid_argument(fmt::format("view {} has no column {}; its columns: {}", view, column, fmt::join(columns, ", ")));
     const bool per_speed = Has(columns, "speed_rpm");
     if (per_speed) {
       std::vector<std::string> speeds;
@@ -116,7 +155,16 @@ int Sensitivity(const SensitivityArguments& args) {
       value.Reset();
       value.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
       if (per_speed) value.Bind(3, *args.speed_rpm);
-      if (value.Step() && value.ColumnKind(0) != store::Statement::Kind::kNull) outputs[k] = value.Double(0);
+      if (value.Step()) {
+        const auto kind = value.ColumnKind(0);
+        if (kind == store::Statement::Kind::kText || kind == store::Statement::Kind::kBlob)
+          throw std::invalid_argument(fmt::format("{}.{} holds text ('{}'), not a number", view, column, value.Text(0)));
+        if (kind != store::Statement::Kind::kNull) outputs[k] = value.Double(0);
+        if (value.Step())
+          throw std::invalid_argument(fmt::format("view {} has several rows per case{}: sensitivity needs one value per "
+                                                  "design point (a view such as whip, analytic or cases)",
+                                                  view, per_speed ? " at one speed" : ""));
+      }
       if (!std::isfinite(outputs[k])) ++missing;
       known.Reset();
       known.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
@@ -149,6 +197,7 @@ int Sensitivity(const SensitivityArguments& args) {
       }
       txn.Commit();
     }
+    std::cerr << note;
     std::vector<std::vector<std::string>> rows;
     for (size_t i = 0; i < r.indices.size(); ++i) {
       const auto& x = r.indices[i];

@@ -61,6 +61,66 @@ TEST(SensitivityCommand, RefusesWhatItCannotRead) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SensitivityCommand, AViewOrColumnItCannotReadIsAnOptionErrorNamingTheChoices) {
+  // Issue 19 item 16: --by sqlite_master was an SQL error (exit 3).
+  const std::string dir = testing::TempDir("sensitivity-options");
+  std::string study = kStudy;
+  study.replace(study.find("count: 256"), 10, "count: 16");
+  testing::WriteFile(dir + "/s.yaml", study);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  for (const char* by : {"sqlite_master", "runs", "all_whip", "current_cases", "nothing"}) {
+    const auto r = testing::RunStudyrun(std::string("sensitivity s.db --output rootpage --by ") + by, dir);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(std::string("error: --by ") + by + ": not a view of case results; one of analytic, cases, "),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(", whip, whirl_ranges, whirl_whip_map\n"), std::string::npos) << r.output;
+  }
+  auto r = testing::RunStudyrun("sensitivity s.db --output whip.nope", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("view whip has no column nope; its columns: case_id, whip_hz, onset_rpm"), std::string::npos)
+      << r.output;
+  // A view of several rows per case, or a column of words, has no one number per design point.
+  r = testing::RunStudyrun("sensitivity s.db --output whirl_ranges.low_hz", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("view whirl_ranges has several rows per case"), std::string::npos) << r.output;
+  r = testing::RunStudyrun("sensitivity s.db --output cases.stator_type", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("cases.stator_type holds text ('point_mass'), not a number"), std::string::npos) << r.output;
+  EXPECT_EQ(testing::QueryCount(dir + "/s.db", "SELECT count(*) FROM sensitivity"), 0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SensitivityCommand, ADatabaseOfTwoStudiesNamesTheOneItReadsAndStudyPicksAnother) {
+  // Issue 19 item 16: it read the latest run's study without saying so.
+  const std::string dir = testing::TempDir("sensitivity-two");
+  std::string first = kStudy, second = kStudy;
+  first.replace(first.find("count: 256"), 10, "count: 32");
+  second.replace(second.find("count: 256"), 10, "count: 16");
+  second.replace(0, second.find('\n'), "study: second");
+  testing::WriteFile(dir + "/a.yaml", first);
+  testing::WriteFile(dir + "/b.yaml", second);
+  ASSERT_EQ(testing::RunStudyrun("run a.yaml --db s.db --quiet", dir).exit_code, 0);
+  ASSERT_EQ(testing::RunStudyrun("run b.yaml --db s.db --quiet --add-study", dir).exit_code, 0);
+  auto r = testing::RunStudyrun("sensitivity s.db --output whip_hz", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("note: s.db holds 2 studies (second, jeffcott-sensitivity); reading second, the latest run's: "
+                          "--study NAME reads another"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("over 16 base rows of 16"), std::string::npos) << r.output;
+  r = testing::RunStudyrun("sensitivity s.db --output whip_hz --study jeffcott-sensitivity", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("over 32 base rows of 32"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("note:"), std::string::npos) << r.output;
+  r = testing::RunStudyrun("sensitivity s.db --output whip_hz --study third", dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--study third: s.db holds no run of it; its studies: second, jeffcott-sensitivity"),
+            std::string::npos)
+      << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SensitivityCommand, ReadsATransientColumnAtOneSpeed) {
   // Whip at 400 rpm precesses at the pinned rotor-stator frequency: the stator
   // stiffness drives it, friction above its threshold does not.
