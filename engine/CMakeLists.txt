@@ -61,7 +61,7 @@ studyrun_module(run
   SOURCES run/evaluate_case.cc run/refine.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
 studyrun_module(store
-  SOURCES store/merge.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
+  SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The engine as one library for other projects: find_package(studyrun) and

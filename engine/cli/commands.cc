@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <regex>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -19,8 +18,8 @@
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/store/merge.h"
+#include "engine/store/result_reader.h"
 #include "engine/store/result_store.h"
-#include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
 #include "engine/run/refine.h"
@@ -131,15 +130,6 @@ bool RequireDatabase(const std::string& database) {
   return false;
 }
 
-// sqlite3_stmt_readonly() counts `PRAGMA journal_mode` as a write even in
-// its query form (no value), which only reports the mode: that form, and only
-// that form, reads. Every other read-only pragma passes the general check;
-// `journal_mode = X`, wal_checkpoint and incremental_vacuum stay refused.
-bool JournalModeQuery(const std::string& sql) {
-  static const std::regex form(R"(\s*pragma\s+(?:(?:\w+|"[^"]*")\s*\.\s*)?journal_mode\s*;?\s*)", std::regex::icase);
-  return std::regex_match(sql, form);
-}
-
 }  // namespace
 
 int MaxJobs() { return std::min(1024, 4 * std::max(1, omp_get_num_procs())); }
@@ -217,11 +207,10 @@ int Run(const RunArguments& args) {
               ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
               : "",
           r.register_s, r.store_s, database);
+    store::ResultReader stored(sink.db());  // what the run stored, through its own connection
     if (!args.quiet && s.analytic) {
       // NULL whip must never hide "you looked in the wrong place".
-      const int64_t beyond = sink.db().QueryInt(
-          "SELECT count(*) FROM analytic a JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name +
-          "' AND a.whip_search = 'beyond_sweep'");
+      const int64_t beyond = stored.BeyondSweepCases(s.name);
       if (beyond > 0)
         std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
                                  "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
@@ -229,9 +218,7 @@ int Run(const RunArguments& args) {
     }
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.
-      const std::string of_study = "FROM transient t JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name + "'";
-      const int64_t runs = sink.db().QueryInt("SELECT count(*) " + of_study);
-      const int64_t contact = sink.db().QueryInt("SELECT count(*) " + of_study + " AND t.regime NOT IN ('no_contact', 'failed')");
+      const auto [runs, contact] = stored.TransientContact(s.name);
       if (runs > 0 && contact == 0)
         std::cerr << fmt::format(
             "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
@@ -250,12 +237,9 @@ int Run(const RunArguments& args) {
           s.refine->axis, args.study_file);
     if (s.refine && shard_count == 1 && !r.interrupted) {
       const bool along_speeds = s.refine->axis == "analyses.transient.speeds_rpm";
-      const run::RefineSummary f =
-          along_speeds ? run::RefineSpeeds(plan, sink, options.jobs, &g_stop) : run::RefineAxis(s, sink, options);
+      const run::RefineSummary f = along_speeds ? run::RefineSpeeds(plan, sink, stored, options.jobs, &g_stop)
+                                                : run::RefineAxis(s, sink, stored, options);
       progress.Finish();
-      if (!along_speeds)  // the view gains the boundaries along that axis's column
-        store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(s.refine->axis.substr(6)),
-                                 s.refine->tolerance, f.budget_exhausted, !s.transient);
       if (!args.quiet)
         std::cerr << fmt::format(
             "refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, f.runs,
@@ -421,22 +405,13 @@ int Status(const std::vector<std::string>& databases) {
       if (total.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
                                  total.superseded);
-      {
-        // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
-        store::Database db(databases.front(), store::Database::Mode::kReadOnly);
-        if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'refinements'") > 0 &&
-            db.QueryInt("SELECT count(*) FROM refinements") > 0) {
-          const int64_t boundaries = db.QueryInt("SELECT count(*) FROM regime_boundaries");
-          const int64_t open = db.QueryInt("SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0");
-          const int64_t exhausted = db.QueryInt("SELECT count(*) FROM refinements WHERE budget_exhausted = 1");
-          const int64_t added = db.QueryInt("SELECT coalesce(sum(runs), 0) FROM refinements");
-          std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", boundaries,
-                                   added, boundaries - open, open,
-                                   exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", exhausted,
-                                                               exhausted == 1 ? "" : "s")
-                                                 : "");
-        }
-      }
+      // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
+      if (const auto f = store::ResultReader(databases.front()).Refinement())
+        std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", f->boundaries,
+                                 f->added, f->boundaries - f->open, f->open,
+                                 f->exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", f->exhausted,
+                                                                f->exhausted == 1 ? "" : "s")
+                                                  : "");
       const auto runs = store::ReadRuns(databases.front());
       if (runs.size() > 1) {
         std::vector<std::vector<std::string>> table;
@@ -472,20 +447,15 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
 }
 
 int Query(const std::string& database, const std::string& sql, bool csv) {
-  std::unique_ptr<store::Database> db;
+  std::unique_ptr<store::ResultReader> reader;
   try {
     if (!RequireDatabase(database)) return kExitInvalidInput;
-    db = std::make_unique<store::Database>(database, store::Database::Mode::kReadOnly);
-    store::CheckStudyrunDatabase(*db, /*allow_empty=*/false);
+    reader = std::make_unique<store::ResultReader>(database);  // read-only, refuses a file that is not studyrun's
   } catch (const std::exception& e) {
     return ReportEnvironmentError(e);
   }
   try {
-    const auto s = store::PrepareSingleStatement(*db, sql);
-    // Refused before it runs: a statement that could write (VACUUM INTO
-    // would create its file even when query_only stops the rest).
-    if (!s->ReadOnly() && !JournalModeQuery(sql))
-      throw std::invalid_argument("query is read-only: the statement would write");
+    const auto s = store::PrepareReadOnlyStatement(reader->db(), sql);
     std::vector<std::string> header;
     for (int i = 0; i < s->ColumnCount(); ++i) header.push_back(s->ColumnName(i));
     TableStream table(std::cout, header, csv);

@@ -14,9 +14,8 @@
 #include "engine/cli/commands.h"
 #include "engine/cli/table_printer.h"
 #include "engine/results/sensitivity.h"
+#include "engine/store/result_reader.h"
 #include "engine/store/result_store.h"
-#include "engine/store/schema.h"
-#include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 
@@ -31,40 +30,16 @@ bool Identifier(const std::string& s) {
   return true;
 }
 
-std::vector<std::string> Columns(store::Database& db, const std::string& view) {
-  std::vector<std::string> out;
-  store::Statement s(db, "SELECT name FROM pragma_table_info(?)");
-  s.Bind(1, std::string_view(view));
-  while (s.Step()) out.push_back(s.Text(0));
-  return out;
-}
-
 bool Has(const std::vector<std::string>& xs, const std::string& x) {
   for (const auto& y : xs)
     if (y == x) return true;
   return false;
 }
 
-// The views an output can be read from: the published views of case
-// results (a case_id column; not the all_* history, not current_cases). A
-// table, sqlite_master or a name that is no such view is an option error
-// naming them, never an SQL error.
-std::vector<std::string> CaseViews(store::Database& db) {
-  std::vector<std::string> out;
-  store::Statement s(db,
-                     "SELECT m.name FROM sqlite_master m WHERE m.type = 'view' AND m.name NOT LIKE 'all\\_%' ESCAPE '\\'"
-                     " AND m.name <> 'current_cases' AND EXISTS "
-                     "(SELECT 1 FROM pragma_table_info(m.name) p WHERE p.name = 'case_id') ORDER BY m.name");
-  while (s.Step()) out.push_back(s.Text(0));
-  return out;
-}
-
 // The study whose design is read: --study, else the latest run's; `note`
 // names it when the database holds others.
-std::string ChooseStudy(store::Database& db, const std::string& path, const std::string& wanted, std::string& note) {
-  std::vector<std::string> studies;
-  store::Statement list(db, "SELECT study FROM runs GROUP BY study ORDER BY max(run_id) DESC");
-  while (list.Step()) studies.push_back(list.Text(0));
+std::string ChooseStudy(store::ResultReader& reader, const std::string& path, const std::string& wanted, std::string& note) {
+  const std::vector<std::string> studies = reader.StudiesByLatestRun();
   if (studies.empty()) throw std::invalid_argument(path + " holds no run");
   if (!wanted.empty()) {
     if (!Has(studies, wanted))
@@ -86,20 +61,16 @@ int Sensitivity(const SensitivityArguments& args) {
     return kExitInvalidInput;
   }
   try {
-    {
-      store::Database check(args.database, store::Database::Mode::kReadOnly);
-      store::CheckStudyrunDatabase(check, /*allow_empty=*/false);
-    }
+    store::ResultReader{args.database};  // refuses a database that is not studyrun's before the lock creates anything
     // The writer's lock, as a run takes it: refused while a run writes this database.
     store::ResultStore writer(args.database);
-    store::Database& db = writer.db();
+    store::ResultReader reader(writer.db());
     // The design: the latest run's study, planned again (the same text gives the same cases).
     std::string note;
-    const std::string study = ChooseStudy(db, args.database, args.study, note);
-    store::Statement run(db, "SELECT study_text, coalesce(study_file, '') FROM runs WHERE study = ? ORDER BY run_id DESC LIMIT 1");
-    run.Bind(1, std::string_view(study));
-    if (!run.Step()) throw std::invalid_argument(args.database + " holds no run");
-    const study::Study s = study::ParseStudy(run.Text(0), run.Text(1));
+    const std::string study = ChooseStudy(reader, args.database, args.study, note);
+    const auto run = reader.LatestStudy(study);
+    if (!run) throw std::invalid_argument(args.database + " holds no run");
+    const study::Study s = study::ParseStudy(run->text, run->file);
     if (!s.design || s.design->method != study::SampleMethod::kSaltelli)
       throw std::invalid_argument("sensitivity needs a study whose sweep.sample has method: saltelli (its A, B and AB_i points)");
     if (!s.grid.empty() || !s.zip.empty())
@@ -114,61 +85,47 @@ int Sensitivity(const SensitivityArguments& args) {
       throw std::invalid_argument(fmt::format("--output {}: not a column name", args.output));
     if (view.empty()) {
       for (const char* v : {"whip", "analytic", "cases"})
-        if (Has(Columns(db, v), column)) {
+        if (Has(reader.ViewColumns(v), column)) {
           view = v;
           break;
         }
       if (view.empty())
         throw std::invalid_argument(fmt::format("no column {} in whip, analytic or cases: give --by VIEW (e.g. transient)", column));
     }
-    const auto views = CaseViews(db);
+    const auto views = reader.CaseViews();
     if (!Has(views, view))
       throw std::invalid_argument(fmt::format("--by {}: not a view of case results; one of {}", view, fmt::join(views, ", ")));
-    const auto columns = Columns(db, view);
+    const auto columns = reader.ViewColumns(view);
     if (!Has(columns, column))
       throw std::invalid_argument(fmt::format("view {} has no column {}; its columns: {}", view, column, fmt::join(columns, ", ")));
     const bool per_speed = Has(columns, "speed_rpm");
     if (per_speed) {
       std::vector<std::string> speeds;
       bool stored = false;
-      store::Statement list(db, fmt::format("SELECT DISTINCT speed_rpm FROM {} ORDER BY speed_rpm", view));
-      while (list.Step()) {
-        speeds.push_back(fmt::format("{:g}", list.Double(0)));
-        stored = stored || (args.speed_rpm && std::abs(list.Double(0) - *args.speed_rpm) < 1e-9);
+      for (double speed : reader.Speeds(view)) {
+        speeds.push_back(fmt::format("{:g}", speed));
+        stored = stored || (args.speed_rpm && std::abs(speed - *args.speed_rpm) < 1e-9);
       }
       if (!args.speed_rpm || !stored)
         throw std::invalid_argument(fmt::format("view {} has a row per speed: give --speed RPM, one of {}", view,
                                                 speeds.empty() ? std::string("(none stored)") : fmt::format("{}", fmt::join(speeds, ", "))));
     }
-    std::string sql = fmt::format("SELECT v.{} FROM {} v JOIN study_cases c ON c.case_id = v.case_id "
-                                  "WHERE c.study = ? AND c.hash = ?{}",
-                                  column, view, per_speed ? " AND abs(v.speed_rpm - ?) < 1e-9" : "");
-    store::Statement value(db, sql);
+    store::CaseOutputColumn value(reader, view, column, per_speed ? args.speed_rpm : std::nullopt);
     const study::Plan plan(s);
     std::vector<double> outputs(plan.size(), NAN);
     size_t missing = 0, absent = 0;
-    store::Statement known(db, "SELECT 1 FROM study_cases WHERE study = ? AND hash = ?");
     model::ParameterSet v;
     for (size_t k = 0; k < plan.size(); ++k) {
       plan.CaseInto(k, v);
-      const std::string hash = plan.Hash(v);
-      value.Reset();
-      value.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
-      if (per_speed) value.Bind(3, *args.speed_rpm);
-      if (value.Step()) {
-        const auto kind = value.ColumnKind(0);
-        if (kind == store::Statement::Kind::kText || kind == store::Statement::Kind::kBlob)
-          throw std::invalid_argument(fmt::format("{}.{} holds text ('{}'), not a number", view, column, value.Text(0)));
-        if (kind != store::Statement::Kind::kNull) outputs[k] = value.Double(0);
-        if (value.Step())
-          throw std::invalid_argument(fmt::format("view {} has several rows per case{}: sensitivity needs one value per "
-                                                  "design point (a view such as whip, analytic or cases)",
-                                                  view, per_speed ? " at one speed" : ""));
-      }
+      const auto read = value.Read(s.name, plan.Hash(v));
+      if (read.text) throw std::invalid_argument(fmt::format("{}.{} holds text ('{}'), not a number", view, column, *read.text));
+      if (read.several)
+        throw std::invalid_argument(fmt::format("view {} has several rows per case{}: sensitivity needs one value per "
+                                                "design point (a view such as whip, analytic or cases)",
+                                                view, per_speed ? " at one speed" : ""));
+      if (read.number) outputs[k] = *read.number;
       if (!std::isfinite(outputs[k])) ++missing;
-      known.Reset();
-      known.Bind(1, std::string_view(s.name)).Bind(2, std::string_view(hash));
-      if (!known.Step()) ++absent;
+      if (!read.has_case) ++absent;
     }
     if (absent > 0)
       throw std::invalid_argument(fmt::format("{} of {} design points have no case in {}: run the study into it first "
@@ -176,27 +133,9 @@ int Sensitivity(const SensitivityArguments& args) {
                                               absent, plan.size(), args.database));
     const auto r = results::SobolIndices(outputs, s.sample.size());
     const std::string output = view + "." + column;
-    {
-      store::Transaction txn(db);
-      store::Statement drop(db, "DELETE FROM sensitivity WHERE output = ?");
-      drop.Bind(1, std::string_view(output)).Run();
-      store::Statement put(db,
-                           "INSERT INTO sensitivity (output, parameter, first_order, first_low, first_high, total, "
-                           "total_low, total_high, rows, speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?)");
-      for (size_t i = 0; i < r.indices.size(); ++i) {
-        const auto& x = r.indices[i];
-        put.Reset();
-        put.Bind(1, std::string_view(output)).Bind(2, std::string_view(s.sample[i].Key()));
-        put.Bind(3, x.first).Bind(4, x.first_low).Bind(5, x.first_high).Bind(6, x.total).Bind(7, x.total_low);
-        put.Bind(8, x.total_high).Bind(9, static_cast<int64_t>(r.rows));
-        if (args.speed_rpm)
-          put.Bind(10, *args.speed_rpm);
-        else
-          put.BindNull(10);
-        put.Run();
-      }
-      txn.Commit();
-    }
+    std::vector<store::SensitivityRow> stored;
+    for (size_t i = 0; i < r.indices.size(); ++i) stored.push_back({s.sample[i].Key(), r.indices[i], r.rows});
+    writer.WriteSensitivity(output, stored, args.speed_rpm);
     std::cerr << note;
     std::vector<std::vector<std::string>> rows;
     for (size_t i = 0; i < r.indices.size(); ++i) {

@@ -1,11 +1,11 @@
 #pragma once
 // Where a run puts its results: the runner talks to this interface only (the
 // SQLite store implements it; tests use a fake). One sink serves one run, from
-// one thread at a time.
+// one thread at a time. It only writes: what is read back goes through
+// results::StoredResults.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,36 +59,22 @@ class ResultSink {
   virtual void Write(std::vector<CaseResult>& batch, int64_t run_id) = 0;
   /// Ends the run.
   virtual void FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) = 0;
-
-  // Adaptive refinement (sweep.refine) after the plan's cases are done; a
-  // sink that cannot refine throws std::logic_error.
-  /// The id of a case of `study` by content hash (0: none).
-  virtual int64_t CaseIdOf(const std::string& study, const std::string& hash);
-  /// A case's stored transient runs: (speed [rpm], regime), by speed.
-  virtual std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id);
-  /// The analytic model's regime of a case (a case without speeds):
-  /// backward_whip when it predicts whip, backward_whirl when it has bands but
-  /// no whip, none when it has no band; "" when the case has no analytic result.
-  virtual std::string AnalyticRegime(int64_t case_id);
-  /// Adds transient runs at new speeds to a done case, in one transaction.
-  virtual void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs);
-  /// Records how a case's refinement ended: its tolerance, the runs it added,
-  /// and whether the budget stopped it before every boundary was bracketed.
-  virtual void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted);
 };
 
-inline int64_t ResultSink::CaseIdOf(const std::string&, const std::string&) {
-  throw std::logic_error("this result sink cannot refine");
-}
-inline std::vector<std::pair<double, std::string>> ResultSink::TransientRegimes(int64_t) {
-  throw std::logic_error("this result sink cannot refine");
-}
-inline std::string ResultSink::AnalyticRegime(int64_t) { throw std::logic_error("this result sink cannot refine"); }
-inline void ResultSink::AddTransientRuns(int64_t, const std::vector<transient::TransientRunResult>&) {
-  throw std::logic_error("this result sink cannot refine");
-}
-inline void ResultSink::RecordRefinement(int64_t, const std::string&, double, size_t, bool) {
-  throw std::logic_error("this result sink cannot refine");
-}
+/// The writes of adaptive refinement (sweep.refine) besides the runs of
+/// enlarged plans, which go through the ResultSink half. What refinement reads
+/// back is results::StoredResults.
+class RefinementSink : public ResultSink {
+ public:
+  /// Adds transient runs at new speeds to a done case, in one transaction.
+  virtual void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) = 0;
+  /// Records how a case's refinement ended: its tolerance, the runs it added,
+  /// and whether the budget stopped it before every boundary was bracketed.
+  virtual void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted) = 0;
+  /// A refinement along a model axis (`axis` = model.<path>): the boundaries
+  /// along it become readable (the regime_boundaries view), by the transient
+  /// regime at each speed or, when `analytic`, by each case's analytic regime.
+  virtual void RecordAxisBoundaries(const std::string& axis, double tolerance, bool exhausted, bool analytic) = 0;
+};
 
 }  // namespace studyrun::results

@@ -65,7 +65,8 @@ std::vector<double> NextSpeeds(const std::vector<std::pair<double, std::string>>
 
 }  // namespace
 
-RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, int jobs, const std::atomic<bool>* stop) {
+RefineSummary RefineSpeeds(const study::Plan& plan, results::RefinementSink& sink, results::StoredResults& stored, int jobs,
+                           const std::atomic<bool>* stop) {
   const study::Study& s = plan.study();
   if (!s.refine || !s.transient) throw std::logic_error("RefineSpeeds needs sweep.refine and analyses.transient");
   const study::RefineSpec& spec = *s.refine;
@@ -75,15 +76,15 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
   for (size_t i = 0; i < plan.size(); ++i) {
     plan.CaseInto(i, values);
     CaseToRefine c;
-    c.case_id = sink.CaseIdOf(s.name, plan.Hash(values));
+    c.case_id = stored.CaseIdOf(s.name, plan.Hash(values));
     if (c.case_id == 0) continue;  // not in this database (another shard's)
     c.model = model::BuildValidModel(values);
     c.rub = std::make_shared<transient::RubModel>(transient::MakeRubModel(c.model, model::MakeModalRotor(c.model.rotor)));
     c.analytic = analytic::EvaluateAnalytic(s.analytic ? *s.analytic : analytic::AnalyticConfig{}, c.model, c.rub->rotor);
     c.config = CaseTransientConfig(s, values);
     c.initial_runs = s.transient->speeds_rpm.size();
-    const size_t stored = sink.TransientRegimes(c.case_id).size();
-    added_before += stored > c.initial_runs ? stored - c.initial_runs : 0;
+    const size_t runs = stored.TransientRegimes(c.case_id).size();
+    added_before += runs > c.initial_runs ? runs - c.initial_runs : 0;
     items.push_back(std::move(c));
   }
   RefineSummary out;
@@ -94,7 +95,7 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
     out.boundaries = out.open = 0;
     for (size_t k = 0; k < items.size(); ++k) {
       size_t b = 0, o = 0;
-      for (double speed : NextSpeeds(sink.TransientRegimes(items[k].case_id), items[k].analytic, spec.tolerance, b, o))
+      for (double speed : NextSpeeds(stored.TransientRegimes(items[k].case_id), items[k].analytic, spec.tolerance, b, o))
         round.push_back({k, speed});
       out.boundaries += b;
       out.open += o;
@@ -131,9 +132,9 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
     ++out.rounds;
   }
   for (size_t k = 0; k < items.size(); ++k) {
-    const size_t stored = sink.TransientRegimes(items[k].case_id).size();
+    const size_t runs = stored.TransientRegimes(items[k].case_id).size();
     sink.RecordRefinement(items[k].case_id, spec.axis, spec.tolerance,
-                          stored > items[k].initial_runs ? stored - items[k].initial_runs : 0,
+                          runs > items[k].initial_runs ? runs - items[k].initial_runs : 0,
                           out.budget_exhausted && open_at_end[k]);
   }
   return out;
@@ -149,7 +150,7 @@ struct AxisRound {
   bool budget_exhausted = false;
 };
 
-AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, size_t grid_axis, size_t budget_runs) {
+AxisRound NextAxisValues(const study::Plan& plan, results::StoredResults& stored, size_t grid_axis, size_t budget_runs) {
   const study::Study& s = plan.study();
   const study::SweepAxis& axis = s.grid.at(grid_axis);
   const double tolerance = s.refine->tolerance;
@@ -158,17 +159,17 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
   model::ParameterSet values;
   for (size_t i = 0; i < plan.size(); ++i) {
     plan.CaseInto(i, values);
-    const int64_t id = sink.CaseIdOf(s.name, plan.Hash(values));
+    const int64_t id = stored.CaseIdOf(s.name, plan.Hash(values));
     if (id == 0) continue;
     std::string key;
     for (size_t p = 0; p < values.size(); ++p)
       if (p != axis.parameter) key += model::CanonicalText(values[p]) + "\n";
     const double x = std::get<double>(values[axis.parameter]);
     if (!s.transient) {  // the analytic regime of the case
-      if (std::string regime = sink.AnalyticRegime(id); !regime.empty()) rows[key].emplace_back(x, regime);
+      if (std::string regime = stored.AnalyticRegime(id); !regime.empty()) rows[key].emplace_back(x, regime);
       continue;
     }
-    for (const auto& [speed, regime] : sink.TransientRegimes(id))
+    for (const auto& [speed, regime] : stored.TransientRegimes(id))
       rows[key + model::CanonicalText(model::ParameterValue(speed))].emplace_back(x, regime);
   }
   AxisRound out;
@@ -198,7 +199,8 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
 
 }  // namespace
 
-RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const RunOptions& options) {
+RefineSummary RefineAxis(const study::Study& s, results::RefinementSink& sink, results::StoredResults& stored,
+                         const RunOptions& options) {
   study::Study enlarged = s;
   size_t g = 0;
   while (enlarged.grid.at(g).Key() != s.refine->axis) ++g;
@@ -208,6 +210,11 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
   // Runs a case makes: the summary counts what this call ran (a resumed
   // refinement finds its earlier rounds' cases done and runs none of them).
   const size_t runs_per_case = s.transient ? s.transient->speeds_rpm.size() : 1;
+  // However it ends, the boundaries along the axis become readable as they stand.
+  auto finish = [&]() -> RefineSummary {
+    sink.RecordAxisBoundaries(s.refine->axis, s.refine->tolerance, out.budget_exhausted, /*analytic=*/!s.transient);
+    return out;
+  };
   for (;;) {
     const study::Plan plan(enlarged);
     // Round 0 is the study's own plan, which the caller has just run.
@@ -216,10 +223,10 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
       out.runs += ran.run * runs_per_case;
       if (ran.interrupted) {
         out.interrupted = true;
-        return out;
+        return finish();
       }
     }
-    round = NextAxisValues(plan, sink, g, budget);
+    round = NextAxisValues(plan, stored, g, budget);
     out.boundaries = round.boundaries;
     out.open = round.open;
     out.budget_exhausted = round.budget_exhausted;
@@ -227,10 +234,10 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
       model::ParameterSet v;
       for (size_t i = 0; i < plan.size(); ++i) {
         plan.CaseInto(i, v);
-        if (const int64_t id = sink.CaseIdOf(s.name, plan.Hash(v)))
+        if (const int64_t id = stored.CaseIdOf(s.name, plan.Hash(v)))
           sink.RecordRefinement(id, s.refine->axis, s.refine->tolerance, 0, round.budget_exhausted);
       }
-      return out;
+      return finish();
     }
     auto& values = enlarged.grid[g].values;
     values.insert(values.end(), round.values.begin(), round.values.end());

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/results/result_sink.h"
+#include "engine/results/stored_results.h"
 #include "engine/run/runner.h"
 #include "engine/study/plan.h"
 
@@ -31,21 +32,24 @@ struct RefineSummary {
   bool interrupted = false;
 };
 
-/// Refines every case of the plan (all of them registered and done).
-RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, int jobs,
+/// Refines every case of the plan (all of them registered and done): reads
+/// the stored runs through `stored`, adds the new ones through `sink`.
+RefineSummary RefineSpeeds(const study::Plan& plan, results::RefinementSink& sink, results::StoredResults& stored, int jobs,
                            const std::atomic<bool>* stop = nullptr);
 
 /// Refinement along a real-valued model axis of the grid (sweep.refine.axis =
 /// model.<path>), in rounds. Each round's new values are midpoints wherever
 /// two neighbouring values on the axis, every other parameter equal, end in
 /// different transient regimes at the same speed (without a transient
-/// analysis: different analytic regimes, ResultSink::AnalyticRegime) and lie
+/// analysis: different analytic regimes, StoredResults::AnalyticRegime) and lie
 /// more than the tolerance apart. A new value adds a case at every
 /// combination of the other axes (a grid stays a grid), each with every
 /// speed: values are taken in ascending order while the budget (runs, or
 /// cases for an analytic study) allows. Each round runs the enlarged plan
 /// with RunStudy, a resumable run like any other, after `options`' run of the
-/// study's own plan. Every case of the final plan gets its refinements row.
-RefineSummary RefineAxis(const study::Study& study, results::ResultSink& sink, const RunOptions& options);
+/// study's own plan. Every case of the final plan gets its refinements row,
+/// and the sink records the boundaries along the axis.
+RefineSummary RefineAxis(const study::Study& study, results::RefinementSink& sink, results::StoredResults& stored,
+                         const RunOptions& options);
 
 }  // namespace studyrun::run

@@ -381,26 +381,6 @@ void ResultStore::WriteTransientRun(int64_t case_id, const transient::TransientR
   }
 }
 
-int64_t ResultStore::CaseIdOf(const std::string& study, const std::string& hash) {
-  Statement s(*db_, "SELECT case_id FROM study_cases WHERE study = ? AND hash = ?");
-  s.Bind(1, std::string_view(study)).Bind(2, std::string_view(hash));
-  return s.Step() ? s.Int(0) : 0;
-}
-
-std::vector<std::pair<double, std::string>> ResultStore::TransientRegimes(int64_t case_id) {
-  std::vector<std::pair<double, std::string>> out;
-  Statement s(*db_, "SELECT speed_rpm, regime FROM transient_runs WHERE case_id = ? ORDER BY speed_rpm");
-  s.Bind(1, case_id);
-  while (s.Step()) out.emplace_back(s.Double(0), s.Text(1));
-  return out;
-}
-
-std::string ResultStore::AnalyticRegime(int64_t case_id) {
-  Statement s(*db_, std::string("SELECT ") + kAnalyticRegimeSql + " FROM case_results o WHERE o.case_id = ? AND o.band_count IS NOT NULL");
-  s.Bind(1, case_id);
-  return s.Step() ? s.Text(0) : "";
-}
-
 void ResultStore::AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) {
   Transaction txn(*db_);
   for (const auto& t : runs) WriteTransientRun(case_id, t);
@@ -412,6 +392,33 @@ void ResultStore::RecordRefinement(int64_t case_id, const std::string& axis, dou
               "INSERT OR REPLACE INTO refinements (case_id, axis, tolerance, runs, budget_exhausted) VALUES (?,?,?,?,?)");
   s.Bind(1, case_id).Bind(2, std::string_view(axis)).Bind(3, tolerance).Bind(4, static_cast<int64_t>(runs));
   s.Bind(5, static_cast<int64_t>(exhausted ? 1 : 0)).Run();
+}
+
+void ResultStore::RecordAxisBoundaries(const std::string& axis, double tolerance, bool exhausted, bool analytic) {
+  // The view gains the boundaries along that axis's column (axis = model.<path>).
+  AddAxisBoundaries(*db_, axis, model::ColumnName(axis.substr(std::string("model.").size())), tolerance, exhausted, analytic);
+}
+
+void ResultStore::WriteSensitivity(const std::string& output, const std::vector<SensitivityRow>& rows,
+                                   std::optional<double> speed_rpm) {
+  Transaction txn(*db_);
+  Statement drop(*db_, "DELETE FROM sensitivity WHERE output = ?");
+  drop.Bind(1, std::string_view(output)).Run();
+  Statement put(*db_,
+                "INSERT INTO sensitivity (output, parameter, first_order, first_low, first_high, total, "
+                "total_low, total_high, rows, speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?)");
+  for (const auto& row : rows) {
+    const auto& x = row.index;
+    put.Bind(1, std::string_view(output)).Bind(2, std::string_view(row.parameter));
+    put.Bind(3, x.first).Bind(4, x.first_low).Bind(5, x.first_high).Bind(6, x.total).Bind(7, x.total_low);
+    put.Bind(8, x.total_high).Bind(9, static_cast<int64_t>(row.rows));
+    if (speed_rpm)
+      put.Bind(10, *speed_rpm);
+    else
+      put.BindNull(10);
+    put.Run();
+  }
+  txn.Commit();
 }
 
 void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {

@@ -5,12 +5,14 @@
 // exclusive lock on the file for its lifetime, so a second run into the same
 // database is refused (StoreError) instead of interleaving with the first.
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "engine/model/parameters.h"
 #include "engine/results/result_sink.h"
+#include "engine/results/sensitivity.h"
 #include "engine/store/sqlite.h"
 
 namespace studyrun::store {
@@ -21,7 +23,14 @@ struct StatusCounts {
   int64_t done = 0, failed = 0, pending = 0, superseded = 0;
 };
 
-class ResultStore final : public results::ResultSink {
+/// One parameter's Sobol indices of an output, as `studyrun sensitivity` stores them.
+struct SensitivityRow {
+  std::string parameter;  ///< the sample axis, e.g. model.contact.friction
+  results::SensitivityIndex index;
+  size_t rows = 0;        ///< base rows used
+};
+
+class ResultStore final : public results::RefinementSink {
  public:
   /// Locks the file (refusing a second writer), refuses a database that is
   /// not studyrun's, and creates or migrates the schema.
@@ -48,11 +57,13 @@ class ResultStore final : public results::ResultSink {
   /// batch is stored. A failure of the database itself throws StoreError.
   void Write(std::vector<results::CaseResult>& batch, int64_t run_id) override;
   void FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) override;
-  int64_t CaseIdOf(const std::string& study, const std::string& hash) override;
-  std::vector<std::pair<double, std::string>> TransientRegimes(int64_t case_id) override;
-  std::string AnalyticRegime(int64_t case_id) override;
   void AddTransientRuns(int64_t case_id, const std::vector<transient::TransientRunResult>& runs) override;
   void RecordRefinement(int64_t case_id, const std::string& axis, double tolerance, size_t runs, bool exhausted) override;
+  void RecordAxisBoundaries(const std::string& axis, double tolerance, bool exhausted, bool analytic) override;
+  /// Replaces the `sensitivity` rows of `output` (view.column) by `rows`, in
+  /// one transaction; `speed_rpm`: the speed of a transient output.
+  void WriteSensitivity(const std::string& output, const std::vector<SensitivityRow>& rows,
+                        std::optional<double> speed_rpm);
 
   Database& db() { return *db_; }
 

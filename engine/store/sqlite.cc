@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cctype>
+#include <regex>
 
 #include <fmt/format.h>
 #include <sqlite3.h>
@@ -220,6 +221,27 @@ std::unique_ptr<Statement> PrepareSingleStatement(Database& db, const std::strin
     tail = rest;
   }
   return std::make_unique<Statement>(db, sql);
+}
+
+namespace {
+
+// sqlite3_stmt_readonly() counts `PRAGMA journal_mode` as a write even in
+// its query form (no value), which only reports the mode: that form, and only
+// that form, reads. Every other read-only pragma passes the general check;
+// `journal_mode = X`, wal_checkpoint and incremental_vacuum stay refused.
+bool JournalModeQuery(const std::string& sql) {
+  static const std::regex form(R"(\s*pragma\s+(?:(?:\w+|"[^"]*")\s*\.\s*)?journal_mode\s*;?\s*)", std::regex::icase);
+  return std::regex_match(sql, form);
+}
+
+}  // namespace
+
+std::unique_ptr<Statement> PrepareReadOnlyStatement(Database& db, const std::string& sql) {
+  auto s = PrepareSingleStatement(db, sql);
+  // Refused before it runs: a statement that could write (VACUUM INTO
+  // would create its file even when query_only stops the rest).
+  if (!s->ReadOnly() && !JournalModeQuery(sql)) throw std::invalid_argument("query is read-only: the statement would write");
+  return s;
 }
 
 Transaction::Transaction(Database& db) : db_(db) { db_.Exec("BEGIN IMMEDIATE"); }

@@ -106,6 +106,9 @@ class Statement {
 /// Prepares exactly one statement from user text; refuses text holding a
 /// second statement after the first (std::invalid_argument).
 std::unique_ptr<Statement> PrepareSingleStatement(Database& db, const std::string& sql);
+/// PrepareSingleStatement, refusing (std::invalid_argument) a statement
+/// that could write, before it runs; the pragmas that only read pass.
+std::unique_ptr<Statement> PrepareReadOnlyStatement(Database& db, const std::string& sql);
 
 /// BEGIN IMMEDIATE on construction, ROLLBACK on destruction unless committed.
 class Transaction {
