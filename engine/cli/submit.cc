@@ -93,12 +93,20 @@ int Submit(const SubmitArguments& args) {
                   "exec {4} run {5} --shard \"$SLURM_ARRAY_TASK_ID/{0}\" --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" \\\n"
                   "  --db {6}/{7}-shard-\"$SLURM_ARRAY_TASK_ID\"-of-{0}.db --quiet\n",
                   args.tasks, cpus, Quoted(logs), cases, Quoted(self), Quoted(study), Quoted(shards), s.name, logs);
+  // sweep.refine: a shard refines nothing, so the merge job refines the
+  // merged plan after merging (one task with the shards' cores).
+  const std::string refine_step =
+      !s.refine ? ""
+                : fmt::format("# sweep.refine: the shards refined nothing; this refines the merged plan (only its new cases run).\n"
+                              "exec {} run {} --db {} --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" --quiet\n",
+                              Quoted(self), Quoted(study), Quoted(merged));
   const std::string merge_script = header(s.name + "-merge") +
-      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output={6}/merge.out\n"
+      fmt::format("#SBATCH --cpus-per-task={7}\n#SBATCH --output={6}/merge.out\n"
                   "# Runs once every shard task succeeded (afterok); merging again adds late shards.\n"
                   "set -euo pipefail\n"
-                  "exec {1} merge {2} {3}/{4}-shard-*-of-{5}.db\n",
-                  Quoted(logs), Quoted(self), Quoted(merged), Quoted(shards), s.name, args.tasks, logs);
+                  "{8}{1} merge {2} {3}/{4}-shard-*-of-{5}.db\n{9}",
+                  Quoted(logs), Quoted(self), Quoted(merged), Quoted(shards), s.name, args.tasks, logs,
+                  s.refine ? cpus : 1, s.refine ? "" : "exec ", refine_step);
   const std::string array_path = (dir / (s.name + "-shards.sbatch")).string();
   const std::string merge_path = (dir / (s.name + "-merge.sbatch")).string();
   std::ofstream(array_path) << array_script;

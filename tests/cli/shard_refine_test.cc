@@ -82,6 +82,40 @@ TEST_F(ShardRefine, AModelAxisRefinementOfMergedShardsEqualsTheSingleMachineRun)
   EXPECT_EQ(Views("m.db"), views);
 }
 
+TEST_F(ShardRefine, SubmitsMergeJobRefinesTheMergedPlan) {
+  // The job scripts run by hand as Slurm runs them: the array's tasks, then the merge job.
+  WriteFile(dir_ + "/r.yaml", "study: submitted\n" + testing::PaperJeffcottModelYaml() +
+                                  "analyses:\n  analytic: {max_frequency_hz: 20}\n"
+                                  "sweep:\n  grid:\n    model.stator.mass: [100, 200]\n"
+                                  "    model.contact.friction: [0.001, 0.01, 0.1, 0.3]\n"
+                                  "  refine: {axis: model.contact.friction, tolerance: 1.0e-4, max_runs: 40}\n");
+  ASSERT_EQ(RunStudyrun("run r.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  const auto dry = RunStudyrun("submit r.yaml --tasks 2 --cpus-per-task 2 --dir jobs --dry-run", dir_);
+  ASSERT_EQ(dry.exit_code, 0) << dry.output;
+  const std::string merge_job = dry.output.substr(dry.output.find("submitted-merge.sbatch"));
+  EXPECT_NE(merge_job.find("#SBATCH --cpus-per-task=2"), std::string::npos) << merge_job;
+  for (const char* k : {"2", "1"})
+    ASSERT_EQ(RunShell(std::string("SLURM_ARRAY_TASK_ID=") + k + " SLURM_CPUS_PER_TASK=2 bash jobs/submitted-shards.sbatch", dir_)
+                  .exit_code,
+              0);
+  const auto merged = RunShell("SLURM_CPUS_PER_TASK=2 bash jobs/submitted-merge.sbatch", dir_);
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  const std::string boundaries =
+      "SELECT c.hash, b.below_value, b.above_value, b.regime_below, b.regime_above, b.within_tolerance"
+      " FROM regime_boundaries b JOIN cases c USING (case_id) ORDER BY c.hash";
+  EXPECT_EQ(RunStudyrun("query jobs/submitted.db \"" + boundaries + "\" --csv", dir_).output,
+            RunStudyrun("query whole.db \"" + boundaries + "\" --csv", dir_).output);
+  EXPECT_EQ(Refinements("jobs/submitted.db"), Refinements("whole.db"));
+  EXPECT_EQ(QueryCount(dir_ + "/jobs/submitted.db", "SELECT count(*) FROM cases WHERE status = 'done'"), 26);
+  // A study without sweep.refine keeps the plain merge job.
+  WriteFile(dir_ + "/p.yaml", "study: plain\n" + testing::PaperJeffcottModelYaml() +
+                                  "analyses:\n  analytic: {max_frequency_hz: 20}\n");
+  const auto plain = RunStudyrun("submit p.yaml --tasks 2 --cpus-per-task 2 --dir plain --dry-run", dir_);
+  const std::string plain_merge = plain.output.substr(plain.output.find("plain-merge.sbatch"));
+  EXPECT_NE(plain_merge.find("#SBATCH --cpus-per-task=1"), std::string::npos) << plain_merge;
+  EXPECT_EQ(plain_merge.find(" run "), std::string::npos) << plain_merge;
+}
+
 TEST_F(ShardRefine, ASpeedRefinementWhoseBudgetRunsOutGivesTheSingleMachineBrackets) {
   // max_runs 6 for the whole study: a shard spending it alone would add 6 runs of its own.
   WriteFile(dir_ + "/s.yaml", "study: speeds\n" + testing::PaperJeffcottModelYaml() + R"(analyses:
