@@ -16,6 +16,7 @@
 #include "engine/results/sensitivity.h"
 #include "engine/store/result_reader.h"
 #include "engine/store/result_store.h"
+#include "engine/run/preflight.h"
 #include "engine/study/plan.h"
 #include "engine/study/study_reader.h"
 
@@ -112,6 +113,7 @@ int Sensitivity(const SensitivityArguments& args) {
     }
     store::CaseOutputColumn value(reader, view, column, per_speed ? args.speed_rpm : std::nullopt);
     const study::Plan plan(s);
+    run::Preflight(plan);  // the study `run` accepts, refused as it would be
     std::vector<double> outputs(plan.size(), NAN);
     size_t missing = 0, absent = 0;
     model::ParameterSet v;
