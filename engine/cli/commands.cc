@@ -16,6 +16,7 @@
 
 #include "engine/cli/table_printer.h"
 #include "engine/store/merge.h"
+#include "engine/store/result_reader.h"
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
@@ -228,11 +229,10 @@ int Run(const RunArguments& args) {
               ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
               : "",
           r.register_s, r.store_s, database);
+    store::ResultReader stored(sink.db());  // what the run stored, through its own connection
     if (!args.quiet && s.analytic) {
       // NULL whip must never hide "you looked in the wrong place".
-      const int64_t beyond = sink.db().QueryInt(
-          "SELECT count(*) FROM analytic a JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name +
-          "' AND a.whip_search = 'beyond_sweep'");
+      const int64_t beyond = stored.BeyondSweepCases(s.name);
       if (beyond > 0)
         std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
                                  "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
@@ -240,9 +240,7 @@ int Run(const RunArguments& args) {
     }
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.
-      const std::string of_study = "FROM transient t JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name + "'";
-      const int64_t runs = sink.db().QueryInt("SELECT count(*) " + of_study);
-      const int64_t contact = sink.db().QueryInt("SELECT count(*) " + of_study + " AND t.regime NOT IN ('no_contact', 'failed')");
+      const auto [runs, contact] = stored.TransientContact(s.name);
       if (runs > 0 && contact == 0)
         std::cerr << fmt::format(
             "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
@@ -250,14 +248,20 @@ int Run(const RunArguments& args) {
             "or raise initial.eccentricity above 1\n",
             runs, runs == 1 ? "" : "s");
     }
-    if (s.refine && !r.interrupted) {
+    if (s.refine && shard_count > 1 && !args.quiet)
+      // A shard holds every N-th case of the plan, so its neighbours along an
+      // axis are not the plan's, and max_runs is the whole study's budget:
+      // shards refine nothing, and a plain run of the merged database does
+      // (it finds the plan's cases done and runs only the refinement's).
+      std::cerr << fmt::format(
+          "refine {}: not in a shard run (a shard does not hold the plan's neighbouring points); merge the shards, "
+          "then `studyrun run {} --db MERGED.db` refines the merged study, running only the cases it adds\n",
+          s.refine->axis, args.study_file);
+    if (s.refine && shard_count == 1 && !r.interrupted) {
       const bool along_speeds = s.refine->axis == "analyses.transient.speeds_rpm";
-      const run::RefineSummary f =
-          along_speeds ? run::RefineSpeeds(plan, sink, options.jobs, &g_stop) : run::RefineAxis(s, sink, options);
+      const run::RefineSummary f = along_speeds ? run::RefineSpeeds(plan, sink, stored, options.jobs, &g_stop)
+                                                : run::RefineAxis(s, sink, stored, options);
       progress.Finish();
-      if (!along_speeds)  // the view gains the boundaries along that axis's column
-        store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(s.refine->axis.substr(6)),
-                                 s.refine->tolerance, f.budget_exhausted, !s.transient);
       if (!args.quiet)
         std::cerr << fmt::format(
             "refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, f.runs,
@@ -425,22 +429,13 @@ int Status(const std::vector<std::string>& databases) {
       if (total.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
                                  total.superseded);
-      {
-        // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
-        store::Database db(databases.front(), store::Database::Mode::kReadOnly);
-        if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'refinements'") > 0 &&
-            db.QueryInt("SELECT count(*) FROM refinements") > 0) {
-          const int64_t boundaries = db.QueryInt("SELECT count(*) FROM regime_boundaries");
-          const int64_t open = db.QueryInt("SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0");
-          const int64_t exhausted = db.QueryInt("SELECT count(*) FROM refinements WHERE budget_exhausted = 1");
-          const int64_t added = db.QueryInt("SELECT coalesce(sum(runs), 0) FROM refinements");
-          std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", boundaries,
-                                   added, boundaries - open, open,
-                                   exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", exhausted,
-                                                               exhausted == 1 ? "" : "s")
-                                                 : "");
-        }
-      }
+      // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
+      if (const auto f = store::ResultReader(databases.front()).Refinement())
+        std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", f->boundaries,
+                                 f->added, f->boundaries - f->open, f->open,
+                                 f->exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", f->exhausted,
+                                                                f->exhausted == 1 ? "" : "s")
+                                                  : "");
       // A merge of some shards only: its counts are those of the shards it holds.
       for (const auto& gap : store::ReadShardGaps(databases.front())) {
         std::vector<std::string> missing;
@@ -501,19 +496,15 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
 }
 
 int Query(const std::string& database, const std::string& sql, bool csv) {
-  std::unique_ptr<store::Database> db;
+  std::unique_ptr<store::ResultReader> reader;
   try {
     if (!RequireDatabase(database)) return kExitInvalidInput;
-    db = std::make_unique<store::Database>(database, store::Database::Mode::kReadOnly);
-    store::CheckStudyrunDatabase(*db, /*allow_empty=*/false);
+    reader = std::make_unique<store::ResultReader>(database);  // read-only, refuses a file that is not studyrun's
   } catch (const std::exception& e) {
     return ReportEnvironmentError(e);
   }
   try {
-    const auto s = store::PrepareSingleStatement(*db, sql);
-    // Refused before it runs: a statement that could write (VACUUM INTO
-    // would create its file even when query_only stops the rest).
-    if (!s->ReadOnly()) throw std::invalid_argument("query is read-only: the statement would write");
+    const auto s = store::PrepareReadOnlyStatement(reader->db(), sql);
     std::vector<std::string> header;
     for (int i = 0; i < s->ColumnCount(); ++i) header.push_back(s->ColumnName(i));
     TableStream table(std::cout, header, csv);

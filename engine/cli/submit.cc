@@ -186,12 +186,20 @@ int Submit(const SubmitArguments& args) {
                   ShellQuoted(shard_suffix), SbatchQuoted(log_pattern + "/shard-%a.out"));
   const std::string merge_command =
       fmt::format("{} merge {} {}*{}", ShellQuoted(self), ShellQuoted(merged), ShellQuoted(shard_prefix), ShellQuoted(shard_suffix));
+  // sweep.refine: a shard refines nothing, so the merge job refines the
+  // merged plan after merging (one task with the shards' cores).
+  const std::string refine_step =
+      !s.refine ? ""
+                : fmt::format("# sweep.refine: the shards refined nothing; this refines the merged plan (only its new cases run).\n"
+                              "exec {} run {} --db {} --jobs \"${{SLURM_CPUS_PER_TASK:-1}}\" --quiet\n",
+                              ShellQuoted(self), ShellQuoted(study), ShellQuoted(merged));
   const std::string merge_script = header(s.name + "-merge") +
-      fmt::format("#SBATCH --cpus-per-task=1\n#SBATCH --output={}\n"
+      fmt::format("#SBATCH --cpus-per-task={}\n#SBATCH --output={}\n"
                   "# Runs once every shard task succeeded (afterok); merging again adds late shards.\n"
                   "set -euo pipefail\n"
-                  "exec {}\n",
-                  SbatchQuoted(log_pattern + "/merge.out"), merge_command);
+                  "{}{}\n{}",
+                  s.refine ? cpus : 1, SbatchQuoted(log_pattern + "/merge.out"), s.refine ? "" : "exec ", merge_command,
+                  refine_step);
   const std::string array_path = (dir / (s.name + "-shards.sbatch")).string();
   const std::string merge_path = (dir / (s.name + "-merge.sbatch")).string();
   std::ofstream(array_path) << array_script;
@@ -239,7 +247,10 @@ int Submit(const SubmitArguments& args) {
     std::cerr << fmt::format(
         "error: {}; the array job {} was already submitted: cancel it with `scancel {}`, or let it run and merge its "
         "shards yourself once it is done: {}\n",
-        why, *array_id, *array_id, merge_command);
+        why, *array_id, *array_id,
+        s.refine ? fmt::format("{}, then (sweep.refine) {} run {} --db {}", merge_command, ShellQuoted(self), ShellQuoted(study),
+                               ShellQuoted(merged))
+                 : merge_command);
     return kExitEnvironment;
   }
   std::cout << fmt::format("array job {} ({} shard tasks), merge job {} (afterok:{}) -> {}\n", *array_id, args.tasks,
