@@ -56,9 +56,11 @@ class BandedCholesky {
   Eigen::MatrixXd l_;
 };
 
-// The number of eigenvalues of K x = lambda M x below sigma: the negative
-// pivots of the LDL^T factorisation of K - sigma M (Sylvester's law of inertia).
-int EigenvaluesBelow(const BandMatrix& k, const BandMatrix& m, double sigma) {
+}  // namespace
+
+// The negative pivots of the LDL^T factorisation of K - sigma M (Sylvester's
+// law of inertia).
+int CountEigenvaluesBelow(const BandMatrix& k, const BandMatrix& m, double sigma) {
   const int n = k.size();
   Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, kHalfBandwidth + 1);  // l(i, i - j) = L(i, j); l(i, 0) = d_i
   int negative = 0;
@@ -77,6 +79,8 @@ int EigenvaluesBelow(const BandMatrix& k, const BandMatrix& m, double sigma) {
   }
   return negative;
 }
+
+namespace {
 
 // The dense solution of the inverted problem M x = mu K x, mu = 1/lambda: the
 // lowest modes are the largest mu, which the solver gets to full relative
@@ -146,7 +150,7 @@ LowestModes Lanczos(const BandMatrix& k, const BandMatrix& m, const BandedCholes
     if (std::sqrt(v.dot(m.Times(v))) * out.lambda(i) > 1e-10) return {};
   }
   // No mode missed below the highest kept one.
-  if (EigenvaluesBelow(k, m, out.lambda(count - 1) * (1 + 1e-9)) != count) return {};
+  if (CountEigenvaluesBelow(k, m, out.lambda(count - 1) * (1 + 1e-9)) != count) return {};
   return out;
 }
 

@@ -23,6 +23,9 @@ struct LowestModes {
 /// positive definite (a rotor free to move).
 LowestModes SolveLowestModes(const BandMatrix& stiffness, const BandMatrix& mass, int count);
 
+/// The number of eigenvalues of K x = lambda M x below sigma (a Sturm count).
+int CountEigenvaluesBelow(const BandMatrix& stiffness, const BandMatrix& mass, double sigma);
+
 /// The same by the dense solver alone (the reference for the iterative path).
 LowestModes SolveLowestModesDense(const BandMatrix& stiffness, const BandMatrix& mass, int count);
 

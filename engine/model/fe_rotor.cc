@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "engine/model/fe_eigen.h"
+#include "engine/model/fe_soft_support.h"
 #include "engine/model/shaft_element.h"
 
 namespace studyrun::model {
@@ -121,7 +122,14 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   if (auto rule = CheckModeCount(rotor, fe.mesh); !all_modes && !rule.empty())
     throw std::invalid_argument("model.rotor.modes: " + rule);
   if (auto rule = CheckSupports(rotor, fe.mesh); !rule.empty()) throw std::invalid_argument("model.rotor.bearings: " + rule);
-  const LowestModes solved = SolveLowestModes(fe.stiffness, fe.mass, kept);
+  // Bearings far softer than the shaft (a rotor nearly free) defeat the direct
+  // solve: split off the rigid-body motions (fe_soft_support.h).
+  BandMatrix bearings(dofs);
+  for (const auto& bearing : rotor.bearings) bearings.At(2 * fe.mesh.NodeAt(bearing.location), 2 * fe.mesh.NodeAt(bearing.location)) += bearing.stiffness;
+  const Eigen::MatrixXd rigid = RigidBodyMotions(fe.mesh.nodes);
+  const LowestModes solved = SupportsTooSoftForDirectSolve(fe.stiffness, fe.mass, bearings, rigid)
+                                 ? SolveSoftlySupportedModes(fe.stiffness, fe.mass, bearings, rigid, kept)
+                                 : SolveLowestModes(fe.stiffness, fe.mass, kept);
   const Eigen::VectorXd& lambda = solved.lambda;
   Eigen::MatrixXd phi = solved.shapes;
   const int b = 2 * fe.mesh.NodeAt(rotor.contact_location);

@@ -4,6 +4,7 @@
 #include "engine/model/fe_rotor.h"
 
 #include "engine/model/fe_eigen.h"
+#include "engine/model/fe_soft_support.h"
 
 #include <chrono>
 #include <cmath>
@@ -156,6 +157,83 @@ TEST(FiniteElementRotor, IterativeModesAreTheDenseSolversToRoundOff) {
     EXPECT_NEAR(fast.lambda(i) / dense.lambda(i), 1, 1e-11) << i;
     const double sign = fast.shapes.col(i).dot(dense.shapes.col(i)) > 0 ? 1 : -1;
     EXPECT_LT((fast.shapes.col(i) - sign * dense.shapes.col(i)).norm(), 1e-7 * dense.shapes.col(i).norm()) << i;
+  }
+}
+
+// A 1 m, 20 mm steel Euler beam on two bearings of k_b N/m at its ends.
+FiniteElementRotor NearlyFreeBeam(int elements, double bearing_stiffness) {
+  FiniteElementRotor fe;
+  fe.beam = BeamTheory::kEulerBernoulli;
+  fe.density = 7800;
+  fe.youngs_modulus = 2e11;
+  fe.shear_modulus = 2e11 / 2.6;
+  fe.sections = {{1.0, 0.02, 0, elements}};
+  fe.bearings = {{0, bearing_stiffness, 0}, {1.0, bearing_stiffness, 0}};
+  fe.modes = 4;
+  fe.damping_ratio = {0};
+  fe.contact_location = fe.imbalance_location = 0.5;
+  return fe;
+}
+
+TEST(FiniteElementRotor, RotorOnVanishingBearingsHasTheFreeFreeBeamsModes) {
+  // Issue 19, item 7: on 1e-10 N/m bearings the direct solve gave 8.8e-6,
+  // 22.54, 121.8, 300.9 Hz (10 elements) or threw (100). The modes are the
+  // two rigid motions on the bearings, lambda = 2 k_b / m (translation) and
+  // 6 k_b / m (tilt about the middle: k_b L^2 / 2 over m L^2 / 12), then the
+  // free-free beam's, beta_n L = 4.730041, 7.853205.
+  const double area = kPi / 4 * 0.02 * 0.02, inertia = kPi / 64 * std::pow(0.02, 4), mass = 7800 * area;
+  const double kb = 1e-10;
+  for (int elements : {10, 100}) {
+    const ModalRotor r = ReduceFiniteElementRotor(NearlyFreeBeam(elements, kb));
+    ASSERT_EQ(r.modes.size(), 4u);
+    EXPECT_NEAR(r.modes[0].natural_frequency / std::sqrt(2 * kb / mass), 1, 1e-9) << elements;
+    EXPECT_NEAR(r.modes[1].natural_frequency / std::sqrt(6 * kb / mass), 1, 1e-9) << elements;
+    EXPECT_NEAR(r.modes[0].shape_at_contact, 1 / std::sqrt(mass), 1e-9) << elements;  // translation, mass-normalised
+    const double tolerance = elements == 10 ? 5e-4 : 1e-7;  // h^4 discretisation error
+    for (int n : {0, 1}) {
+      const double beta = n == 0 ? 4.730040745 : 7.853204624;
+      const double closed = beta * beta * std::sqrt(2e11 * inertia / (7800 * area));
+      EXPECT_NEAR(r.modes[static_cast<size_t>(n + 2)].natural_frequency / closed, 1, tolerance) << elements << " " << n;
+    }
+  }
+}
+
+TEST(FiniteElementRotor, SoftSupportSplitIsTheDirectSolveWhereBothHold) {
+  // 1e-2 N/m: the rigid pair ~1e7 below the first bending mode, where the split
+  // is taken and the direct solve still keeps ~1e-9; the two must agree. Stiff
+  // bearings keep the direct path (the shipped studies' results unchanged).
+  const FiniteElementRotor rotor = NearlyFreeBeam(30, 1e-2);
+  const FeMatrices fe = Assemble(rotor);
+  BandMatrix bearings(fe.dofs());
+  for (const auto& b : rotor.bearings) bearings.At(2 * fe.mesh.NodeAt(b.location), 2 * fe.mesh.NodeAt(b.location)) += b.stiffness;
+  const Eigen::MatrixXd rigid = RigidBodyMotions(fe.mesh.nodes);
+  EXPECT_LT((fe.stiffness.TimesColumns(rigid) - bearings.TimesColumns(rigid)).norm(), 1e-6);  // the shaft: 0 on R
+  ASSERT_TRUE(SupportsTooSoftForDirectSolve(fe.stiffness, fe.mass, bearings, rigid));
+  const LowestModes split = SolveSoftlySupportedModes(fe.stiffness, fe.mass, bearings, rigid, 6);
+  const LowestModes direct = SolveLowestModesDense(fe.stiffness, fe.mass, 6);
+  for (int i = 0; i < 6; ++i) {
+    // The direct solve's rigid pair carries the Cholesky's backward error,
+    // ~eps |K| / k_b ~ 1e-6 here; its bending modes ~eps lambda_i / lambda_1.
+    EXPECT_NEAR(split.lambda(i) / direct.lambda(i), 1, i < 2 ? 1e-5 : 1e-8) << i;
+    const double sign = split.shapes.col(i).dot(direct.shapes.col(i)) > 0 ? 1 : -1;
+    EXPECT_LT((split.shapes.col(i) - sign * direct.shapes.col(i)).norm(), 1e-5 * direct.shapes.col(i).norm()) << i;
+  }
+  // The split's translation: the bearings' own 2 k_b / m, lowered (second
+  // order) by the coupling to the symmetric bending modes, whose free ends move
+  // 2 / sqrt(m): by 16 (k_b / m)^2 / lambda_n each, 8 (k_b / m) / lambda_1 times
+  // sum over odd n of (beta_1 / beta_n)^4, beta_n L ~ (n + 1/2) pi for n >= 3.
+  // The direct solve misses it (~1e-7).
+  const double area = kPi / 4 * 0.02 * 0.02, mass = 7800 * area, kb_m = 1e-2 / mass;
+  const double lambda_1 = std::pow(4.730040745, 4) * 2e11 * kPi / 64 * std::pow(0.02, 4) / (7800 * area);
+  double sum = 1;
+  for (int n = 3; n < 200; n += 2) sum += std::pow(4.730040745 / ((n + 0.5) * kPi), 4);
+  EXPECT_NEAR((split.lambda(0) / (2 * kb_m) - 1) / (-8 * kb_m / lambda_1), sum, 2e-3);
+  for (double stiff : {1e3, 2e6, 1e12}) {
+    const FiniteElementRotor held = NearlyFreeBeam(30, stiff);
+    const FeMatrices f = Assemble(held);
+    BandMatrix kb(f.dofs());
+    for (const auto& b : held.bearings) kb.At(2 * f.mesh.NodeAt(b.location), 2 * f.mesh.NodeAt(b.location)) += b.stiffness;
+    EXPECT_FALSE(SupportsTooSoftForDirectSolve(f.stiffness, f.mass, kb, RigidBodyMotions(f.mesh.nodes))) << stiff;
   }
 }
 
