@@ -53,10 +53,14 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz, normal);
   // Rolling without slip, omega r = Omega |e|: |e| = C_r (rigid, Eq. 12), or
   // with the contact's compliance C_r + delta(N) of the rolling orbit, which
-  // grows without bound at an edge where the amplitude diverges.
+  // grows without bound at an edge where the amplitude diverges (or, for a
+  // Hunt-Crossley exponent < 1, stays finite where the orbit folds).
   auto rolling_rpm = [&](double hz, bool diverges) {
     if (!config.contact_compliance) return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius);
-    if (diverges) return HUGE_VAL;
+    if (diverges) {  // a Hunt-Crossley law of exponent < 1 folds at a finite orbit; else it diverges
+      const auto fold = normal.FoldForce();
+      return fold ? RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*fold), m.rotor.radius) : HUGE_VAL;
+    }
     const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
     if (!n) return HUGE_VAL;
     return RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius);
@@ -75,7 +79,7 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   }
   for (double rpm : config.synchronous_speeds_rpm) {
     const auto solutions =
-        SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction, normal.springs);
+        SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction, normal.LinearSprings());
     if (solutions.empty()) out.synchronous.push_back({rpm, 0, NAN, NAN});
     for (size_t k = 0; k < solutions.size(); ++k)
       out.synchronous.push_back({rpm, static_cast<int>(k + 1), solutions[k].normal_force_n, solutions[k].phase_rad});

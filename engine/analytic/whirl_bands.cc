@@ -116,18 +116,53 @@ std::pair<double, double> Minimum(F f, double a, double b) {
 
 }  // namespace
 
+bool NormalCompliance::HuntCrossleyIsLinear() const { return hc_stiffness > 0 && hc_exponent == 1; }
+
+double NormalCompliance::LinearSprings() const { return springs + (HuntCrossleyIsLinear() ? 1 / hc_stiffness : 0.0); }
+
+double NormalCompliance::FoldSlope() const {
+  if (!(hc_stiffness > 0) || !(hc_exponent < 1)) return 0;
+  // max over N of a N - (N/k)^p is a N* (1 - 1/p) at N* = (a k^p / p)^(1/(p-1)),
+  // increasing in a; it reaches C_r at this a.
+  const double p = 1 / hc_exponent;
+  return std::pow(clearance * p / (p - 1), (p - 1) / p) * std::pow(p, 1 / p) / hc_stiffness;
+}
+
+std::optional<double> NormalCompliance::FoldForce() const {
+  const double a = FoldSlope();
+  if (!(a > 0)) return std::nullopt;
+  const double p = 1 / hc_exponent;
+  return std::pow(a * std::pow(hc_stiffness, p) / p, 1 / (p - 1));
+}
+
 double NormalCompliance::Deflection(double n) const {
-  return springs * n + (hc_stiffness > 0 ? std::pow(n / hc_stiffness, 1 / hc_exponent) : 0.0);
+  if (HuntCrossleyIsLinear() || !(hc_stiffness > 0)) return LinearSprings() * n;
+  return springs * n + std::pow(n / hc_stiffness, 1 / hc_exponent);
 }
 
 std::optional<double> NormalCompliance::RollingForce(Complex s) const {
   if (!(s.real() < 0)) return std::nullopt;
   // a N = C_r + delta(N), a = |S|^2 / (-Re S): the slope left after the springs.
-  const double slope = std::norm(s) / -s.real() - springs;
+  const double slope = std::norm(s) / -s.real() - LinearSprings();
   if (!(slope > 0)) return std::nullopt;
   const double linear = clearance / slope;
-  if (!(hc_stiffness > 0)) return linear;
-  auto f = [&](double n) { return slope * n - clearance - std::pow(n / hc_stiffness, 1 / hc_exponent); };
+  if (!(hc_stiffness > 0) || HuntCrossleyIsLinear()) return linear;
+  const double p = 1 / hc_exponent;
+  auto f = [&](double n) { return slope * n - clearance - std::pow(n / hc_stiffness, p); };
+  if (p > 1) {
+    // f is concave, increasing up to its maximum at N* (beyond a double's range
+    // as m -> 1): the smaller root (the orbit that tends to the rigid one as
+    // k_NL grows), doubling from the rigid orbit's force but never past N*.
+    const double top = std::exp((std::log(slope) + p * std::log(hc_stiffness) - std::log(p)) / (p - 1));
+    double lo = 0, hi = std::min(linear, top);
+    for (int i = 0; i < 2000 && f(hi) <= 0 && hi < top; ++i) {
+      lo = hi;
+      hi = std::min(2 * hi, top);
+    }
+    if (!(f(hi) > 0)) return std::nullopt;
+    return Root(f, lo, hi, f(lo), f(hi));
+  }
+  // f is convex from f(0) = -C_r: one root, beyond the rigid orbit's force.
   double lo = 0, hi = linear;
   for (int i = 0; i < 200 && f(hi) <= 0; ++i) {
     lo = hi;
@@ -245,7 +280,8 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
 
   // The normal compliance's amplitude limit, h = |S|^2 + springs Re S > 0,
   // in the pole-free form W^2 h = |W S|^2 + springs W Re(W S) (same sign).
-  const double springs = normal.springs;
+  // A Hunt-Crossley law of exponent < 1 moves the limit by its fold slope.
+  const double springs = normal.LinearSprings() + normal.FoldSlope();
   auto hf = [&](double x) {
     const Complex v = s.BackwardPoleFree(x);
     return std::norm(v) + springs * s.PoleWeight(x) * v.real();

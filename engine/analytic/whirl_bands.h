@@ -23,7 +23,10 @@ namespace studyrun::analytic {
 ///   C_r + delta(N) = N |S|^2 / (-Re S),  delta(N) = springs N [+ (N / k_NL)^(1/m)],
 /// so with springs > 0 a rolling orbit exists only while |S|^2 + springs Re S > 0:
 /// the band ends where its amplitude diverges (for a Jeffcott rotor on a
-/// rotor-only stator, Omega = sqrt((k + k_s) / m)).
+/// rotor-only stator, Omega = sqrt((k + k_s) / m)). A Hunt-Crossley law of
+/// exponent 1 is the linear law (springs + 1/k_NL); of exponent m < 1 it cuts
+/// the band where the orbit folds (FoldSlope); of m > 1 it adds no cut.
+/// NormalComplianceOf (analysis.h) builds it for a case.
 struct NormalCompliance {
   double springs = 0;       ///< linear springs along the normal [m/N] (1/k_s, 1/k_L)
   double hc_stiffness = 0;  ///< Hunt-Crossley contact k_NL [N/m^m] (0 = none): delta = (N / k_NL)^(1/m)
@@ -34,13 +37,28 @@ struct NormalCompliance {
   std::optional<double> RollingForce(Complex s) const;
   /// delta(N) [m]: the normal deflection beyond the clearance.
   double Deflection(double normal_force) const;
+  /// The linear springs, a Hunt-Crossley law of exponent 1 included: it is the
+  /// linear law of stiffness k_NL, and gives the linear law's results exactly.
+  double LinearSprings() const;
+  /// The least slope a = |S|^2 / (-Re S) - LinearSprings() for which a rolling
+  /// orbit exists beyond a > 0: 0 but for a Hunt-Crossley law of exponent
+  /// m < 1, whose deflection grows faster than N so that the orbit ends at a
+  /// fold, a N* (1 - m) = C_r at a = p (N*/k_NL)^p / N*, p = 1/m. (m > 1 always
+  /// has one orbit while a > 0: it diverges only where a -> 0.)
+  double FoldSlope() const;
+  /// The normal force N* of the orbit at that fold (nullopt without a fold):
+  /// the orbit ends there with a finite amplitude.
+  std::optional<double> FoldForce() const;
+
+ private:
+  bool HuntCrossleyIsLinear() const;
 };
 
 struct WhirlBand {
   double low_hz = 0;   ///< lower band edge |Omega| [Hz]
   double high_hz = 0;  ///< upper band edge |Omega| [Hz]
   bool clipped = false;  ///< the band continues above max_frequency_hz
-  bool diverges = false; ///< its upper edge is where the rolling amplitude diverges (NormalCompliance)
+  bool diverges = false; ///< its upper edge is where the rolling orbit ends (NormalCompliance): it diverges, or folds
 };
 
 struct WhirlAnalysis {

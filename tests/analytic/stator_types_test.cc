@@ -242,6 +242,108 @@ TEST(ContactCompliance, ASoftContactLowersTheWhipAndRaisesTheBandSpeeds) {
   EXPECT_TRUE(std::isinf(*b.onset_rpm));
 }
 
+// The paper's Jeffcott rotor with a contact of stiffness 1e7 (N/m, or N/m^m)
+// under `law`, analysed with the contact's compliance.
+AnalyticCaseResult Compliant(model::ContactLaw law, double exponent, model::Stator stator = model::PointMassStator(139, 3.361e6, 216)) {
+  auto m = Jeffcott(std::move(stator));
+  m.contact.stiffness = 1e7;
+  m.contact.law = law;
+  m.contact.exponent = exponent;
+  AnalyticConfig config;
+  config.max_frequency_hz = 20;
+  config.contact_compliance = true;
+  return EvaluateAnalytic(config, m);
+}
+
+TEST(ContactCompliance, HuntCrossleyOfExponentOneIsTheLinearLaw) {
+  // Issue 19, item 8: the Hunt-Crossley law of exponent 1 gave whip 8.2984 Hz
+  // (no amplitude limit) against 7.5292 Hz for the linear law of the same k.
+  for (const auto& stator : {model::PointMassStator(139, 3.361e6, 216), model::RotorOnlyStator(3.361e6)}) {
+    const auto linear = Compliant(model::ContactLaw::kLinear, 1.5, stator);
+    const auto hc = Compliant(model::ContactLaw::kHuntCrossley, 1.0, stator);
+    ASSERT_TRUE(linear.whirl.whip_hz);
+    ASSERT_EQ(hc.whirl.bands.size(), linear.whirl.bands.size());
+    for (size_t k = 0; k < linear.whirl.bands.size(); ++k) {
+      EXPECT_EQ(hc.whirl.bands[k].low_hz, linear.whirl.bands[k].low_hz);
+      EXPECT_EQ(hc.whirl.bands[k].high_hz, linear.whirl.bands[k].high_hz);
+      EXPECT_EQ(hc.whirl.bands[k].diverges, linear.whirl.bands[k].diverges);
+      EXPECT_EQ(hc.band_rpm[k], linear.band_rpm[k]);
+    }
+    EXPECT_EQ(hc.whirl.whip_hz, linear.whirl.whip_hz);
+    EXPECT_EQ(hc.onset_rpm, linear.onset_rpm);
+  }
+  EXPECT_NEAR(*Compliant(model::ContactLaw::kHuntCrossley, 1.0).whirl.whip_hz, 7.5292, 1e-4);
+}
+
+// Whether C_r + delta(N) = q N has a root, q = |S|^2 / (-Re S), by scanning N
+// (no use of the fold's closed form).
+bool OrbitByScan(Complex s, double clearance, double k, double exponent) {
+  if (!(s.real() < 0)) return false;
+  const double q = std::norm(s) / -s.real();
+  for (double n = 1e-6; n < 1e30; n *= 1.001)
+    if (q * n - clearance - std::pow(n / k, 1 / exponent) >= 0) return true;
+  return false;
+}
+
+TEST(ContactCompliance, HuntCrossleyBelowExponentOneEndsWhereTheOrbitFolds) {
+  // m < 1: the deflection (N/k)^(1/m) outgrows q N, so the orbit exists only
+  // while q stays above the fold slope; there it ends with a finite amplitude.
+  const double exponent = 0.8, k = 1e7;
+  const auto r = Compliant(model::ContactLaw::kHuntCrossley, exponent);
+  ASSERT_EQ(r.whirl.bands.size(), 1u);
+  const auto& band = r.whirl.bands[0];
+  EXPECT_TRUE(band.diverges);
+  EXPECT_EQ(r.whirl.whip_hz, band.high_hz);
+  const double linear_edge = *Compliant(model::ContactLaw::kLinear, 1.5).whirl.whip_hz;
+  const double rigid = 8.2984;
+  EXPECT_GT(band.high_hz, linear_edge);
+  EXPECT_LT(band.high_hz, rigid);
+  auto m = Jeffcott(model::PointMassStator(139, 3.361e6, 216));
+  const auto s = Receptances(m);
+  NormalCompliance normal;
+  normal.hc_stiffness = k;
+  normal.hc_exponent = exponent;
+  normal.clearance = m.contact.clearance;
+  const double below = kTwoPi * band.high_hz * (1 - 1e-4), above = kTwoPi * band.high_hz * (1 + 1e-4);
+  EXPECT_TRUE(OrbitByScan(s.Backward(below), m.contact.clearance, k, exponent));
+  EXPECT_FALSE(OrbitByScan(s.Backward(above), m.contact.clearance, k, exponent));
+  const auto n = normal.RollingForce(s.Backward(below));
+  ASSERT_TRUE(n);
+  EXPECT_FALSE(normal.RollingForce(s.Backward(above)));
+  // The onset speed is the fold's finite orbit: the limit of the orbits below
+  // it (the force approaches N* as the square root of the distance).
+  ASSERT_TRUE(r.onset_rpm && std::isfinite(*r.onset_rpm));
+  const auto near = normal.RollingForce(s.Backward(kTwoPi * band.high_hz * (1 - 1e-10)));
+  ASSERT_TRUE(near);
+  EXPECT_NEAR(*r.onset_rpm, RollingSpeedRpm(band.high_hz, m.contact.clearance + normal.Deflection(*near), m.rotor.radius),
+              1e-3 * *r.onset_rpm);
+  EXPECT_LT(*n, *near);
+}
+
+TEST(ContactCompliance, HuntCrossleyAboveExponentOneKeepsItsOrbitAcrossTheBand) {
+  // m > 1: q N outgrows (N/k)^(1/m), so an orbit exists wherever Re S < 0 and
+  // nothing diverges: the band is the rigid one; every orbit solves its equation.
+  const double exponent = 1.5, k = 1e7;
+  const auto r = Compliant(model::ContactLaw::kHuntCrossley, exponent);
+  auto m = Jeffcott(model::PointMassStator(139, 3.361e6, 216));
+  AnalyticConfig rigid_config;
+  rigid_config.max_frequency_hz = 20;
+  ExpectSameBands(r.whirl, EvaluateAnalytic(rigid_config, m).whirl, 1e-12);
+  const auto s = Receptances(m);
+  NormalCompliance normal;
+  normal.hc_stiffness = k;
+  normal.hc_exponent = exponent;
+  normal.clearance = m.contact.clearance;
+  const auto& band = r.whirl.bands[0];
+  for (double x = 0.01; x < 1; x += 0.07) {
+    const Complex v = s.Backward(kTwoPi * (band.low_hz + x * (band.high_hz - band.low_hz)));
+    const auto n = normal.RollingForce(v);
+    ASSERT_TRUE(n) << x;
+    EXPECT_NEAR(m.contact.clearance + normal.Deflection(*n), *n * std::norm(v) / -v.real(),
+                1e-9 * (m.contact.clearance + normal.Deflection(*n))) << x;
+  }
+}
+
 TEST(SynchronousRub, ARotorOnlyStatorsSpringDeflectsAlongTheNormalOnly) {
   auto m = testing::ImbalancedJeffcott();
   m.stator = model::RotorOnlyStator(m.stator.stiffness);
