@@ -43,8 +43,30 @@ NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::M
   return out;
 }
 
+std::optional<double> CompliantRollingPrecessionHz(const model::Model& m, const Receptance& s, const WhirlBand& band,
+                                                   double speed_rpm) {
+  AnalyticConfig compliant;
+  compliant.contact_compliance = true;
+  const NormalCompliance normal = NormalComplianceOf(compliant, m);
+  // The rolling speed of precession hz on its orbit (+inf where there is none:
+  // past a diverging edge).
+  auto rpm = [&](double hz) {
+    const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
+    return n ? RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius) : HUGE_VAL;
+  };
+  double lo = band.low_hz, hi = band.high_hz;
+  if (!(rpm(lo) <= speed_rpm) || !(rpm(hi) >= speed_rpm)) return std::nullopt;
+  // Bisection on the sign of rpm(hz) - speed: a root whatever the shape between.
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rpm(mid) < speed_rpm ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Model& m, const model::ModalRotor& rotor) {
   AnalyticCaseResult out;
+  out.contact_compliance = given.contact_compliance;
   AnalyticConfig config = given;
   if (!(config.max_frequency_hz > 0)) config.max_frequency_hz = DerivedMaxFrequencyHz(rotor, m.stator);
   out.max_frequency_hz = config.max_frequency_hz;

@@ -41,6 +41,8 @@ struct AnalyticCaseResult {
   /// Running speeds [rpm] of each band's edges (rolling without slip), and the whip onset.
   std::vector<std::pair<double, double>> band_rpm;
   std::optional<double> onset_rpm;
+  /// The band speeds come from the compliant rolling orbit (contact_compliance).
+  bool contact_compliance = false;
   std::vector<FrictionCurvePoint> curve;
   std::vector<SynchronousPoint> synchronous;
 };
@@ -56,6 +58,14 @@ double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator
 /// The normal-only compliance of a case's contact (whirl_bands.h): the
 /// rotor-only stator's spring and, with contact_compliance, the contact law's.
 NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::Model& model);
+
+/// The backward precession [Hz] inside `band` that rolls without slip at
+/// `speed_rpm` on the compliant orbit, omega r = Omega (C_r + delta(N(Omega)))
+/// with N(Omega) the rolling force of NormalComplianceOf with the contact's
+/// compliance (the kinematics of the band speeds EvaluateAnalytic stores with
+/// contact_compliance); nullopt when the band's speeds do not reach it.
+std::optional<double> CompliantRollingPrecessionHz(const model::Model& model, const Receptance& s, const WhirlBand& band,
+                                                   double speed_rpm);
 
 /// The analysis of a model whose rotor is already reduced to `rotor` (throws
 /// on an invalid model).

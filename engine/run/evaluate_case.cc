@@ -18,17 +18,24 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   transient::TransientConfig c = given;
   // Which steady backward orbit the analytic model puts this speed on:
   // whip above the onset (at the whip frequency), rolling inside the first
-  // band (Omega = omega r / C_r), none elsewhere.
+  // band, none elsewhere. Rolling is Omega = omega r / C_r on the rigid
+  // contact (Eq. 12), or, when the band speeds came from the compliant orbit,
+  // Omega = omega r / (C_r + delta(N(Omega))) solved inside the band.
+  const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
   double omega_hz = 0;
-  if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm)
+  if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm) {
     omega_hz = *a.whirl.whip_hz;
-  else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second)
-    omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
+  } else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second) {
+    if (!a.contact_compliance) {
+      omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
+    } else if (const auto hz = analytic::CompliantRollingPrecessionHz(m, s, a.whirl.bands.front(), speed_rpm)) {
+      omega_hz = *hz;
+    }
+  }
   if (omega_hz <= 0) return c;
   // On that orbit e = S F_r with F_r = -N (1 + j mu*) and |e| = C_r + delta(N),
   // delta the normal deflection of the contact spring (and a rotor-only
   // stator's spring): Eq. (12)'s steady state with the contact's compression.
-  const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
   const analytic::Complex S = s.Backward(kTwoPi * omega_hz);
   const double mu = S.real() != 0 ? -S.imag() / S.real() : 0;
   analytic::AnalyticConfig compliant;

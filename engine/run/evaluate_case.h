@@ -10,8 +10,9 @@ namespace studyrun::run {
 
 /// The transient settings of one run started from the analytic solution
 /// `a` of its case (initial.from: analytic): on the steady whip orbit above
-/// the whip onset, on the rolling orbit (Omega = omega r / C_r) inside the
-/// first band's speeds, else the given start.
+/// the whip onset, on the rolling orbit inside the first band's speeds
+/// (Omega = omega r / C_r, or omega r / (C_r + delta) when `a` was computed
+/// with contact_compliance), else the given start.
 transient::TransientConfig AnalyticStart(const transient::TransientConfig& given, const analytic::AnalyticCaseResult& a,
                                          const model::Model& m, const model::ModalRotor& rotor, double speed_rpm);
 

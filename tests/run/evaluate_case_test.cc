@@ -155,5 +155,46 @@ TEST(AnalyticStart, WhipFromTheAnalyticOrbitLandsInSecondsWhereTheDefaultStartNe
   EXPECT_FALSE(AnalyticStart(c, a, m, rotor, 20).orbit_start.has_value());
 }
 
+TEST(AnalyticStart, WithContactComplianceStartsOnTheCompliantOrbitAndRolls) {
+  // Issue 19, item 9: the Jeffcott rotor on a 1e7 N/m contact, analysed with
+  // its compliance: the band's speeds run from 75.8 rpm to inf (the orbit
+  // diverges at 7.529 Hz). At 235 rpm the rigid kinematics put the start at
+  // omega r / C_r = 7.83 Hz, past the band: the run ended no_contact. The
+  // start must be the compliant orbit, Omega (C_r + delta(N)) = omega r.
+  model::Model m = testing::SimpleJeffcott();
+  m.contact.stiffness = 1e7;
+  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  AnalyticConfig config;
+  config.max_frequency_hz = 20;
+  config.contact_compliance = true;
+  const analytic::AnalyticCaseResult a = EvaluateAnalytic(config, m, rotor);
+  ASSERT_EQ(a.band_rpm.size(), 1u);
+  const double rpm = 235;
+  ASSERT_GT(rpm / 60 * m.rotor.radius / m.contact.clearance, a.whirl.bands[0].high_hz);  // the rigid start: outside
+  transient::TransientConfig c;
+  c.duration_s = 4;
+  c.initial_from_analytic = true;
+  const transient::TransientConfig started = AnalyticStart(c, a, m, rotor, rpm);
+  ASSERT_TRUE(started.orbit_start.has_value());
+  // Rolling kinematics on the compliant orbit: |e| = C_r + N / k_c (in series
+  // with the stator along the normal).
+  const double omega_hz = -started.initial_precession_hz, n = started.orbit_start->normal_force_n;
+  const double radius = m.contact.clearance + n / m.contact.stiffness;
+  EXPECT_NEAR(omega_hz * radius, rpm / 60 * m.rotor.radius, 1e-9 * omega_hz * radius);
+  EXPECT_LT(omega_hz, a.whirl.bands[0].high_hz);
+  EXPECT_GT(omega_hz, a.whirl.bands[0].low_hz);
+  const auto run = transient::SimulateRun(transient::MakeRubModel(m, rotor), started, rpm);
+  EXPECT_EQ(run.regime, transient::Regime::kBackwardWhirl);
+  // It stays on that orbit: the precession and normal force settle where the
+  // analytic orbit puts them (measured 5.9634 Hz against 5.96 Hz; 139 kN).
+  EXPECT_NEAR(-run.precession_hz, omega_hz, 2e-3 * omega_hz);
+  EXPECT_NEAR(run.mean_normal_force_n, n, 0.01 * n);
+  EXPECT_NEAR(run.mean_eccentricity, radius / m.contact.clearance, 2e-3 * radius / m.contact.clearance);
+  // The rigid analysis keeps the rigid kinematics (the results it gave).
+  config.contact_compliance = false;
+  const auto rigid = EvaluateAnalytic(config, m, rotor);
+  EXPECT_EQ(AnalyticStart(c, rigid, m, rotor, 150).initial_precession_hz, -150.0 / 60 * m.rotor.radius / m.contact.clearance);
+}
+
 }  // namespace
 }  // namespace studyrun::run
