@@ -273,7 +273,13 @@ int Run(const RunArguments& args) {
 void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   if (plan.size() == 0) return;
   const model::Model m = model::BuildModel(plan.Case(0));
-  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  model::ModalRotor rotor;
+  try {
+    rotor = model::MakeModalRotor(m.rotor);
+  } catch (const std::invalid_argument& e) {  // the case fails when run, with this reason
+    std::cerr << "warning: case 1 will fail: " << e.what() << "\n";
+    return;
+  }
   std::vector<std::string> hz;
   size_t above = 0;
   const double sweep_hz = !s.analytic                           ? 0

@@ -101,6 +101,34 @@ std::vector<double> Project(const BandMatrix& a, const Eigen::MatrixXd& phi) {
 
 }  // namespace
 
+std::string CheckFinite(const FiniteElementRotor& rotor, const FeMatrices& fe) {
+  // A value far beyond any material (E = 1e300 Pa) overflows an element's
+  // entries (12 E I / l^3, or Timoshenko's phi = 12 E I / (kappa G A l^2) in
+  // the mass as well): name the value, not the solve that would fail on it.
+  for (size_t e = 0; e + 1 < fe.mesh.nodes.size(); ++e) {
+    const ShaftSection& s = rotor.sections[static_cast<size_t>(fe.mesh.section_of[e])];
+    const ShaftElementMatrices m =
+        ShaftElement({fe.mesh.nodes[e + 1] - fe.mesh.nodes[e], s.diameter, s.inner_diameter, rotor.density,
+                      rotor.youngs_modulus, rotor.shear_modulus, rotor.beam == BeamTheory::kTimoshenko});
+    const bool stiffness = m.stiffness.allFinite(), mass = m.mass.allFinite() && m.gyroscopic.allFinite();
+    if (!stiffness || (!mass && !std::isfinite(m.phi * m.phi)))
+      return fmt::format(
+          "model.rotor.material.youngs_modulus: E = {:g} Pa overflows the shaft's finite-element matrices (12 E I / l^3{} "
+          "beyond 1.8e308 for its {:g} m elements): steel is 2.1e11 Pa and no material exceeds ~1.2e12; check the value "
+          "and its unit (Pa)",
+          rotor.youngs_modulus, rotor.beam == BeamTheory::kTimoshenko ? " or the shear parameter 12 E I / (kappa G A l^2)" : "",
+          fe.mesh.nodes[e + 1] - fe.mesh.nodes[e]);
+    if (!mass)
+      return fmt::format("model.rotor.material.density: {:g} kg/m^3 overflows the shaft's mass matrix: check the value and "
+                         "its unit (kg/m^3)",
+                         rotor.density);
+  }
+  for (int i = 0; i < fe.dofs(); ++i)
+    if (!std::isfinite(fe.stiffness(i, i)) || !std::isfinite(fe.mass(i, i)))
+      return "model.rotor: a disk's or bearing's value overflows the assembled matrices (beyond 1.8e308)";
+  return {};
+}
+
 std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh) {
   // The free beam's stiffness vanishes on its two rigid motions (translation
   // and tilt); point springs at two different nodes remove both, one cannot.
@@ -122,6 +150,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   if (auto rule = CheckModeCount(rotor, fe.mesh); !all_modes && !rule.empty())
     throw std::invalid_argument("model.rotor.modes: " + rule);
   if (auto rule = CheckSupports(rotor, fe.mesh); !rule.empty()) throw std::invalid_argument("model.rotor.bearings: " + rule);
+  if (auto reason = CheckFinite(rotor, fe); !reason.empty()) throw std::invalid_argument(reason);
   // Bearings far softer than the shaft (a rotor nearly free) defeat the direct
   // solve: split off the rigid-body motions (fe_soft_support.h).
   BandMatrix bearings(dofs);

@@ -47,6 +47,10 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
 /// more nodes, which makes K positive definite), else why not.
 std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh);
 
+/// "" when every entry of the assembled stiffness and mass matrices is finite,
+/// else which material value overflows them and why.
+std::string CheckFinite(const FiniteElementRotor& rotor, const FeMatrices& fe);
+
 /// "" when the mesh has at least `rotor.modes` degrees of freedom, else the rule.
 std::string CheckModeCount(const FiniteElementRotor& rotor, const FeMesh& mesh);
 

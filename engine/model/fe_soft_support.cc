@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -47,8 +48,19 @@ bool SupportsTooSoftForDirectSolve(const BandMatrix& stiffness, const BandMatrix
   const Eigen::Matrix2d mrr = rigid.transpose() * mass.TimesColumns(rigid);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> solver(krr, mrr);
   if (solver.info() != Eigen::Success || !(solver.eigenvalues()(1) > 0)) return false;  // the direct solve reports it
+  if (stiffness.size() <= 2) return false;
+  // A shaft so stiff that the round-off of its own entries (eps |K|) exceeds
+  // the softest bearing: the direct solve (and the Sturm count below) cannot
+  // see the bearings at all, and the rigid pair lies at least ~1e16 / n^4
+  // below the bending modes (n <= 1002 degrees of freedom: >= 1e4).
+  double shaft = 0, softest = HUGE_VAL;
+  for (int i = 0; i < stiffness.size(); ++i) {
+    shaft = std::max(shaft, std::abs(stiffness(i, i)));
+    if (bearings(i, i) > 0) softest = std::min(softest, bearings(i, i));
+  }
+  if (std::numeric_limits<double>::epsilon() * shaft > softest) return true;
   // Only the rigid pair below sigma: the first bending mode lies above it.
-  return stiffness.size() > 2 && CountEigenvaluesBelow(stiffness, mass, kSeparation * solver.eigenvalues()(1)) == 2;
+  return CountEigenvaluesBelow(stiffness, mass, kSeparation * solver.eigenvalues()(1)) == 2;
 }
 
 LowestModes SolveSoftlySupportedModes(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,

@@ -29,7 +29,9 @@ Eigen::MatrixXd RigidBodyMotions(const std::vector<double>& nodes);
 /// the two rigid-body motions more than 1e6 below the first bending mode in
 /// lambda = omega^2 (1e3 in frequency), where the direct solve would lose
 /// more than ~1e-10 of the bending modes: a Rayleigh-Ritz bound of the
-/// rigid pair and a Sturm count of K - sigma M.
+/// rigid pair and a Sturm count of K - sigma M; or when the shaft's entries'
+/// round-off exceeds the softest bearing (a shaft far stiffer than any
+/// material, where that count is noise too).
 bool SupportsTooSoftForDirectSolve(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,
                                    const Eigen::MatrixXd& rigid);
 

@@ -98,5 +98,27 @@ TEST(FiniteElementHashes, EarlierStudiesKeepTheirCaseHashes) {
   EXPECT_EQ(transient.Hash(transient.Case(0)), "fa454746033b1bd049c9d26a052d0993");
 }
 
+TEST_F(FiniteElementCli, AnImpossibleYoungsModulusFailsTheCaseNamingItNotTheBearings) {
+  // Issue 19, item 16: E = 1e300 Pa overflowed the Timoshenko element and the
+  // case failed with "the rotor can move as a rigid body ... support it on
+  // bearings", and `plan` aborted (an uncaught exception).
+  // (With poisson_ratio, G = E / 2.6 keeps phi finite: that rotor is a rigid
+  // body on its bearings, solved as one; a given shear modulus overflows phi.)
+  std::string study = kStudy;
+  const std::string given = "youngs_modulus: 2.11e11, poisson_ratio: 0.3";
+  study.replace(study.find(given), given.size(), "youngs_modulus: 1.0e300, shear_modulus: 8.12e10");
+  WriteFile(dir_ + "/s.yaml", study);
+  const auto plan = RunStudyrun("plan s.yaml", dir_);
+  EXPECT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("warning: case 1 will fail: model.rotor.material.youngs_modulus: E = 1e+300 Pa overflows"),
+            std::string::npos)
+      << plan.output;
+  const auto run = RunStudyrun("run s.yaml --db e.db --quiet", dir_);
+  EXPECT_EQ(Count("e.db", "SELECT count(*) FROM cases WHERE status = 'failed' AND error LIKE "
+                          "'model.rotor.material.youngs_modulus: E = 1e+300 Pa overflows%' AND error NOT LIKE '%bearings%'"),
+            6)
+      << run.output;
+}
+
 }  // namespace
 }  // namespace studyrun

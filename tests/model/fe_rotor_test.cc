@@ -237,6 +237,26 @@ TEST(FiniteElementRotor, SoftSupportSplitIsTheDirectSolveWhereBothHold) {
   }
 }
 
+TEST(FiniteElementRotor, AShaftStifferThanAnyMaterialIsARigidBodyOnItsBearings) {
+  // E = 1e300 Pa on 1e8 N/m bearings (Euler elements, no overflow): the round-off
+  // of the shaft's entries dwarfs the bearings, and the direct solve gave
+  // 1.9e139 Hz for the rigid modes. They are sqrt(2 k_b / m) and sqrt(6 k_b / m).
+  FiniteElementRotor rotor = NearlyFreeBeam(10, 1e8);
+  rotor.youngs_modulus = 1e300;
+  const double mass = 7800 * kPi / 4 * 0.02 * 0.02;
+  const ModalRotor r = ReduceFiniteElementRotor(rotor);
+  EXPECT_NEAR(r.modes[0].natural_frequency / std::sqrt(2 * 1e8 / mass), 1, 1e-9);
+  EXPECT_NEAR(r.modes[1].natural_frequency / std::sqrt(6 * 1e8 / mass), 1, 1e-9);
+  // Timoshenko elements overflow (phi = 12 E I / (kappa G A l^2)): refused naming E.
+  rotor.beam = BeamTheory::kTimoshenko;
+  try {
+    ReduceFiniteElementRotor(rotor);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("model.rotor.material.youngs_modulus: E = 1e+300 Pa overflows", 0), 0u) << e.what();
+  }
+}
+
 TEST(FiniteElementRotor, MeshHasNodesAtSectionEndsAndEveryLocation) {
   FiniteElementRotor fe;
   fe.sections = {{0.2, 0.01, 0, 2}, {0.36, 0.01, 0, 3}};
