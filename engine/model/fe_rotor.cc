@@ -156,9 +156,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   BandMatrix bearings(dofs);
   for (const auto& bearing : rotor.bearings) bearings.At(2 * fe.mesh.NodeAt(bearing.location), 2 * fe.mesh.NodeAt(bearing.location)) += bearing.stiffness;
   const Eigen::MatrixXd rigid = RigidBodyMotions(fe.mesh.nodes);
-  const LowestModes solved = SupportsTooSoftForDirectSolve(fe.stiffness, fe.mass, bearings, rigid)
-                                 ? SolveSoftlySupportedModes(fe.stiffness, fe.mass, bearings, rigid, kept)
-                                 : SolveLowestModes(fe.stiffness, fe.mass, kept);
+  const LowestModes solved = SolveSupportedRotorModes(fe.stiffness, fe.mass, bearings, rigid, kept);
   const Eigen::VectorXd& lambda = solved.lambda;
   Eigen::MatrixXd phi = solved.shapes;
   const int b = 2 * fe.mesh.NodeAt(rotor.contact_location);

@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+
+#include <fmt/format.h>
 
 namespace studyrun::model {
 
@@ -26,6 +29,34 @@ Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> RigidPair(const Eigen:
         "model.rotor.bearings: the bearings do not hold the rotor's rigid-body motions: support it on bearings of "
         "stiffness > 0 at two or more locations");
   return solver;
+}
+
+// A mode's omega^2 must exceed its own round-off bound this many times (the
+// bound is pessimistic by ~10: then omega^2 keeps ~1e-5; measured 7 % at 1x).
+constexpr double kResolvable = 1e4;
+
+// The round-off bound of the Rayleigh quotient x^T K x of a mass-normalised x:
+// eps |x|^T |K| |x|. A rigid-like motion's x^T K x cancels the shaft's entries
+// exactly; what is left below this bound is noise.
+double RoundOff(const BandMatrix& k, const Eigen::VectorXd& x) {
+  double sum = 0;
+  for (int i = 0; i < k.size(); ++i)
+    for (int j = std::max(0, i - BandMatrix::kHalfBandwidth); j <= std::min(k.size() - 1, i + BandMatrix::kHalfBandwidth); ++j)
+      sum += std::abs(k(i, j)) * std::abs(x(i)) * std::abs(x(j));
+  return std::numeric_limits<double>::epsilon() * sum;
+}
+
+std::string TooSoftReason(const BandMatrix& stiffness, const BandMatrix& bearings, double lambda, double noise) {
+  double shaft = 0, softest = HUGE_VAL, stiffest = 0;
+  for (int i = 0; i < stiffness.size(); ++i) {
+    shaft = std::max(shaft, std::abs(stiffness(i, i)));
+    if (bearings(i, i) > 0) softest = std::min(softest, bearings(i, i)), stiffest = std::max(stiffest, bearings(i, i));
+  }
+  return fmt::format(
+      "model.rotor.bearings: a bearing of {:g} N/m beside others of up to {:g} N/m is too soft for double precision "
+      "against the shaft's stiffness (entries up to {:g} N/m): the mode it holds (omega^2 = {:.3g} 1/s^2) lies below "
+      "the round-off of the stiffness matrix ({:.3g}); stiffen it by a factor of at least {:.2g} or leave it out",
+      softest, stiffest, shaft, lambda, noise, lambda > 0 ? std::max(1.0, kResolvable * noise / lambda) : 1e6);
 }
 
 }  // namespace
@@ -49,16 +80,11 @@ bool SupportsTooSoftForDirectSolve(const BandMatrix& stiffness, const BandMatrix
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> solver(krr, mrr);
   if (solver.info() != Eigen::Success || !(solver.eigenvalues()(1) > 0)) return false;  // the direct solve reports it
   if (stiffness.size() <= 2) return false;
-  // A shaft so stiff that the round-off of its own entries (eps |K|) exceeds
-  // the softest bearing: the direct solve (and the Sturm count below) cannot
-  // see the bearings at all, and the rigid pair lies at least ~1e16 / n^4
-  // below the bending modes (n <= 1002 degrees of freedom: >= 1e4).
-  double shaft = 0, softest = HUGE_VAL;
-  for (int i = 0; i < stiffness.size(); ++i) {
-    shaft = std::max(shaft, std::abs(stiffness(i, i)));
-    if (bearings(i, i) > 0) softest = std::min(softest, bearings(i, i));
-  }
-  if (std::numeric_limits<double>::epsilon() * shaft > softest) return true;
+  // Both rigid motions below the round-off of the shaft's entries (a shaft far
+  // stiffer than any material): the direct solve and the Sturm count below
+  // cannot see the bearings at all.
+  const Eigen::VectorXd r2 = rigid * solver.eigenvectors().col(1);
+  if (solver.eigenvalues()(1) < kResolvable * RoundOff(stiffness, r2)) return true;
   // Only the rigid pair below sigma: the first bending mode lies above it.
   return CountEigenvaluesBelow(stiffness, mass, kSeparation * solver.eigenvalues()(1)) == 2;
 }
@@ -84,6 +110,13 @@ LowestModes SolveSoftlySupportedModes(const BandMatrix& stiffness, const BandMat
   if (bending.info() != Eigen::Success)
     throw std::invalid_argument("model.rotor: the shaft's stiffness is not positive definite off its rigid-body motions");
   const Eigen::Index elastic = n - 2;
+  // The split holds while the bearings' rigid pair lies far below the bending
+  // modes (one stiff bearing beside a vanishing one does not: that rotor
+  // pivots on the stiff one, and its soft mode is below the round-off).
+  if (const auto pair = RigidPair(krr, mrr); !(pair.eigenvalues()(1) * kSeparation < 1 / bending.eigenvalues()(elastic - 1))) {
+    const Eigen::VectorXd r1 = rigid * pair.eigenvectors().col(0);
+    throw std::invalid_argument(TooSoftReason(stiffness, bearings, pair.eigenvalues()(0), RoundOff(stiffness, r1)));
+  }
   std::vector<std::pair<double, Eigen::VectorXd>> modes;
   for (Eigen::Index i = 0; i < std::min<Eigen::Index>(elastic, std::max(0, count - 2) + 2); ++i) {
     const double mu = bending.eigenvalues()(elastic - 1 - i);
@@ -120,6 +153,33 @@ LowestModes SolveSoftlySupportedModes(const BandMatrix& stiffness, const BandMat
     const Eigen::VectorXd& x = modes[static_cast<size_t>(i)].second;
     out.lambda(i) = modes[static_cast<size_t>(i)].first;
     out.shapes.col(i) = x / std::sqrt(x.dot(m * x));
+  }
+  return out;
+}
+
+
+LowestModes SolveSupportedRotorModes(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,
+                                     const Eigen::MatrixXd& rigid, int count) {
+  if (SupportsTooSoftForDirectSolve(stiffness, mass, bearings, rigid))
+    return SolveSoftlySupportedModes(stiffness, mass, bearings, rigid, count);
+  LowestModes out;
+  try {
+    out = SolveLowestModes(stiffness, mass, count);
+  } catch (const std::invalid_argument&) {
+    // A breakdown of K's factorisation with the supports in place (checked
+    // before): the softest bearing is lost in the round-off.
+    const Eigen::Matrix2d krr = rigid.transpose() * bearings.TimesColumns(rigid);
+    const Eigen::Matrix2d mrr = rigid.transpose() * mass.TimesColumns(rigid);
+    const auto pair = RigidPair(krr, mrr);
+    const Eigen::VectorXd r1 = rigid * pair.eigenvectors().col(0);
+    throw std::invalid_argument(TooSoftReason(stiffness, bearings, pair.eigenvalues()(0), RoundOff(stiffness, r1)));
+  }
+  // A lowest mode inside its round-off is noise, and so are the modes above it
+  // (the inverted solve's error is relative to the lowest).
+  if (count > 0) {
+    const double noise = RoundOff(stiffness, out.shapes.col(0));
+    if (!(out.lambda(0) > kResolvable * noise))
+      throw std::invalid_argument(TooSoftReason(stiffness, bearings, out.lambda(0), noise));
   }
   return out;
 }

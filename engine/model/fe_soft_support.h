@@ -29,8 +29,8 @@ Eigen::MatrixXd RigidBodyMotions(const std::vector<double>& nodes);
 /// the two rigid-body motions more than 1e6 below the first bending mode in
 /// lambda = omega^2 (1e3 in frequency), where the direct solve would lose
 /// more than ~1e-10 of the bending modes: a Rayleigh-Ritz bound of the
-/// rigid pair and a Sturm count of K - sigma M; or when the shaft's entries'
-/// round-off exceeds the softest bearing (a shaft far stiffer than any
+/// rigid pair and a Sturm count of K - sigma M; or when both rigid motions lie
+/// below the round-off of the shaft's entries (a shaft far stiffer than any
 /// material, where that count is noise too).
 bool SupportsTooSoftForDirectSolve(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,
                                    const Eigen::MatrixXd& rigid);
@@ -39,5 +39,13 @@ bool SupportsTooSoftForDirectSolve(const BandMatrix& stiffness, const BandMatrix
 /// SupportsTooSoftForDirectSolve accepts).
 LowestModes SolveSoftlySupportedModes(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,
                                       const Eigen::MatrixXd& rigid, int count);
+
+/// The `count` lowest modes of a rotor on its bearings (K = shaft +
+/// `bearings`): the direct solve (fe_eigen.h), or the split above when the
+/// bearings are too soft for it. Throws std::invalid_argument naming the
+/// bearing when neither resolves the modes (a vanishing bearing beside a
+/// stiff one: the mode it holds lies below the round-off of K).
+LowestModes SolveSupportedRotorModes(const BandMatrix& stiffness, const BandMatrix& mass, const BandMatrix& bearings,
+                                     const Eigen::MatrixXd& rigid, int count);
 
 }  // namespace studyrun::model

@@ -257,6 +257,34 @@ TEST(FiniteElementRotor, AShaftStifferThanAnyMaterialIsARigidBodyOnItsBearings) 
   }
 }
 
+TEST(FiniteElementRotor, AVanishingBearingBesideAStiffOneIsRefusedNotSolvedWrong) {
+  // 1e8 N/m at z = 0, 1e-10 N/m at z = L: the rotor pivots on the stiff one and
+  // the soft one holds a tilt of omega^2 = 3 k_b / m ~ 1e-10, below the round-off
+  // of K; the split does not apply (one rigid motion is stiff). A bearing a
+  // thousand times softer than the shaft's round-off is refused naming the
+  // bearings; one far above it (1 N/m) keeps the pinned-free beam's modes.
+  FiniteElementRotor rotor = NearlyFreeBeam(20, 1e-10);
+  rotor.bearings[0].stiffness = 1e8;
+  try {
+    ReduceFiniteElementRotor(rotor);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("model.rotor.bearings: a bearing of 1e-10 N/m beside others of up to 1e+08 N/m "
+                                          "is too soft for double precision",
+                                          0),
+              0u)
+        << e.what();
+  }
+  rotor.bearings[1].stiffness = 1;
+  const ModalRotor r = ReduceFiniteElementRotor(rotor);
+  const double mass = 7800 * kPi / 4 * 0.02 * 0.02;
+  EXPECT_NEAR(r.modes[0].natural_frequency / std::sqrt(3 * 1.0 / mass), 1, 1e-4);  // the tilt about z = 0
+  // The pinned-free beam's first mode, beta L = 3.926602 (measured 2.5e-4 low:
+  // the 1e8 N/m spring is a pin to that order).
+  const double closed = std::pow(3.926602312, 2) * std::sqrt(2e11 * kPi / 64 * std::pow(0.02, 4) / (7800 * kPi / 4 * 0.02 * 0.02));
+  EXPECT_NEAR(r.modes[1].natural_frequency / closed, 1, 1e-3);
+}
+
 TEST(FiniteElementRotor, MeshHasNodesAtSectionEndsAndEveryLocation) {
   FiniteElementRotor fe;
   fe.sections = {{0.2, 0.01, 0, 2}, {0.36, 0.01, 0, 3}};
