@@ -6,18 +6,20 @@
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/synchronous.h"
 #include "engine/common/units.h"
+#include "engine/model/stator_description.h"
 
 namespace studyrun::analytic {
 
 double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator) {
   const StatorReceptance beta(stator);
+  const model::StatorDescription& d = beta.description();
   double highest = 0;
   for (const auto& r : beta.resonances()) highest = std::max(highest, r.frequency);
-  // The stator at the pinned frequency: its static stiffness (a rotor-only
-  // stator's spring) and, for a point mass, its mass; another stator's mass
-  // is left out, which can only raise the estimate.
-  const double ks = stator.type == model::StatorType::kRotorOnly ? stator.stiffness : beta.static_stiffness();
-  const double ms = stator.type == model::StatorType::kPointMass ? stator.mass : 0.0;
+  // The stator at the pinned frequency: its static stiffness (a series
+  // spring's own) and, for a lumped one, its mass; another stator's mass is
+  // left out, which can only raise the estimate.
+  const double ks = d.form == model::StatorDescription::Form::kSeriesSpring ? d.stiffness : beta.static_stiffness();
+  const double ms = d.lumped ? d.mass : 0.0;
   for (const auto& mode : rotor.modes) {
     highest = std::max(highest, mode.natural_frequency);
     const double phi2 = mode.shape_at_contact * mode.shape_at_contact;
@@ -31,7 +33,8 @@ double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator
 NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::Model& m) {
   NormalCompliance out;
   out.clearance = m.contact.clearance;
-  if (m.stator.type == model::StatorType::kRotorOnly) out.springs += 1 / m.stator.stiffness;
+  const model::StatorDescription d = model::DescribeStator(m.stator);
+  if (d.form == model::StatorDescription::Form::kSeriesSpring) out.springs += 1 / d.stiffness;
   if (config.contact_compliance) {
     if (m.contact.law == model::ContactLaw::kLinear) {
       out.springs += 1 / m.contact.stiffness;

@@ -41,7 +41,9 @@ std::vector<Receptance::Resonance> DampedResonances(const Eigen::VectorXd& lambd
 }  // namespace
 
 Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stator, double kappa)
-    : stator_(stator), point_mass_stator_(stator.type == model::StatorType::kPointMass), point_mass_(stator) {
+    : stator_(stator),
+      point_mass_stator_(stator_.description().lumped),
+      point_mass_{stator_.description().mass, stator_.description().stiffness, stator_.description().damping} {
   terms_.reserve(rotor.modes.size());
   if (rotor.Uncoupled()) {
     for (const auto& m : rotor.modes) {

@@ -99,9 +99,13 @@ class Receptance {
   };
   std::vector<Term> terms_;
   StatorReceptance stator_;
-  // A point-mass stator: beta of Eq. (7) inline in the vectorised sweep.
+  // A lumped stator (Black's point mass, Eq. 7; massless, Eq. 13): beta inline
+  // in the vectorised sweep.
+  struct Lumped {
+    double mass = 0, stiffness = 0, damping = 0;
+  };
   bool point_mass_stator_ = false;
-  model::Stator point_mass_;
+  Lumped point_mass_;
   // omega_p^2 of each undamped resonance: the rotor's, then the stator's.
   std::vector<double> poles_;
   // A coupled rotor: its modal matrices (for Rotor(w)) and the block of modes

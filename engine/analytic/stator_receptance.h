@@ -1,6 +1,8 @@
 #pragma once
-// The stator receptance beta(w) of each stator type (contract section
-// "Stator types"), the stator half of S = alpha + beta in Eqs. (7), (12):
+// The stator receptance beta(w), the stator half of S = alpha + beta in
+// Eqs. (7), (12), read from the stator's description
+// (model/stator_description.h); for the stator types (contract section
+// "Stator types") it is:
 //   point_mass  beta = 1 / (k_s - m_s w^2 + j c_s w)               Eq. (7); m_s = 0: Eq. (13)
 //   rotor_only  beta = 0: the stator does not move (Yu et al., Eq. 17); its
 //               spring k_s acts only along the normal, in series with the
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "engine/model/model.h"
+#include "engine/model/stator_description.h"
 
 namespace studyrun::analytic {
 
@@ -31,19 +34,22 @@ class StatorReceptance {
   };
 
   explicit StatorReceptance(const model::Stator& stator);
+  explicit StatorReceptance(model::StatorDescription description);
 
   /// beta(w) [m/N] at a (signed) precession w [rad/s].
   Complex At(double w) const;
-  /// The part of beta(w) that is not held as terms(): a massless point-mass
-  /// stator 1 / (k_s + j c_s w), a damped nested chain's recursion; 0 else.
+  /// The part of beta(w) that is not held as terms(): a massless stator
+  /// 1 / (k_s + j c_s w), a damped chain's recursion; 0 else.
   Complex Rest(double w) const;
   const std::vector<Term>& terms() const { return terms_; }
 
   /// The stator's compliance along the contact normal only, in series with
-  /// the contact: 1 / k_s for rotor_only, 0 for the others [m/N].
+  /// the contact: 1 / k_s of the series spring (rotor_only), 0 else [m/N].
   double normal_compliance() const { return normal_compliance_; }
   /// Static stiffness 1 / beta(0) [N/m] (infinite for rotor_only).
-  double static_stiffness() const { return static_stiffness_; }
+  double static_stiffness() const { return description_.static_stiffness; }
+  /// The description it reads.
+  const model::StatorDescription& description() const { return description_; }
 
   /// Natural frequencies [rad/s] with their damping ratios (the resonances
   /// where beta varies fast); a damped nested chain's are its undamped
@@ -53,16 +59,14 @@ class StatorReceptance {
   };
   const std::vector<Resonance>& resonances() const { return resonances_; }
   /// Some stator damping makes Im beta(-Omega) > 0 for Omega > 0.
-  bool damped() const { return damped_; }
+  bool damped() const { return description_.damped; }
 
  private:
-  model::Stator stator_;
+  model::StatorDescription description_;
   std::vector<Term> terms_;
   std::vector<Resonance> resonances_;
-  bool recursion_ = false;  // a damped nested chain: beta from the recursion
+  bool recursion_ = false;  // a damped chain: beta from the recursion
   double normal_compliance_ = 0;
-  double static_stiffness_ = 0;
-  bool damped_ = false;
 };
 
 }  // namespace studyrun::analytic

@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/model/stator_description.h"
+
 namespace studyrun::transient {
 
 ContactLaw::ContactLaw(const model::Contact& contact, const model::Stator& stator)
-    : contact_(contact), stator_(stator), series_(stator.type == model::StatorType::kRotorOnly) {}
+    : contact_(contact) {
+  const model::StatorDescription d = model::DescribeStator(stator);
+  series_ = d.form == model::StatorDescription::Form::kSeriesSpring;
+  series_stiffness_ = d.stiffness;
+}
 
 double ContactLaw::Elastic(double delta) const {
   if (delta <= 0) return 0;
@@ -60,7 +66,7 @@ double ContactLaw::NormalForce(double delta, double rate) const {
   }
   // Rotor-only stator: k_s in series with the contact (Yu et al.'s Eq. 17);
   // the contact's damping acts on the whole rate.
-  const double d = ContactShare(delta, stator_.stiffness);
+  const double d = ContactShare(delta, series_stiffness_);
   return std::max(0.0, Elastic(d) + Viscous(d) * rate);
 }
 

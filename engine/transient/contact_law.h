@@ -26,8 +26,8 @@ class ContactLaw {
 
  private:
   model::Contact contact_;
-  model::Stator stator_;
-  bool series_ = false;  // a rotor-only stator: k_s in series with the contact
+  bool series_ = false;  // a series-spring stator (rotor_only): k_s in series with the contact
+  double series_stiffness_ = 0;
 };
 
 }  // namespace studyrun::transient

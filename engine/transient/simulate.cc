@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "engine/common/units.h"
-#include "engine/model/stator_modes.h"
+#include "engine/model/stator_description.h"
 #include "engine/transient/dormand_prince.h"
 #include "engine/transient/spectrum.h"
 

@@ -9,7 +9,7 @@
 
 namespace studyrun::transient {
 
-using model::StatorType;
+using Form = model::StatorDescription::Form;
 
 namespace {
 
@@ -23,49 +23,36 @@ int CheckedDofs(size_t count, const char* what) {
 
 }  // namespace
 
-StatorDynamics::StatorDynamics(const model::Stator& s) {
-  switch (s.type) {
-    case StatorType::kRotorOnly: return;
-    case StatorType::kPointMass:
+StatorDynamics::StatorDynamics(const model::Stator& s) : StatorDynamics(model::DescribeStator(s)) {}
+
+StatorDynamics::StatorDynamics(const model::StatorDescription& d) {
+  switch (d.form) {
+    case Form::kSeriesSpring: return;  // no motion: k_s in series with the contact (ContactLaw)
+    case Form::kMassless:  // Black's massless stator: RubSystem solves it with the contact
       dofs_ = 1;
-      if (s.mass == 0) {  // Black's massless stator: RubSystem solves it with the contact
-        massless_ = true;
-        stiffness_ = s.stiffness;
-        damping_ = s.damping;
-        return;
-      }
-      mass_[0] = s.mass;
-      k_diag_[0] = s.stiffness;
-      c_diag_[0] = s.damping;
-      p_[0] = 1;
+      massless_ = true;
+      stiffness_ = d.stiffness;
+      damping_ = d.damping;
       return;
-    case StatorType::kModal:
-      dofs_ = CheckedDofs(s.modes.size(), "modes");
-      for (int j = 0; j < dofs_; ++j) {
-        const auto& m = s.modes[static_cast<size_t>(j)];
-        const double w = kTwoPi * m.frequency_hz;
-        mass_[j] = m.modal_mass;
-        k_diag_[j] = m.modal_mass * w * w;
-        c_diag_[j] = 2 * m.damping_ratio * w * m.modal_mass;
-        p_[j] = 1;
-      }
-      return;
-    case StatorType::kNested:
-      dofs_ = CheckedDofs(s.layers.size(), "layers");
+    case Form::kDynamic:
+      dofs_ = CheckedDofs(d.masses.size(), d.dof_noun);
       for (int i = 0; i < dofs_; ++i) {
-        const auto& l = s.layers[static_cast<size_t>(i)];
-        mass_[i] = l.mass;
-        // Spring i joins layer i to layer i + 1 (the last to ground).
-        k_diag_[i] += l.stiffness;
-        c_diag_[i] += l.damping;
-        if (i + 1 < dofs_) {
-          k_diag_[i + 1] += l.stiffness;
-          c_diag_[i + 1] += l.damping;
-          k_off_[i] = -l.stiffness;
-          c_off_[i] = -l.damping;
-        }
+        mass_[i] = d.masses[static_cast<size_t>(i)];
+        p_[i] = d.contact[static_cast<size_t>(i)];
       }
-      p_[0] = 1;
+      // K and C tridiagonal: each spring on its dof's diagonal, and a spring
+      // to the next dof on both diagonals and the off-diagonal between.
+      for (const auto& spring : d.springs) {
+        const int i = spring.from;
+        k_diag_[i] += spring.stiffness;
+        c_diag_[i] += spring.damping;
+        if (spring.to == model::StatorSpring::kGround) continue;
+        if (spring.to != i + 1) throw std::logic_error("StatorDynamics: a spring that skips a degree of freedom");
+        k_diag_[i + 1] += spring.stiffness;
+        c_diag_[i + 1] += spring.damping;
+        k_off_[i] = -spring.stiffness;
+        c_off_[i] = -spring.damping;
+      }
       return;
   }
 }

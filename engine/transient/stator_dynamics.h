@@ -1,6 +1,7 @@
 #pragma once
-// The stator's equations in the transient, one per stator type (contract
-// section "Stator types"), the same model as its analytic receptance:
+// The stator's equations in the transient, read from the stator's
+// description (model/stator_description.h), the same one the analytic
+// receptance reads; for the stator types (contract section "Stator types"):
 //   point_mass, m_s > 0   m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r            (Eq. 3)
 //   point_mass, m_s = 0   c_s Z_s' + k_s Z_s = -F_r: Black's massless stator
 //                         (Eq. 13), deflected by the normal and the friction
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "engine/model/model.h"
+#include "engine/model/stator_description.h"
 
 namespace studyrun::transient {
 
@@ -31,6 +33,7 @@ class StatorDynamics {
   /// Throws std::invalid_argument for a stator the transient cannot run (more
   /// than kMaxStatorDofs layers or modes).
   explicit StatorDynamics(const model::Stator& stator);
+  explicit StatorDynamics(const model::StatorDescription& description);
 
   int dofs() const { return dofs_; }
   int slots() const { return 4 * dofs_; }
