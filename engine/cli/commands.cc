@@ -44,15 +44,18 @@ std::string Duration(double seconds) {
   return fmt::format("{:.0f}h{:02.0f}m", std::floor(seconds / 3600), std::fmod(seconds / 60, 60));
 }
 
-// SIGINT / SIGTERM during a run: the first asks the run to stop after the
-// cases in flight (SA_RESETHAND: a second one kills at once).
+// SIGINT / SIGTERM during a run: the first asks the run to stop (the
+// integrator reads the flag every few steps, so within a fraction of a
+// second); SA_RESETHAND: a second one kills at once, SA_NODEFER: even while
+// the first one's handler is still writing its line.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 
 void OnStopSignal(int signal_number) {
   g_signal.store(signal_number);
   g_stop.store(true);
-  const char message[] = "\nstudyrun: stopping after the cases in flight (again to abort at once)\n";
+  const char message[] =
+      "\nstudyrun: stopping now: finished cases are kept, unfinished ones run again on resume (again to abort at once)\n";
   [[maybe_unused]] const auto ignored = write(STDERR_FILENO, message, sizeof message - 1);
 }
 
@@ -60,9 +63,13 @@ void InstallStopHandlers() {
   struct sigaction action {};
   action.sa_handler = OnStopSignal;
   sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
+  action.sa_flags = SA_RESETHAND | SA_NODEFER;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+}
+
+const char* SignalName(int signal_number) {
+  return signal_number == SIGINT ? "SIGINT" : signal_number == SIGTERM ? "SIGTERM" : "a signal";
 }
 
 int ReportEnvironmentError(const std::exception& e) {
@@ -195,6 +202,14 @@ int Run(const RunArguments& args) {
     sink.set_retry_failed(args.retry_failed);
     const run::RunSummary r = run::RunStudy(plan, sink, options);
     progress.Finish();
+    // Said even with --quiet: an interrupted run is not a normal end.
+    if (r.interrupted)
+      std::cerr << fmt::format(
+          "interrupted ({}): {} case{} finished by this run and stored{}; {} of {} cases left: run again to resume. "
+          "The run's end is recorded (runs.interrupted = 1).\n",
+          SignalName(g_signal.load()), r.run, r.run == 1 ? "" : "s",
+          r.discarded > 0 ? fmt::format(", {} stopped in flight and discarded", r.discarded) : "",
+          r.planned - r.skipped - r.run, r.planned);
     if (!args.quiet)
       std::cerr << fmt::format(
           "{}{}: {} cases planned, {} already done{}, {} run ({} failed){} in {:.2f} s on {} job{}{} "
@@ -244,9 +259,16 @@ int Run(const RunArguments& args) {
             f.open == 0 ? fmt::format("each bracketed within {:g}", s.refine->tolerance)
                         : fmt::format("{} still wider than {:g}", f.open, s.refine->tolerance),
             f.budget_exhausted ? fmt::format(" (max_runs = {} spent: raise it and run again to go on)", s.refine->max_runs)
-            : f.interrupted    ? " (interrupted: run again to go on)"
+            : f.interrupted    ? fmt::format(" (interrupted{}: run again to go on)",
+                                             f.discarded > 0 ? fmt::format(", the {} runs of the round in flight discarded", f.discarded) : "")
                                : "");
-      if (f.interrupted) return kExitInterrupted + g_signal.load();
+      if (f.interrupted) {
+        // The refinement is part of this run: its row ends now, interrupted.
+        sink.FinishRun(r.run_id, r.run, r.failed, /*interrupted=*/true);
+        if (args.quiet)  // else the refine line above says it
+          std::cerr << fmt::format("interrupted ({}) while refining: run again to go on.\n", SignalName(g_signal.load()));
+        return kExitInterrupted + g_signal.load();
+      }
     }
     if (!args.quiet && sink.final_failures() > 0)
       std::cerr << fmt::format("note: {} case{} failed under this same studyrun build and {} not run again "
@@ -424,15 +446,32 @@ int Status(const std::vector<std::string>& databases) {
                                                  : "");
         }
       }
+      // A merge of some shards only: its counts are those of the shards it holds.
+      for (const auto& gap : store::ReadShardGaps(databases.front())) {
+        std::vector<std::string> missing;
+        for (const auto& [lo, hi] : store::CompressIds(gap.missing))
+          missing.push_back(lo == hi ? std::to_string(lo) : fmt::format("{}-{}", lo, hi));
+        std::cout << fmt::format("shards {} of {} of study {} are here, {} missing ({}): the counts above leave out "
+                                 "the cases of the missing shards; studyrun merge them in\n",
+                                 gap.present.size(), gap.shard_count, gap.study, gap.missing.size(), fmt::join(missing, ", "));
+      }
       const auto runs = store::ReadRuns(databases.front());
-      if (runs.size() > 1) {
+      bool copied = false;
+      for (const auto& r : runs) copied = copied || r.copied_while_running;
+      if (runs.size() > 1 || copied) {
         std::vector<std::vector<std::string>> table;
         for (const auto& r : runs)
           table.push_back({std::to_string(r.run_id), r.study, r.started_at, r.current ? "current" : "superseded",
-                           std::to_string(r.planned), std::to_string(r.run), std::to_string(r.failed),
-                           r.interrupted ? "yes" : ""});
+                           std::to_string(r.planned), r.finished ? std::to_string(r.run) : "?", std::to_string(r.failed),
+                           r.interrupted            ? "yes"
+                           : r.copied_while_running ? "copied while running"
+                           : !r.finished            ? "no end recorded"
+                                                    : ""});
         std::cout << "\n";
         PrintTable(std::cout, {"run", "study", "started", "plan", "planned", "run", "failed", "interrupted"}, table, false);
+        if (copied)
+          std::cout << "copied while running: merge copied that shard before it had finished (still running, or "
+                       "killed); merge it again once it has finished\n";
       }
     } else {
       rows.push_back({"total", std::to_string(total.done), std::to_string(total.failed), std::to_string(total.pending)});
@@ -449,6 +488,10 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
     const auto m = store::Merge(output, shards);
     std::cerr << fmt::format("merged {} shard database{}: {} cases, {} new -> {}\n", m.inputs, m.inputs == 1 ? "" : "s",
                              m.cases, m.added, output);
+    for (const auto& run : m.unfinished)
+      std::cerr << fmt::format("note: {} had not finished when it was copied (its shard still running, or killed): its "
+                               "cases stored so far are merged, the rest are missing; merge again once it has finished\n",
+                               run);
     return kExitOk;
   } catch (const store::MergeRefused& e) {
     std::cerr << "error: " << e.what() << "\n";
