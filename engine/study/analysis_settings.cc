@@ -77,7 +77,8 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
       {"analyses.transient.initial.precession_hz", K::kNumber, nullptr, "", 0, "Hz", "0",
        "initial precession of that displacement (negative = backward)", "-3", &T::initial_precession_hz},
       {"analyses.transient.initial.from", K::kStartFrom, nullptr, "", 0, "-", "default",
-       "`analytic`: start on the analytic rolling-whirl orbit inside the first band, on the whip orbit above the onset "
+       "`analytic`: start on the analytic rolling-whirl orbit inside the first band (precession ω r / C_r, or with "
+       "`analytic.contact_compliance` ω r / (C_r + δ(N)) on the compliant orbit), on the whip orbit above the onset "
        "(else as `default`: eccentricity and precession_hz above)",
        "analytic", &T::initial_from_analytic},
       {"analyses.transient.relative_tolerance", K::kNumber, Tolerance, "in [1e-14, 1e-2]", 0, "-", "1e-6",
