@@ -6,18 +6,20 @@
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/synchronous.h"
 #include "engine/common/units.h"
+#include "engine/model/stator_description.h"
 
 namespace studyrun::analytic {
 
 double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator& stator) {
   const StatorReceptance beta(stator);
+  const model::StatorDescription& d = beta.description();
   double highest = 0;
   for (const auto& r : beta.resonances()) highest = std::max(highest, r.frequency);
-  // The stator at the pinned frequency: its static stiffness (a rotor-only
-  // stator's spring) and, for a point mass, its mass; another stator's mass
-  // is left out, which can only raise the estimate.
-  const double ks = stator.type == model::StatorType::kRotorOnly ? stator.stiffness : beta.static_stiffness();
-  const double ms = stator.type == model::StatorType::kPointMass ? stator.mass : 0.0;
+  // The stator at the pinned frequency: its static stiffness (a series
+  // spring's own) and, for a lumped one, its mass; another stator's mass is
+  // left out, which can only raise the estimate.
+  const double ks = d.form == model::StatorDescription::Form::kSeriesSpring ? d.stiffness : beta.static_stiffness();
+  const double ms = d.lumped ? d.mass : 0.0;
   for (const auto& mode : rotor.modes) {
     highest = std::max(highest, mode.natural_frequency);
     const double phi2 = mode.shape_at_contact * mode.shape_at_contact;
@@ -31,7 +33,8 @@ double DerivedMaxFrequencyHz(const model::ModalRotor& rotor, const model::Stator
 NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::Model& m) {
   NormalCompliance out;
   out.clearance = m.contact.clearance;
-  if (m.stator.type == model::StatorType::kRotorOnly) out.springs += 1 / m.stator.stiffness;
+  const model::StatorDescription d = model::DescribeStator(m.stator);
+  if (d.form == model::StatorDescription::Form::kSeriesSpring) out.springs += 1 / d.stiffness;
   if (config.contact_compliance) {
     if (m.contact.law == model::ContactLaw::kLinear) {
       out.springs += 1 / m.contact.stiffness;
@@ -43,8 +46,30 @@ NormalCompliance NormalComplianceOf(const AnalyticConfig& config, const model::M
   return out;
 }
 
+std::optional<double> CompliantRollingPrecessionHz(const model::Model& m, const Receptance& s, const WhirlBand& band,
+                                                   double speed_rpm) {
+  AnalyticConfig compliant;
+  compliant.contact_compliance = true;
+  const NormalCompliance normal = NormalComplianceOf(compliant, m);
+  // The rolling speed of precession hz on its orbit (+inf where there is none:
+  // past a diverging edge).
+  auto rpm = [&](double hz) {
+    const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
+    return n ? RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius) : HUGE_VAL;
+  };
+  double lo = band.low_hz, hi = band.high_hz;
+  if (!(rpm(lo) <= speed_rpm) || !(rpm(hi) >= speed_rpm)) return std::nullopt;
+  // Bisection on the sign of rpm(hz) - speed: a root whatever the shape between.
+  for (int i = 0; i < 200 && hi - lo > 1e-15 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (rpm(mid) < speed_rpm ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Model& m, const model::ModalRotor& rotor) {
   AnalyticCaseResult out;
+  out.contact_compliance = given.contact_compliance;
   AnalyticConfig config = given;
   if (!(config.max_frequency_hz > 0)) config.max_frequency_hz = DerivedMaxFrequencyHz(rotor, m.stator);
   out.max_frequency_hz = config.max_frequency_hz;
@@ -53,10 +78,14 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   out.whirl = AnalyzeWhirl(s, m.contact.friction, config.max_frequency_hz, normal);
   // Rolling without slip, omega r = Omega |e|: |e| = C_r (rigid, Eq. 12), or
   // with the contact's compliance C_r + delta(N) of the rolling orbit, which
-  // grows without bound at an edge where the amplitude diverges.
+  // grows without bound at an edge where the amplitude diverges (or, for a
+  // Hunt-Crossley exponent < 1, stays finite where the orbit folds).
   auto rolling_rpm = [&](double hz, bool diverges) {
     if (!config.contact_compliance) return RollingSpeedRpm(hz, m.contact.clearance, m.rotor.radius);
-    if (diverges) return HUGE_VAL;
+    if (diverges) {  // a Hunt-Crossley law of exponent < 1 folds at a finite orbit; else it diverges
+      const auto fold = normal.FoldForce();
+      return fold ? RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*fold), m.rotor.radius) : HUGE_VAL;
+    }
     const auto n = normal.RollingForce(s.Backward(HzToRadS(hz)));
     if (!n) return HUGE_VAL;
     return RollingSpeedRpm(hz, m.contact.clearance + normal.Deflection(*n), m.rotor.radius);
@@ -75,7 +104,7 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   }
   for (double rpm : config.synchronous_speeds_rpm) {
     const auto solutions =
-        SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction, normal.springs);
+        SolveSynchronousRub(s, RpmToRadS(rpm), m.rotor.imbalance, m.contact.clearance, m.contact.friction, normal.LinearSprings());
     if (solutions.empty()) out.synchronous.push_back({rpm, 0, NAN, NAN});
     for (size_t k = 0; k < solutions.size(); ++k)
       out.synchronous.push_back({rpm, static_cast<int>(k + 1), solutions[k].normal_force_n, solutions[k].phase_rad});

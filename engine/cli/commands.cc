@@ -304,7 +304,13 @@ int Run(const RunArguments& args) {
 // keep), so that a user sees at once whether max_frequency_hz covers them.
 void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   if (plan.size() == 0) return;
-  const run::FirstCase first = run::DescribeFirstCase(plan);
+  run::FirstCase first;
+  try {
+    first = run::DescribeFirstCase(plan);
+  } catch (const std::invalid_argument& e) {  // the case fails when run, with this reason
+    std::cerr << "warning: case 1 will fail: " << e.what() << "\n";
+    return;
+  }
   std::vector<std::string> hz;
   size_t above = 0;
   const double sweep_hz = first.sweep_hz;
