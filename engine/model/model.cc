@@ -9,24 +9,11 @@
 
 namespace studyrun::model {
 
-const char* ToString(RotorType t) {
-  switch (t) {
-    case RotorType::kJeffcott: return ToString(Applies::kJeffcott);
-    case RotorType::kUniformBeam: return ToString(Applies::kUniformBeam);
-    default: return ToString(Applies::kFiniteElement);
-  }
-}
-const char* ToString(BeamTheory b) { return b == BeamTheory::kTimoshenko ? "timoshenko" : "euler_bernoulli"; }
-const char* ToString(ContactLaw l) { return l == ContactLaw::kLinear ? "linear" : "hunt_crossley"; }
-const char* ToString(FrictionDirection d) { return d == FrictionDirection::kSlip ? "slip" : "fixed"; }
-const char* ToString(StatorType t) {
-  switch (t) {
-    case StatorType::kPointMass: return ToString(StatorTypes::kPointMass);
-    case StatorType::kRotorOnly: return ToString(StatorTypes::kRotorOnly);
-    case StatorType::kNested: return ToString(StatorTypes::kNested);
-    default: return ToString(StatorTypes::kModal);
-  }
-}
+const char* ToString(RotorType t) { return WordOf(t).data(); }
+const char* ToString(BeamTheory b) { return WordOf(b).data(); }
+const char* ToString(ContactLaw l) { return WordOf(l).data(); }
+const char* ToString(FrictionDirection d) { return WordOf(d).data(); }
+const char* ToString(StatorType t) { return WordOf(t).data(); }
 
 Stator PointMassStator(double mass, double stiffness, double damping) {
   Stator s;
@@ -50,11 +37,6 @@ ParameterSet DefaultParameters() {
 }
 
 namespace {
-
-bool Applicable(const ParameterSpec& spec, const Applies* rotor_type, const StatorTypes* stator_type) {
-  return (rotor_type == nullptr || AppliesTo(spec.applies, *rotor_type)) &&
-         (stator_type == nullptr || AppliesTo(spec.stators, *stator_type));
-}
 
 // Most shaft elements a finite-element rotor may have in all: the modal
 // analysis solves the full model densely, O(dofs^3).
@@ -121,46 +103,22 @@ std::string CheckValue(const ParameterSpec& spec, const ParameterValue& v) {
 
 namespace {
 
-// Registry indices of the parameters read here, looked up once (the
-// registry is keyed by path; a case builds its model from indices).
+// Registry indices of the keys the rules between keys read and report on,
+// looked up once (a case builds its model by walking the form, not by key).
 struct Index {
-  size_t contact_clearance = ParameterIndex("contact.clearance");
-  size_t contact_damping = ParameterIndex("contact.damping");
-  size_t contact_exponent = ParameterIndex("contact.exponent");
-  size_t contact_friction = ParameterIndex("contact.friction");
-  size_t contact_friction_direction = ParameterIndex("contact.friction_direction");
-  size_t contact_law = ParameterIndex("contact.law");
-  size_t contact_slip_velocity = ParameterIndex("contact.slip_velocity");
-  size_t contact_stiffness = ParameterIndex("contact.stiffness");
   size_t rotor_contact_location = ParameterIndex("rotor.contact_location");
-  size_t rotor_damping = ParameterIndex("rotor.damping");
   size_t rotor_damping_ratio = ParameterIndex("rotor.damping_ratio");
-  size_t rotor_density = ParameterIndex("rotor.density");
   size_t rotor_diameter = ParameterIndex("rotor.diameter");
-  size_t rotor_drive_torque = ParameterIndex("rotor.drive_torque");
-  size_t rotor_imbalance = ParameterIndex("rotor.imbalance");
   size_t rotor_imbalance_location = ParameterIndex("rotor.imbalance_location");
   size_t rotor_inner_diameter = ParameterIndex("rotor.inner_diameter");
   size_t rotor_length = ParameterIndex("rotor.length");
-  size_t rotor_mass = ParameterIndex("rotor.mass");
   size_t rotor_modes = ParameterIndex("rotor.modes");
-  size_t rotor_polar_inertia = ParameterIndex("rotor.polar_inertia");
-  size_t rotor_radius = ParameterIndex("rotor.radius");
-  size_t rotor_stiffness = ParameterIndex("rotor.stiffness");
   size_t rotor_type = ParameterIndex("rotor.type");
-  size_t rotor_youngs_modulus = ParameterIndex("rotor.youngs_modulus");
-  size_t stator_damping = ParameterIndex("stator.damping");
-  size_t stator_mass = ParameterIndex("stator.mass");
-  size_t stator_stiffness = ParameterIndex("stator.stiffness");
-  size_t rotor_beam = ParameterIndex("rotor.beam");
-  size_t rotor_material_density = ParameterIndex("rotor.material.density");
-  size_t rotor_material_youngs_modulus = ParameterIndex("rotor.material.youngs_modulus");
   size_t rotor_material_shear_modulus = ParameterIndex("rotor.material.shear_modulus");
   size_t rotor_material_poisson_ratio = ParameterIndex("rotor.material.poisson_ratio");
   size_t rotor_sections = ParameterIndex("rotor.sections");
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
-  size_t rotor_gyroscopic = ParameterIndex("rotor.gyroscopic");
   size_t stator_type = ParameterIndex("stator.type");
   size_t stator_layers = ParameterIndex("stator.layers");
   size_t stator_modes = ParameterIndex("stator.modes");
@@ -189,43 +147,6 @@ std::vector<std::vector<double>> Records(const ParameterSet& v, size_t index) {
   return rows;
 }
 
-FiniteElementRotor BuildFiniteElementRotor(const ParameterSet& v) {
-  FiniteElementRotor fe;
-  fe.beam = std::get<std::string>(v[I().rotor_beam]) == ToString(BeamTheory::kTimoshenko) ? BeamTheory::kTimoshenko
-                                                                                      : BeamTheory::kEulerBernoulli;
-  fe.density = Real(v, I().rotor_material_density);
-  fe.youngs_modulus = Real(v, I().rotor_material_youngs_modulus);
-  const auto& g = v[I().rotor_material_shear_modulus];
-  fe.shear_modulus = IsSet(g) ? std::get<double>(g) : fe.youngs_modulus / (2 * (1 + Real(v, I().rotor_material_poisson_ratio)));
-  for (const auto& r : Records(v, I().rotor_sections)) fe.sections.push_back({r[0], r[1], r[2], static_cast<int>(r[3])});
-  for (const auto& r : Records(v, I().rotor_disks)) fe.disks.push_back({r[0], r[1], r[2], r[3]});
-  for (const auto& r : Records(v, I().rotor_bearings)) fe.bearings.push_back({r[0], r[1], r[2]});
-  fe.modes = static_cast<int>(Real(v, I().rotor_modes));
-  const auto& zeta = v[I().rotor_damping_ratio];
-  if (const auto* l = std::get_if<std::vector<double>>(&zeta))
-    fe.damping_ratio = *l;
-  else
-    fe.damping_ratio.assign(static_cast<size_t>(std::max(fe.modes, 1)), std::get<double>(zeta));
-  fe.gyroscopic = Real(v, I().rotor_gyroscopic) != 0;
-  fe.contact_location = Real(v, I().rotor_contact_location);
-  const auto& u = v[I().rotor_imbalance_location];
-  fe.imbalance_location = IsSet(u) ? std::get<double>(u) : fe.contact_location;
-  return fe;
-}
-
-Stator BuildStator(const ParameterSet& v) {
-  Stator s;
-  const std::string& type = std::get<std::string>(v[I().stator_type]);
-  for (StatorType t : {StatorType::kPointMass, StatorType::kRotorOnly, StatorType::kNested, StatorType::kModal})
-    if (type == ToString(t)) s.type = t;
-  s.mass = Real(v, I().stator_mass);
-  s.stiffness = Real(v, I().stator_stiffness);
-  s.damping = Real(v, I().stator_damping);
-  for (const auto& r : Records(v, I().stator_layers)) s.layers.push_back({r[0], r[1], r[2]});
-  for (const auto& r : Records(v, I().stator_modes)) s.modes.push_back({r[0], r[1], r[2]});
-  return s;
-}
-
 // The finite-element rotor's rules between its keys (each key's own kind and
 // sign were checked before).
 void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>& issues) {
@@ -252,7 +173,7 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (elements > kMaxElements)
     issues.push_back({I().rotor_sections, fmt::format("has {:.0f} elements in all, more than {:.0f}", elements, kMaxElements)});
   if (issues.size() > before) return;
-  const FiniteElementRotor fe = BuildFiniteElementRotor(v);
+  const FiniteElementRotor fe = BuildValidModel(v).rotor.fe;
   const double length = fe.Length(), tolerance = 1e-9 * length;
   auto on_shaft = [&](double z) { return z >= -tolerance && z <= length + tolerance; };
   auto check_location = [&](size_t key, const char* what, size_t entry, double z) {
@@ -295,20 +216,19 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   std::vector<ParameterIssue> issues;
   const auto& specs = ModelParameters();
   const auto* rotor_type = std::get_if<std::string>(&values[I().rotor_type]);
-  const Applies type_bit = rotor_type ? RotorTypeBit(*rotor_type) : Applies::kAll;
-  const auto* stator_type = std::get_if<std::string>(&values[I().stator_type]);
-  const StatorTypes stator_bit = stator_type ? StatorTypeBit(*stator_type) : StatorTypes::kAll;
   for (size_t i = 0; i < specs.size(); ++i) {
     const auto& spec = specs[i];
     const bool set = IsSet(values[i]);
-    if (!Applicable(spec, rotor_type ? &type_bit : nullptr, stator_type ? &stator_bit : nullptr)) {
-      if (set && !(values[i] == spec.fallback)) {
-        if (rotor_type && !AppliesTo(spec.applies, type_bit))
-          issues.push_back({i, fmt::format("applies to rotor type {}, not {}", ToString(spec.applies), *rotor_type)});
-        else
-          issues.push_back({i, fmt::format("applies to stator type {}, not {}", ToString(spec.stators), *stator_type)});
+    // A key of another kind (rotor or stator type) than its case's.
+    if (spec.choice != kNoChoice) {
+      if (const auto* kind = std::get_if<std::string>(&values[spec.choice]);
+          kind && !spec.BelongsTo(KindIndex(specs[spec.choice], *kind))) {
+        if (set && !(values[i] == spec.fallback)) {
+          const std::string_view family = std::string_view(specs[spec.choice].path).substr(0, specs[spec.choice].path.find('.'));
+          issues.push_back({i, fmt::format("applies to {} type {}, not {}", family, AppliesText(spec), *kind)});
+        }
+        continue;
       }
-      continue;
     }
     if (!set) {
       if (!spec.optional) issues.push_back({i, "is required"});
@@ -365,50 +285,116 @@ Model BuildModel(const ParameterSet& values) {
   return BuildValidModel(values);
 }
 
-Model BuildValidModel(const ParameterSet& values) {
-  auto word = [&](size_t i) -> const std::string& { return std::get<std::string>(values[i]); };
-  auto real = [&](size_t i) { return Real(values, i); };
-  Model m;
-  Rotor& r = m.rotor;
-  const std::string& type = word(I().rotor_type);
-  r.type = type == ToString(RotorType::kJeffcott)      ? RotorType::kJeffcott
-           : type == ToString(RotorType::kUniformBeam) ? RotorType::kUniformBeam
-                                                       : RotorType::kFiniteElement;
-  r.radius = real(I().rotor_radius);
-  r.imbalance = real(I().rotor_imbalance);
-  r.polar_inertia = real(I().rotor_polar_inertia);
-  r.drive_torque = real(I().rotor_drive_torque);
-  if (r.type == RotorType::kJeffcott) {
-    r.jeffcott = {real(I().rotor_mass), real(I().rotor_stiffness), real(I().rotor_damping)};
-  } else if (r.type == RotorType::kFiniteElement) {
-    r.fe = BuildFiniteElementRotor(values);
-  } else {
-    UniformBeamRotor& b = r.beam;
-    b.length = real(I().rotor_length);
-    b.diameter = real(I().rotor_diameter);
-    b.inner_diameter = real(I().rotor_inner_diameter);
-    b.density = real(I().rotor_density);
-    b.youngs_modulus = real(I().rotor_youngs_modulus);
-    b.modes = static_cast<int>(real(I().rotor_modes));
-    const auto& zeta = values[I().rotor_damping_ratio];
-    if (const auto* l = std::get_if<std::vector<double>>(&zeta))
-      b.damping_ratio = *l;
-    else
-      b.damping_ratio.assign(static_cast<size_t>(b.modes), std::get<double>(zeta));
-    b.contact_location = real(I().rotor_contact_location);
-    const auto& u = values[I().rotor_imbalance_location];
-    b.imbalance_location = IsSet(u) ? std::get<double>(u) : b.contact_location;
+namespace {
+
+// Builds a typed model from a case's values by walking the form (form.h):
+// the i-th leaf visited reads the registry slot FormLayout()[i]. Every kind
+// of a choice is walked; the builder keeps only the case's own (Finish).
+class SetReader {
+ public:
+  explicit SetReader(const ParameterSet& values) : values_(values), layout_(FormLayout()) {}
+
+  void Visit(std::string_view, double* x, const Field& f) {
+    const auto& v = Next();
+    // An optional key left unset reads as NaN: Finish derives it.
+    *x = std::holds_alternative<double>(v) ? std::get<double>(v) : f.optional ? NAN : 0.0;
   }
-  m.stator = BuildStator(values);
-  Contact& c = m.contact;
-  c.clearance = real(I().contact_clearance);
-  c.friction = real(I().contact_friction);
-  c.law = word(I().contact_law) == "linear" ? ContactLaw::kLinear : ContactLaw::kHuntCrossley;
-  c.stiffness = real(I().contact_stiffness);
-  c.damping = real(I().contact_damping);
-  c.exponent = real(I().contact_exponent);
-  c.friction_direction = word(I().contact_friction_direction) == "slip" ? FrictionDirection::kSlip : FrictionDirection::kFixed;
-  c.slip_velocity = real(I().contact_slip_velocity);
+  void Visit(std::string_view, int* x, const Field&) {
+    const auto& v = Next();
+    *x = std::holds_alternative<double>(v) ? static_cast<int>(std::get<double>(v)) : 0;
+  }
+  void Visit(std::string_view, bool* x, const Field&) {
+    const auto& v = Next();
+    *x = std::holds_alternative<double>(v) && std::get<double>(v) != 0;
+  }
+  // One value for every mode reads as a list of one (Finish repeats it).
+  void VisitPerMode(std::string_view, std::vector<double>* x, const Field&) {
+    const auto& v = Next();
+    if (const auto* l = std::get_if<std::vector<double>>(&v))
+      *x = *l;
+    else if (const auto* d = std::get_if<double>(&v))
+      x->assign(1, *d);
+    else
+      x->clear();
+  }
+  template <class E>
+  void VisitWord(std::string_view, E* x, const Field&) {
+    if (const auto* w = std::get_if<std::string>(&Next())) *x = FromWord<E>(*w);
+  }
+  template <class T>
+  void VisitList(std::string_view, std::vector<T>* x, const Field&) {
+    x->clear();
+    const auto* flat = std::get_if<std::vector<double>>(&Next());
+    if (!flat) return;
+    RecordReader record{flat->data(), flat->data() + flat->size()};
+    while (record.at < record.end) x->emplace_back().Serialize(&record);
+  }
+  template <class T>
+  void VisitStruct(std::string_view, T* x) {
+    x->Serialize(this);
+  }
+  template <class E, class... Alternatives>
+  void VisitChoice(std::string_view name, E* x, const Field& f, Alternatives&&... alternatives) {
+    VisitWord(name, x, f);
+    (alternatives(this), ...);
+  }
+
+ private:
+  // The fields of one record, in form order, from a flat list.
+  struct RecordReader {
+    const double* at;
+    const double* end;
+    void Visit(std::string_view, double* x, const Field&) { *x = *at++; }
+    void Visit(std::string_view, int* x, const Field&) { *x = static_cast<int>(*at++); }
+  };
+  template <class E>
+  static E FromWord(const std::string& word) {
+    for (size_t i = 0; i < Words<E>::kList.size(); ++i)
+      if (Words<E>::kList[i] == word) return static_cast<E>(i);
+    return E{};  // refused by the key's own rule before a model is built
+  }
+  const ParameterValue& Next() { return values_[layout_[next_++]]; }
+
+  const ParameterSet& values_;
+  const std::vector<size_t>& layout_;
+  size_t next_ = 0;
+};
+
+// One value per mode from one for every mode.
+void PerMode(std::vector<double>& zeta, int modes) {
+  if (zeta.size() == 1 && modes > 1) zeta.assign(static_cast<size_t>(modes), zeta.front());
+}
+
+// The values derived from others (an absent imbalance location is the
+// contact's; G from the Poisson ratio), and the other kinds' fields cleared
+// (they hold only defaults: a model carries its own kind's values).
+void Finish(Model& m) {
+  Rotor& r = m.rotor;
+  if (r.type == RotorType::kUniformBeam) {
+    PerMode(r.beam.damping_ratio, r.beam.modes);
+    if (std::isnan(r.beam.imbalance_location)) r.beam.imbalance_location = r.beam.contact_location;
+  } else {
+    r.beam = {};
+  }
+  if (r.type == RotorType::kFiniteElement) {
+    FiniteElementRotor& fe = r.fe;
+    if (fe.damping_ratio.size() == 1) fe.damping_ratio.assign(static_cast<size_t>(std::max(fe.modes, 1)), fe.damping_ratio.front());
+    if (std::isnan(fe.imbalance_location)) fe.imbalance_location = fe.contact_location;
+    if (std::isnan(fe.shear_modulus)) fe.shear_modulus = fe.youngs_modulus / (2 * (1 + (std::isnan(fe.poisson_ratio) ? 0.0 : fe.poisson_ratio)));
+    if (std::isnan(fe.poisson_ratio)) fe.poisson_ratio = 0;
+  } else {
+    r.fe = {};
+  }
+  if (r.type != RotorType::kJeffcott) r.jeffcott = {};
+}
+
+}  // namespace
+
+Model BuildValidModel(const ParameterSet& values) {
+  Model m;
+  SetReader reader(values);
+  m.Serialize(&reader);
+  Finish(m);
   return m;
 }
 

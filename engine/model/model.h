@@ -1,11 +1,14 @@
 #pragma once
 // Typed rotor / stator / contact parameters (SI), built once from a validated
 // ParameterSet. Everything downstream (analytic, transient) reads these types,
-// never string keys.
+// never string keys. Each struct lists its fields once in its Serialize (the
+// model's form, form.h): the parameter registry and the builder walk it.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/model/form.h"
 #include "engine/model/parameters.h"
 
 namespace studyrun::model {
@@ -16,16 +19,54 @@ enum class ContactLaw { kLinear, kHuntCrossley };
 enum class FrictionDirection { kSlip, kFixed };
 enum class StatorType { kPointMass, kRotorOnly, kNested, kModal };
 
+template <>
+struct Words<RotorType> {
+  static constexpr std::array<std::string_view, 3> kList = {"jeffcott", "uniform_beam", "finite_element"};
+};
+template <>
+struct Words<BeamTheory> {
+  static constexpr std::array<std::string_view, 2> kList = {"timoshenko", "euler_bernoulli"};
+};
+template <>
+struct Words<ContactLaw> {
+  static constexpr std::array<std::string_view, 2> kList = {"linear", "hunt_crossley"};
+};
+template <>
+struct Words<FrictionDirection> {
+  static constexpr std::array<std::string_view, 2> kList = {"slip", "fixed"};
+};
+template <>
+struct Words<StatorType> {
+  static constexpr std::array<std::string_view, 4> kList = {"point_mass", "rotor_only", "nested", "modal"};
+};
+
 const char* ToString(RotorType t);
 const char* ToString(BeamTheory b);
 const char* ToString(ContactLaw l);
 const char* ToString(FrictionDirection d);
 const char* ToString(StatorType t);
 
+// Fields that several kinds share (one parameter each): listed once here.
+namespace fields {
+inline const Field kModes{"", Rule::kPositive, "number n of bending modes kept"};
+inline const Field kDampingRatio{"", Rule::kNonNegative,
+                                 "modal damping ratio zeta_i: one value for every mode, or a list of n", 0.0};
+inline const Field kContactLocation{"m", Rule::kPositive, "contact location b, from one end (z = 0), on the rotor"};
+inline const Field kImbalanceLocation{"m", Rule::kPositive,
+                                      "axial location of the imbalance (default: the contact location)", {}, true};
+inline const Field kStatorStiffness{"N/m", Rule::kPositive, "stator stiffness k_s"};
+}  // namespace fields
+
 struct JeffcottRotor {
   double mass = 0;       ///< m_r [kg], > 0
   double stiffness = 0;  ///< k_r [N/m], > 0
   double damping = 0;    ///< c_r [N s/m], >= 0
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mass", &mass, {"kg", Rule::kPositive, "Jeffcott rotor mass m_r"});
+    a->Visit("stiffness", &stiffness, {"N/m", Rule::kPositive, "Jeffcott rotor stiffness k_r"});
+    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "Jeffcott rotor damping c_r", 0.0});
+  }
 };
 
 struct UniformBeamRotor {
@@ -38,6 +79,18 @@ struct UniformBeamRotor {
   std::vector<double> damping_ratio;  ///< zeta_i, one per mode, each in [0, 1)
   double contact_location = 0;  ///< b [m], 0 < b < L
   double imbalance_location = 0;  ///< [m], 0 < z < L
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("length", &length, {"m", Rule::kPositive, "beam length L"});
+    a->Visit("diameter", &diameter, {"m", Rule::kPositive, "outer diameter"});
+    a->Visit("inner_diameter", &inner_diameter, {"m", Rule::kNonNegative, "inner diameter, 0 = solid", 0.0});
+    a->Visit("density", &density, {"kg/m^3", Rule::kPositive, "density rho"});
+    a->Visit("youngs_modulus", &youngs_modulus, {"Pa", Rule::kPositive, "Young's modulus E"});
+    a->Visit("modes", &modes, fields::kModes);
+    a->VisitPerMode("damping_ratio", &damping_ratio, fields::kDampingRatio);
+    a->Visit("contact_location", &contact_location, fields::kContactLocation);
+    a->Visit("imbalance_location", &imbalance_location, fields::kImbalanceLocation);
+  }
 };
 
 /// A finite-element rotor (contract section "Finite-element rotor"): shaft
@@ -47,23 +100,45 @@ struct ShaftSection {
   double diameter = 0;        ///< outer [m], > 0
   double inner_diameter = 0;  ///< [m], 0 <= d_i < d
   int elements = 1;           ///< equal elements in the section, >= 1
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("length", &length, {"m", Rule::kPositive, "segment length"});
+    a->Visit("diameter", &diameter, {"m", Rule::kPositive, "outer diameter"});
+    a->Visit("inner_diameter", &inner_diameter, {"m", Rule::kNonNegative, "inner diameter, 0 = solid", 0.0});
+    a->Visit("elements", &elements, {"", Rule::kPositive, "equal shaft elements in the segment", 1.0});
+  }
 };
 struct Disk {
   double location = 0;           ///< z [m] on the shaft
   double mass = 0;               ///< [kg]
   double polar_inertia = 0;      ///< I_p [kg m^2]
   double diametral_inertia = 0;  ///< I_d [kg m^2]
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
+    a->Visit("mass", &mass, {"kg", Rule::kNonNegative, "disk mass"});
+    a->Visit("polar_inertia", &polar_inertia, {"kg m^2", Rule::kNonNegative, "polar moment of inertia I_p", 0.0});
+    a->Visit("diametral_inertia", &diametral_inertia,
+             {"kg m^2", Rule::kNonNegative, "diametral moment of inertia I_d", 0.0});
+  }
 };
 struct Bearing {
   double location = 0;   ///< z [m] on the shaft
   double stiffness = 0;  ///< [N/m]
   double damping = 0;    ///< [N s/m]
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
+    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "bearing stiffness"});
+    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "bearing damping", 0.0});
+  }
 };
 struct FiniteElementRotor {
   BeamTheory beam = BeamTheory::kTimoshenko;
   double density = 0;         ///< rho [kg/m^3]
   double youngs_modulus = 0;  ///< E [Pa]
   double shear_modulus = 0;   ///< G [Pa] (from the Poisson ratio when that is given)
+  double poisson_ratio = 0;   ///< nu, -1 < nu < 0.5, when given instead of G (read only to derive G)
   std::vector<ShaftSection> sections;
   std::vector<Disk> disks;
   std::vector<Bearing> bearings;
@@ -73,6 +148,30 @@ struct FiniteElementRotor {
   double contact_location = 0;         ///< b [m]
   double imbalance_location = 0;       ///< [m]
   double Length() const;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("modes", &modes, fields::kModes);
+    a->VisitPerMode("damping_ratio", &damping_ratio, fields::kDampingRatio);
+    a->Visit("contact_location", &contact_location, fields::kContactLocation);
+    a->Visit("imbalance_location", &imbalance_location, fields::kImbalanceLocation);
+    a->VisitWord("beam", &beam,
+                 {"", Rule::kAny, "shaft element: timoshenko (Nelson 1980: shear and rotary inertia) or euler_bernoulli",
+                  std::string("timoshenko")});
+    a->Visit("material.density", &density, {"kg/m^3", Rule::kPositive, "shaft density rho"});
+    a->Visit("material.youngs_modulus", &youngs_modulus, {"Pa", Rule::kPositive, "shaft Young's modulus E"});
+    a->Visit("material.shear_modulus", &shear_modulus,
+             {"Pa", Rule::kPositive, "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true});
+    a->Visit("material.poisson_ratio", &poisson_ratio,
+             {"", Rule::kAny, "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true});
+    a->VisitList("sections", &sections,
+                 {"", Rule::kAny, "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}"});
+    a->VisitList("disks", &disks,
+                 {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}",
+                  std::vector<double>{}});
+    a->VisitList("bearings", &bearings, {"", Rule::kAny, "isotropic spring and damper to ground: {location, stiffness, damping}"});
+    a->Visit("gyroscopic", &gyroscopic,
+             {"", Rule::kAny, "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0});
+  }
 };
 
 struct Rotor {
@@ -84,6 +183,21 @@ struct Rotor {
   double imbalance = 0;      ///< m*a [kg m], >= 0
   double polar_inertia = 0;  ///< [kg m^2], 0 = imposed speed
   double drive_torque = 0;   ///< [N m]
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitChoice(
+        "type", &type,
+        {"", Rule::kAny,
+         "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft sections, "
+         "disks, bearings)"},
+        [&](auto* k) { jeffcott.Serialize(k); }, [&](auto* k) { beam.Serialize(k); }, [&](auto* k) { fe.Serialize(k); });
+    a->Visit("radius", &radius, {"m", Rule::kPositive, "rotor radius r at the rub"});
+    a->Visit("imbalance", &imbalance, {"kg m", Rule::kNonNegative, "imbalance m*a (0 = balanced)", 0.0});
+    a->Visit("polar_inertia", &polar_inertia,
+             {"kg m^2", Rule::kNonNegative, "polar moment of inertia for a free spin (0 = speed imposed)", 0.0});
+    a->Visit("drive_torque", &drive_torque,
+             {"N m", Rule::kAny, "constant motor torque driving the spin (with polar_inertia)", 0.0});
+  }
 };
 
 /// One layer of Bartha's nested stator: a mass and the spring and damper
@@ -92,12 +206,24 @@ struct StatorLayer {
   double mass = 0;       ///< [kg], > 0
   double stiffness = 0;  ///< [N/m], > 0
   double damping = 0;    ///< [N s/m], >= 0
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mass", &mass, {"kg", Rule::kPositive, "layer mass"});
+    a->Visit("stiffness", &stiffness, {"N/m", Rule::kPositive, "spring to the next layer (the last: to ground)"});
+    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "damper beside that spring", 0.0});
+  }
 };
 /// One mode of a stator reduced to its modes at the contact.
 struct StatorMode {
   double frequency_hz = 0;   ///< [Hz], > 0
   double modal_mass = 0;     ///< m_j [kg], > 0
   double damping_ratio = 0;  ///< zeta_j in [0, 1)
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("frequency_hz", &frequency_hz, {"Hz", Rule::kPositive, "natural frequency"});
+    a->Visit("modal_mass", &modal_mass, {"kg", Rule::kPositive, "modal mass at the contact"});
+    a->Visit("damping_ratio", &damping_ratio, {"", Rule::kNonNegative, "modal damping ratio, < 1", 0.0});
+  }
 };
 
 /// The stator (contract section "Stator types"): each type is one model,
@@ -109,6 +235,33 @@ struct Stator {
   StatorType type = StatorType::kPointMass;
   std::vector<StatorLayer> layers;  ///< nested: from the contact outward
   std::vector<StatorMode> modes;    ///< modal
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitChoice(
+        "type", &type,
+        {"", Rule::kAny,
+         "stator model: point_mass (Black, Eq. 3), rotor_only (Yu et al., Eq. 17: rigid stator, k_s in series with the "
+         "contact), nested (Bartha's layers in series) or modal (modes at the contact)",
+         std::string("point_mass")},
+        [&](auto* k) {  // point_mass
+          k->Visit("mass", &mass,
+                   {"kg", Rule::kNonNegative,
+                    "stator mass m_s (0 = Black's massless stator, Eq. 13: it deflects under normal and friction force)"});
+          k->Visit("stiffness", &stiffness, fields::kStatorStiffness);
+          k->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "stator damping c_s", 0.0});
+        },
+        [&](auto* k) { k->Visit("stiffness", &stiffness, fields::kStatorStiffness); },  // rotor_only
+        [&](auto* k) {                                                                  // nested
+          k->VisitList("layers", &layers,
+                       {"", Rule::kAny,
+                        "nested stator, from the contact outward: {mass, stiffness, damping}; layer i's spring joins "
+                        "layer i + 1, the last layer's goes to ground"});
+        },
+        [&](auto* k) {  // modal
+          k->VisitList("modes", &modes,
+                       {"", Rule::kAny, "modal stator, its modes at the contact: {frequency_hz, modal_mass, damping_ratio}"});
+        });
+  }
 };
 
 /// Black's point-mass stator (mass 0: Eq. 13) and Yu et al.'s rotor-only one.
@@ -124,12 +277,35 @@ struct Contact {
   double exponent = 1.5; ///< Hunt-Crossley m, > 0
   FrictionDirection friction_direction = FrictionDirection::kSlip;
   double slip_velocity = 5e-3;  ///< sgn regularisation velocity [m/s], > 0
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("clearance", &clearance, {"m", Rule::kPositive, "radial clearance C_r"});
+    a->Visit("friction", &friction, {"", Rule::kNonNegative, "Coulomb friction factor mu"});
+    a->VisitWord("law", &law,
+                 {"", Rule::kAny, "normal-force law: linear or hunt_crossley", std::string("linear")});
+    a->Visit("stiffness", &stiffness,
+             {"N/m or N/m^m", Rule::kPositive, "contact stiffness k_L (linear) or k_NL (hunt_crossley)", 1.0e9});
+    a->Visit("damping", &damping,
+             {"N s/m or N s/m^(m+1)", Rule::kNonNegative, "contact damping c_L (linear) or c_NL (hunt_crossley)", 0.0});
+    a->Visit("exponent", &exponent, {"", Rule::kPositive, "Hunt-Crossley exponent m (used by hunt_crossley only)", 1.5});
+    a->VisitWord("friction_direction", &friction_direction,
+                 {"", Rule::kAny, "slip: f = mu N sgn(V_t); fixed: Black's constant-direction f = mu N",
+                  std::string("slip")});
+    a->Visit("slip_velocity", &slip_velocity,
+             {"m/s", Rule::kPositive, "regularisation of sgn(V_t): f = mu N tanh(V_t / slip_velocity)", 5.0e-3});
+  }
 };
 
 struct Model {
   Rotor rotor;
   Stator stator;
   Contact contact;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitStruct("rotor", &rotor);
+    a->VisitStruct("stator", &stator);
+    a->VisitStruct("contact", &contact);
+  }
 };
 
 /// One violated rule of one parameter (index into ModelParameters()).

@@ -1,5 +1,7 @@
 #include "engine/model/parameters.h"
 
+#include <algorithm>
+#include <array>
 #include <cctype>
 #include <stdexcept>
 #include <string>
@@ -7,144 +9,173 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/model.h"
+
 namespace studyrun::model {
 
-const std::vector<ParameterSpec>& ModelParameters() {
-  using K = ParameterKind;
-  using R = Rule;
-  using A = Applies;
-  using S = StatorTypes;
-  static const std::vector<ParameterSpec> specs = {
-      {"rotor.type", K::kWord, R::kAny, A::kAll, "",
-       "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft sections, "
-       "disks, bearings)",
-       {}, false, {"jeffcott", "uniform_beam", "finite_element"}},
-      {"rotor.mass", K::kReal, R::kPositive, A::kJeffcott, "kg", "Jeffcott rotor mass m_r", {}},
-      {"rotor.stiffness", K::kReal, R::kPositive, A::kJeffcott, "N/m", "Jeffcott rotor stiffness k_r", {}},
-      {"rotor.damping", K::kReal, R::kNonNegative, A::kJeffcott, "N s/m", "Jeffcott rotor damping c_r", 0.0},
-      {"rotor.length", K::kReal, R::kPositive, A::kUniformBeam, "m", "beam length L", {}},
-      {"rotor.diameter", K::kReal, R::kPositive, A::kUniformBeam, "m", "outer diameter", {}},
-      {"rotor.inner_diameter", K::kReal, R::kNonNegative, A::kUniformBeam, "m", "inner diameter, 0 = solid", 0.0},
-      {"rotor.density", K::kReal, R::kPositive, A::kUniformBeam, "kg/m^3", "density rho", {}},
-      {"rotor.youngs_modulus", K::kReal, R::kPositive, A::kUniformBeam, "Pa", "Young's modulus E", {}},
-      {"rotor.modes", K::kInteger, R::kPositive, A::kBeams, "", "number n of bending modes kept", {}},
-      {"rotor.damping_ratio", K::kRealOrList, R::kNonNegative, A::kBeams, "",
-       "modal damping ratio zeta_i: one value for every mode, or a list of n", 0.0},
-      {"rotor.contact_location", K::kReal, R::kPositive, A::kBeams, "m", "contact location b, from one end (z = 0), on the rotor", {}},
-      {"rotor.radius", K::kReal, R::kPositive, A::kAll, "m", "rotor radius r at the rub", {}},
-      {"rotor.imbalance", K::kReal, R::kNonNegative, A::kAll, "kg m", "imbalance m*a (0 = balanced)", 0.0},
-      {"rotor.imbalance_location", K::kReal, R::kPositive, A::kBeams, "m",
-       "axial location of the imbalance (default: the contact location)", {}, true},
-      {"rotor.polar_inertia", K::kReal, R::kNonNegative, A::kAll, "kg m^2",
-       "polar moment of inertia for a free spin (0 = speed imposed)", 0.0},
-      {"rotor.drive_torque", K::kReal, R::kAny, A::kAll, "N m", "constant motor torque driving the spin (with polar_inertia)", 0.0},
-      {"stator.mass", K::kReal, R::kNonNegative, A::kAll, "kg",
-       "stator mass m_s (0 = Black's massless stator, Eq. 13: it deflects under normal and friction force)", {}, false, {}, {},
-       S::kPointMass},
-      {"stator.stiffness", K::kReal, R::kPositive, A::kAll, "N/m", "stator stiffness k_s", {}, false, {}, {}, S::kSprings},
-      {"stator.damping", K::kReal, R::kNonNegative, A::kAll, "N s/m", "stator damping c_s", 0.0, false, {}, {},
-       S::kPointMass},
-      {"contact.clearance", K::kReal, R::kPositive, A::kAll, "m", "radial clearance C_r", {}},
-      {"contact.friction", K::kReal, R::kNonNegative, A::kAll, "", "Coulomb friction factor mu", {}},
-      {"contact.law", K::kWord, R::kAny, A::kAll, "", "normal-force law: linear or hunt_crossley", std::string("linear"), false,
-       {"linear", "hunt_crossley"}},
-      {"contact.stiffness", K::kReal, R::kPositive, A::kAll, "N/m or N/m^m", "contact stiffness k_L (linear) or k_NL (hunt_crossley)",
-       1.0e9},
-      {"contact.damping", K::kReal, R::kNonNegative, A::kAll, "N s/m or N s/m^(m+1)",
-       "contact damping c_L (linear) or c_NL (hunt_crossley)", 0.0},
-      {"contact.exponent", K::kReal, R::kPositive, A::kAll, "", "Hunt-Crossley exponent m (used by hunt_crossley only)", 1.5},
-      {"contact.friction_direction", K::kWord, R::kAny, A::kAll, "",
-       "slip: f = mu N sgn(V_t); fixed: Black's constant-direction f = mu N", std::string("slip"), false, {"slip", "fixed"}},
-      {"contact.slip_velocity", K::kReal, R::kPositive, A::kAll, "m/s",
-       "regularisation of sgn(V_t): f = mu N tanh(V_t / slip_velocity)", 5.0e-3},
-      // Added after the first release (kFirstReleaseParameters): the finite-element rotor.
-      {"rotor.beam", K::kWord, R::kAny, A::kFiniteElement, "",
-       "shaft element: timoshenko (Nelson 1980: shear and rotary inertia) or euler_bernoulli", std::string("timoshenko"),
-       false, {"timoshenko", "euler_bernoulli"}},
-      {"rotor.material.density", K::kReal, R::kPositive, A::kFiniteElement, "kg/m^3", "shaft density rho", {}},
-      {"rotor.material.youngs_modulus", K::kReal, R::kPositive, A::kFiniteElement, "Pa", "shaft Young's modulus E", {}},
-      {"rotor.material.shear_modulus", K::kReal, R::kPositive, A::kFiniteElement, "Pa",
-       "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true},
-      {"rotor.material.poisson_ratio", K::kReal, R::kAny, A::kFiniteElement, "",
-       "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true},
-      {"rotor.sections", K::kRecords, R::kAny, A::kFiniteElement, "",
-       "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}", {}, false, {},
-       {{"length", R::kPositive, false, "m", "segment length", std::nullopt},
-        {"diameter", R::kPositive, false, "m", "outer diameter", std::nullopt},
-        {"inner_diameter", R::kNonNegative, false, "m", "inner diameter, 0 = solid", 0.0},
-        {"elements", R::kPositive, true, "", "equal shaft elements in the segment", 1.0}}},
-      {"rotor.disks", K::kRecords, R::kAny, A::kFiniteElement, "",
-       "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}", std::vector<double>{}, false, {},
-       {{"location", R::kNonNegative, false, "m", "axial position z", std::nullopt},
-        {"mass", R::kNonNegative, false, "kg", "disk mass", std::nullopt},
-        {"polar_inertia", R::kNonNegative, false, "kg m^2", "polar moment of inertia I_p", 0.0},
-        {"diametral_inertia", R::kNonNegative, false, "kg m^2", "diametral moment of inertia I_d", 0.0}}},
-      {"rotor.bearings", K::kRecords, R::kAny, A::kFiniteElement, "",
-       "isotropic spring and damper to ground: {location, stiffness, damping}", {}, false, {},
-       {{"location", R::kNonNegative, false, "m", "axial position z", std::nullopt},
-        {"stiffness", R::kNonNegative, false, "N/m", "bearing stiffness", std::nullopt},
-        {"damping", R::kNonNegative, false, "N s/m", "bearing damping", 0.0}}},
-      {"rotor.gyroscopic", K::kBoolean, R::kAny, A::kFiniteElement, "",
-       "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0},
-      // Added after the finite-element rotor (kFiniteElementParameters): the stator types.
-      {"stator.type", K::kWord, R::kAny, A::kAll, "",
-       "stator model: point_mass (Black, Eq. 3), rotor_only (Yu et al., Eq. 17: rigid stator, k_s in series with the "
-       "contact), nested (Bartha's layers in series) or modal (modes at the contact)",
-       std::string("point_mass"), false, {"point_mass", "rotor_only", "nested", "modal"}},
-      {"stator.layers", K::kRecords, R::kAny, A::kAll, "",
-       "nested stator, from the contact outward: {mass, stiffness, damping}; layer i's spring joins layer i + 1, the "
-       "last layer's goes to ground",
-       {}, false, {},
-       {{"mass", R::kPositive, false, "kg", "layer mass", std::nullopt},
-        {"stiffness", R::kPositive, false, "N/m", "spring to the next layer (the last: to ground)", std::nullopt},
-        {"damping", R::kNonNegative, false, "N s/m", "damper beside that spring", 0.0}},
-       S::kNested},
-      {"stator.modes", K::kRecords, R::kAny, A::kAll, "",
-       "modal stator, its modes at the contact: {frequency_hz, modal_mass, damping_ratio}", {}, false, {},
-       {{"frequency_hz", R::kPositive, false, "Hz", "natural frequency", std::nullopt},
-        {"modal_mass", R::kPositive, false, "kg", "modal mass at the contact", std::nullopt},
-        {"damping_ratio", R::kNonNegative, false, "", "modal damping ratio, < 1", 0.0}},
-       S::kModal},
-  };
-  return specs;
+namespace {
+
+// The order of the parameters of 244eeee. It is the order of the hash
+// encoding (a case's bytes, and the index tag of every parameter after the
+// first release), so it is frozen: never reorder or edit it. A parameter
+// added to the form is not listed here; it follows these, in form order.
+constexpr std::array<std::string_view, kReleasedParameters> kEncodingOrder = {
+    "rotor.type", "rotor.mass", "rotor.stiffness", "rotor.damping", "rotor.length", "rotor.diameter",
+    "rotor.inner_diameter", "rotor.density", "rotor.youngs_modulus", "rotor.modes", "rotor.damping_ratio",
+    "rotor.contact_location", "rotor.radius", "rotor.imbalance", "rotor.imbalance_location", "rotor.polar_inertia",
+    "rotor.drive_torque", "stator.mass", "stator.stiffness", "stator.damping", "contact.clearance", "contact.friction",
+    "contact.law", "contact.stiffness", "contact.damping", "contact.exponent", "contact.friction_direction",
+    "contact.slip_velocity",
+    // kFirstReleaseParameters: the finite-element rotor (schema step 5)
+    "rotor.beam", "rotor.material.density", "rotor.material.youngs_modulus", "rotor.material.shear_modulus",
+    "rotor.material.poisson_ratio", "rotor.sections", "rotor.disks", "rotor.bearings", "rotor.gyroscopic",
+    // kFiniteElementParameters: the stator types (schema step 6)
+    "stator.type", "stator.layers", "stator.modes"};
+
+std::optional<double> RecordFallback(const Field& f) {
+  if (const auto* d = std::get_if<double>(&f.fallback)) return *d;
+  return std::nullopt;
 }
 
-const char* ToString(Applies applies) {
-  switch (applies) {
-    case Applies::kJeffcott: return "jeffcott";
-    case Applies::kUniformBeam: return "uniform_beam";
-    case Applies::kFiniteElement: return "finite_element";
-    case Applies::kBeams: return "uniform_beam, finite_element";
-    default: return "all";
+// The fields of one record type (a shaft section, a disk, ...).
+class RecordLister {
+ public:
+  std::vector<RecordField> fields;
+  void Visit(std::string_view name, double*, const Field& f) {
+    fields.push_back({name, f.rule, false, f.unit, f.doc, RecordFallback(f)});
   }
-}
-
-const char* ToString(StatorTypes stators) {
-  switch (stators) {
-    case StatorTypes::kPointMass: return "point_mass";
-    case StatorTypes::kRotorOnly: return "rotor_only";
-    case StatorTypes::kNested: return "nested";
-    case StatorTypes::kModal: return "modal";
-    case StatorTypes::kSprings: return "point_mass, rotor_only";
-    default: return "all";
+  void Visit(std::string_view name, int*, const Field& f) {
+    fields.push_back({name, f.rule, true, f.unit, f.doc, RecordFallback(f)});
   }
+};
+
+template <class E>
+std::vector<std::string_view> WordList() {
+  return {Words<E>::kList.begin(), Words<E>::kList.end()};
 }
 
-StatorTypes StatorTypeBit(std::string_view stator_type) {
-  for (StatorTypes one : {StatorTypes::kPointMass, StatorTypes::kRotorOnly, StatorTypes::kNested, StatorTypes::kModal})
-    if (stator_type == ToString(one)) return one;
-  return StatorTypes::kAll;
+// Walks the form and lists its leaves as parameters, in visit order; a leaf
+// that several kinds of one choice visit is one parameter of each of them.
+class SpecLister {
+ public:
+  std::vector<ParameterSpec> specs;
+  std::vector<std::string> layout;  // the path of every leaf visit, in order (the builder's walk)
+
+  void Visit(std::string_view name, double*, const Field& f) { Add(name, ParameterKind::kReal, f); }
+  void Visit(std::string_view name, int*, const Field& f) { Add(name, ParameterKind::kInteger, f); }
+  void Visit(std::string_view name, bool*, const Field& f) { Add(name, ParameterKind::kBoolean, f); }
+  void VisitPerMode(std::string_view name, std::vector<double>*, const Field& f) {
+    Add(name, ParameterKind::kRealOrList, f);
+  }
+  template <class E>
+  void VisitWord(std::string_view name, E*, const Field& f) {
+    Add(name, ParameterKind::kWord, f).words = WordList<E>();
+  }
+  template <class T>
+  void VisitList(std::string_view name, std::vector<T>*, const Field& f) {
+    RecordLister record;
+    T().Serialize(&record);
+    Add(name, ParameterKind::kRecords, f).fields = record.fields;
+  }
+  template <class T>
+  void VisitStruct(std::string_view name, T* x) {
+    const std::string outer = prefix_;
+    prefix_ += std::string(name) + ".";
+    x->Serialize(this);
+    prefix_ = outer;
+  }
+  template <class E, class... Alternatives>
+  void VisitChoice(std::string_view name, E*, const Field& f, Alternatives&&... alternatives) {
+    if (choice_ != kNoChoice) throw std::logic_error("the model's form nests a choice in a choice at " + prefix_);
+    Add(name, ParameterKind::kWord, f).words = WordList<E>();
+    static_assert(sizeof...(Alternatives) == Words<E>::kList.size(), "one alternative per word of the choice");
+    choice_ = specs.size() - 1;
+    unsigned kind = 0;
+    ((kind_ = kind++, alternatives(this)), ...);
+    choice_ = kNoChoice;
+  }
+
+ private:
+  ParameterSpec& Add(std::string_view name, ParameterKind kind, const Field& f) {
+    const std::string path = prefix_ + std::string(name);
+    layout.push_back(path);
+    for (auto& spec : specs)
+      if (spec.path == path) {  // a field shared by several kinds of the choice
+        if (spec.kind != kind || spec.choice != choice_ || spec.unit != f.unit || spec.rule != f.rule)
+          throw std::logic_error("the model's form describes " + path + " twice, differently");
+        spec.kinds |= 1u << kind_;
+        return spec;
+      }
+    ParameterSpec spec{path, kind, f.rule, f.unit, f.doc, f.fallback, f.optional};
+    spec.choice = choice_;
+    spec.kinds = choice_ == kNoChoice ? ~0u : 1u << kind_;
+    specs.push_back(std::move(spec));
+    return specs.back();
+  }
+
+  std::string prefix_;
+  size_t choice_ = kNoChoice;  // index in `specs` of the choice being walked
+  unsigned kind_ = 0;
+};
+
+struct Registry {
+  std::vector<ParameterSpec> specs;
+  std::vector<size_t> layout;  // registry index of every leaf visit, in walk order
+};
+
+Registry BuildRegistry() {
+  SpecLister lister;
+  Model().Serialize(&lister);
+  // The frozen encoding order first, then the form's later fields.
+  std::vector<size_t> order;
+  for (std::string_view path : kEncodingOrder) {
+    size_t found = lister.specs.size();
+    for (size_t i = 0; i < lister.specs.size(); ++i)
+      if (lister.specs[i].path == path) found = i;
+    if (found == lister.specs.size())
+      throw std::logic_error("the model's form lacks " + std::string(path) + ", a released parameter");
+    order.push_back(found);
+  }
+  for (size_t i = 0; i < lister.specs.size(); ++i)
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  std::vector<size_t> position(order.size());
+  for (size_t p = 0; p < order.size(); ++p) position[order[p]] = p;
+  Registry r;
+  for (size_t i : order) {
+    ParameterSpec spec = lister.specs[i];
+    if (spec.choice != kNoChoice) spec.choice = position[spec.choice];
+    r.specs.push_back(std::move(spec));
+  }
+  for (const auto& path : lister.layout)
+    for (size_t p = 0; p < r.specs.size(); ++p)
+      if (r.specs[p].path == path) r.layout.push_back(p);
+  return r;
+}
+
+const Registry& TheRegistry() {
+  static const Registry registry = BuildRegistry();
+  return registry;
+}
+
+}  // namespace
+
+const std::vector<ParameterSpec>& ModelParameters() { return TheRegistry().specs; }
+
+const std::vector<size_t>& FormLayout() { return TheRegistry().layout; }
+
+size_t KindIndex(const ParameterSpec& choice, std::string_view word) {
+  size_t i = 0;
+  while (i < choice.words.size() && choice.words[i] != word) ++i;
+  return i;
 }
 
 std::string AppliesText(const ParameterSpec& spec) {
-  if (spec.stators != StatorTypes::kAll) return ToString(spec.stators);
-  return ToString(spec.applies);
-}
-
-Applies RotorTypeBit(std::string_view rotor_type) {
-  for (Applies one : {Applies::kJeffcott, Applies::kUniformBeam, Applies::kFiniteElement})
-    if (rotor_type == ToString(one)) return one;
-  return Applies::kAll;
+  if (spec.choice == kNoChoice) return "all";
+  std::string out;
+  const auto& words = ModelParameters()[spec.choice].words;
+  for (size_t w = 0; w < words.size(); ++w)
+    if (spec.BelongsTo(w)) out += (out.empty() ? "" : ", ") + std::string(words[w]);
+  return out;
 }
 
 std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bool display) {

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/model/form.h"
 #include "engine/model/parameter_value.h"
 
 namespace studyrun::model {
@@ -23,48 +24,6 @@ enum class ParameterKind {
                 ///< held flat: record r's field f at [r * fields.size() + f]
 };
 
-enum class Rule {
-  kAny,          ///< any finite value
-  kPositive,     ///< > 0
-  kNonNegative,  ///< >= 0
-};
-
-/// Which rotor types a key belongs to, a set of bits (keys of other types are refused).
-enum class Applies : unsigned {
-  kJeffcott = 1,
-  kUniformBeam = 2,
-  kFiniteElement = 4,
-  kBeams = kUniformBeam | kFiniteElement,
-  kAll = kJeffcott | kUniformBeam | kFiniteElement,
-};
-/// "all", or the rotor types' words ("jeffcott", "uniform_beam, finite_element").
-const char* ToString(Applies applies);
-/// The Applies bit of the rotor type named `rotor_type` ("jeffcott", ...);
-/// kAll for a word that names none (refused by rotor.type's own rule).
-Applies RotorTypeBit(std::string_view rotor_type);
-/// Whether a key of `applies` belongs to a rotor of type `bit` (RotorTypeBit).
-inline bool AppliesTo(Applies applies, Applies bit) {
-  return (static_cast<unsigned>(applies) & static_cast<unsigned>(bit)) != 0;
-}
-/// The same by the rotor type's name.
-inline bool AppliesTo(Applies applies, std::string_view rotor_type) { return AppliesTo(applies, RotorTypeBit(rotor_type)); }
-/// Which stator types a key belongs to, a set of bits (contract section
-/// "Stator types"; keys of another stator type are refused).
-enum class StatorTypes : unsigned {
-  kPointMass = 1,
-  kRotorOnly = 2,
-  kNested = 4,
-  kModal = 8,
-  kSprings = kPointMass | kRotorOnly,  ///< the types with one stiffness k_s
-  kAll = kPointMass | kRotorOnly | kNested | kModal,
-};
-/// "all", or the stator types' words ("point_mass, rotor_only").
-const char* ToString(StatorTypes stators);
-/// The bit of the stator type named `stator_type`; kAll for a word that names none.
-StatorTypes StatorTypeBit(std::string_view stator_type);
-inline bool AppliesTo(StatorTypes stators, StatorTypes bit) {
-  return (static_cast<unsigned>(stators) & static_cast<unsigned>(bit)) != 0;
-}
 /// The rule as text: "> 0", ">= 0" or "".
 const char* ToString(Rule rule);
 
@@ -78,21 +37,36 @@ struct RecordField {
   std::optional<double> fallback;  ///< default when absent; nullopt = required
 };
 
+/// Not a member of any choice of kind (ParameterSpec::choice).
+inline constexpr size_t kNoChoice = static_cast<size_t>(-1);
+
+/// One model parameter, derived from the model's form (form.h, model.h): a
+/// leaf of Model::Serialize, flattened to its path below `model`.
 struct ParameterSpec {
-  std::string_view path;     ///< below `model`, e.g. "rotor.contact_location"
+  std::string path;          ///< below `model`, e.g. "rotor.contact_location"
   ParameterKind kind;
   Rule rule;
-  Applies applies;
   std::string_view unit;     ///< SI unit, "" for dimensionless
   std::string_view doc;      ///< one line for --help and the README
   ParameterValue fallback;   ///< default when absent; monostate = required (or optional, see below)
   bool optional = false;     ///< may stay unset without a default (e.g. imbalance location)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
   std::vector<RecordField> fields = {};      ///< the fields of kRecords
-  StatorTypes stators = StatorTypes::kAll;   ///< the stator types the key belongs to
+  /// The choice of kind the key belongs to (the registry index of its
+  /// `rotor.type` or `stator.type`), or kNoChoice: it belongs to every kind.
+  size_t choice = kNoChoice;
+  /// Which of that choice's kinds it belongs to: bit i = the choice's word i
+  /// (keys of another kind are refused).
+  unsigned kinds = ~0u;
   /// Index of a field by name, or -1.
   int FieldIndex(std::string_view name) const;
+  /// Whether the key belongs to the kind `word` of its choice (index into
+  /// the choice's words; see KindIndex).
+  bool BelongsTo(size_t word) const { return choice == kNoChoice || ((kinds >> word) & 1u) != 0; }
 };
+
+/// Index of `word` among a kWord parameter's words, or its size when none.
+size_t KindIndex(const ParameterSpec& choice, std::string_view word);
 
 /// All model parameters in their canonical order (the order of `cases` columns).
 const std::vector<ParameterSpec>& ModelParameters();
@@ -106,8 +80,19 @@ inline constexpr size_t kFirstReleaseParameters = 28;
 /// stator types' parameters (schema step 6) after them.
 inline constexpr size_t kFiniteElementParameters = 37;
 
+/// The parameters of 244eeee, the last release before the model's form: their
+/// order is the hash encoding's and frozen (parameters.cc, kEncodingOrder). A
+/// parameter added to the form later comes after them, in the form's order.
+inline constexpr size_t kReleasedParameters = 40;
+
+/// The registry index of every leaf of Model::Serialize, in the order a walk
+/// of the form visits them (every kind of a choice, in turn): how the builder
+/// of a typed model (model.cc) finds each field's value without a lookup.
+const std::vector<size_t>& FormLayout();
+
 /// Which rotor and stator types a key applies to, as stored in the
-/// `parameters` table: "all", "jeffcott", "nested", "point_mass, rotor_only".
+/// `parameters` table: "all", "jeffcott", "nested", "point_mass, rotor_only"
+/// (the words of its choice's kinds it belongs to).
 std::string AppliesText(const ParameterSpec& spec);
 
 /// Index of a parameter by path below `model`, or nullopt.

@@ -1,6 +1,7 @@
 #include "engine/study/plan.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -95,13 +96,20 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
   AssignAxes(i, v);
   // Keys of the other rotor or stator types carry only their defaults here
   // (validation refused any other value): unset them so they hash and store as NULL.
-  static const size_t rotor_type = model::ParameterIndex("rotor.type");
-  static const size_t stator_type = model::ParameterIndex("stator.type");
-  const model::Applies type = model::RotorTypeBit(std::get<std::string>(v[rotor_type]));
-  const model::StatorTypes stator = model::StatorTypeBit(std::get<std::string>(v[stator_type]));
+  // Keys of another kind than the case's (rotor.type, stator.type: each a
+  // choice of the model's form) unset.
   const auto& specs = model::ModelParameters();
+  static const std::vector<size_t> choices = [&] {
+    std::vector<size_t> c;
+    for (const auto& spec : specs)
+      if (spec.choice != model::kNoChoice && std::find(c.begin(), c.end(), spec.choice) == c.end()) c.push_back(spec.choice);
+    return c;
+  }();
+  thread_local std::vector<size_t> kind;  // by parameter index of the choice: the word it picks
+  kind.resize(specs.size());
+  for (size_t c : choices) kind[c] = model::KindIndex(specs[c], std::get<std::string>(v[c]));
   for (size_t p = 0; p < specs.size(); ++p)
-    if (!model::AppliesTo(specs[p].applies, type) || !model::AppliesTo(specs[p].stators, stator)) v[p] = std::monostate{};
+    if (!specs[p].BelongsTo(kind[specs[p].choice == model::kNoChoice ? 0 : specs[p].choice])) v[p] = std::monostate{};
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {
@@ -127,7 +135,7 @@ std::string Plan::Hash(const model::ParameterSet& values) const {
     // stator in the transient too, no longer Yu et al.'s) and every other
     // type enter with the type.
     if (const auto* word = std::get_if<std::string>(&v);
-        p == stator_type && word && *word == model::ToString(model::StatorTypes::kPointMass) &&
+        p == stator_type && word && *word == model::ToString(model::StatorType::kPointMass) &&
         model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
       continue;
     // A parameter added after the first release enters only when set, so the
@@ -205,7 +213,7 @@ void Plan::CheckMasslessStatorDamping() const {
   model::ParameterSet v = study_.base;
   for (size_t i = 0; i < size_; ++i) {
     AssignAxes(i, v);
-    if (std::get<std::string>(v[type]) != model::ToString(model::StatorTypes::kPointMass)) continue;
+    if (std::get<std::string>(v[type]) != model::ToString(model::StatorType::kPointMass)) continue;
     if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
     if (std::get<std::string>(v[direction]) == model::ToString(model::FrictionDirection::kFixed)) continue;
     SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
