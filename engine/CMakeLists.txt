@@ -51,7 +51,7 @@ studyrun_module(transient
   PUBLIC studyrun::model PRIVATE fmt::fmt)
 target_compile_definitions(studyrun_model PUBLIC EIGEN_MPL2_ONLY)
 studyrun_module(study
-  SOURCES study/analysis_settings.cc study/diagnostics.cc study/plan.cc study/sampling.cc study/study_reader.cc
+  SOURCES study/analysis_settings.cc study/case_encoding.cc study/diagnostics.cc study/plan.cc study/sampling.cc study/study_reader.cc
           study/value_forms.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE yaml-cpp fmt::fmt Boost::headers Threads::Threads)
 studyrun_module(results

@@ -4,7 +4,6 @@
 #include <array>
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <thread>
 #include <map>
 #include <set>
@@ -15,6 +14,7 @@
 #include "engine/model/modal_rotor.h"
 #include "engine/model/model.h"
 #include "engine/study/analysis_settings.h"
+#include "engine/study/case_encoding.h"
 #include "engine/common/sha256.h"
 #include "engine/transient/rub_system.h"
 #include "engine/transient/simulate.h"
@@ -113,51 +113,11 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
 }
 
 std::string Plan::Hash(const model::ParameterSet& values) const {
-  // A compact, unambiguous byte serialisation (a kind tag per parameter, IEEE
-  // bits of numbers, length-prefixed words) in registry order, behind the model
-  // version and the digest of the analysis settings. Reordering the registry
-  // changes hashes: bump kModelVersion with it.
+  // The case's encoding (case_encoding.h) behind the model version and the
+  // digest of the analysis settings.
   thread_local std::string bytes;
   bytes.clear();
-  auto put_double = [&](double x) {
-    if (x == 0) x = 0;  // -0 and 0 are one value
-    uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
-  };
-  static const size_t stator_type = model::ParameterIndex("stator.type");
-  static const size_t stator_mass = model::ParameterIndex("stator.mass");
-  for (size_t p = 0; p < values.size(); ++p) {
-    const auto& v = values[p];
-    // The stator type is always set (point_mass by default). A point-mass
-    // stator with mass means what it meant in the first release and keeps
-    // its hash; a massless one (since the stator types: Black's massless
-    // stator in the transient too, no longer Yu et al.'s) and every other
-    // type enter with the type.
-    if (const auto* word = std::get_if<std::string>(&v);
-        p == stator_type && word && *word == model::ToString(model::StatorType::kPointMass) &&
-        model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
-      continue;
-    // A parameter added after the first release enters only when set, so the
-    // hashes of every earlier case stay as they were.
-    // Such a parameter, when set, is marked with its index (a tag the first
-    // release never wrote), so that no two assignments share their bytes.
-    if (p >= model::kFirstReleaseParameters) {
-      if (!model::IsSet(v)) continue;
-      bytes.push_back(static_cast<char>(0x80));
-      put_double(static_cast<double>(p));
-    }
-    bytes.push_back(static_cast<char>(v.index()));
-    if (const auto* d = std::get_if<double>(&v)) {
-      put_double(*d);
-    } else if (const auto* w = std::get_if<std::string>(&v)) {
-      put_double(static_cast<double>(w->size()));
-      bytes += *w;
-    } else if (const auto* l = std::get_if<std::vector<double>>(&v)) {
-      put_double(static_cast<double>(l->size()));
-      for (double x : *l) put_double(x);
-    }
-  }
+  EncodeCase(values, bytes);
   Sha256 sha = prefix_;  // the digest of the analysis settings, absorbed once
   sha.Update(bytes);
   return sha.HexDigest().substr(0, kHashHexDigits);

@@ -3,7 +3,8 @@
 // planned and hashed, and its hashes are compared with the ones recorded from
 // 244eeee (tests/fixtures/hashes/case-hashes.txt). A hash identifies a case in
 // every existing database: a changed hash re-runs the case on resume and
-// splits a merged study in two.
+// splits a merged study in two. tests/fixtures/hashes/swept-settings.yaml adds
+// what no shipped study does: swept analysis settings.
 //
 // The fixture holds, per study, its case count, its first and last hash and
 // the SHA-256 of all its hashes (one per line, in plan order), so a 100,000
@@ -46,6 +47,7 @@ const std::vector<std::string>& ShippedStudies() {
       "studies/bench/fe-analytic-10k.yaml",
       "studies/bench/transient-1000.yaml",
       "tests/fixtures/first-release/childs2007-simple-shaft-transient.yaml",
+      "tests/fixtures/hashes/swept-settings.yaml",  // swept analysis settings (recorded with 244eeee's binary)
   };
   return studies;
 }

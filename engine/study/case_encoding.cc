@@ -1,0 +1,85 @@
+#include "engine/study/case_encoding.h"
+
+#include <cstdint>
+#include <cstring>
+
+#include "engine/model/model.h"
+
+namespace studyrun::study {
+
+namespace {
+
+// Tag of a value that the first release never wrote, followed by its index
+// (so that no two assignments share their bytes).
+constexpr char kIndexTag = static_cast<char>(0x80);
+// Tag of a model parameter added after 244eeee (the form's later fields):
+// its index counts from 0 at kReleasedParameters, apart from the settings'.
+constexpr char kLaterParameterTag = static_cast<char>(0x81);
+
+void PutDouble(std::string& bytes, double x) {
+  if (x == 0) x = 0;  // -0 and 0 are one value
+  uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
+}
+
+void PutValue(std::string& bytes, const model::ParameterValue& v) {
+  bytes.push_back(static_cast<char>(v.index()));
+  if (const auto* d = std::get_if<double>(&v)) {
+    PutDouble(bytes, *d);
+  } else if (const auto* w = std::get_if<std::string>(&v)) {
+    PutDouble(bytes, static_cast<double>(w->size()));
+    bytes += *w;
+  } else if (const auto* l = std::get_if<std::vector<double>>(&v)) {
+    PutDouble(bytes, static_cast<double>(l->size()));
+    for (double x : *l) PutDouble(bytes, x);
+  }
+}
+
+}  // namespace
+
+void EncodeCase(const model::ParameterSet& values, std::string& bytes) {
+  const auto& specs = model::ModelParameters();
+  static const size_t stator_type = model::ParameterIndex("stator.type");
+  static const size_t stator_mass = model::ParameterIndex("stator.mass");
+  for (size_t p = 0; p < values.size(); ++p) {
+    const auto& v = values[p];
+    if (p < model::kFirstReleaseParameters) {  // the first release: every parameter, set or not
+      PutValue(bytes, v);
+      continue;
+    }
+    if (p >= specs.size()) {
+      // A swept analysis setting. 244eeee tagged setting k with the index
+      // ModelParameters().size() + k, 40 + k then: kept so, whatever the form adds.
+      bytes.push_back(kIndexTag);
+      PutDouble(bytes, static_cast<double>(model::kReleasedParameters + (p - specs.size())));
+      PutValue(bytes, v);
+      continue;
+    }
+    if (!model::IsSet(v)) continue;  // a later parameter enters only when set
+    if (p < model::kReleasedParameters) {
+      // The stator type is always set (point_mass by default). A point-mass
+      // stator with mass means what it meant in the first release and keeps
+      // its hash; a massless one (since the stator types: Black's massless
+      // stator in the transient too, no longer Yu et al.'s) and every other
+      // type enter with the type.
+      if (const auto* word = std::get_if<std::string>(&v);
+          p == stator_type && word && *word == model::ToString(model::StatorType::kPointMass) &&
+          model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
+        continue;
+      bytes.push_back(kIndexTag);
+      PutDouble(bytes, static_cast<double>(p));
+      PutValue(bytes, v);
+      continue;
+    }
+    // Added to the form after 244eeee: it enters only when it differs from its
+    // default, so that every earlier case, which had it at its default
+    // implicitly, keeps its hash.
+    if (v == specs[p].fallback) continue;
+    bytes.push_back(kLaterParameterTag);
+    PutDouble(bytes, static_cast<double>(p - model::kReleasedParameters));
+    PutValue(bytes, v);
+  }
+}
+
+}  // namespace studyrun::study
