@@ -272,7 +272,7 @@ int Run(const RunArguments& args) {
 // keep), so that a user sees at once whether max_frequency_hz covers them.
 void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   if (plan.size() == 0) return;
-  const model::Model m = model::BuildModel(plan.Case(0));
+  const model::Model m = model::BuildModel(plan.Case(0).model);
   const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
   std::vector<std::string> hz;
   size_t above = 0;
@@ -327,7 +327,7 @@ void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
                                 fmt::join(swept, ", ")));
   }
   if (plan.size() > 0) {
-    const model::Model m = model::BuildModel(plan.Case(0));
+    const model::Model m = model::BuildModel(plan.Case(0).model);
     for (const auto& mode : model::MakeModalRotor(m.rotor).modes)
       frequencies.push_back(fmt::format("{}", mode.natural_frequency / kTwoPi));
   }

@@ -109,7 +109,7 @@ int Sensitivity(const SensitivityArguments& args) {
     std::vector<double> outputs(plan.size(), NAN);
     size_t missing = 0, absent = 0;
     store::Statement known(db, "SELECT 1 FROM study_cases WHERE study = ? AND hash = ?");
-    model::ParameterSet v;
+    model::CaseValues v;
     for (size_t k = 0; k < plan.size(); ++k) {
       plan.CaseInto(k, v);
       const std::string hash = plan.Hash(v);

@@ -122,4 +122,12 @@ std::string UnitSuffix(std::string_view unit);
 /// A full assignment of every parameter, indexed like ModelParameters().
 using ParameterSet = std::vector<ParameterValue>;
 
+/// The values of one planned case: its model parameters, and the value of
+/// each analysis setting the study sweeps (in the order of the study's
+/// setting axes; the settings themselves are described in study/).
+struct CaseValues {
+  ParameterSet model;
+  std::vector<double> settings;
+};
+
 }  // namespace studyrun::model

@@ -23,7 +23,7 @@ struct RunInfo {
   size_t shard_index = 0, shard_count = 1;  ///< which shard of the plan the run holds (0 of 1: all)
   std::vector<std::string> axis_paths;       ///< the sweep axes below `model` ("rotor.disks[0].mass")
   /// Swept analysis settings ("transient.initial.eccentricity"), in the order
-  /// of their values after the model parameters of a case.
+  /// of their values in model::CaseValues::settings.
   std::vector<std::string> setting_paths;
 };
 
@@ -33,8 +33,8 @@ struct PlannedCase {
   std::string hash;
 };
 
-/// The model parameters of a planned case, asked for only when it is new.
-using CaseValues = std::function<model::ParameterSet(size_t plan_index)>;
+/// The values of a planned case, asked for only when it is new.
+using CaseValues = std::function<model::CaseValues(size_t plan_index)>;
 
 /// A registered case still to run.
 struct PendingCase {

@@ -41,19 +41,18 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   return c;
 }
 
-transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::ParameterSet& values) {
-  // A swept start setting: this case's value, held after the model parameters.
+transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::CaseValues& values) {
+  // A swept start setting: this case's value.
   transient::TransientConfig own = *study.transient;
-  for (size_t k = 0; k < study.setting_axes.size(); ++k)
-    own.*(study.setting_axes[k].member) = std::get<double>(values[model::ModelParameters().size() + k]);
+  for (size_t k = 0; k < study.setting_axes.size(); ++k) own.*(study.setting_axes[k].member) = values.settings[k];
   return own;
 }
 
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated) {
+results::CaseResult EvaluateCase(const study::Study& study, const model::CaseValues& values, bool validated) {
   const auto start = std::chrono::steady_clock::now();
   results::CaseResult r;
   try {
-    const model::Model m = validated ? model::BuildValidModel(values) : model::BuildModel(values);
+    const model::Model m = validated ? model::BuildValidModel(values.model) : model::BuildModel(values.model);
     model::ModalRotor modes = model::MakeModalRotor(m.rotor);
     for (size_t k = 0; k < modes.modes.size(); ++k) {
       const double w = modes.modes[k].natural_frequency;

@@ -16,10 +16,10 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
                                          const model::Model& m, const model::ModalRotor& rotor, double speed_rpm);
 
 /// The transient settings of one case: the study's, with the case's values of
-/// any swept start setting (held after its model parameters).
-transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::ParameterSet& values);
+/// any swept start setting.
+transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::CaseValues& values);
 
 /// `validated`: the values passed ValidateParameters already (a planned case).
-results::CaseResult EvaluateCase(const study::Study& study, const model::ParameterSet& values, bool validated = false);
+results::CaseResult EvaluateCase(const study::Study& study, const model::CaseValues& values, bool validated = false);
 
 }  // namespace studyrun::run

@@ -71,13 +71,13 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::ResultSink& sink, i
   const study::RefineSpec& spec = *s.refine;
   std::vector<CaseToRefine> items;
   size_t added_before = 0;  // runs earlier calls added (a resumed refinement)
-  model::ParameterSet values;
+  model::CaseValues values;
   for (size_t i = 0; i < plan.size(); ++i) {
     plan.CaseInto(i, values);
     CaseToRefine c;
     c.case_id = sink.CaseIdOf(s.name, plan.Hash(values));
     if (c.case_id == 0) continue;  // not in this database (another shard's)
-    c.model = model::BuildValidModel(values);
+    c.model = model::BuildValidModel(values.model);
     c.rub = std::make_shared<transient::RubModel>(transient::MakeRubModel(c.model, model::MakeModalRotor(c.model.rotor)));
     c.analytic = analytic::EvaluateAnalytic(s.analytic ? *s.analytic : analytic::AnalyticConfig{}, c.model, c.rub->rotor);
     c.config = CaseTransientConfig(s, values);
@@ -155,15 +155,16 @@ AxisRound NextAxisValues(const study::Plan& plan, results::ResultSink& sink, siz
   const double tolerance = s.refine->tolerance;
   // The points with every other parameter (and the speed) equal, each a row along the axis.
   std::map<std::string, std::vector<std::pair<double, std::string>>> rows;
-  model::ParameterSet values;
+  model::CaseValues values;
   for (size_t i = 0; i < plan.size(); ++i) {
     plan.CaseInto(i, values);
     const int64_t id = sink.CaseIdOf(s.name, plan.Hash(values));
     if (id == 0) continue;
     std::string key;
-    for (size_t p = 0; p < values.size(); ++p)
-      if (p != axis.parameter) key += model::CanonicalText(values[p]) + "\n";
-    const double x = std::get<double>(values[axis.parameter]);
+    for (size_t p = 0; p < values.model.size(); ++p)
+      if (p != axis.parameter) key += model::CanonicalText(values.model[p]) + "\n";
+    for (double x : values.settings) key += model::CanonicalText(x) + "\n";
+    const double x = std::get<double>(values.model[axis.parameter]);
     if (!s.transient) {  // the analytic regime of the case
       if (std::string regime = sink.AnalyticRegime(id); !regime.empty()) rows[key].emplace_back(x, regime);
       continue;
@@ -217,7 +218,7 @@ RefineSummary RefineAxis(const study::Study& s, results::ResultSink& sink, const
     out.open = round.open;
     out.budget_exhausted = round.budget_exhausted;
     if (round.values.empty()) {
-      model::ParameterSet v;
+      model::CaseValues v;
       for (size_t i = 0; i < plan.size(); ++i) {
         plan.CaseInto(i, v);
         if (const int64_t id = sink.CaseIdOf(s.name, plan.Hash(v)))

@@ -216,7 +216,7 @@ class WorkQueue {
     const size_t n = job.slice.size();
     for (size_t k; (k = job.next.fetch_add(kHashChunk)) < n;) {
       const size_t end = std::min(n, k + kHashChunk);
-      thread_local model::ParameterSet values;
+      thread_local model::CaseValues values;
       for (size_t j = k; j < end; ++j) {
         plan_.CaseInto(job.slice[j].plan_index, values);
         job.slice[j].hash = plan_.Hash(values);
@@ -282,7 +282,7 @@ CaseResult Evaluate(const study::Plan& plan, const PendingCase& pending) {
   CaseResult result;
   try {
     // The plan validated every case when it was built.
-    thread_local model::ParameterSet values;
+    thread_local model::CaseValues values;
     plan.CaseInto(pending.plan_index, values);
     result = EvaluateCase(plan.study(), values, /*validated=*/true);
   } catch (const std::exception& e) {

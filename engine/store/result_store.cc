@@ -274,13 +274,13 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     planned.push_back(id);
     insert.Bind(1, id).Bind(2, std::string_view(study)).Bind(3, std::string_view(c.hash));
     insert.Bind(4, static_cast<int64_t>(c.plan_index)).Bind(5, run_id);
-    const model::ParameterSet values = values_of(c.plan_index);
+    const model::CaseValues values = values_of(c.plan_index);
     for (size_t p = 0; p < specs.size(); ++p)
-      if (model::IsSet(values[p])) BindValue(insert, static_cast<int>(p) + 6, specs[p], values[p]);  // unbound = NULL
+      if (model::IsSet(values.model[p])) BindValue(insert, static_cast<int>(p) + 6, specs[p], values.model[p]);  // unbound = NULL
     insert.Run();
     auto& setting = statements_->case_setting;
-    for (size_t k = 0; k < setting_columns_.size(); ++k)  // a swept setting's value, after the model parameters
-      setting.Bind(1, id).Bind(2, std::string_view(setting_columns_[k])).Bind(3, std::get<double>(values[specs.size() + k])).Run();
+    for (size_t k = 0; k < setting_columns_.size(); ++k)  // a swept setting's value
+      setting.Bind(1, id).Bind(2, std::string_view(setting_columns_[k])).Bind(3, values.settings[k]).Run();
     pending.push_back({c.plan_index, id, false});
   }
   std::sort(planned.begin(), planned.end());

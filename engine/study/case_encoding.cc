@@ -38,21 +38,14 @@ void PutValue(std::string& bytes, const model::ParameterValue& v) {
 
 }  // namespace
 
-void EncodeCase(const model::ParameterSet& values, std::string& bytes) {
+void EncodeCase(const model::CaseValues& c, std::string& bytes) {
+  const model::ParameterSet& values = c.model;
   const auto& specs = model::ModelParameters();
   static const size_t stator_type = model::ParameterIndex("stator.type");
   static const size_t stator_mass = model::ParameterIndex("stator.mass");
   for (size_t p = 0; p < values.size(); ++p) {
     const auto& v = values[p];
     if (p < model::kFirstReleaseParameters) {  // the first release: every parameter, set or not
-      PutValue(bytes, v);
-      continue;
-    }
-    if (p >= specs.size()) {
-      // A swept analysis setting. 244eeee tagged setting k with the index
-      // ModelParameters().size() + k, 40 + k then: kept so, whatever the form adds.
-      bytes.push_back(kIndexTag);
-      PutDouble(bytes, static_cast<double>(model::kReleasedParameters + (p - specs.size())));
       PutValue(bytes, v);
       continue;
     }
@@ -79,6 +72,14 @@ void EncodeCase(const model::ParameterSet& values, std::string& bytes) {
     bytes.push_back(kLaterParameterTag);
     PutDouble(bytes, static_cast<double>(p - model::kReleasedParameters));
     PutValue(bytes, v);
+  }
+  // The swept analysis settings. 244eeee held setting k after the model
+  // parameters and tagged it with that index, ModelParameters().size() + k,
+  // 40 + k then: kept so, whatever the form adds.
+  for (size_t k = 0; k < c.settings.size(); ++k) {
+    bytes.push_back(kIndexTag);
+    PutDouble(bytes, static_cast<double>(model::kReleasedParameters + k));
+    PutValue(bytes, c.settings[k]);
   }
 }
 

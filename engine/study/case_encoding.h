@@ -12,9 +12,8 @@
 
 namespace studyrun::study {
 
-/// Appends the encoding of `values` to `bytes`: the model parameters
-/// (indexed like ModelParameters()), then the value of each swept analysis
-/// setting, in the order of Study::setting_axes.
-void EncodeCase(const model::ParameterSet& values, std::string& bytes);
+/// Appends the encoding of a case to `bytes`: its model parameters (indexed
+/// like ModelParameters()), then the value of each swept analysis setting.
+void EncodeCase(const model::CaseValues& values, std::string& bytes);
 
 }  // namespace studyrun::study

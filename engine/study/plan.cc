@@ -60,13 +60,13 @@ Plan::Plan(const Study& study)
   Validate();
 }
 
-model::ParameterSet Plan::RawCase(size_t i) const {
-  model::ParameterSet v = study_.base;
+model::CaseValues Plan::RawCase(size_t i) const {
+  model::CaseValues v = Base();
   AssignAxes(i, v);
   return v;
 }
 
-void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
+void Plan::AssignAxes(size_t i, model::CaseValues& v) const {
   // Plan order: the grid fastest, then the zip, then the sample's points.
   size_t grid_index = i % grid_size_;
   const size_t zip_size = study_.zip.empty() ? 1 : study_.zip.front().values.size();
@@ -85,15 +85,17 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
   }
 }
 
-model::ParameterSet Plan::Case(size_t i) const {
-  model::ParameterSet v;
+model::CaseValues Plan::Case(size_t i) const {
+  model::CaseValues v;
   CaseInto(i, v);
   return v;
 }
 
-void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
-  v = study_.base;  // element-wise: a reused set keeps its storage
-  AssignAxes(i, v);
+void Plan::CaseInto(size_t i, model::CaseValues& c) const {
+  c.model = study_.base;  // element-wise: a reused set keeps its storage
+  c.settings = study_.base_settings;
+  AssignAxes(i, c);
+  model::ParameterSet& v = c.model;
   // Keys of the other rotor or stator types carry only their defaults here
   // (validation refused any other value): unset them so they hash and store as NULL.
   // Keys of another kind than the case's (rotor.type, stator.type: each a
@@ -112,7 +114,7 @@ void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
     if (!specs[p].BelongsTo(kind[specs[p].choice == model::kNoChoice ? 0 : specs[p].choice])) v[p] = std::monostate{};
 }
 
-std::string Plan::Hash(const model::ParameterSet& values) const {
+std::string Plan::Hash(const model::CaseValues& values) const {
   // The case's encoding (case_encoding.h) behind the model version and the
   // digest of the analysis settings.
   thread_local std::string bytes;
@@ -129,10 +131,10 @@ bool Plan::AllCasesValid() const {
   const size_t threads = std::max<size_t>(1, std::min<size_t>(8, std::thread::hardware_concurrency()));
   std::atomic<bool> valid{true};
   auto check = [&](size_t first) {
-    model::ParameterSet values = study_.base;
+    model::CaseValues values = Base();
     for (size_t i = first; i < size_ && valid.load(std::memory_order_relaxed); i += threads) {
       AssignAxes(i, values);
-      if (!model::ValidateParameters(values).empty()) valid = false;
+      if (!model::ValidateParameters(values.model).empty()) valid = false;
     }
   };
   std::vector<std::thread> pool;
@@ -148,10 +150,10 @@ void Plan::CheckAnalysisNeeds() const {
   CheckMasslessStatorDamping();
   if (!study_.analytic || study_.analytic->synchronous_speeds_rpm.empty()) return;
   static const size_t imbalance = model::ParameterIndex("rotor.imbalance");
-  model::ParameterSet v = study_.base;  // only the swept values change from case to case
+  model::CaseValues v = Base();  // only the swept values change from case to case
   for (size_t i = 0; i < size_; ++i) {
     AssignAxes(i, v);
-    if (std::get<double>(v[imbalance]) > 0) continue;
+    if (std::get<double>(v.model[imbalance]) > 0) continue;
     const std::string key = "analyses.analytic.speeds_rpm";
     throw InputError({{study_.file, study_.SettingMark(key), key,
                        fmt::format("Black's synchronous rub needs model.rotor.imbalance > 0 (it is the imbalance that "
@@ -170,9 +172,10 @@ void Plan::CheckMasslessStatorDamping() const {
   static const size_t type = model::ParameterIndex("stator.type"), mass = model::ParameterIndex("stator.mass"),
                       damping = model::ParameterIndex("stator.damping"),
                       direction = model::ParameterIndex("contact.friction_direction");
-  model::ParameterSet v = study_.base;
+  model::CaseValues c = Base();
+  const model::ParameterSet& v = c.model;
   for (size_t i = 0; i < size_; ++i) {
-    AssignAxes(i, v);
+    AssignAxes(i, c);
     if (std::get<std::string>(v[type]) != model::ToString(model::StatorType::kPointMass)) continue;
     if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
     if (std::get<std::string>(v[direction]) == model::ToString(model::FrictionDirection::kFixed)) continue;
@@ -204,10 +207,11 @@ void Plan::CollectPlausibilityWarnings() {
     if (said.insert(what).second) warnings_.push_back(text);
   };
   auto real = [](const model::ParameterValue& v) { return std::holds_alternative<double>(v) ? std::get<double>(v) : NAN; };
-  model::ParameterSet v;
+  model::CaseValues values;
+  const model::ParameterSet& v = values.model;
   bool rolling_checked = false;
   for (size_t i = 0; i < std::min(size_, kPlausibilityCases); ++i) {
-    CaseInto(i, v);
+    CaseInto(i, values);
     const double c = real(v[clearance]), r = real(v[radius]);
     if (c > 0.1 * r)
       warn("clearance", fmt::format("model.contact.clearance = {:g} m is {:.0f} % of model.rotor.radius = {:g} m; "
@@ -280,7 +284,7 @@ void Plan::Validate() {
   std::vector<Diagnostic> diagnostics;
   std::set<std::string> seen;  // key + rule: each distinct issue reported once
   const size_t modes = model::ParameterIndex("rotor.modes");
-  auto case_context = [&](size_t i, const model::ParameterSet& values) {
+  auto case_context = [&](size_t i, const model::CaseValues& values) {
     if (size_ <= 1) return std::string();
     std::string context = fmt::format(" (case {}:", i + 1);
     for (const SweepAxis* axis : swept_) context += fmt::format(" {}={}", axis->path, model::DisplayText(axis->ValueIn(values)));
@@ -289,7 +293,8 @@ void Plan::Validate() {
   double most_steps = 0, most_steps_fastest_hz = 0;
   std::string most_steps_text;
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
-    const model::ParameterSet values = RawCase(i);
+    const model::CaseValues raw = RawCase(i);
+    const model::ParameterSet& values = raw.model;
     auto issues = model::ValidateParameters(values);
     if (study_.transient && issues.empty()) {
       if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
@@ -307,7 +312,7 @@ void Plan::Validate() {
         if (e.expected_steps > most_steps) {
           most_steps = e.expected_steps;
           most_steps_fastest_hz = e.fastest_hz;
-          most_steps_text = fmt::format("{:g} rpm{}", rpm, case_context(i, values));
+          most_steps_text = fmt::format("{:g} rpm{}", rpm, case_context(i, raw));
         }
         if (e.window_periods() >= transient::kMinWindowPeriods) continue;
         const std::string key = e.rolling_limits && !t.speed_profile ? "analyses.transient.speeds_rpm"
@@ -318,14 +323,14 @@ void Plan::Validate() {
             rpm, e.precession_hz,
             e.rolling_limits ? "rolling, omega r / C_r" : "the lowest natural frequency", e.window_s, e.window_periods(),
             transient::kMinWindowPeriods, e.rolling_limits ? "the speed or duration_s" : "duration_s",
-            case_context(i, values));
+            case_context(i, raw));
         if (seen.insert(key + "window").second) diagnostics.push_back({study_.file, study_.SettingMark(key), key, message});
       }
     }
     for (const auto& issue : issues) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
       if (!seen.insert(key + issue.message).second) continue;
-      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + case_context(i, values)});
+      diagnostics.push_back({study_.file, mark_of(issue.parameter), key, issue.message + case_context(i, raw)});
     }
   }
   if (!diagnostics.empty()) throw InputError(std::move(diagnostics));

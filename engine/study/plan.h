@@ -23,12 +23,13 @@ class Plan {
   explicit Plan(const Study& study);
 
   size_t size() const { return size_; }
-  /// Full, normalised parameter set of case i (keys of the other rotor type unset).
-  model::ParameterSet Case(size_t i) const;
+  /// Full, normalised values of case i (keys of the other rotor type unset),
+  /// with the values of its swept settings.
+  model::CaseValues Case(size_t i) const;
   /// The same into `values`, reusing its storage (the hot paths: hashing, evaluating).
-  void CaseInto(size_t i, model::ParameterSet& values) const;
-  /// Content hash of a case's parameter set (kHashHexDigits hex digits).
-  std::string Hash(const model::ParameterSet& values) const;
+  void CaseInto(size_t i, model::CaseValues& values) const;
+  /// Content hash of a case's values (kHashHexDigits hex digits).
+  std::string Hash(const model::CaseValues& values) const;
   /// The axes that vary across the plan: the grid's in file order, then the zip's, then the sample's.
   const std::vector<const SweepAxis*>& swept() const { return swept_; }
   const Study& study() const { return study_; }
@@ -37,9 +38,11 @@ class Plan {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
-  model::ParameterSet RawCase(size_t i) const;
+  model::CaseValues RawCase(size_t i) const;
+  /// The study's base values (no axis applied).
+  model::CaseValues Base() const { return {study_.base, study_.base_settings}; }
   /// Writes the swept values of case i into `values` (which holds the base).
-  void AssignAxes(size_t i, model::ParameterSet& values) const;
+  void AssignAxes(size_t i, model::CaseValues& values) const;
   bool AllCasesValid() const;
   void Validate();
   /// Refuses a study whose analyses need what its model lacks.

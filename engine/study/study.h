@@ -22,15 +22,18 @@ inline constexpr size_t kMaxCases = 100'000'000;
 inline constexpr int kMaxSeriesPoints = 100'000;
 
 /// An analysis setting swept like a model parameter (analyses.transient.initial.*):
-/// a case holds its value after the model parameters, at index
-/// ModelParameters().size() + its place in Study::setting_axes.
+/// a case holds its value in CaseValues::settings, at its place in
+/// Study::setting_axes.
 struct SettingAxis {
   std::string path;                              ///< "analyses.transient.initial.eccentricity"
   double transient::TransientConfig::*member;    ///< where a case's value goes
 };
 
+/// SweepAxis::parameter of an axis that sweeps an analysis setting.
+inline constexpr size_t kSettingAxis = static_cast<size_t>(-1);
+
 struct SweepAxis {
-  size_t parameter;                          ///< index into model::ModelParameters(), or past it for a SettingAxis
+  size_t parameter;                          ///< index into model::ModelParameters(), or kSettingAxis
   std::vector<model::ParameterValue> values;
   SourceMark mark;                           ///< where the axis is written
   /// For a field of a list of records (model.rotor.disks[0].mass): its offset
@@ -38,23 +41,32 @@ struct SweepAxis {
   int element = -1;
   std::string path;                          ///< below `model`: "rotor.modes", "rotor.disks[0].mass"
   SourceMark values_mark;                    ///< where its values are written
+  /// A swept analysis setting: its place in Study::setting_axes and in a
+  /// case's CaseValues::settings; -1 for a model parameter.
+  int setting = -1;
 
+  bool IsSetting() const { return setting >= 0; }
   /// The key as the study file writes it: model.<path>, or analyses.<path>
-  /// for a swept setting (its values follow the model parameters).
-  std::string Key() const {
-    return (parameter < model::ModelParameters().size() ? "model." : "analyses.") + path;
+  /// for a swept setting.
+  std::string Key() const { return (IsSetting() ? "analyses." : "model.") + path; }
+  /// Whether two axes sweep the same value (one parameter, field or setting).
+  bool SameTarget(const SweepAxis& o) const {
+    return parameter == o.parameter && element == o.element && setting == o.setting;
   }
-  /// The axis's value in a full parameter set.
-  model::ParameterValue ValueIn(const model::ParameterSet& set) const {
-    if (element < 0) return set[parameter];
-    return std::get<std::vector<double>>(set[parameter])[static_cast<size_t>(element)];
+  /// The axis's value in a case.
+  model::ParameterValue ValueIn(const model::CaseValues& c) const {
+    if (IsSetting()) return c.settings[static_cast<size_t>(setting)];
+    if (element < 0) return c.model[parameter];
+    return std::get<std::vector<double>>(c.model[parameter])[static_cast<size_t>(element)];
   }
-  /// Writes one of the axis's values into a parameter set.
-  void AssignInto(model::ParameterSet& set, const model::ParameterValue& x) const {
-    if (element < 0)
-      set[parameter] = x;
+  /// Writes one of the axis's values into a case.
+  void AssignInto(model::CaseValues& c, const model::ParameterValue& x) const {
+    if (IsSetting())
+      c.settings[static_cast<size_t>(setting)] = std::get<double>(x);
+    else if (element < 0)
+      c.model[parameter] = x;
     else
-      std::get<std::vector<double>>(set[parameter])[static_cast<size_t>(element)] = std::get<double>(x);
+      std::get<std::vector<double>>(c.model[parameter])[static_cast<size_t>(element)] = std::get<double>(x);
   }
 };
 
@@ -88,6 +100,7 @@ struct Study {
   std::string name;         ///< [a-z0-9_-]+
   std::string description;
   model::ParameterSet base;                  ///< model parameters outside the sweep
+  std::vector<double> base_settings;         ///< the study's own value of each swept setting (setting_axes order)
   std::vector<std::optional<SourceMark>> base_marks;  ///< where each was written
   std::array<SourceMark, 4> section_marks{};  ///< model, rotor, stator, contact (for missing keys)
   /// Where each group of model keys is written ("rotor.material"), for its missing keys.

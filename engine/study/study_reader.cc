@@ -534,8 +534,8 @@ void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_no
     }
   auto xs = r.NumberList(node, key);
   if (!xs) return;
-  SweepAxis axis{model::ModelParameters().size() + s.setting_axes.size(), {}, MarkOf(key_node), -1,
-                 key.substr(std::string("analyses.").size()), MarkOf(node)};
+  SweepAxis axis{kSettingAxis, {}, MarkOf(key_node), -1, key.substr(std::string("analyses.").size()), MarkOf(node),
+                 static_cast<int>(s.setting_axes.size())};
   for (double x : *xs) {
     if (setting->check && !setting->check(x)) {
       r.Error(node, key, fmt::format("sweep value must be {}, got {:g}", setting->rule, x));
@@ -547,18 +547,14 @@ void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_no
   axes.push_back(std::move(axis));
 }
 
-// The base holds, after the model parameters, the study's own value of each
-// swept setting (read once the whole file is).
+// The study's own value of each swept setting (read once the whole file is).
 void CompleteSettingAxes(Reader& r, Study& s) {
   if (s.setting_axes.empty()) return;
   if (!s.transient) {
     r.Error(SourceMark{}, s.setting_axes.front().path, "a swept transient setting needs analyses.transient");
     return;
   }
-  for (const auto& axis : s.setting_axes) {
-    s.base.emplace_back((*s.transient).*axis.member);
-    s.base_marks.emplace_back(std::nullopt);
-  }
+  for (const auto& axis : s.setting_axes) s.base_settings.push_back((*s.transient).*axis.member);
 }
 
 // One sweep axis: a list form of values of the parameter's kind.
@@ -854,7 +850,7 @@ void ReadRefine(Reader& r, const YAML::Node& node, Study& s) {
                           speeds));
       return;
     }
-    const bool real = on_grid && on_grid->element < 0 && on_grid->parameter < ModelParameters().size() &&
+    const bool real = on_grid && on_grid->element < 0 && !on_grid->IsSetting() &&
                       ModelParameters()[on_grid->parameter].kind == ParameterKind::kReal;
     if (!real) {
       r.Error(axis_node, here + ".axis",
@@ -881,7 +877,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s, std::optional<YAML::
                         static_cast<double>(kMaxCases)));
     return;
   }
-  std::set<std::pair<size_t, int>> swept;
+  std::set<std::tuple<size_t, int, int>> swept;
   r.ForEachEntry(node, "sweep", {"grid", "zip", "sample", "refine"}, [&](const std::string& form, const YAML::Node&, const YAML::Node& axes) {
     if (form == "sample") {
       ReadSample(r, axes, s);
@@ -900,7 +896,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s, std::optional<YAML::
       const std::string key = entry.first.Scalar();
       const size_t before = target.size();
       ReadAxis(r, key, entry.first, entry.second, s, target);
-      if (target.size() > before && !swept.insert({target.back().parameter, target.back().element}).second) {
+      if (target.size() > before && !swept.insert({target.back().parameter, target.back().element, target.back().setting}).second) {
         r.Error(entry.first, key, "is swept twice (each parameter may be one axis only)");
         target.pop_back();
       }
@@ -922,7 +918,7 @@ void ReadSweep(Reader& r, const YAML::Node& node, Study& s, std::optional<YAML::
   for (const auto& axis : s.sample)
     for (const auto* other : {&s.grid, &s.zip})
       for (const auto& a : *other)
-        if (a.parameter == axis.parameter && a.element == axis.element)
+        if (a.SameTarget(axis))
           r.Error(axis.mark, axis.Key(),
                   fmt::format("is both a sample axis and a {} axis (each parameter may be one axis only)",
                               other == &s.grid ? "grid" : "zip"));

@@ -106,7 +106,7 @@ TEST(FreeSpin, FrictionTorqueDeceleratesTheRotorByItsImpulse) {
 TEST(EvaluateCase, AnInvalidModelFailsTheCaseWithItsReasonInsteadOfThrowing) {
   Study s;
   s.analytic = AnalyticConfig{};
-  model::ParameterSet values = model::DefaultParameters();  // rotor.type and friends unset
+  const model::CaseValues values{model::DefaultParameters(), {}};  // rotor.type and friends unset
   const CaseResult r = EvaluateCase(s, values);
   EXPECT_TRUE(r.failed);
   EXPECT_NE(r.error.find("is required"), std::string::npos) << r.error;

@@ -35,7 +35,7 @@ class FakeSink final : public results::ResultSink {
         ++already_done;
         continue;
       }
-      EXPECT_FALSE(values_of(c.plan_index).empty());
+      EXPECT_FALSE(values_of(c.plan_index).model.empty());
       ids[c.hash] = next_id;
       registered_order.push_back(c.plan_index);
       pending.push_back({c.plan_index, next_id++, false});

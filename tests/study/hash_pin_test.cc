@@ -58,7 +58,7 @@ std::string HashLine(const std::string& path) {
   const Plan plan(s);
   Sha256 all;
   std::string first, last;
-  model::ParameterSet values;
+  model::CaseValues values;
   for (size_t i = 0; i < plan.size(); ++i) {
     plan.CaseInto(i, values);
     last = plan.Hash(values);

@@ -18,7 +18,7 @@ std::string StudyText(const std::string& sweep, const std::string& analyses = "a
   return "study: plan-test\n" + studyrun::testing::SimpleShaftModelYaml() + analyses + sweep;
 }
 
-double Value(const model::ParameterSet& v, const char* path) { return std::get<double>(v[ParameterIndex(path)]); }
+double Value(const model::CaseValues& v, const char* path) { return std::get<double>(v.model[ParameterIndex(path)]); }
 
 TEST(Plan, NoSweepIsOneCase) {
   const Study s = ParseStudy(StudyText(""), "t.yaml");
@@ -59,7 +59,7 @@ TEST(Plan, ListValuedParameterCanBeAnAxis) {
                              "t.yaml");
   const Plan plan(s);
   ASSERT_EQ(plan.size(), 2u);
-  EXPECT_EQ(std::get<std::vector<double>>(plan.Case(1)[ParameterIndex("rotor.damping_ratio")]), (std::vector<double>{0.01, 0.02}));
+  EXPECT_EQ(std::get<std::vector<double>>(plan.Case(1).model[ParameterIndex("rotor.damping_ratio")]), (std::vector<double>{0.01, 0.02}));
 }
 
 TEST(Plan, HashesAreStableAcrossReplanningAndDistinctAcrossCases) {
@@ -93,7 +93,7 @@ TEST(Plan, HashCoversAnalysisSettings) {
 
 TEST(Plan, KeysOfTheOtherRotorTypeAreUnset) {
   const Study s = ParseStudy(StudyText(""), "t.yaml");
-  const auto v = Plan(s).Case(0);
+  const auto v = Plan(s).Case(0).model;
   EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.mass")]));
   EXPECT_FALSE(model::IsSet(v[ParameterIndex("rotor.damping")]));
   EXPECT_TRUE(model::IsSet(v[ParameterIndex("rotor.inner_diameter")]));
@@ -115,8 +115,8 @@ TEST(Plan, NegativeZeroIsZeroInTheHash) {
   EXPECT_EQ(pa.Hash(pa.Case(0)), pb.Hash(pb.Case(0)));
   EXPECT_FALSE(std::signbit(Value(pa.Case(0), "stator.damping")));
   // Also for a value that reaches the hash without the reader.
-  model::ParameterSet values = pb.Case(0);
-  values[ParameterIndex("stator.damping")] = -0.0;
+  model::CaseValues values = pb.Case(0);
+  values.model[ParameterIndex("stator.damping")] = -0.0;
   EXPECT_EQ(pb.Hash(values), pb.Hash(pb.Case(0)));
 }
 
