@@ -113,13 +113,11 @@ struct Index {
   size_t rotor_inner_diameter = ParameterIndex("rotor.inner_diameter");
   size_t rotor_length = ParameterIndex("rotor.length");
   size_t rotor_modes = ParameterIndex("rotor.modes");
-  size_t rotor_type = ParameterIndex("rotor.type");
   size_t rotor_material_shear_modulus = ParameterIndex("rotor.material.shear_modulus");
   size_t rotor_material_poisson_ratio = ParameterIndex("rotor.material.poisson_ratio");
   size_t rotor_sections = ParameterIndex("rotor.sections");
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
-  size_t stator_type = ParameterIndex("stator.type");
   size_t stator_layers = ParameterIndex("stator.layers");
   size_t stator_modes = ParameterIndex("stator.modes");
 };
@@ -195,18 +193,23 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (auto rule = CheckModeCount(fe, mesh); !rule.empty()) issues.push_back({I().rotor_modes, rule});
 }
 
-// The stator types' rules between and inside their lists.
-void CheckStator(const ParameterSet& v, std::vector<ParameterIssue>& issues) {
-  const std::string& type = std::get<std::string>(v[I().stator_type]);
-  if (type == ToString(StatorType::kNested) && Records(v, I().stator_layers).empty())
-    issues.push_back({I().stator_layers, "must list at least one layer"});
-  if (type == ToString(StatorType::kModal)) {
-    const auto modes = Records(v, I().stator_modes);
-    if (modes.empty()) issues.push_back({I().stator_modes, "must list at least one mode"});
-    for (size_t j = 0; j < modes.size(); ++j)
-      if (modes[j][2] >= 1)
-        issues.push_back({I().stator_modes, fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}",
-                                                        j + 1, modes[j][2])});
+// The stator types' rules between and inside their lists (every type named:
+// a new one is a compiler warning here until its rules are said).
+void CheckStator(const Stator& s, std::vector<ParameterIssue>& issues) {
+  switch (s.type) {
+    case StatorType::kPointMass:
+    case StatorType::kRotorOnly:
+      return;
+    case StatorType::kNested:
+      if (s.layers.empty()) issues.push_back({I().stator_layers, "must list at least one layer"});
+      return;
+    case StatorType::kModal:
+      if (s.modes.empty()) issues.push_back({I().stator_modes, "must list at least one mode"});
+      for (size_t j = 0; j < s.modes.size(); ++j)
+        if (s.modes[j].damping_ratio >= 1)
+          issues.push_back({I().stator_modes, fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}",
+                                                          j + 1, s.modes[j].damping_ratio)});
+      return;
   }
 }
 
@@ -215,7 +218,6 @@ void CheckStator(const ParameterSet& v, std::vector<ParameterIssue>& issues) {
 std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   std::vector<ParameterIssue> issues;
   const auto& specs = ModelParameters();
-  const auto* rotor_type = std::get_if<std::string>(&values[I().rotor_type]);
   for (size_t i = 0; i < specs.size(); ++i) {
     const auto& spec = specs[i];
     const bool set = IsSet(values[i]);
@@ -238,9 +240,10 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   }
   if (!issues.empty()) return issues;
 
-  // Cross-parameter rules.
-  const bool beam = *rotor_type == ToString(RotorType::kUniformBeam);
-  const bool fe = *rotor_type == ToString(RotorType::kFiniteElement);
+  // Cross-parameter rules, on the typed model (every key's kind and sign hold).
+  const Model typed = BuildValidModel(values);
+  const bool beam = typed.rotor.type == RotorType::kUniformBeam;
+  const bool fe = typed.rotor.type == RotorType::kFiniteElement;
   if (beam) {
     const double length = Real(values, I().rotor_length);
     const double diameter = Real(values, I().rotor_diameter);
@@ -258,7 +261,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
                         fmt::format("must lie on the rotor, 0 < z < length ({:g}), got {:g}", length, std::get<double>(u))});
   }
   if (fe) CheckFiniteElementRotor(values, issues);
-  CheckStator(values, issues);
+  CheckStator(typed.stator, issues);
   if (beam || fe) {
     const double modes = Real(values, I().rotor_modes);
     if (modes > 64) issues.push_back({I().rotor_modes, fmt::format("must be <= 64, got {:g}", modes)});
