@@ -13,15 +13,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "engine/analytic/analysis.h"
 #include "engine/cli/table_printer.h"
-#include "engine/common/units.h"
-#include "engine/model/modal_rotor.h"
 #include "engine/store/merge.h"
+#include "engine/store/result_reader.h"
 #include "engine/store/result_store.h"
 #include "engine/store/schema.h"
 #include "engine/store/sqlite.h"
 #include "engine/study/plan.h"
+#include "engine/run/preflight.h"
 #include "engine/run/refine.h"
 #include "engine/run/runner.h"
 #include "engine/study/study_reader.h"
@@ -183,8 +182,9 @@ int Run(const RunArguments& args) {
     const study::Study s = study::ReadStudyFile(args.study_file);
     progress = Progress(!args.quiet && isatty(STDERR_FILENO), RunsPerCase(s));
     const study::Plan plan(s);
+    const run::PreflightReport preflight = run::Preflight(plan);
     if (!args.quiet)
-      for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
+      for (const auto& w : preflight.warnings) std::cerr << "warning: " << w << "\n";
     run::RunOptions options;
     // Each shard has its own database: <study>-shard-K-of-N.db by default.
     const std::string database =
@@ -222,11 +222,10 @@ int Run(const RunArguments& args) {
               ? fmt::format(" (more than the {} cores here: the threads share them)", omp_get_num_procs())
               : "",
           r.register_s, r.store_s, database);
+    store::ResultReader stored(sink.db());  // what the run stored, through its own connection
     if (!args.quiet && s.analytic) {
       // NULL whip must never hide "you looked in the wrong place".
-      const int64_t beyond = sink.db().QueryInt(
-          "SELECT count(*) FROM analytic a JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name +
-          "' AND a.whip_search = 'beyond_sweep'");
+      const int64_t beyond = stored.BeyondSweepCases(s.name);
       if (beyond > 0)
         std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
                                  "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
@@ -234,9 +233,7 @@ int Run(const RunArguments& args) {
     }
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.
-      const std::string of_study = "FROM transient t JOIN study_cases c USING (case_id) WHERE c.study = '" + s.name + "'";
-      const int64_t runs = sink.db().QueryInt("SELECT count(*) " + of_study);
-      const int64_t contact = sink.db().QueryInt("SELECT count(*) " + of_study + " AND t.regime NOT IN ('no_contact', 'failed')");
+      const auto [runs, contact] = stored.TransientContact(s.name);
       if (runs > 0 && contact == 0)
         std::cerr << fmt::format(
             "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
@@ -244,14 +241,20 @@ int Run(const RunArguments& args) {
             "or raise initial.eccentricity above 1\n",
             runs, runs == 1 ? "" : "s");
     }
-    if (s.refine && !r.interrupted) {
+    if (s.refine && shard_count > 1 && !args.quiet)
+      // A shard holds every N-th case of the plan, so its neighbours along an
+      // axis are not the plan's, and max_runs is the whole study's budget:
+      // shards refine nothing, and a plain run of the merged database does
+      // (it finds the plan's cases done and runs only the refinement's).
+      std::cerr << fmt::format(
+          "refine {}: not in a shard run (a shard does not hold the plan's neighbouring points); merge the shards, "
+          "then `studyrun run {} --db MERGED.db` refines the merged study, running only the cases it adds\n",
+          s.refine->axis, args.study_file);
+    if (s.refine && shard_count == 1 && !r.interrupted) {
       const bool along_speeds = s.refine->axis == "analyses.transient.speeds_rpm";
-      const run::RefineSummary f =
-          along_speeds ? run::RefineSpeeds(plan, sink, options.jobs, &g_stop) : run::RefineAxis(s, sink, options);
+      const run::RefineSummary f = along_speeds ? run::RefineSpeeds(plan, sink, stored, options.jobs, &g_stop)
+                                                : run::RefineAxis(s, sink, stored, options);
       progress.Finish();
-      if (!along_speeds)  // the view gains the boundaries along that axis's column
-        store::AddAxisBoundaries(sink.db(), s.refine->axis, model::ColumnName(s.refine->axis.substr(6)),
-                                 s.refine->tolerance, f.budget_exhausted, !s.transient);
       if (!args.quiet)
         std::cerr << fmt::format(
             "refine {}: {} run{} added in {} round{}; {} boundar{} found, {}{}\n", s.refine->axis, f.runs,
@@ -294,20 +297,17 @@ int Run(const RunArguments& args) {
 // keep), so that a user sees at once whether max_frequency_hz covers them.
 void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
   if (plan.size() == 0) return;
-  const model::Model m = model::BuildModel(plan.Case(0).model);
-  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  const run::FirstCase first = run::DescribeFirstCase(plan);
   std::vector<std::string> hz;
   size_t above = 0;
-  const double sweep_hz = !s.analytic                           ? 0
-                          : s.analytic->max_frequency_hz > 0 ? s.analytic->max_frequency_hz
-                                                              : analytic::DerivedMaxFrequencyHz(rotor, m.stator);
-  for (const auto& mode : rotor.modes) {
-    const double f = mode.natural_frequency / kTwoPi;
+  const double sweep_hz = first.sweep_hz;
+  for (const double f : first.natural_frequencies_hz) {
     hz.push_back(fmt::format("{:.4g}", f));
     if (s.analytic && f > sweep_hz) ++above;
   }
-  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", rotor.modes.size(),
-                           rotor.modes.size() == 1 ? "" : "s", fmt::join(hz, ", "));
+  const size_t modes = first.natural_frequencies_hz.size();
+  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", modes,
+                           modes == 1 ? "" : "s", fmt::join(hz, ", "));
   if (s.analytic && !(s.analytic->max_frequency_hz > 0))
     std::cout << fmt::format("analytic sweep of case 1 to {:.4g} Hz (derived: analyses.analytic.max_frequency_hz not given)\n",
                              sweep_hz);
@@ -332,13 +332,13 @@ std::string JsonString(const std::string& text) {
 }
 
 // plan --format json: the same facts for scripts, one object.
-void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
+void PrintPlanJson(const study::Study& s, const study::Plan& plan, const std::vector<std::string>& plan_warnings, int rows) {
   const size_t runs = !s.transient ? 0 : s.transient->speed_profile ? plan.size() : plan.size() * s.transient->speeds_rpm.size();
   std::vector<std::string> warnings, columns, cases, frequencies, analyses;
   if (s.analytic) analyses.push_back("\"analytic\"");
   if (s.transient) analyses.push_back("\"transient\"");
   if (s.modal) analyses.push_back("\"modal\"");
-  for (const auto& w : plan.warnings()) warnings.push_back(JsonString(w));
+  for (const auto& w : plan_warnings) warnings.push_back(JsonString(w));
   for (const study::SweepAxis* axis : plan.swept()) columns.push_back(JsonString(model::ColumnName(axis->path)));
   for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
     const auto values = plan.Case(i);
@@ -348,11 +348,8 @@ void PrintPlanJson(const study::Study& s, const study::Plan& plan, int rows) {
     cases.push_back(fmt::format("{{\"case\": {}, \"hash\": {}, \"values\": {{{}}}}}", i + 1, JsonString(plan.Hash(values)),
                                 fmt::join(swept, ", ")));
   }
-  if (plan.size() > 0) {
-    const model::Model m = model::BuildModel(plan.Case(0).model);
-    for (const auto& mode : model::MakeModalRotor(m.rotor).modes)
-      frequencies.push_back(fmt::format("{}", mode.natural_frequency / kTwoPi));
-  }
+  if (plan.size() > 0)
+    for (const double f : run::DescribeFirstCase(plan).natural_frequencies_hz) frequencies.push_back(fmt::format("{}", f));
   std::cout << fmt::format(
       "{{\"study\": {}, \"database\": {}, \"cases\": {}, \"transient_runs\": {}, \"analyses\": [{}], "
       "\"natural_frequencies_hz\": [{}], \"swept_columns\": [{}], \"warnings\": [{}], \"first_cases\": [{}]}}\n",
@@ -367,11 +364,12 @@ int PlanCommand(const std::string& study_file, int rows, bool json) {
   try {
     const study::Study s = study::ReadStudyFile(study_file);
     const study::Plan plan(s);
+    const run::PreflightReport preflight = run::Preflight(plan);
     if (json) {
-      PrintPlanJson(s, plan, rows);
+      PrintPlanJson(s, plan, preflight.warnings, rows);
       return kExitOk;
     }
-    for (const auto& w : plan.warnings()) std::cerr << "warning: " << w << "\n";
+    for (const auto& w : preflight.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << fmt::format("study {}: {} case{}", s.name, plan.size(), plan.size() == 1 ? "" : "s");
     if (s.analytic)
       std::cout << (s.analytic->max_frequency_hz > 0 ? fmt::format(", analytic to {:g} Hz", s.analytic->max_frequency_hz)
@@ -424,22 +422,13 @@ int Status(const std::vector<std::string>& databases) {
       if (total.superseded > 0)
         std::cout << fmt::format("superseded {} (cases of earlier plans only: all_cases and the other all_* views)\n",
                                  total.superseded);
-      {
-        // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
-        store::Database db(databases.front(), store::Database::Mode::kReadOnly);
-        if (db.QueryInt("SELECT count(*) FROM sqlite_master WHERE name = 'refinements'") > 0 &&
-            db.QueryInt("SELECT count(*) FROM refinements") > 0) {
-          const int64_t boundaries = db.QueryInt("SELECT count(*) FROM regime_boundaries");
-          const int64_t open = db.QueryInt("SELECT count(*) FROM regime_boundaries WHERE within_tolerance = 0");
-          const int64_t exhausted = db.QueryInt("SELECT count(*) FROM refinements WHERE budget_exhausted = 1");
-          const int64_t added = db.QueryInt("SELECT coalesce(sum(runs), 0) FROM refinements");
-          std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", boundaries,
-                                   added, boundaries - open, open,
-                                   exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", exhausted,
-                                                               exhausted == 1 ? "" : "s")
-                                                 : "");
-        }
-      }
+      // sweep.refine: how the boundaries stand (the regime_boundaries view has them).
+      if (const auto f = store::ResultReader(databases.front()).Refinement())
+        std::cout << fmt::format("refined {} boundaries with {} added runs: {} within tolerance, {} wider{}\n", f->boundaries,
+                                 f->added, f->boundaries - f->open, f->open,
+                                 f->exhausted > 0 ? fmt::format(" (the budget max_runs ran out in {} case{})", f->exhausted,
+                                                                f->exhausted == 1 ? "" : "s")
+                                                  : "");
       // A merge of some shards only: its counts are those of the shards it holds.
       for (const auto& gap : store::ReadShardGaps(databases.front())) {
         std::vector<std::string> missing;
@@ -496,19 +485,15 @@ int MergeCommand(const std::string& output, const std::vector<std::string>& shar
 }
 
 int Query(const std::string& database, const std::string& sql, bool csv) {
-  std::unique_ptr<store::Database> db;
+  std::unique_ptr<store::ResultReader> reader;
   try {
     if (!RequireDatabase(database)) return kExitInvalidInput;
-    db = std::make_unique<store::Database>(database, store::Database::Mode::kReadOnly);
-    store::CheckStudyrunDatabase(*db, /*allow_empty=*/false);
+    reader = std::make_unique<store::ResultReader>(database);  // read-only, refuses a file that is not studyrun's
   } catch (const std::exception& e) {
     return ReportEnvironmentError(e);
   }
   try {
-    const auto s = store::PrepareSingleStatement(*db, sql);
-    // Refused before it runs: a statement that could write (VACUUM INTO
-    // would create its file even when query_only stops the rest).
-    if (!s->ReadOnly()) throw std::invalid_argument("query is read-only: the statement would write");
+    const auto s = store::PrepareReadOnlyStatement(reader->db(), sql);
     std::vector<std::string> header;
     for (int i = 0; i < s->ColumnCount(); ++i) header.push_back(s->ColumnName(i));
     TableStream table(std::cout, header, csv);

@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
                 "run again the cases that failed under this same studyrun build (by default such a failure is final)");
   run->add_option("--shard", run_args.shard,
                   "K/N: only the cases whose plan index is K-1 mod N, into their own database "
-                  "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards");
+                  "(default <study>-shard-K-of-N.db); `studyrun merge` joins the shards. A shard refines nothing "
+                  "(sweep.refine): run the study on the merged database to refine it");
 
   std::string plan_file;
   int plan_rows = 10;
@@ -130,9 +131,12 @@ int main(int argc, char** argv) {
   sensitivity->add_option("--output", sensitivity_args.output,
                           "the output: a column (whip_hz, onset_rpm, friction_threshold) or VIEW.COLUMN (whip.onset_rpm)")
       ->required();
-  sensitivity->add_option("--by", sensitivity_args.by, "the view the column is read from (default: whip, analytic, then cases)");
+  sensitivity->add_option("--by", sensitivity_args.by,
+                          "the view the column is read from, one with a row per case (default: whip, analytic, then cases)");
   auto* speed_option =
       sensitivity->add_option("--speed", sensitivity_speed, "for a transient column: the speed [rpm] whose runs are read");
+  sensitivity->add_option("--study", sensitivity_args.study,
+                          "the study whose design is read, in a database holding several (default: the latest run's)");
   sensitivity->footer(
       "Example: studyrun sensitivity whip-onset.db --output whip.onset_rpm\n"
       "Prints a table and writes it to the database's `sensitivity` table (one row per parameter).");
