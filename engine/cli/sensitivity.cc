@@ -116,7 +116,7 @@ int Sensitivity(const SensitivityArguments& args) {
     run::Preflight(plan);  // the study `run` accepts, refused as it would be
     std::vector<double> outputs(plan.size(), NAN);
     size_t missing = 0, absent = 0;
-    model::ParameterSet v;
+    model::CaseValues v;
     for (size_t k = 0; k < plan.size(); ++k) {
       plan.CaseInto(k, v);
       const auto read = value.Read(s.name, plan.Hash(v));

@@ -11,7 +11,7 @@ namespace studyrun::run {
 namespace preflight {
 
 const model::Model& CaseView::built() const {
-  if (!built_) built_ = model::BuildModel(values_);
+  if (!built_) built_ = model::BuildModel(values_.model);
   return *built_;
 }
 
@@ -35,7 +35,7 @@ PreflightReport Preflight(const study::Plan& plan) {
   size_t cases = 0;
   for (const auto& c : contributions) cases = std::max(cases, c->Cases(plan));
   preflight::Findings findings;
-  model::ParameterSet values;
+  model::CaseValues values;
   // Case by case, every contribution in turn: the warnings come in the order
   // the cases show them.
   for (size_t i = 0; i < cases && findings.refusals().size() < kMaxReportedCaseIssues; ++i) {
@@ -52,7 +52,7 @@ PreflightReport Preflight(const study::Plan& plan) {
 FirstCase DescribeFirstCase(const study::Plan& plan) {
   FirstCase out;
   if (plan.size() == 0) return out;
-  const model::ParameterSet values = plan.Case(0);
+  const model::CaseValues values = plan.Case(0);
   const preflight::CaseView view(plan, 0, values);
   for (const auto& mode : view.rotor().modes) out.natural_frequencies_hz.push_back(mode.natural_frequency / kTwoPi);
   const auto& analytic = plan.study().analytic;

@@ -18,17 +18,20 @@ namespace studyrun::run::preflight {
 /// Case i of the plan; its model and modal rotor are built on first use.
 class CaseView {
  public:
-  CaseView(const study::Plan& plan, size_t index, const model::ParameterSet& values)
+  CaseView(const study::Plan& plan, size_t index, const model::CaseValues& values)
       : plan_(plan), index_(index), values_(values) {}
   size_t index() const { return index_; }
-  const model::ParameterSet& values() const { return values_; }
+  /// Its model parameters.
+  const model::ParameterSet& values() const { return values_.model; }
+  /// Its model parameters and swept settings.
+  const model::CaseValues& case_values() const { return values_; }
   const model::Model& built() const;
   const model::ModalRotor& rotor() const;
 
  private:
   const study::Plan& plan_;
   size_t index_;
-  const model::ParameterSet& values_;
+  const model::CaseValues& values_;
   mutable std::optional<model::Model> built_;
   mutable std::optional<model::ModalRotor> rotor_;
 };

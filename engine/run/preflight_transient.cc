@@ -33,7 +33,7 @@ class Limits final : public Contribution {
       if (e.expected_steps > most_steps_) {
         most_steps_ = e.expected_steps;
         most_steps_fastest_hz_ = e.fastest_hz;
-        most_steps_text_ = fmt::format("{:g} rpm{}", rpm, plan.CaseContext(c.index(), c.values()));
+        most_steps_text_ = fmt::format("{:g} rpm{}", rpm, plan.CaseContext(c.index(), c.case_values()));
       }
       if (e.window_periods() >= transient::kMinWindowPeriods) continue;
       const std::string key = e.rolling_limits && !t.speed_profile ? "analyses.transient.speeds_rpm"
@@ -43,7 +43,7 @@ class Limits final : public Contribution {
           "settle_fraction) = {:.3g} s, holds {:.3g} of its periods, fewer than {:g}: raise {}{}",
           rpm, e.precession_hz, e.rolling_limits ? "rolling, omega r / C_r" : "the lowest natural frequency",
           e.window_s, e.window_periods(), transient::kMinWindowPeriods,
-          e.rolling_limits ? "the speed or duration_s" : "duration_s", plan.CaseContext(c.index(), c.values()));
+          e.rolling_limits ? "the speed or duration_s" : "duration_s", plan.CaseContext(c.index(), c.case_values()));
       f.Refuse({s.file, s.SettingMark(key), key, message}, key + "window");
     }
   }

@@ -1,6 +1,7 @@
 #include "engine/study/plan.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstring>
 #include <set>
@@ -11,6 +12,7 @@
 
 #include "engine/model/model.h"
 #include "engine/study/analysis_settings.h"
+#include "engine/study/case_encoding.h"
 #include "engine/common/sha256.h"
 #include "engine/common/version.h"
 #include "engine/transient/rub_system.h"
@@ -52,13 +54,13 @@ Plan::Plan(const Study& study)
   Validate();
 }
 
-model::ParameterSet Plan::RawCase(size_t i) const {
-  model::ParameterSet v = study_.base;
+model::CaseValues Plan::RawCase(size_t i) const {
+  model::CaseValues v = Base();
   AssignAxes(i, v);
   return v;
 }
 
-void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
+void Plan::AssignAxes(size_t i, model::CaseValues& v) const {
   // Plan order: the grid fastest, then the zip, then the sample's points.
   size_t grid_index = i % grid_size_;
   const size_t zip_size = study_.zip.empty() ? 1 : study_.zip.front().values.size();
@@ -77,72 +79,41 @@ void Plan::AssignAxes(size_t i, model::ParameterSet& v) const {
   }
 }
 
-model::ParameterSet Plan::Case(size_t i) const {
-  model::ParameterSet v;
+model::CaseValues Plan::Case(size_t i) const {
+  model::CaseValues v;
   CaseInto(i, v);
   return v;
 }
 
-void Plan::CaseInto(size_t i, model::ParameterSet& v) const {
-  v = study_.base;  // element-wise: a reused set keeps its storage
-  AssignAxes(i, v);
+void Plan::CaseInto(size_t i, model::CaseValues& c) const {
+  c.model = study_.base;  // element-wise: a reused set keeps its storage
+  c.settings = study_.base_settings;
+  AssignAxes(i, c);
+  model::ParameterSet& v = c.model;
   // Keys of the other rotor or stator types carry only their defaults here
   // (validation refused any other value): unset them so they hash and store as NULL.
-  static const size_t rotor_type = model::ParameterIndex("rotor.type");
-  static const size_t stator_type = model::ParameterIndex("stator.type");
-  const model::Applies type = model::RotorTypeBit(std::get<std::string>(v[rotor_type]));
-  const model::StatorTypes stator = model::StatorTypeBit(std::get<std::string>(v[stator_type]));
+  // Keys of another kind than the case's (rotor.type, stator.type: each a
+  // choice of the model's form) unset.
   const auto& specs = model::ModelParameters();
+  static const std::vector<size_t> choices = [&] {
+    std::vector<size_t> c;
+    for (const auto& spec : specs)
+      if (spec.choice != model::kNoChoice && std::find(c.begin(), c.end(), spec.choice) == c.end()) c.push_back(spec.choice);
+    return c;
+  }();
+  thread_local std::vector<size_t> kind;  // by parameter index of the choice: the word it picks
+  kind.resize(specs.size());
+  for (size_t c : choices) kind[c] = model::KindIndex(specs[c], std::get<std::string>(v[c]));
   for (size_t p = 0; p < specs.size(); ++p)
-    if (!model::AppliesTo(specs[p].applies, type) || !model::AppliesTo(specs[p].stators, stator)) v[p] = std::monostate{};
+    if (!specs[p].BelongsTo(kind[specs[p].choice == model::kNoChoice ? 0 : specs[p].choice])) v[p] = std::monostate{};
 }
 
-std::string Plan::Hash(const model::ParameterSet& values) const {
-  // A compact, unambiguous byte serialisation (a kind tag per parameter, IEEE
-  // bits of numbers, length-prefixed words) in registry order, behind the model
-  // version and the digest of the analysis settings. Reordering the registry
-  // changes hashes: bump kModelVersion with it.
+std::string Plan::Hash(const model::CaseValues& values) const {
+  // The case's encoding (case_encoding.h) behind the model version and the
+  // digest of the analysis settings.
   thread_local std::string bytes;
   bytes.clear();
-  auto put_double = [&](double x) {
-    if (x == 0) x = 0;  // -0 and 0 are one value
-    uint64_t bits;
-    std::memcpy(&bits, &x, sizeof bits);
-    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
-  };
-  static const size_t stator_type = model::ParameterIndex("stator.type");
-  static const size_t stator_mass = model::ParameterIndex("stator.mass");
-  for (size_t p = 0; p < values.size(); ++p) {
-    const auto& v = values[p];
-    // The stator type is always set (point_mass by default). A point-mass
-    // stator with mass means what it meant in the first release and keeps
-    // its hash; a massless one (since the stator types: Black's massless
-    // stator in the transient too, no longer Yu et al.'s) and every other
-    // type enter with the type.
-    if (const auto* word = std::get_if<std::string>(&v);
-        p == stator_type && word && *word == model::ToString(model::StatorTypes::kPointMass) &&
-        model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
-      continue;
-    // A parameter added after the first release enters only when set, so the
-    // hashes of every earlier case stay as they were.
-    // Such a parameter, when set, is marked with its index (a tag the first
-    // release never wrote), so that no two assignments share their bytes.
-    if (p >= model::kFirstReleaseParameters) {
-      if (!model::IsSet(v)) continue;
-      bytes.push_back(static_cast<char>(0x80));
-      put_double(static_cast<double>(p));
-    }
-    bytes.push_back(static_cast<char>(v.index()));
-    if (const auto* d = std::get_if<double>(&v)) {
-      put_double(*d);
-    } else if (const auto* w = std::get_if<std::string>(&v)) {
-      put_double(static_cast<double>(w->size()));
-      bytes += *w;
-    } else if (const auto* l = std::get_if<std::vector<double>>(&v)) {
-      put_double(static_cast<double>(l->size()));
-      for (double x : *l) put_double(x);
-    }
-  }
+  EncodeCase(values, bytes);
   Sha256 sha = prefix_;  // the digest of the analysis settings, absorbed once
   sha.Update(bytes);
   return sha.HexDigest().substr(0, kHashHexDigits);
@@ -184,12 +155,12 @@ bool Plan::AllCasesValid() const {
   const long long cases = static_cast<long long>(size_);
 #pragma omp parallel num_threads(threads)
   {
-    model::ParameterSet values = study_.base;
+    model::CaseValues values = Base();
 #pragma omp for schedule(static, 256)
     for (long long i = 0; i < cases; ++i) {
       if (!valid.load(std::memory_order_relaxed)) continue;  // an OpenMP loop cannot break: the rest is skipped
       AssignAxes(static_cast<size_t>(i), values);
-      if (!CaseIssues(values).empty()) valid = false;
+      if (!CaseIssues(values.model).empty()) valid = false;
     }
   }
   return valid;
@@ -201,10 +172,10 @@ void Plan::CheckAnalysisNeeds() const {
   CheckMasslessStatorDamping();
   if (!study_.analytic || study_.analytic->synchronous_speeds_rpm.empty()) return;
   static const size_t imbalance = model::ParameterIndex("rotor.imbalance");
-  model::ParameterSet v = study_.base;  // only the swept values change from case to case
+  model::CaseValues v = Base();  // only the swept values change from case to case
   for (size_t i = 0; i < size_; ++i) {
     AssignAxes(i, v);
-    if (std::get<double>(v[imbalance]) > 0) continue;
+    if (std::get<double>(v.model[imbalance]) > 0) continue;
     const std::string key = "analyses.analytic.speeds_rpm";
     throw InputError({{study_.file, study_.SettingMark(key), key,
                        fmt::format("Black's synchronous rub needs model.rotor.imbalance > 0 (it is the imbalance that "
@@ -223,10 +194,11 @@ void Plan::CheckMasslessStatorDamping() const {
   static const size_t type = model::ParameterIndex("stator.type"), mass = model::ParameterIndex("stator.mass"),
                       damping = model::ParameterIndex("stator.damping"),
                       direction = model::ParameterIndex("contact.friction_direction");
-  model::ParameterSet v = study_.base;
+  model::CaseValues c = Base();
+  const model::ParameterSet& v = c.model;
   for (size_t i = 0; i < size_; ++i) {
-    AssignAxes(i, v);
-    if (std::get<std::string>(v[type]) != model::ToString(model::StatorTypes::kPointMass)) continue;
+    AssignAxes(i, c);
+    if (std::get<std::string>(v[type]) != model::ToString(model::StatorType::kPointMass)) continue;
     if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
     if (std::get<std::string>(v[direction]) == model::ToString(model::FrictionDirection::kFixed)) continue;
     SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
@@ -256,7 +228,7 @@ SourceMark Plan::MarkOf(size_t p) const {
   return section.line > 0 ? section : study_.section_marks[0];
 }
 
-std::string Plan::CaseContext(size_t i, const model::ParameterSet& values) const {
+std::string Plan::CaseContext(size_t i, const model::CaseValues& values) const {
   if (size_ <= 1) return std::string();
   std::string context = fmt::format(" (case {}:", i + 1);
   for (const SweepAxis* axis : swept_) context += fmt::format(" {}={}", axis->path, model::DisplayText(axis->ValueIn(values)));
@@ -273,8 +245,8 @@ void Plan::Validate() {
   std::vector<Diagnostic> diagnostics;
   std::set<std::string> seen;  // key + rule: each distinct issue reported once
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
-    const model::ParameterSet values = RawCase(i);
-    for (const auto& issue : CaseIssues(values)) {
+    const model::CaseValues values = RawCase(i);
+    for (const auto& issue : CaseIssues(values.model)) {
       const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
       if (!seen.insert(key + issue.message).second) continue;
       diagnostics.push_back({study_.file, MarkOf(issue.parameter), key, issue.message + CaseContext(i, values)});
