@@ -90,20 +90,20 @@ void Plan::CaseInto(size_t i, model::CaseValues& c) const {
   c.settings = study_.base_settings;
   AssignAxes(i, c);
   model::ParameterSet& v = c.model;
-  // Keys of the other rotor or stator types carry only their defaults here
-  // (validation refused any other value): unset them so they hash and store as NULL.
   // Keys of another kind than the case's (rotor.type, stator.type: each a
-  // choice of the model's form) unset.
+  // choice of the model's form) carry only their defaults here (validation
+  // refused any other value): unset them so they hash and store as NULL.
   const auto& specs = model::ModelParameters();
   static const std::vector<size_t> choices = [&] {
-    std::vector<size_t> c;
+    std::vector<size_t> found;
     for (const auto& spec : specs)
-      if (spec.choice != model::kNoChoice && std::find(c.begin(), c.end(), spec.choice) == c.end()) c.push_back(spec.choice);
-    return c;
+      if (spec.choice != model::kNoChoice && std::find(found.begin(), found.end(), spec.choice) == found.end())
+        found.push_back(spec.choice);
+    return found;
   }();
   thread_local std::vector<size_t> kind;  // by parameter index of the choice: the word it picks
   kind.resize(specs.size());
-  for (size_t c : choices) kind[c] = model::KindIndex(specs[c], std::get<std::string>(v[c]));
+  for (size_t choice : choices) kind[choice] = model::KindIndex(specs[choice], std::get<std::string>(v[choice]));
   for (size_t p = 0; p < specs.size(); ++p)
     if (!specs[p].BelongsTo(kind[specs[p].choice == model::kNoChoice ? 0 : specs[p].choice])) v[p] = std::monostate{};
 }
