@@ -62,6 +62,7 @@ studyrun_module(common
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
   SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+          model/parameter_docs.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
@@ -98,3 +99,7 @@ set(STUDYRUN_MODULES ${STUDYRUN_MODULES} PARENT_SCOPE)
 
 add_executable(studyrun cli/main.cc cli/commands.cc cli/program.cc cli/sensitivity.cc cli/submit.cc cli/table_printer.cc)
 target_link_libraries(studyrun PRIVATE studyrun::engine CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)
+
+# Writes the documentation derived from the model's form (scripts/regenerate-docs).
+add_executable(studyrun_docs cli/docs_main.cc)
+target_link_libraries(studyrun_docs PRIVATE studyrun::model)

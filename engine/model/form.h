@@ -43,6 +43,7 @@ struct Field {
   std::string_view doc;      ///< one line for the README, the schema and `parameters`
   ParameterValue fallback = {};  ///< default when absent; monostate = required (unless optional)
   bool optional = false;     ///< may stay unset without a default (derived from others when absent)
+  std::string_view unset_text = {};  ///< an optional field's default column in the README ("contact_location")
 };
 
 /// The words of an enumeration, in the order of its values: Words<E>::kList.

@@ -53,7 +53,8 @@ inline const Field kDampingRatio{"", Rule::kNonNegative,
                                  "modal damping ratio zeta_i: one value for every mode, or a list of n", 0.0};
 inline const Field kContactLocation{"m", Rule::kPositive, "contact location b, from one end (z = 0), on the rotor"};
 inline const Field kImbalanceLocation{"m", Rule::kPositive,
-                                      "axial location of the imbalance (default: the contact location)", {}, true};
+                                      "axial location of the imbalance (default: the contact location)", {}, true,
+                                      "contact_location"};
 inline const Field kStatorStiffness{"N/m", Rule::kPositive, "stator stiffness k_s"};
 }  // namespace fields
 
@@ -160,9 +161,10 @@ struct FiniteElementRotor {
     a->Visit("material.density", &density, {"kg/m^3", Rule::kPositive, "shaft density rho"});
     a->Visit("material.youngs_modulus", &youngs_modulus, {"Pa", Rule::kPositive, "shaft Young's modulus E"});
     a->Visit("material.shear_modulus", &shear_modulus,
-             {"Pa", Rule::kPositive, "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true});
+             {"Pa", Rule::kPositive, "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true,
+              "one of two"});
     a->Visit("material.poisson_ratio", &poisson_ratio,
-             {"", Rule::kAny, "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true});
+             {"", Rule::kAny, "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true, "one of two"});
     a->VisitList("sections", &sections,
                  {"", Rule::kAny, "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}"});
     a->VisitList("disks", &disks,

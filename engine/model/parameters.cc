@@ -106,7 +106,7 @@ class SpecLister {
         spec.kinds |= 1u << kind_;
         return spec;
       }
-    ParameterSpec spec{path, kind, f.rule, f.unit, f.doc, f.fallback, f.optional};
+    ParameterSpec spec{path, kind, f.rule, f.unit, f.doc, f.fallback, f.optional, f.unset_text};
     spec.choice = choice_;
     spec.kinds = choice_ == kNoChoice ? ~0u : 1u << kind_;
     specs.push_back(std::move(spec));

@@ -50,6 +50,7 @@ struct ParameterSpec {
   std::string_view doc;      ///< one line for --help and the README
   ParameterValue fallback;   ///< default when absent; monostate = required (or optional, see below)
   bool optional = false;     ///< may stay unset without a default (e.g. imbalance location)
+  std::string_view unset_text = {};  ///< what stands for an optional key's default (Field::unset_text)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
   std::vector<RecordField> fields = {};      ///< the fields of kRecords
   /// The choice of kind the key belongs to (the registry index of its

@@ -1,12 +1,14 @@
 // The README's study-file reference is the registries written out: every
 // model parameter and every analysis setting has its row, with the unit, the
-// default, the rule and the meaning the engine itself uses.
+// default, the rule and the meaning the engine itself uses. The model
+// parameters' table is generated from the model's form (parameter_docs.h).
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/model/parameter_docs.h"
 #include "engine/model/parameters.h"
 #include "engine/study/analysis_settings.h"
 
@@ -29,23 +31,33 @@ TEST(ReadmeTables, EveryAnalysisSettingHasItsRow) {
   }
 }
 
-TEST(ReadmeTables, EveryModelParameterHasItsRow) {
+// The committed README holds exactly the table the form generates.
+TEST(ReadmeTables, ModelParameterTableIsTheGeneratedOne) {
   const std::string readme = Readme();
+  const auto generated = model::WithReadmeParameterTable(readme);
+  ASSERT_TRUE(generated) << "README.md lacks the markers " << model::kReadmeParametersBegin << "... "
+                         << model::kReadmeParametersEnd;
+  EXPECT_TRUE(*generated == readme) << "README.md's model-parameter table is not the one the model's form gives: "
+                                       "run scripts/regenerate-docs and commit README.md";
+}
+
+TEST(ReadmeTables, GeneratedTableHasARowPerModelParameterAndField) {
+  const std::string readme = model::ReadmeParameterTable();
   for (const auto& spec : model::ModelParameters()) {
     const char* rule = model::ToString(spec.rule);
     const std::string applies = model::AppliesText(spec);
     const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
     const std::string end = " | " + std::string(rule) + " | " + applies + " | " + std::string(spec.doc) + " |";
     const size_t at = readme.find(start);
-    ASSERT_NE(at, std::string::npos) << "README lacks the row of model." << spec.path;
+    ASSERT_NE(at, std::string::npos) << "the table lacks the row of model." << spec.path;
     const std::string line = readme.substr(at, readme.find('\n', at) - at);
-    EXPECT_NE(line.find(end), std::string::npos) << "README row\n" << line << "\nshould end\n" << end;
+    EXPECT_NE(line.find(end), std::string::npos) << "row\n" << line << "\nshould end\n" << end;
     for (const auto& f : spec.fields) {  // a list of records: a row per field
       const std::string row = fmt::format("| `model.{}[].{}` | {} | {} | {} | {} | {} |", spec.path, f.name,
                                           f.unit.empty() ? "-" : std::string(f.unit),
                                           f.fallback ? fmt::format("{:g}", *f.fallback) : "required",
                                           model::ToString(f.rule), applies, f.doc);
-      EXPECT_NE(readme.find(row), std::string::npos) << "README lacks the row\n" << row;
+      EXPECT_NE(readme.find(row), std::string::npos) << "the table lacks the row\n" << row;
     }
   }
 }
