@@ -16,7 +16,7 @@ using studyrun::model::BeamTheory;
 
 void BM_FeReduction100Elements10Modes(benchmark::State& state) {
   auto m = studyrun::model::PaperSimpleShaftFe(10, 6.02, 100, BeamTheory::kTimoshenko);
-  m.rotor.fe.disks = {{3.0, 300, 20, 10}};
+  m.rotor.As<studyrun::model::FiniteElementRotor>()->disks = {{3.0, 300, 20, 10}};
   for (auto _ : state) {
     auto r = studyrun::model::MakeModalRotor(m.rotor);
     benchmark::DoNotOptimize(r);

@@ -3,11 +3,22 @@
 // folders and running the studyrun binary.
 #include <cstdint>
 #include <string>
+#include <variant>
 
 #include "engine/model/paper_models.h"
 #include "engine/transient/config.h"
 
 namespace studyrun::testing {
+
+/// The fields of a model's rotor or stator kind (the test asserts its kind).
+inline model::JeffcottRotor& Jeffcott(model::Rotor& r) { return std::get<model::JeffcottRotor>(r.kind); }
+inline const model::JeffcottRotor& Jeffcott(const model::Rotor& r) { return std::get<model::JeffcottRotor>(r.kind); }
+inline model::UniformBeamRotor& Beam(model::Rotor& r) { return std::get<model::UniformBeamRotor>(r.kind); }
+inline const model::UniformBeamRotor& Beam(const model::Rotor& r) { return std::get<model::UniformBeamRotor>(r.kind); }
+inline model::FiniteElementRotor& Fe(model::Rotor& r) { return std::get<model::FiniteElementRotor>(r.kind); }
+inline const model::FiniteElementRotor& Fe(const model::Rotor& r) { return std::get<model::FiniteElementRotor>(r.kind); }
+inline model::PointMassStator& PointMass(model::Stator& s) { return std::get<model::PointMassStator>(s.kind); }
+inline const model::PointMassStator& PointMass(const model::Stator& s) { return std::get<model::PointMassStator>(s.kind); }
 
 inline model::Model SimpleShaft(int modes, double contact_location, double damping_ratio = 0.005) {
   return model::PaperSimpleShaft(modes, contact_location, damping_ratio);
@@ -17,7 +28,7 @@ inline model::Model SimpleJeffcott() { return model::PaperSimpleJeffcott(); }
 /// possible) and an imbalance driving it through its critical speed (148.6 rpm).
 inline model::Model ImbalancedJeffcott() {
   auto m = SimpleJeffcott();
-  m.rotor.jeffcott.damping = 910;  // zeta = 0.025: settles within the run
+  Jeffcott(m.rotor).damping = 910;  // zeta = 0.025: settles within the run
   m.rotor.imbalance = 5;           // kg m
   m.contact.friction = 0.005;
   return m;

@@ -17,14 +17,16 @@
 //   VisitPerMode(name, vector<double>*, Field)  a number or a list (kRealOrList)
 //   VisitList(name, vector<T>*, Field)    records of T's fields    (kRecords)
 //   VisitStruct(name, T*)                 T's fields below "name."
-//   VisitChoice(name, E*, Field, alternatives...)  a choice of kind: the word
-//       `name` (Words<E>) picks one alternative; alternative i is a callable
-//       taking the archive that visits the fields of kind i. A field visited by
-//       several alternatives (a beam's and a finite-element rotor's modes) is
-//       one parameter that belongs to each of them.
+//   VisitKind(name, std::variant<Kinds...>*, Field)  a choice of kind: the
+//       word `name` (one of Kinds::kWord) picks the alternative; each kind is a
+//       struct with its own Serialize. A field visited by several kinds (a
+//       beam's and a finite-element rotor's modes) is one parameter that
+//       belongs to each of them.
 #include <array>
 #include <cstddef>
 #include <string_view>
+#include <utility>
+#include <variant>
 
 #include "engine/model/parameter_value.h"
 
@@ -55,6 +57,38 @@ struct Words;
 template <class E>
 constexpr std::string_view WordOf(E e) {
   return Words<E>::kList[static_cast<size_t>(e)];
+}
+
+/// The words of a choice of kind, in the order of its alternatives:
+/// KindWords<std::variant<Kinds...>>::kList, each kind's own kWord.
+template <class Variant>
+struct KindWords;
+template <class... Kinds>
+struct KindWords<std::variant<Kinds...>> {
+  static constexpr std::array<std::string_view, sizeof...(Kinds)> kList = {Kinds::kWord...};
+};
+
+/// The word of the kind a choice holds.
+template <class... Kinds>
+constexpr std::string_view WordOf(const std::variant<Kinds...>& kind) {
+  return KindWords<std::variant<Kinds...>>::kList[kind.index()];
+}
+
+/// ForEachKind<Variant>(f): f(std::integral_constant<size_t, i>, Kind_i*) for
+/// each alternative in index order, on a default value of it: how an archive
+/// walks the fields of every kind of a choice.
+template <class Variant, class F, size_t... I>
+void ForEachKindImpl(F&& f, std::index_sequence<I...>) {
+  (
+      [&] {
+        std::variant_alternative_t<I, Variant> kind{};
+        f(std::integral_constant<size_t, I>{}, &kind);
+      }(),
+      ...);
+}
+template <class Variant, class F>
+void ForEachKind(F&& f) {
+  ForEachKindImpl<Variant>(std::forward<F>(f), std::make_index_sequence<std::variant_size_v<Variant>>{});
 }
 
 }  // namespace studyrun::model

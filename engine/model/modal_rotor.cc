@@ -38,23 +38,28 @@ ModalRotor BeamModes(const UniformBeamRotor& b, int count) {
 }
 }  // namespace
 
-ModalRotor MakeModalRotor(const Rotor& rotor) {
-  if (rotor.type == RotorType::kFiniteElement) return ReduceFiniteElementRotor(rotor.fe);
-  if (rotor.type == RotorType::kUniformBeam) return BeamModes(rotor.beam, rotor.beam.modes);
+namespace {
+// Eq. (2): the Jeffcott rotor is one mode, phi = 1 / sqrt(m).
+ModalRotor Modes(const JeffcottRotor& j, int) {
   ModalRotor out;
-  if (rotor.type == RotorType::kJeffcott) {
-    const auto& j = rotor.jeffcott;
-    const double phi = 1.0 / std::sqrt(j.mass);
-    out.modes.push_back({std::sqrt(j.stiffness / j.mass), phi, phi, j.damping / (2.0 * std::sqrt(j.stiffness * j.mass))});
-  }
+  const double phi = 1.0 / std::sqrt(j.mass);
+  out.modes.push_back({std::sqrt(j.stiffness / j.mass), phi, phi, j.damping / (2.0 * std::sqrt(j.stiffness * j.mass))});
   return out;
+}
+// `full`: 0 for the modes the rotor keeps; else the modal analysis' count:
+// at least that many modes of a beam, every mode of a finite-element mesh.
+ModalRotor Modes(const UniformBeamRotor& b, int full) { return BeamModes(b, std::max(full, b.modes)); }
+ModalRotor Modes(const FiniteElementRotor& fe, int full) {
+  return ReduceFiniteElementRotor(fe, /*all_modes=*/full > 0);
+}
+}  // namespace
+
+ModalRotor MakeModalRotor(const Rotor& rotor) {
+  return std::visit([](const auto& kind) { return Modes(kind, 0); }, rotor.kind);
 }
 
 ModalRotor MakeFullModalRotor(const Rotor& rotor, int modes) {
-  if (rotor.type == RotorType::kFiniteElement) return ReduceFiniteElementRotor(rotor.fe, /*all_modes=*/true);
-  if (rotor.type == RotorType::kUniformBeam) return BeamModes(rotor.beam, std::max(modes, rotor.beam.modes));
-  return MakeModalRotor(rotor);
+  return std::visit([&](const auto& kind) { return Modes(kind, std::max(modes, 1)); }, rotor.kind);
 }
-
 
 }  // namespace studyrun::model

@@ -9,25 +9,30 @@
 
 namespace studyrun::model {
 
-const char* ToString(RotorType t) { return WordOf(t).data(); }
 const char* ToString(BeamTheory b) { return WordOf(b).data(); }
 const char* ToString(ContactLaw l) { return WordOf(l).data(); }
 const char* ToString(FrictionDirection d) { return WordOf(d).data(); }
-const char* ToString(StatorType t) { return WordOf(t).data(); }
-
-Stator PointMassStator(double mass, double stiffness, double damping) {
-  Stator s;
-  s.mass = mass;
-  s.stiffness = stiffness;
-  s.damping = damping;
-  return s;
+KindIssues NestedStator::Check() const {
+  if (layers.empty()) return {{"layers", "must list at least one layer"}};
+  return {};
 }
 
-Stator RotorOnlyStator(double stiffness) {
-  Stator s;
-  s.type = StatorType::kRotorOnly;
-  s.stiffness = stiffness;
-  return s;
+KindIssues ModalStator::Check() const {
+  KindIssues issues;
+  if (modes.empty()) issues.push_back({"modes", "must list at least one mode"});
+  for (size_t j = 0; j < modes.size(); ++j)
+    if (modes[j].damping_ratio >= 1)
+      issues.push_back({"modes", fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}", j + 1,
+                                             modes[j].damping_ratio)});
+  return issues;
+}
+
+KindIssues SealStator::Check() const {
+  if (!(mass > 0))
+    return {{"mass", fmt::format("a seal ring has its mass: must be > 0, got {:g} (a massless stator is point_mass "
+                                 "with mass 0)",
+                                 mass)}};
+  return {};
 }
 
 ParameterSet DefaultParameters() {
@@ -118,8 +123,6 @@ struct Index {
   size_t rotor_sections = ParameterIndex("rotor.sections");
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
-  size_t stator_layers = ParameterIndex("stator.layers");
-  size_t stator_modes = ParameterIndex("stator.modes");
 };
 const Index& I() {
   static const Index index;
@@ -171,7 +174,7 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (elements > kMaxElements)
     issues.push_back({I().rotor_sections, fmt::format("has {:.0f} elements in all, more than {:.0f}", elements, kMaxElements)});
   if (issues.size() > before) return;
-  const FiniteElementRotor fe = BuildValidModel(v).rotor.fe;
+  const FiniteElementRotor fe = *BuildValidModel(v).rotor.As<FiniteElementRotor>();
   const double length = fe.Length(), tolerance = 1e-9 * length;
   auto on_shaft = [&](double z) { return z >= -tolerance && z <= length + tolerance; };
   auto check_location = [&](size_t key, const char* what, size_t entry, double z) {
@@ -193,24 +196,10 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (auto rule = CheckModeCount(fe, mesh); !rule.empty()) issues.push_back({I().rotor_modes, rule});
 }
 
-// The stator types' rules between and inside their lists (every type named:
-// a new one is a compiler warning here until its rules are said).
+// The stator type's own rules (its Check), reported on its keys.
 void CheckStator(const Stator& s, std::vector<ParameterIssue>& issues) {
-  switch (s.type) {
-    case StatorType::kPointMass:
-    case StatorType::kRotorOnly:
-      return;
-    case StatorType::kNested:
-      if (s.layers.empty()) issues.push_back({I().stator_layers, "must list at least one layer"});
-      return;
-    case StatorType::kModal:
-      if (s.modes.empty()) issues.push_back({I().stator_modes, "must list at least one mode"});
-      for (size_t j = 0; j < s.modes.size(); ++j)
-        if (s.modes[j].damping_ratio >= 1)
-          issues.push_back({I().stator_modes, fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}",
-                                                          j + 1, s.modes[j].damping_ratio)});
-      return;
-  }
+  for (const auto& issue : std::visit([](const auto& kind) { return kind.Check(); }, s.kind))
+    issues.push_back({ParameterIndex("stator." + std::string(issue.key)), issue.message});
 }
 
 }  // namespace
@@ -242,8 +231,8 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
 
   // Cross-parameter rules, on the typed model (every key's kind and sign hold).
   const Model typed = BuildValidModel(values);
-  const bool beam = typed.rotor.type == RotorType::kUniformBeam;
-  const bool fe = typed.rotor.type == RotorType::kFiniteElement;
+  const bool beam = typed.rotor.As<UniformBeamRotor>() != nullptr;
+  const bool fe = typed.rotor.As<FiniteElementRotor>() != nullptr;
   if (beam) {
     const double length = Real(values, I().rotor_length);
     const double diameter = Real(values, I().rotor_diameter);
@@ -292,7 +281,7 @@ namespace {
 
 // Builds a typed model from a case's values by walking the form (form.h):
 // the i-th leaf visited reads the registry slot FormLayout()[i]. Every kind
-// of a choice is walked; the builder keeps only the case's own (Finish).
+// of a choice is walked (the layout holds them all); the model keeps the case's own.
 class SetReader {
  public:
   explicit SetReader(const ParameterSet& values) : values_(values), layout_(FormLayout()) {}
@@ -336,10 +325,18 @@ class SetReader {
   void VisitStruct(std::string_view, T* x) {
     x->Serialize(this);
   }
-  template <class E, class... Alternatives>
-  void VisitChoice(std::string_view name, E* x, const Field& f, Alternatives&&... alternatives) {
-    VisitWord(name, x, f);
-    (alternatives(this), ...);
+  // Every kind's fields are walked (the layout holds them all); the case's
+  // own kind is kept.
+  template <class Variant>
+  void VisitKind(std::string_view, Variant* x, const Field&) {
+    const auto* word = std::get_if<std::string>(&Next());
+    const auto& words = KindWords<Variant>::kList;
+    size_t chosen = 0;  // an unknown word was refused by the key's own rule
+    while (word && chosen < words.size() && words[chosen] != *word) ++chosen;
+    ForEachKind<Variant>([&](auto index, auto* kind) {
+      kind->Serialize(this);
+      if (index == chosen) x->template emplace<decltype(index)::value>(std::move(*kind));
+    });
   }
 
  private:
@@ -369,26 +366,19 @@ void PerMode(std::vector<double>& zeta, int modes) {
 }
 
 // The values derived from others (an absent imbalance location is the
-// contact's; G from the Poisson ratio), and the other kinds' fields cleared
-// (they hold only defaults: a model carries its own kind's values).
+// contact's; G from the Poisson ratio).
 void Finish(Model& m) {
-  Rotor& r = m.rotor;
-  if (r.type == RotorType::kUniformBeam) {
-    PerMode(r.beam.damping_ratio, r.beam.modes);
-    if (std::isnan(r.beam.imbalance_location)) r.beam.imbalance_location = r.beam.contact_location;
-  } else {
-    r.beam = {};
+  if (auto* beam = m.rotor.As<UniformBeamRotor>()) {
+    PerMode(beam->damping_ratio, beam->modes);
+    if (std::isnan(beam->imbalance_location)) beam->imbalance_location = beam->contact_location;
   }
-  if (r.type == RotorType::kFiniteElement) {
-    FiniteElementRotor& fe = r.fe;
-    if (fe.damping_ratio.size() == 1) fe.damping_ratio.assign(static_cast<size_t>(std::max(fe.modes, 1)), fe.damping_ratio.front());
-    if (std::isnan(fe.imbalance_location)) fe.imbalance_location = fe.contact_location;
-    if (std::isnan(fe.shear_modulus)) fe.shear_modulus = fe.youngs_modulus / (2 * (1 + (std::isnan(fe.poisson_ratio) ? 0.0 : fe.poisson_ratio)));
-    if (std::isnan(fe.poisson_ratio)) fe.poisson_ratio = 0;
-  } else {
-    r.fe = {};
+  if (auto* fe = m.rotor.As<FiniteElementRotor>()) {
+    if (fe->damping_ratio.size() == 1) fe->damping_ratio.assign(static_cast<size_t>(std::max(fe->modes, 1)), fe->damping_ratio.front());
+    if (std::isnan(fe->imbalance_location)) fe->imbalance_location = fe->contact_location;
+    if (std::isnan(fe->shear_modulus))
+      fe->shear_modulus = fe->youngs_modulus / (2 * (1 + (std::isnan(fe->poisson_ratio) ? 0.0 : fe->poisson_ratio)));
+    if (std::isnan(fe->poisson_ratio)) fe->poisson_ratio = 0;
   }
-  if (r.type != RotorType::kJeffcott) r.jeffcott = {};
 }
 
 }  // namespace

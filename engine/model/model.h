@@ -6,6 +6,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "engine/model/form.h"
@@ -13,16 +15,10 @@
 
 namespace studyrun::model {
 
-enum class RotorType { kJeffcott, kUniformBeam, kFiniteElement };
 enum class BeamTheory { kTimoshenko, kEulerBernoulli };
 enum class ContactLaw { kLinear, kHuntCrossley };
 enum class FrictionDirection { kSlip, kFixed };
-enum class StatorType { kPointMass, kRotorOnly, kNested, kModal };
 
-template <>
-struct Words<RotorType> {
-  static constexpr std::array<std::string_view, 3> kList = {"jeffcott", "uniform_beam", "finite_element"};
-};
 template <>
 struct Words<BeamTheory> {
   static constexpr std::array<std::string_view, 2> kList = {"timoshenko", "euler_bernoulli"};
@@ -35,16 +31,10 @@ template <>
 struct Words<FrictionDirection> {
   static constexpr std::array<std::string_view, 2> kList = {"slip", "fixed"};
 };
-template <>
-struct Words<StatorType> {
-  static constexpr std::array<std::string_view, 4> kList = {"point_mass", "rotor_only", "nested", "modal"};
-};
 
-const char* ToString(RotorType t);
 const char* ToString(BeamTheory b);
 const char* ToString(ContactLaw l);
 const char* ToString(FrictionDirection d);
-const char* ToString(StatorType t);
 
 // Fields that several kinds share (one parameter each): listed once here.
 namespace fields {
@@ -56,9 +46,22 @@ inline const Field kImbalanceLocation{"m", Rule::kPositive,
                                       "axial location of the imbalance (default: the contact location)", {}, true,
                                       "contact_location"};
 inline const Field kStatorStiffness{"N/m", Rule::kPositive, "stator stiffness k_s"};
+inline const Field kStatorMass{"kg", Rule::kNonNegative,
+                               "stator mass m_s (point_mass: 0 = Black's massless stator, Eq. 13: it deflects under "
+                               "normal and friction force; seal: the ring's mass, > 0)"};
+inline const Field kStatorDamping{"N s/m", Rule::kNonNegative, "stator damping c_s", 0.0};
 }  // namespace fields
 
+/// A stator type's own rule that its fields' rules cannot say: the key
+/// below `stator.` (or `rotor.`) it concerns, and the violated rule.
+struct KindIssue {
+  std::string_view key;
+  std::string message;
+};
+using KindIssues = std::vector<KindIssue>;
+
 struct JeffcottRotor {
+  static constexpr std::string_view kWord = "jeffcott";
   double mass = 0;       ///< m_r [kg], > 0
   double stiffness = 0;  ///< k_r [N/m], > 0
   double damping = 0;    ///< c_r [N s/m], >= 0
@@ -71,6 +74,7 @@ struct JeffcottRotor {
 };
 
 struct UniformBeamRotor {
+  static constexpr std::string_view kWord = "uniform_beam";
   double length = 0;            ///< L [m], > 0
   double diameter = 0;          ///< outer diameter [m], > 0
   double inner_diameter = 0;    ///< [m], 0 <= d_i < d
@@ -135,6 +139,7 @@ struct Bearing {
   }
 };
 struct FiniteElementRotor {
+  static constexpr std::string_view kWord = "finite_element";
   BeamTheory beam = BeamTheory::kTimoshenko;
   double density = 0;         ///< rho [kg/m^3]
   double youngs_modulus = 0;  ///< E [Pa]
@@ -176,23 +181,30 @@ struct FiniteElementRotor {
   }
 };
 
+/// The rotor's kind: each alternative is one model with its own fields.
+using RotorKind = std::variant<JeffcottRotor, UniformBeamRotor, FiniteElementRotor>;
+
 struct Rotor {
-  RotorType type = RotorType::kJeffcott;
-  JeffcottRotor jeffcott;
-  UniformBeamRotor beam;
-  FiniteElementRotor fe;
+  RotorKind kind;
   double radius = 0;         ///< r [m] at the rub, > 0
   double imbalance = 0;      ///< m*a [kg m], >= 0
   double polar_inertia = 0;  ///< [kg m^2], 0 = imposed speed
   double drive_torque = 0;   ///< [N m]
+  /// The kind's fields, or nullptr when the rotor is of another kind.
+  template <class Kind>
+  const Kind* As() const {
+    return std::get_if<Kind>(&kind);
+  }
+  template <class Kind>
+  Kind* As() {
+    return std::get_if<Kind>(&kind);
+  }
   template <class Archive>
   void Serialize(Archive* a) {
-    a->VisitChoice(
-        "type", &type,
-        {"", Rule::kAny,
-         "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft sections, "
-         "disks, bearings)"},
-        [&](auto* k) { jeffcott.Serialize(k); }, [&](auto* k) { beam.Serialize(k); }, [&](auto* k) { fe.Serialize(k); });
+    a->VisitKind("type", &kind,
+                 {"", Rule::kAny,
+                  "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft "
+                  "sections, disks, bearings)"});
     a->Visit("radius", &radius, {"m", Rule::kPositive, "rotor radius r at the rub"});
     a->Visit("imbalance", &imbalance, {"kg m", Rule::kNonNegative, "imbalance m*a (0 = balanced)", 0.0});
     a->Visit("polar_inertia", &polar_inertia,
@@ -228,47 +240,115 @@ struct StatorMode {
   }
 };
 
-/// The stator (contract section "Stator types"): each type is one model,
-/// the same in the analytic and the transient analysis.
-struct Stator {
-  double mass = 0;       ///< m_s [kg], >= 0 (point_mass; 0 = Black's massless stator, Eq. 13)
-  double stiffness = 0;  ///< k_s [N/m], > 0 (point_mass, rotor_only)
-  double damping = 0;    ///< c_s [N s/m], >= 0 (point_mass)
-  StatorType type = StatorType::kPointMass;
-  std::vector<StatorLayer> layers;  ///< nested: from the contact outward
-  std::vector<StatorMode> modes;    ///< modal
+// The stator types (contract section "Stator types"): each type is one model,
+// the same in the analytic and the transient analysis. A type is its struct
+// here (its word, its fields in Serialize, its own rules in Check), one
+// alternative of StatorKind, and its description in stator_description.cc.
+// A type whose degrees of freedom are a list of records names it (kDofList).
+
+/// Black's point-mass stator (Eq. 3; mass 0: his massless stator, Eq. 13).
+struct PointMassStator {
+  static constexpr std::string_view kWord = "point_mass";
+  double mass = 0;       ///< m_s [kg], >= 0
+  double stiffness = 0;  ///< k_s [N/m], > 0
+  double damping = 0;    ///< c_s [N s/m], >= 0
   template <class Archive>
   void Serialize(Archive* a) {
-    a->VisitChoice(
-        "type", &type,
-        {"", Rule::kAny,
-         "stator model: point_mass (Black, Eq. 3), rotor_only (Yu et al., Eq. 17: rigid stator, k_s in series with the "
-         "contact), nested (Bartha's layers in series) or modal (modes at the contact)",
-         std::string("point_mass")},
-        [&](auto* k) {  // point_mass
-          k->Visit("mass", &mass,
-                   {"kg", Rule::kNonNegative,
-                    "stator mass m_s (0 = Black's massless stator, Eq. 13: it deflects under normal and friction force)"});
-          k->Visit("stiffness", &stiffness, fields::kStatorStiffness);
-          k->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "stator damping c_s", 0.0});
-        },
-        [&](auto* k) { k->Visit("stiffness", &stiffness, fields::kStatorStiffness); },  // rotor_only
-        [&](auto* k) {                                                                  // nested
-          k->VisitList("layers", &layers,
-                       {"", Rule::kAny,
-                        "nested stator, from the contact outward: {mass, stiffness, damping}; layer i's spring joins "
-                        "layer i + 1, the last layer's goes to ground"});
-        },
-        [&](auto* k) {  // modal
-          k->VisitList("modes", &modes,
-                       {"", Rule::kAny, "modal stator, its modes at the contact: {frequency_hz, modal_mass, damping_ratio}"});
-        });
+    a->Visit("mass", &mass, fields::kStatorMass);
+    a->Visit("stiffness", &stiffness, fields::kStatorStiffness);
+    a->Visit("damping", &damping, fields::kStatorDamping);
+  }
+  KindIssues Check() const { return {}; }
+};
+
+/// Yu et al.'s rotor-only model (Eq. 17): a rigid stator, k_s in series with
+/// the contact along the normal.
+struct RotorOnlyStator {
+  static constexpr std::string_view kWord = "rotor_only";
+  double stiffness = 0;  ///< k_s [N/m], > 0
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("stiffness", &stiffness, fields::kStatorStiffness);
+  }
+  KindIssues Check() const { return {}; }
+};
+
+/// Bartha's nested stator: layers in series, from the contact outward.
+struct NestedStator {
+  static constexpr std::string_view kWord = "nested";
+  static constexpr std::string_view kDofList = "layers";
+  std::vector<StatorLayer> layers;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitList("layers", &layers,
+                 {"", Rule::kAny,
+                  "nested stator, from the contact outward: {mass, stiffness, damping}; layer i's spring joins "
+                  "layer i + 1, the last layer's goes to ground"});
+  }
+  KindIssues Check() const;
+};
+
+/// A stator reduced to its modes at the contact.
+struct ModalStator {
+  static constexpr std::string_view kWord = "modal";
+  static constexpr std::string_view kDofList = "modes";
+  std::vector<StatorMode> modes;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitList("modes", &modes,
+                 {"", Rule::kAny, "modal stator, its modes at the contact: {frequency_hz, modal_mass, damping_ratio}"});
+  }
+  KindIssues Check() const;
+};
+
+/// A seal ring the rotor rubs on: a rigid ring of mass m_s (> 0) held by its
+/// compliant mount (k_s, c_s) to the casing, taken as ground.
+struct SealStator {
+  static constexpr std::string_view kWord = "seal";
+  double mass = 0;       ///< ring mass m_s [kg], > 0
+  double stiffness = 0;  ///< mount stiffness k_s [N/m], > 0
+  double damping = 0;    ///< mount damping c_s [N s/m], >= 0
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("mass", &mass, fields::kStatorMass);
+    a->Visit("stiffness", &stiffness, fields::kStatorStiffness);
+    a->Visit("damping", &damping, fields::kStatorDamping);
+  }
+  KindIssues Check() const;
+};
+
+/// The stator's type: each alternative is one model with its own fields.
+using StatorKind = std::variant<PointMassStator, RotorOnlyStator, NestedStator, ModalStator, SealStator>;
+
+struct Stator {
+  StatorKind kind;
+  Stator() = default;
+  template <class Kind, class = std::enable_if_t<std::is_constructible_v<StatorKind, Kind>>>
+  Stator(Kind k) : kind(std::move(k)) {}  // NOLINT: a stator is any of its kinds
+  template <class Kind>
+  const Kind* As() const {
+    return std::get_if<Kind>(&kind);
+  }
+  template <class Kind>
+  Kind* As() {
+    return std::get_if<Kind>(&kind);
+  }
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->VisitKind("type", &kind,
+                 {"", Rule::kAny,
+                  "stator model: point_mass (Black, Eq. 3), rotor_only (Yu et al., Eq. 17: rigid stator, k_s in series "
+                  "with the contact), nested (Bartha's layers in series), modal (modes at the contact) or seal (a seal "
+                  "ring of mass m_s on its mount k_s, c_s)",
+                  std::string("point_mass")});
   }
 };
 
 /// Black's point-mass stator (mass 0: Eq. 13) and Yu et al.'s rotor-only one.
-Stator PointMassStator(double mass, double stiffness, double damping);
-Stator RotorOnlyStator(double stiffness);
+inline Stator MakePointMassStator(double mass, double stiffness, double damping) {
+  return PointMassStator{mass, stiffness, damping};
+}
+inline Stator MakeRotorOnlyStator(double stiffness) { return RotorOnlyStator{stiffness}; }
 
 struct Contact {
   double clearance = 0;  ///< C_r [m], > 0

@@ -5,7 +5,7 @@ namespace studyrun::model {
 namespace {
 Model WithPaperStatorAndContact(Model m) {
   m.rotor.radius = 0.0889;
-  m.stator = PointMassStator(139, 3.361e6, 216);
+  m.stator = MakePointMassStator(139, 3.361e6, 216);
   m.contact.clearance = 0.04445;
   m.contact.friction = 0.25;
   return m;
@@ -14,15 +14,13 @@ Model WithPaperStatorAndContact(Model m) {
 
 Model PaperSimpleShaft(int modes, double b, double zeta) {
   Model m;
-  m.rotor.type = RotorType::kUniformBeam;
-  m.rotor.beam = {12.04, 0.1778, 0, 7833, 2.068e11, modes, std::vector<double>(static_cast<size_t>(modes), zeta), b, b};
+  m.rotor.kind = UniformBeamRotor{12.04, 0.1778, 0, 7833, 2.068e11, modes, std::vector<double>(static_cast<size_t>(modes), zeta), b, b};
   return WithPaperStatorAndContact(m);
 }
 
 Model PaperSimpleShaftFe(int modes, double b, int elements, BeamTheory beam, double zeta) {
   Model m;
-  m.rotor.type = RotorType::kFiniteElement;
-  FiniteElementRotor& fe = m.rotor.fe;
+  FiniteElementRotor& fe = m.rotor.kind.emplace<FiniteElementRotor>();
   fe.beam = beam;
   fe.density = 7833;
   fe.youngs_modulus = 2.068e11;
@@ -37,8 +35,7 @@ Model PaperSimpleShaftFe(int modes, double b, int elements, BeamTheory beam, dou
 
 Model PaperSimpleJeffcott() {
   Model m;
-  m.rotor.type = RotorType::kJeffcott;
-  m.rotor.jeffcott = {1171, 2.832e5, 182};
+  m.rotor.kind = JeffcottRotor{1171, 2.832e5, 182};
   return WithPaperStatorAndContact(m);
 }
 

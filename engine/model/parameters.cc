@@ -84,14 +84,16 @@ class SpecLister {
     x->Serialize(this);
     prefix_ = outer;
   }
-  template <class E, class... Alternatives>
-  void VisitChoice(std::string_view name, E*, const Field& f, Alternatives&&... alternatives) {
+  template <class Variant>
+  void VisitKind(std::string_view name, Variant*, const Field& f) {
     if (choice_ != kNoChoice) throw std::logic_error("the model's form nests a choice in a choice at " + prefix_);
-    Add(name, ParameterKind::kWord, f).words = WordList<E>();
-    static_assert(sizeof...(Alternatives) == Words<E>::kList.size(), "one alternative per word of the choice");
+    const auto& words = KindWords<Variant>::kList;
+    Add(name, ParameterKind::kWord, f).words = {words.begin(), words.end()};
     choice_ = specs.size() - 1;
-    unsigned kind = 0;
-    ((kind_ = kind++, alternatives(this)), ...);
+    ForEachKind<Variant>([&](auto index, auto* kind) {
+      kind_ = static_cast<unsigned>(decltype(index)::value);
+      kind->Serialize(this);
+    });
     choice_ = kNoChoice;
   }
 

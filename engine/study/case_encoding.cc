@@ -57,7 +57,7 @@ void EncodeCase(const model::CaseValues& c, std::string& bytes) {
       // stator in the transient too, no longer Yu et al.'s) and every other
       // type enter with the type.
       if (const auto* word = std::get_if<std::string>(&v);
-          p == stator_type && word && *word == model::ToString(model::StatorType::kPointMass) &&
+          p == stator_type && word && *word == model::PointMassStator::kWord &&
           model::IsSet(values[stator_mass]) && std::get<double>(values[stator_mass]) > 0)
         continue;
       bytes.push_back(kIndexTag);

@@ -7,10 +7,12 @@
 #include <set>
 #include <thread>
 #include <tuple>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "engine/model/model.h"
+#include "engine/model/stator_description.h"
 #include "engine/study/analysis_settings.h"
 #include "engine/study/case_encoding.h"
 #include "engine/common/sha256.h"
@@ -119,6 +121,14 @@ std::string Plan::Hash(const model::CaseValues& values) const {
   return sha.HexDigest().substr(0, kHashHexDigits);
 }
 
+namespace {
+// Whether a stator type's degrees of freedom are a list of records (kDofList).
+template <class Kind, class = void>
+struct HasDofList : std::false_type {};
+template <class Kind>
+struct HasDofList<Kind, std::void_t<decltype(Kind::kDofList)>> : std::true_type {};
+}  // namespace
+
 // The model's rules, and what the study's analyses can hold of it: the
 // transient's fixed-size state has room for kMaxTransientModes rotor modes
 // and kMaxStatorDofs stator coordinates (a layer or a mode each); the
@@ -126,22 +136,31 @@ std::string Plan::Hash(const model::CaseValues& values) const {
 std::vector<model::ParameterIssue> Plan::CaseIssues(const model::ParameterSet& values) const {
   auto issues = model::ValidateParameters(values);
   if (!study_.transient || !issues.empty()) return issues;
-  static const size_t modes = model::ParameterIndex("rotor.modes"), stator_type = model::ParameterIndex("stator.type"),
-                      stator_layers = model::ParameterIndex("stator.layers"),
-                      stator_modes = model::ParameterIndex("stator.modes");
+  static const size_t modes = model::ParameterIndex("rotor.modes"), stator_type = model::ParameterIndex("stator.type");
   if (const auto* n = std::get_if<double>(&values[modes]); n && *n > transient::kMaxTransientModes)
     issues.push_back({modes, fmt::format("the transient analysis keeps at most {} modes, got {:g}",
                                          transient::kMaxTransientModes, *n)});
+  // A stator type whose degrees of freedom are a list (its kDofList) holds
+  // one coordinate per entry.
+  static const auto dof_lists = [] {
+    std::vector<std::pair<std::string_view, size_t>> lists;  // (type word, its list's parameter)
+    model::ForEachKind<model::StatorKind>([&](auto, auto* kind) {
+      using Kind = std::remove_pointer_t<decltype(kind)>;
+      if constexpr (HasDofList<Kind>::value)
+        lists.emplace_back(Kind::kWord, model::ParameterIndex("stator." + std::string(Kind::kDofList)));
+    });
+    return lists;
+  }();
   const std::string& type = std::get<std::string>(values[stator_type]);
-  for (const auto& [kind, list, what] : {std::tuple{model::StatorType::kNested, stator_layers, "layers"},
-                                         std::tuple{model::StatorType::kModal, stator_modes, "modes"}}) {
+  for (const auto& [word, list] : dof_lists) {
     const auto* flat = std::get_if<std::vector<double>>(&values[list]);
-    if (type != model::ToString(kind) || !flat) continue;
-    const size_t count = flat->size() / model::ModelParameters()[list].fields.size();
+    if (type != word || !flat) continue;
+    const auto& spec = model::ModelParameters()[list];
+    const size_t count = flat->size() / spec.fields.size();
     if (count > static_cast<size_t>(transient::kMaxStatorDofs))
       issues.push_back({list, fmt::format("the transient keeps at most {} stator {}, got {} (the analytic analysis "
                                           "alone takes any number)",
-                                          transient::kMaxStatorDofs, what, count)});
+                                          transient::kMaxStatorDofs, spec.path.substr(spec.path.find('.') + 1), count)});
   }
   return issues;
 }
@@ -191,16 +210,14 @@ void Plan::CheckAnalysisNeeds() const {
 // in slip), which the transient does not integrate.
 void Plan::CheckMasslessStatorDamping() const {
   if (!study_.transient) return;
-  static const size_t type = model::ParameterIndex("stator.type"), mass = model::ParameterIndex("stator.mass"),
-                      damping = model::ParameterIndex("stator.damping"),
-                      direction = model::ParameterIndex("contact.friction_direction");
+  static const size_t mass = model::ParameterIndex("stator.mass"), damping = model::ParameterIndex("stator.damping");
   model::CaseValues c = Base();
-  const model::ParameterSet& v = c.model;
   for (size_t i = 0; i < size_; ++i) {
     AssignAxes(i, c);
-    if (std::get<std::string>(v[type]) != model::ToString(model::StatorType::kPointMass)) continue;
-    if (!(std::get<double>(v[mass]) == 0 && std::get<double>(v[damping]) == 0)) continue;
-    if (std::get<std::string>(v[direction]) == model::ToString(model::FrictionDirection::kFixed)) continue;
+    const model::Model m = model::BuildValidModel(c.model);
+    const model::StatorDescription stator = model::DescribeStator(m.stator);
+    if (stator.form != model::StatorDescription::Form::kMassless || stator.damping != 0) continue;
+    if (m.contact.friction_direction == model::FrictionDirection::kFixed) continue;
     SourceMark mark = study_.section_marks[static_cast<size_t>(SectionOf("stator.mass"))];
     for (size_t p : {mass, damping})
       if (study_.base_marks[p]) mark = *study_.base_marks[p];

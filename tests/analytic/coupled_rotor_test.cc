@@ -13,6 +13,7 @@
 #include "engine/model/fe_rotor.h"
 #include "engine/model/paper_models.h"
 #include "tests/analytic/dense_reference.h"
+#include "tests/test_support.h"
 
 namespace studyrun::analytic {
 namespace {
@@ -38,9 +39,9 @@ TEST(CoupledRotor, TableOneThroughTheFiniteElementPath) {
 // gyroscopic moments.
 model::Model CoupledRotor() {
   model::Model m = model::PaperSimpleShaftFe(6, 3.01, 24, model::BeamTheory::kTimoshenko, 0.002);
-  m.rotor.fe.disks = {{7.5, 800, 300, 150}};
-  m.rotor.fe.bearings = {{0.3, 4e7, 3e4}, {11.7, 9e7, 1e5}};
-  m.rotor.fe.gyroscopic = true;
+  studyrun::testing::Fe(m.rotor).disks = {{7.5, 800, 300, 150}};
+  studyrun::testing::Fe(m.rotor).bearings = {{0.3, 4e7, 3e4}, {11.7, 9e7, 1e5}};
+  studyrun::testing::Fe(m.rotor).gyroscopic = true;
   return m;
 }
 
@@ -83,12 +84,12 @@ TEST(CoupledRotor, AllModesReproduceTheFiniteElementDynamicStiffness) {
   // Kept to every mode, the reduction is exact: alpha is the contact entry of
   // (K - w^2 M + j w C + w spin G)^{-1} of the assembled model.
   model::Model m = CoupledRotor();
-  const model::FeMatrices fe = model::Assemble(m.rotor.fe);
-  const model::ModalRotor all = model::ReduceFiniteElementRotor(m.rotor.fe, /*all_modes=*/true);
+  const model::FeMatrices fe = model::Assemble(studyrun::testing::Fe(m.rotor));
+  const model::ModalRotor all = model::ReduceFiniteElementRotor(studyrun::testing::Fe(m.rotor), /*all_modes=*/true);
   // Modal damping 0 here: the assembled model has only the bearings' damping.
   model::ModalRotor undamped_modes = all;
   for (auto& mode : undamped_modes.modes) mode.damping_ratio = 0;
-  const int b = 2 * fe.mesh.NodeAt(m.rotor.fe.contact_location);
+  const int b = 2 * fe.mesh.NodeAt(studyrun::testing::Fe(m.rotor).contact_location);
   for (double hz : {1.0, 6.0, 25.0}) {
     const double w = -kTwoPi * hz, spin = 0.5 * kTwoPi * hz;
     const Eigen::MatrixXcd z = (fe.stiffness.Dense() - w * w * fe.mass.Dense()).cast<std::complex<double>>() +
@@ -126,7 +127,7 @@ TEST(CoupledRotor, GyroscopicsAlongRollingLowerTheBackwardResonances) {
   model::Model m = CoupledRotor();
   const double kappa = m.contact.clearance / m.rotor.radius;
   const model::ModalRotor with = model::MakeModalRotor(m.rotor);
-  m.rotor.fe.gyroscopic = false;
+  studyrun::testing::Fe(m.rotor).gyroscopic = false;
   const model::ModalRotor without = model::MakeModalRotor(m.rotor);
   const auto r_with = Receptance(with, m.stator, kappa).Resonances();
   const auto r_without = Receptance(without, m.stator, kappa).Resonances();

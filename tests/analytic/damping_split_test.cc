@@ -45,9 +45,9 @@ std::string Name(const ::testing::TestParamInfo<Split>& info) {
 
 model::Model ModelOf(const Split& split) {
   model::Model m = split.beam ? testing::SimpleShaft(7, 3.01, split.rotor_damped ? 0.005 : 0.0) : testing::SimpleJeffcott();
-  if (!split.beam && !split.rotor_damped) m.rotor.jeffcott.damping = 0;
-  if (!split.stator_massive) m.stator.mass = 0;
-  if (!split.stator_damped) m.stator.damping = 0;
+  if (!split.beam && !split.rotor_damped) studyrun::testing::Jeffcott(m.rotor).damping = 0;
+  if (!split.stator_massive) studyrun::testing::PointMass(m.stator).mass = 0;
+  if (!split.stator_damped) studyrun::testing::PointMass(m.stator).damping = 0;
   return m;
 }
 
@@ -93,9 +93,9 @@ INSTANTIATE_TEST_SUITE_P(All, DampingSplit,
 
 TEST(PoleFreeReceptance, KeepsTheSignsAndMuStarOfSAndIsFiniteAtThePoles) {
   model::Model m = testing::SimpleShaft(7, 3.01, 0.0);  // every mode undamped
-  m.stator.damping = 0;
-  m.stator.mass = 139;
-  m.rotor.beam.damping_ratio[2] = 0.01;  // one damped mode keeps Im S > 0
+  studyrun::testing::PointMass(m.stator).damping = 0;
+  studyrun::testing::PointMass(m.stator).mass = 139;
+  studyrun::testing::Beam(m.rotor).damping_ratio[2] = 0.01;  // one damped mode keeps Im S > 0
   const auto rotor = model::MakeModalRotor(m.rotor);
   const Receptance s(rotor, m.stator);
   for (double hz = 0.05; hz < 60; hz *= 1.07) {
@@ -107,7 +107,7 @@ TEST(PoleFreeReceptance, KeepsTheSignsAndMuStarOfSAndIsFiniteAtThePoles) {
     const Complex v = s.BackwardPoleFree(mode.natural_frequency);
     EXPECT_TRUE(std::isfinite(v.real()) && std::isfinite(v.imag())) << mode.natural_frequency;
   }
-  const Complex at_stator = s.BackwardPoleFree(std::sqrt(m.stator.stiffness / m.stator.mass));
+  const Complex at_stator = s.BackwardPoleFree(std::sqrt(studyrun::testing::PointMass(m.stator).stiffness / studyrun::testing::PointMass(m.stator).mass));
   EXPECT_TRUE(std::isfinite(at_stator.real()));
 }
 

@@ -50,8 +50,8 @@ Receptance Receptances(const model::Model& m) {
 
 TEST(RotorOnlyStator, JeffcottBandIsMuStarEqualsMuUpToTheDivergenceAtSqrtKPlusKsOverM) {
   const double ks = 3.361e6;
-  const auto m = Jeffcott(model::RotorOnlyStator(ks));
-  const auto& j = m.rotor.jeffcott;
+  const auto m = Jeffcott(model::MakeRotorOnlyStator(ks));
+  const auto& j = studyrun::testing::Jeffcott(m.rotor);
   const double mu = m.contact.friction;
   // Yu et al.'s Eq. (17) in steady rolling: mu* = -Im alpha / Re alpha = c W / (m W^2 - k) ...
   const auto s = Receptances(m);
@@ -79,12 +79,12 @@ TEST(RotorOnlyStator, JeffcottBandIsMuStarEqualsMuUpToTheDivergenceAtSqrtKPlusKs
 
 TEST(RotorOnlyStator, RollingRadiusFollowsEquation17AndGrowsWithoutBoundTowardsTheEdge) {
   const double ks = 3.361e6;
-  const auto m = Jeffcott(model::RotorOnlyStator(ks));
+  const auto m = Jeffcott(model::MakeRotorOnlyStator(ks));
   const auto s = Receptances(m);
   NormalCompliance normal;
   normal.springs = 1 / ks;
   normal.clearance = m.contact.clearance;
-  const double edge = std::sqrt((m.rotor.jeffcott.stiffness + ks) / m.rotor.jeffcott.mass);
+  const double edge = std::sqrt((studyrun::testing::Jeffcott(m.rotor).stiffness + ks) / studyrun::testing::Jeffcott(m.rotor).mass);
   double previous = 0;
   for (double f : {0.5, 0.9, 0.99, 0.999}) {
     const Complex alpha = s.Backward(f * edge);
@@ -102,8 +102,8 @@ TEST(RotorOnlyStator, RollingRadiusFollowsEquation17AndGrowsWithoutBoundTowardsT
 // Black's massless stator (Eq. 13): S = alpha + 1 / (k_s + j c_s W).
 TEST(MasslessPointMassStator, WhipIsWhereReSCrossesZero) {
   const double ks = 3.361e6;
-  const auto m = Jeffcott(model::PointMassStator(0, ks, 0));
-  const auto& j = m.rotor.jeffcott;
+  const auto m = Jeffcott(model::MakePointMassStator(0, ks, 0));
+  const auto& j = studyrun::testing::Jeffcott(m.rotor);
   // Re S = 0: (k - m W^2)^2 + c^2 W^2 + k_s (k - m W^2) = 0, a quadratic in x = W^2:
   // m^2 x^2 + (c^2 - 2 k m - k_s m) x + k^2 + k_s k = 0; the larger root (the upward crossing).
   const double a = j.mass * j.mass, b = j.damping * j.damping - 2 * j.stiffness * j.mass - ks * j.mass,
@@ -121,8 +121,8 @@ TEST(MasslessPointMassStator, DiffersFromTheRotorOnlyModelAsThePaperSays) {
   // stator deflects under the friction force too, so it needs more friction
   // for a given precession: its band starts higher and ends lower.
   const double ks = 3.361e6;
-  const auto black = Analyze(Jeffcott(model::PointMassStator(0, ks, 0)));
-  const auto yu = Analyze(Jeffcott(model::RotorOnlyStator(ks)));
+  const auto black = Analyze(Jeffcott(model::MakePointMassStator(0, ks, 0)));
+  const auto yu = Analyze(Jeffcott(model::MakeRotorOnlyStator(ks)));
   ASSERT_EQ(black.bands.size(), 1u);
   ASSERT_EQ(yu.bands.size(), 1u);
   EXPECT_GT(black.bands[0].low_hz, yu.bands[0].low_hz);
@@ -138,10 +138,9 @@ TEST(MasslessPointMassStator, DiffersFromTheRotorOnlyModelAsThePaperSays) {
 TEST(ModalStator, OneModeIsThePointMassStatorToRoundOff) {
   const double ms = 139, ks = 3.361e6, cs = 216;
   const double wn = std::sqrt(ks / ms), zeta = cs / (2 * std::sqrt(ks * ms));
-  model::Stator modal;
-  modal.type = model::StatorType::kModal;
+  model::ModalStator modal;
   modal.modes = {{wn / kTwoPi, ms, zeta}};
-  const auto point = Jeffcott(model::PointMassStator(ms, ks, cs)), one_mode = Jeffcott(modal);
+  const auto point = Jeffcott(model::MakePointMassStator(ms, ks, cs)), one_mode = Jeffcott(modal);
   const auto sp = Receptances(point), sm = Receptances(one_mode);
   for (double hz = 0.5; hz < 60; hz *= 1.07) {
     const Complex a = sp.Stator(-kTwoPi * hz), b = sm.Stator(-kTwoPi * hz);
@@ -153,8 +152,7 @@ TEST(ModalStator, OneModeIsThePointMassStatorToRoundOff) {
 }
 
 TEST(ModalStator, BetaIsTheSumOfItsModes) {
-  model::Stator modal;
-  modal.type = model::StatorType::kModal;
+  model::ModalStator modal;
   modal.modes = {{20, 50, 0.02}, {45, 10, 0.0}};  // an undamped mode: a pole the band finder handles
   const auto m = Jeffcott(modal);
   const auto s = Receptances(m);
@@ -171,10 +169,7 @@ TEST(ModalStator, BetaIsTheSumOfItsModes) {
 }
 
 model::Stator Nested(std::vector<model::StatorLayer> layers) {
-  model::Stator s;
-  s.type = model::StatorType::kNested;
-  s.layers = std::move(layers);
-  return s;
+  return model::NestedStator{std::move(layers)};
 }
 
 TEST(NestedStator, BetaIsTheContactEntryOfTheChainsDynamicCompliance) {
@@ -192,7 +187,7 @@ TEST(NestedStator, BetaIsTheContactEntryOfTheChainsDynamicCompliance) {
 
 TEST(NestedStator, ARigidSecondLayerIsThePointMassStator) {
   const double ms = 139, ks = 3.361e6, cs = 216;
-  const auto point = Analyze(Jeffcott(model::PointMassStator(ms, ks, cs)));
+  const auto point = Analyze(Jeffcott(model::MakePointMassStator(ms, ks, cs)));
   const auto nested = Analyze(Jeffcott(Nested({{ms, ks, cs}, {1000, 1e9 * ks, 0}})));
   ASSERT_FALSE(point.bands.empty());
   ASSERT_TRUE(point.whip_hz);
@@ -233,8 +228,8 @@ TEST(ContactCompliance, ASoftContactLowersTheWhipAndRaisesTheBandSpeeds) {
   const auto a = EvaluateAnalytic(rigid, m), b = EvaluateAnalytic(compliant, m);
   ASSERT_TRUE(b.whirl.whip_hz);
   EXPECT_LT(*b.whirl.whip_hz, *a.whirl.whip_hz);
-  const double ks = m.stator.stiffness, kl = m.contact.stiffness, series = ks * kl / (ks + kl);
-  const double effective = std::sqrt((m.rotor.jeffcott.stiffness + series) / (m.rotor.jeffcott.mass + m.stator.mass)) / kTwoPi;
+  const double ks = studyrun::testing::PointMass(m.stator).stiffness, kl = m.contact.stiffness, series = ks * kl / (ks + kl);
+  const double effective = std::sqrt((studyrun::testing::Jeffcott(m.rotor).stiffness + series) / (studyrun::testing::Jeffcott(m.rotor).mass + studyrun::testing::PointMass(m.stator).mass)) / kTwoPi;
   EXPECT_NEAR(*b.whirl.whip_hz, effective, 0.03 * effective);
   EXPECT_GT(b.band_rpm[0].first, a.band_rpm[0].first);
   // The orbit diverges at the whip edge: rolling there needs an unbounded speed (stored as +inf).
@@ -244,7 +239,7 @@ TEST(ContactCompliance, ASoftContactLowersTheWhipAndRaisesTheBandSpeeds) {
 
 // The paper's Jeffcott rotor with a contact of stiffness 1e7 (N/m, or N/m^m)
 // under `law`, analysed with the contact's compliance.
-AnalyticCaseResult Compliant(model::ContactLaw law, double exponent, model::Stator stator = model::PointMassStator(139, 3.361e6, 216)) {
+AnalyticCaseResult Compliant(model::ContactLaw law, double exponent, model::Stator stator = model::MakePointMassStator(139, 3.361e6, 216)) {
   auto m = Jeffcott(std::move(stator));
   m.contact.stiffness = 1e7;
   m.contact.law = law;
@@ -258,7 +253,7 @@ AnalyticCaseResult Compliant(model::ContactLaw law, double exponent, model::Stat
 TEST(ContactCompliance, HuntCrossleyOfExponentOneIsTheLinearLaw) {
   // Issue 19, item 8: the Hunt-Crossley law of exponent 1 gave whip 8.2984 Hz
   // (no amplitude limit) against 7.5292 Hz for the linear law of the same k.
-  for (const auto& stator : {model::PointMassStator(139, 3.361e6, 216), model::RotorOnlyStator(3.361e6)}) {
+  for (const auto& stator : {model::MakePointMassStator(139, 3.361e6, 216), model::MakeRotorOnlyStator(3.361e6)}) {
     const auto linear = Compliant(model::ContactLaw::kLinear, 1.5, stator);
     const auto hc = Compliant(model::ContactLaw::kHuntCrossley, 1.0, stator);
     ASSERT_TRUE(linear.whirl.whip_hz);
@@ -298,7 +293,7 @@ TEST(ContactCompliance, HuntCrossleyBelowExponentOneEndsWhereTheOrbitFolds) {
   const double rigid = 8.2984;
   EXPECT_GT(band.high_hz, linear_edge);
   EXPECT_LT(band.high_hz, rigid);
-  auto m = Jeffcott(model::PointMassStator(139, 3.361e6, 216));
+  auto m = Jeffcott(model::MakePointMassStator(139, 3.361e6, 216));
   const auto s = Receptances(m);
   NormalCompliance normal;
   normal.hc_stiffness = k;
@@ -325,7 +320,7 @@ TEST(ContactCompliance, HuntCrossleyAboveExponentOneKeepsItsOrbitAcrossTheBand) 
   // nothing diverges: the band is the rigid one; every orbit solves its equation.
   const double exponent = 1.5, k = 1e7;
   const auto r = Compliant(model::ContactLaw::kHuntCrossley, exponent);
-  auto m = Jeffcott(model::PointMassStator(139, 3.361e6, 216));
+  auto m = Jeffcott(model::MakePointMassStator(139, 3.361e6, 216));
   AnalyticConfig rigid_config;
   rigid_config.max_frequency_hz = 20;
   ExpectSameBands(r.whirl, EvaluateAnalytic(rigid_config, m).whirl, 1e-12);
@@ -346,7 +341,7 @@ TEST(ContactCompliance, HuntCrossleyAboveExponentOneKeepsItsOrbitAcrossTheBand) 
 
 TEST(SynchronousRub, ARotorOnlyStatorsSpringDeflectsAlongTheNormalOnly) {
   auto m = testing::ImbalancedJeffcott();
-  m.stator = model::RotorOnlyStator(m.stator.stiffness);
+  m.stator = model::MakeRotorOnlyStator(studyrun::testing::PointMass(m.stator).stiffness);
   AnalyticConfig config;
   config.max_frequency_hz = 50;
   config.synchronous_speeds_rpm = {150};
@@ -356,7 +351,7 @@ TEST(SynchronousRub, ARotorOnlyStatorsSpringDeflectsAlongTheNormalOnly) {
   // Eq. (6) with beta = 0 and gamma = 1/k_s: |C_r + N/k_s + alpha (1 + j mu) N| = |alpha m a w^2|.
   const auto s = Receptances(m);
   const double w = 150 * M_PI / 30, n = r.synchronous[0].normal_force_n;
-  const Complex lhs = m.contact.clearance + n / m.stator.stiffness + s.Rotor(w) * Complex(1, m.contact.friction) * n;
+  const Complex lhs = m.contact.clearance + n / studyrun::testing::PointMass(m.stator).stiffness + s.Rotor(w) * Complex(1, m.contact.friction) * n;
   EXPECT_NEAR(std::abs(lhs), std::abs(s.RotorCross(w)) * m.rotor.imbalance * w * w, 1e-9 * std::abs(lhs));
 }
 

@@ -66,8 +66,8 @@ TEST(Receptance, JeffcottIsBlacksEquation7) {
   const auto m = SimpleJeffcott();
   const Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   for (double w : {1.0, 15.0, 60.0}) {
-    const Complex alpha = 1.0 / Complex(m.rotor.jeffcott.stiffness - m.rotor.jeffcott.mass * w * w, m.rotor.jeffcott.damping * w);
-    const Complex beta = 1.0 / Complex(m.stator.stiffness - m.stator.mass * w * w, m.stator.damping * w);
+    const Complex alpha = 1.0 / Complex(studyrun::testing::Jeffcott(m.rotor).stiffness - studyrun::testing::Jeffcott(m.rotor).mass * w * w, studyrun::testing::Jeffcott(m.rotor).damping * w);
+    const Complex beta = 1.0 / Complex(studyrun::testing::PointMass(m.stator).stiffness - studyrun::testing::PointMass(m.stator).mass * w * w, studyrun::testing::PointMass(m.stator).damping * w);
     EXPECT_NEAR(std::abs(s.Rotor(w) - alpha), 0, 1e-14 * std::abs(alpha));
     EXPECT_NEAR(std::abs(s.Stator(w) - beta), 0, 1e-14 * std::abs(beta));
   }
@@ -76,7 +76,7 @@ TEST(Receptance, JeffcottIsBlacksEquation7) {
 TEST(Receptance, BeamUsesEquation27WithTheCorrectedDampingTerm) {
   const auto m = SimpleShaft(3, 3.01, 0.02);
   const Receptance s(model::MakeModalRotor(m.rotor), m.stator);
-  const auto& b = m.rotor.beam;
+  const auto& b = studyrun::testing::Beam(m.rotor);
   const double rho_a = b.density * model::SectionArea(b);
   const double w = 30.0;
   Complex expected = 0;
@@ -92,12 +92,11 @@ TEST(Receptance, BeamUsesEquation27WithTheCorrectedDampingTerm) {
 
 TEST(Whip, OneModeBeamAtMidspanIsExactlyTheJeffcottAnswer) {
   const auto beam = SimpleShaft(1, 6.02);
-  const auto& b = beam.rotor.beam;
+  const auto& b = studyrun::testing::Beam(beam.rotor);
   const double mass = b.density * model::SectionArea(b) * b.length / 2;
   const double w1 = model::MakeModalRotor(beam.rotor).modes[0].natural_frequency;
   model::Model jeffcott = beam;
-  jeffcott.rotor.type = model::RotorType::kJeffcott;
-  jeffcott.rotor.jeffcott = {mass, mass * w1 * w1, 2 * 0.005 * std::sqrt(mass * mass * w1 * w1)};
+  jeffcott.rotor.kind = model::JeffcottRotor{mass, mass * w1 * w1, 2 * 0.005 * std::sqrt(mass * mass * w1 * w1)};
   const auto a = Analyze(beam), c = Analyze(jeffcott);
   ASSERT_EQ(a.bands.size(), c.bands.size());
   for (size_t i = 0; i < a.bands.size(); ++i) {
@@ -109,12 +108,12 @@ TEST(Whip, OneModeBeamAtMidspanIsExactlyTheJeffcottAnswer) {
 
 TEST(Whip, TendsToThePinnedNaturalFrequencyAsDampingVanishes) {
   auto m = SimpleJeffcott();
-  const double kr = m.rotor.jeffcott.stiffness, ks = m.stator.stiffness, mr = m.rotor.jeffcott.mass, ms = m.stator.mass;
+  const double kr = studyrun::testing::Jeffcott(m.rotor).stiffness, ks = studyrun::testing::PointMass(m.stator).stiffness, mr = studyrun::testing::Jeffcott(m.rotor).mass, ms = studyrun::testing::PointMass(m.stator).mass;
   const double pinned_hz = std::sqrt((kr + ks) / (mr + ms)) / kTwoPi;
   double previous_error = HUGE_VAL;
   for (double scale : {1.0, 1e-2, 1e-4, 1e-6}) {
-    m.rotor.jeffcott.damping = 182 * scale;
-    m.stator.damping = 216 * scale;
+    studyrun::testing::Jeffcott(m.rotor).damping = 182 * scale;
+    studyrun::testing::PointMass(m.stator).damping = 216 * scale;
     const auto w = Analyze(m);
     ASSERT_TRUE(w.whip_hz) << scale;
     const double error = std::abs(*w.whip_hz - pinned_hz) / pinned_hz;
@@ -126,8 +125,8 @@ TEST(Whip, TendsToThePinnedNaturalFrequencyAsDampingVanishes) {
 
 TEST(Whip, UndampedSystemHasNoBandBecauseMuStarIsZero) {
   auto m = SimpleJeffcott();
-  m.rotor.jeffcott.damping = 0;
-  m.stator.damping = 0;
+  studyrun::testing::Jeffcott(m.rotor).damping = 0;
+  studyrun::testing::PointMass(m.stator).damping = 0;
   const auto w = Analyze(m);
   EXPECT_TRUE(w.bands.empty());
   EXPECT_FALSE(w.whip_hz);
@@ -179,8 +178,8 @@ TEST(WhirlBands, EdgesDoNotDependOnTheSweepRange) {
 TEST(WhirlBands, OneHertzJeffcottInsideATenKilohertzSweepIsResolved) {
   model::Model m = SimpleJeffcott();
   const double mass = 100, f_rotor = 1.0;
-  m.rotor.jeffcott = {mass, mass * std::pow(kTwoPi * f_rotor, 2), 2 * 0.002 * mass * kTwoPi * f_rotor};
-  m.stator = model::PointMassStator(20, 20 * std::pow(kTwoPi * 4.0, 2), 2 * 0.01 * 20 * kTwoPi * 4.0);
+  studyrun::testing::Jeffcott(m.rotor) = {mass, mass * std::pow(kTwoPi * f_rotor, 2), 2 * 0.002 * mass * kTwoPi * f_rotor};
+  m.stator = model::MakePointMassStator(20, 20 * std::pow(kTwoPi * 4.0, 2), 2 * 0.01 * 20 * kTwoPi * 4.0);
   const Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   const auto w = AnalyzeWhirl(s, m.contact.friction, 10000.0);
   const auto reference = DenseReference(s, m.contact.friction, 0.5, 5.0, 200000);

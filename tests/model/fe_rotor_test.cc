@@ -15,6 +15,7 @@
 #include "engine/model/paper_models.h"
 #include "engine/model/shaft_element.h"
 #include "engine/model/whirl_modes.h"
+#include "tests/test_support.h"
 
 namespace studyrun::model {
 namespace {
@@ -29,7 +30,7 @@ double Inertia() { return kPi / 64 * std::pow(kDiameter, 4); }
 // the finest mesh here; 1e12 N/m (the shipped study) moves omega_1 by ~1e-6.
 Model PinnedShaft(int modes, double b, int elements, BeamTheory beam = BeamTheory::kEulerBernoulli) {
   Model m = PaperSimpleShaftFe(modes, b, elements, beam);
-  for (auto& bearing : m.rotor.fe.bearings) bearing.stiffness = 1e15;
+  for (auto& bearing : studyrun::testing::Fe(m.rotor).bearings) bearing.stiffness = 1e15;
   return m;
 }
 
@@ -93,7 +94,7 @@ TEST(FiniteElementRotor, TimoshenkoMeshConvergesToThePinnedTimoshenkoBeam) {
 TEST(FiniteElementRotor, HeavyDiskOnALightShaftIsAJeffcottRotor) {
   // Pinned light shaft, disk at midspan: k = 48 E I / L^3, m = disk mass.
   Model m = PaperSimpleShaftFe(1, 6.02, 8);
-  FiniteElementRotor& fe = m.rotor.fe;
+  FiniteElementRotor& fe = studyrun::testing::Fe(m.rotor);
   fe.sections[0].diameter = 0.02;
   const double shaft_mass = kDensity * kPi / 4 * 0.02 * 0.02 * kLength;
   fe.disks = {{6.02, 1e4 * shaft_mass, 0, 0}};
@@ -107,11 +108,11 @@ TEST(FiniteElementRotor, GyroscopicsSplitTheSecondModeButNotTheFirstOfASymmetric
   // A disk at midspan has no slope in mode 1 (no disk splitting there: what
   // remains is the shaft's own rotary inertia) and the largest slope in mode 2.
   Model m = PaperSimpleShaftFe(4, 6.02, 16, BeamTheory::kTimoshenko);
-  m.rotor.fe.disks = {{6.02, 500, 60, 30}};
-  m.rotor.fe.gyroscopic = true;
+  studyrun::testing::Fe(m.rotor).disks = {{6.02, 500, 60, 30}};
+  studyrun::testing::Fe(m.rotor).gyroscopic = true;
   const ModalRotor full = MakeFullModalRotor(m.rotor, 4);
   Model bare = m;
-  bare.rotor.fe.disks[0].polar_inertia = 0;
+  studyrun::testing::Fe(bare.rotor).disks[0].polar_inertia = 0;
   const ModalRotor bare_full = MakeFullModalRotor(bare.rotor, 4);
   const double spin = RpmToRadS(3000);
   auto split = [&](const ModalRotor& r, int k, double w) {
@@ -132,7 +133,7 @@ TEST(FiniteElementRotor, GyroscopicsSplitTheSecondModeButNotTheFirstOfASymmetric
 
 TEST(FiniteElementRotor, AFreeRotorIsRefusedWithAMessage) {
   Model m = PaperSimpleShaftFe(2, 6.02, 8);
-  m.rotor.fe.bearings = {{6.02, 1e8, 0}};  // one bearing: the rotor can tilt about it
+  studyrun::testing::Fe(m.rotor).bearings = {{6.02, 1e8, 0}};  // one bearing: the rotor can tilt about it
   try {
     MakeModalRotor(m.rotor);
     FAIL() << "no error";
@@ -145,9 +146,9 @@ TEST(FiniteElementRotor, IterativeModesAreTheDenseSolversToRoundOff) {
   // 100 elements (202 degrees of freedom): the Lanczos path, checked against
   // the dense generalised solver on a rotor with disks and soft bearings.
   Model m = PaperSimpleShaftFe(10, 6.02, 100, BeamTheory::kTimoshenko);
-  m.rotor.fe.disks = {{3.0, 300, 20, 10}, {9.0, 150, 8, 4}};
-  m.rotor.fe.bearings = {{0.5, 2e7, 0}, {11.5, 5e7, 0}};
-  const FeMatrices fe = Assemble(m.rotor.fe);
+  studyrun::testing::Fe(m.rotor).disks = {{3.0, 300, 20, 10}, {9.0, 150, 8, 4}};
+  studyrun::testing::Fe(m.rotor).bearings = {{0.5, 2e7, 0}, {11.5, 5e7, 0}};
+  const FeMatrices fe = Assemble(studyrun::testing::Fe(m.rotor));
   ASSERT_GE(fe.dofs(), 200);
   const LowestModes fast = SolveLowestModes(fe.stiffness, fe.mass, 10);
   const LowestModes dense = SolveLowestModesDense(fe.stiffness, fe.mass, 10);

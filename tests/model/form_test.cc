@@ -9,6 +9,7 @@
 #include "engine/model/model.h"
 #include "engine/model/paper_models.h"
 #include "engine/model/parameters.h"
+#include "tests/test_support.h"
 
 namespace studyrun::model {
 namespace {
@@ -38,10 +39,16 @@ class Writer {
   void VisitStruct(std::string_view, T* x) {
     x->Serialize(this);
   }
-  template <class E, class... Alternatives>
-  void VisitChoice(std::string_view name, E* x, const Field& f, Alternatives&&... alternatives) {
-    VisitWord(name, x, f);
-    (alternatives(this), ...);
+  // The case's kind is written; every other kind's slots keep their defaults.
+  template <class Variant>
+  void VisitKind(std::string_view, Variant* x, const Field&) {
+    Next() = std::string(WordOf(*x));
+    ForEachKind<Variant>([&](auto index, auto* kind) {
+      if (index == x->index())
+        std::get<decltype(index)::value>(*x).Serialize(this);
+      else
+        kind->Serialize(this);
+    });
   }
   struct Flat {
     std::vector<double> numbers;
@@ -76,10 +83,10 @@ class Numbers {
   void VisitStruct(std::string_view, T* x) {
     x->Serialize(this);
   }
-  template <class E, class... Alternatives>
-  void VisitChoice(std::string_view name, E* x, const Field& f, Alternatives&&... alternatives) {
-    VisitWord(name, x, f);
-    (alternatives(this), ...);
+  template <class Variant>
+  void VisitKind(std::string_view, Variant* x, const Field&) {
+    all.push_back(static_cast<double>(x->index()));
+    std::visit([&](auto& kind) { kind.Serialize(this); }, *x);
   }
 };
 
@@ -92,16 +99,15 @@ std::vector<double> NumbersOf(Model m) {
 // Every field a distinct value, so that a field read from a neighbour's slot shows.
 Model DistinctFiniteElementModel() {
   Model m = PaperSimpleShaftFe(3, 6.02, 40, BeamTheory::kEulerBernoulli, 0.005);
-  m.rotor.fe.disks = {{3.5, 410, 21, 11}, {8.5, 160, 9, 5}};
-  m.rotor.fe.bearings = {{0.25, 2e7, 310}, {11.75, 5e7, 290}};
-  m.rotor.fe.damping_ratio = {0.011, 0.012, 0.013};
-  m.rotor.fe.imbalance_location = 5.5;
-  m.rotor.fe.gyroscopic = true;
+  studyrun::testing::Fe(m.rotor).disks = {{3.5, 410, 21, 11}, {8.5, 160, 9, 5}};
+  studyrun::testing::Fe(m.rotor).bearings = {{0.25, 2e7, 310}, {11.75, 5e7, 290}};
+  studyrun::testing::Fe(m.rotor).damping_ratio = {0.011, 0.012, 0.013};
+  studyrun::testing::Fe(m.rotor).imbalance_location = 5.5;
+  studyrun::testing::Fe(m.rotor).gyroscopic = true;
   m.rotor.imbalance = 0.7;
   m.rotor.polar_inertia = 12;
   m.rotor.drive_torque = 3;
-  m.stator.type = StatorType::kNested;
-  m.stator.layers = {{40, 3e6, 120}, {90, 8e6, 60}};
+  m.stator = NestedStator{{{40, 3e6, 120}, {90, 8e6, 60}}};
   m.contact.law = ContactLaw::kHuntCrossley;
   m.contact.damping = 17;
   m.contact.exponent = 1.4;
@@ -117,17 +123,18 @@ TEST(ModelForm, TheBuilderReadsEveryFieldOfTheFormFromItsOwnKey) {
   m.Serialize(&writer);
   const Model built = BuildValidModel(values);
   EXPECT_EQ(NumbersOf(built), NumbersOf(m));
-  EXPECT_EQ(built.rotor.fe.disks[1].diametral_inertia, 5);
-  EXPECT_EQ(built.stator.layers[1].damping, 60);
+  EXPECT_EQ(built.rotor.As<FiniteElementRotor>()->disks[1].diametral_inertia, 5);
+  EXPECT_EQ(built.stator.As<NestedStator>()->layers[1].damping, 60);
 }
 
 TEST(ModelForm, AChoiceIsItsWordsAndAKeyBelongsToTheKindsThatVisitIt) {
   const ParameterSpec& rotor_type = ModelParameters()[ParameterIndex("rotor.type")];
-  ASSERT_EQ(rotor_type.words.size(), Words<RotorType>::kList.size());
-  for (size_t i = 0; i < rotor_type.words.size(); ++i) EXPECT_EQ(rotor_type.words[i], WordOf(static_cast<RotorType>(i)));
+  const auto& kinds = KindWords<RotorKind>::kList;
+  ASSERT_EQ(rotor_type.words, std::vector<std::string_view>(kinds.begin(), kinds.end()));
+  EXPECT_EQ(rotor_type.words[2], FiniteElementRotor::kWord);
   EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("rotor.modes")]), "uniform_beam, finite_element");
   EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("rotor.mass")]), "jeffcott");
-  EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("stator.stiffness")]), "point_mass, rotor_only");
+  EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("stator.stiffness")]), "point_mass, rotor_only, seal");
   EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("stator.layers")]), "nested");
   EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("rotor.radius")]), "all");
   // A record list's fields are its record type's Serialize.
@@ -159,10 +166,11 @@ TEST(ModelForm, AnAbsentOptionalKeyIsDerivedFromTheOthers) {
   values[ParameterIndex("rotor.material.poisson_ratio")] = 0.25;
   values[ParameterIndex("rotor.damping_ratio")] = 0.02;  // one value for every mode
   const Model built = BuildValidModel(values);
-  EXPECT_EQ(built.rotor.fe.imbalance_location, 6.02);
-  EXPECT_DOUBLE_EQ(built.rotor.fe.shear_modulus, 2.068e11 / 2.5);
-  EXPECT_EQ(built.rotor.fe.damping_ratio, std::vector<double>(3, 0.02));
-  EXPECT_EQ(built.rotor.beam.length, 0);  // another kind's fields hold no values
+  const auto& fe = *built.rotor.As<FiniteElementRotor>();
+  EXPECT_EQ(fe.imbalance_location, 6.02);
+  EXPECT_DOUBLE_EQ(fe.shear_modulus, 2.068e11 / 2.5);
+  EXPECT_EQ(fe.damping_ratio, std::vector<double>(3, 0.02));
+  EXPECT_EQ(built.rotor.As<UniformBeamRotor>(), nullptr);  // a model holds its own kind only
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ namespace {
 
 TEST(ModalRotor, JeffcottIsOneModeOfItsMassStiffnessAndDamping) {
   const Model m = testing::SimpleJeffcott();
-  const auto& j = m.rotor.jeffcott;
+  const auto& j = studyrun::testing::Jeffcott(m.rotor);
   const auto modes = MakeModalRotor(m.rotor).modes;
   ASSERT_EQ(modes.size(), 1u);
   EXPECT_DOUBLE_EQ(modes[0].natural_frequency, std::sqrt(j.stiffness / j.mass));
@@ -25,12 +25,12 @@ TEST(ModalRotor, BeamModesAreMassOrthonormalAndGrowAsTheSquareOfTheirIndex) {
   // int_0^L rho A Phi_i Phi_j dz = delta_ij, by the midpoint rule over the
   // mode shapes sampled through the contact location.
   Model m = testing::SimpleShaft(5, 6.02);
-  const auto& b = m.rotor.beam;
+  const auto& b = studyrun::testing::Beam(m.rotor);
   const double rho_a = b.density * SectionArea(b);
   const int n = 4000;
   double gram[5][5] = {};
   for (int k = 0; k < n; ++k) {
-    m.rotor.beam.contact_location = b.length * (k + 0.5) / n;
+    studyrun::testing::Beam(m.rotor).contact_location = b.length * (k + 0.5) / n;
     const auto modes = MakeModalRotor(m.rotor).modes;
     for (int i = 0; i < 5; ++i)
       for (int j = 0; j < 5; ++j)

@@ -33,9 +33,10 @@ std::string FirstIssue(const ParameterSet& v) {
 
 TEST(Model, AValidBeamBuildsWithItsDefaults) {
   const Model m = BuildModel(Beam());
-  EXPECT_EQ(m.rotor.type, RotorType::kUniformBeam);
-  EXPECT_EQ(m.rotor.beam.damping_ratio, std::vector<double>(3, 0.0));
-  EXPECT_EQ(m.rotor.beam.imbalance_location, 6.02);  // defaults to the contact location
+  const auto* beam = m.rotor.As<UniformBeamRotor>();
+  ASSERT_NE(beam, nullptr);
+  EXPECT_EQ(beam->damping_ratio, std::vector<double>(3, 0.0));
+  EXPECT_EQ(beam->imbalance_location, 6.02);  // defaults to the contact location
   EXPECT_EQ(m.contact.stiffness, 1e9);
   EXPECT_EQ(m.contact.law, ContactLaw::kLinear);
 }

@@ -20,34 +20,24 @@ namespace {
 using Form = StatorDescription::Form;
 using Complex = std::complex<double>;
 
-Stator Nested(std::vector<StatorLayer> layers) {
-  Stator s;
-  s.type = StatorType::kNested;
-  s.layers = std::move(layers);
-  return s;
-}
+Stator Nested(std::vector<StatorLayer> layers) { return NestedStator{std::move(layers)}; }
 
-Stator Modal(std::vector<StatorMode> modes) {
-  Stator s;
-  s.type = StatorType::kModal;
-  s.modes = std::move(modes);
-  return s;
-}
+Stator Modal(std::vector<StatorMode> modes) { return ModalStator{std::move(modes)}; }
 
 TEST(StatorDescription, EachTypeIsItsDegreesOfFreedomOrASpecialForm) {
-  const auto point = DescribeStator(PointMassStator(139, 3.361e6, 216));
+  const auto point = DescribeStator(MakePointMassStator(139, 3.361e6, 216));
   EXPECT_EQ(point.form, Form::kDynamic);
   EXPECT_TRUE(point.lumped);
   ASSERT_EQ(point.dofs(), 1);
   EXPECT_EQ(point.springs[0].to, StatorSpring::kGround);
   EXPECT_EQ(point.static_stiffness, 3.361e6);
 
-  const auto massless = DescribeStator(PointMassStator(0, 3.361e6, 216));
+  const auto massless = DescribeStator(MakePointMassStator(0, 3.361e6, 216));
   EXPECT_EQ(massless.form, Form::kMassless);  // Black's Eq. (13): no degree of freedom of its own
   EXPECT_EQ(massless.dofs(), 0);
   EXPECT_TRUE(massless.resonances.empty());
 
-  const auto series = DescribeStator(RotorOnlyStator(3.361e6));
+  const auto series = DescribeStator(MakeRotorOnlyStator(3.361e6));
   EXPECT_EQ(series.form, Form::kSeriesSpring);  // Yu et al.'s Eq. (17)
   EXPECT_EQ(series.stiffness, 3.361e6);
   EXPECT_TRUE(std::isinf(series.static_stiffness));
@@ -73,7 +63,7 @@ TEST(StatorDescription, TheTransientsOrbitIsTheReceptanceTimesTheForce) {
   // steady stator orbit Z_s = (K - w^2 M + j w C)^{-1} p f, p^T of it, equals
   // beta(w) f, whether beta comes from modal terms, a closed form or the
   // chain's continued fraction.
-  const std::vector<Stator> stators = {PointMassStator(139, 3.361e6, 216), PointMassStator(0, 3.361e6, 216),
+  const std::vector<Stator> stators = {MakePointMassStator(139, 3.361e6, 216), MakePointMassStator(0, 3.361e6, 216),
                                        Modal({{30, 100, 0.02}, {80, 40, 0.05}}),
                                        Nested({{139, 3.361e6, 216}, {400, 8e6, 100}, {90, 2e7, 0}}),
                                        Nested({{139, 3.361e6, 0}, {400, 8e6, 0}})};

@@ -18,8 +18,8 @@ model::Contact Contact(model::ContactLaw law, double k, double c, double exponen
   return contact;
 }
 
-const model::Stator kMassive = model::PointMassStator(139, 3.361e6, 216);
-const model::Stator kRotorOnly = model::RotorOnlyStator(3.361e6);
+const model::Stator kMassive = model::MakePointMassStator(139, 3.361e6, 216);
+const model::Stator kRotorOnly = model::MakeRotorOnlyStator(3.361e6);
 
 TEST(ContactLaw, LinearIsStiffnessTimesPenetrationPlusDamping) {
   const ContactLaw law(Contact(model::ContactLaw::kLinear, 1e8, 2e3), kMassive);
@@ -37,14 +37,14 @@ TEST(ContactLaw, HuntCrossleyDampingScalesWithThePenetrationPower) {
 }
 
 TEST(ContactLaw, ARotorOnlyStatorPutsItsSpringInSeriesWithTheLinearContact) {
-  const double k = 1e8, ks = kRotorOnly.stiffness;
+  const double k = 1e8, ks = kRotorOnly.As<model::RotorOnlyStator>()->stiffness;
   const ContactLaw law(Contact(model::ContactLaw::kLinear, k, 0), kRotorOnly);
   EXPECT_DOUBLE_EQ(law.NormalForce(1e-4, 0), ks * k / (ks + k) * 1e-4);
 }
 
 TEST(ContactLaw, ARotorOnlyStatorInSeriesWithHuntCrossleyBalancesBothSprings) {
   // k_s x = k_NL (delta - x)^m: solve it here by bisection, independently.
-  const double k = 1e10, m = 1.5, ks = kRotorOnly.stiffness;
+  const double k = 1e10, m = 1.5, ks = kRotorOnly.As<model::RotorOnlyStator>()->stiffness;
   const ContactLaw law(Contact(model::ContactLaw::kHuntCrossley, k, 0, m), kRotorOnly);
   for (double delta : {1e-7, 1e-5, 1e-3, 1e-1}) {
     double lo = 0, hi = delta;

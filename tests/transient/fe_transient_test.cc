@@ -39,9 +39,9 @@ TEST(FiniteElementTransient, CoupledRotorWhipsAtTheCoupledAnalyticFrequency) {
   // gyroscopic moments at the running speed: the transient carries the
   // coupling at its current speed, the analytic model at the rolling speed.
   model::Model m = StiffContact(model::PaperSimpleShaftFe(5, 6.02, 24, model::BeamTheory::kTimoshenko, 0.005));
-  m.rotor.fe.disks = {{6.02, 400, 150, 75}};
-  m.rotor.fe.bearings = {{0, 1e12, 2e4}, {12.04, 1e12, 2e4}};
-  m.rotor.fe.gyroscopic = true;
+  studyrun::testing::Fe(m.rotor).disks = {{6.02, 400, 150, 75}};
+  studyrun::testing::Fe(m.rotor).bearings = {{0, 1e12, 2e4}, {12.04, 1e12, 2e4}};
+  studyrun::testing::Fe(m.rotor).gyroscopic = true;
   const double whip = AnalyticWhipHz(m);
   const double onset_rpm = whip * m.contact.clearance / m.rotor.radius * 60;
   const auto r = SimulateRun(m, Config(40, -whip), 1.5 * onset_rpm);

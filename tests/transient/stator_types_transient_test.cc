@@ -63,7 +63,7 @@ void ExpectWhipAtTheAnalyticFrequency(const model::Model& m, double rpm) {
 
 TEST(MasslessPointMassStatorTransient, RollsInsideTheBandAndWhipsAtItsUpperEdge) {
   // Black's Eq. (13): the stator deflects under the normal and the friction force.
-  const auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 216));
+  const auto m = Jeffcott(model::MakePointMassStator(0, 3.361e6, 216));
   ExpectRollingWhirl(m, 100);
   ExpectRollingWhirl(m, 200);
   ExpectWhipAtTheAnalyticFrequency(m, 400);
@@ -73,7 +73,7 @@ TEST(MasslessPointMassStatorTransient, TheStatorTakesUpTheFrictionForceAlongTheT
   // In rolling at constant precession the stator's deflection is the contact
   // force over k_s (Eq. 13 at steady state, c_s W << k_s): its tangential part
   // is the friction force, mu* N, not zero as for Yu et al.'s rigid stator.
-  const auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 216));
+  const auto m = Jeffcott(model::MakePointMassStator(0, 3.361e6, 216));
   auto config = testing::TransientSettings(10);
   config = run::AnalyticStart(config, Analytic(m), m, model::MakeModalRotor(m.rotor), 200);
   config.store_series = 50;
@@ -91,7 +91,7 @@ TEST(MasslessPointMassStatorTransient, TheStatorTakesUpTheFrictionForceAlongTheT
 TEST(MasslessPointMassStatorTransient, WithoutDampingAndWithFixedFrictionItsPositionIsAlgebraic) {
   // Black's own model: f = mu N in a fixed direction, k_s Z_s = (N + j mu N) e^{j gamma}
   // (Eq. 13). The undamped stator sits there at every instant.
-  auto m = Jeffcott(model::PointMassStator(0, 3.361e6, 0));
+  auto m = Jeffcott(model::MakePointMassStator(0, 3.361e6, 0));
   m.contact.friction_direction = model::FrictionDirection::kFixed;
   auto config = testing::TransientSettings(1.0);
   config.store_series = 200;
@@ -119,7 +119,7 @@ TEST(RotorOnlyStatorTransient, RollsOnTheRadiusOfEquation17) {
   // Yu et al.'s Eq. (17): |Z_r| = R = k C_r |alpha|^2 / (Re alpha + k |alpha|^2),
   // k the stator spring in series with the contact's.
   const double ks = 3.361e6;
-  const auto m = Jeffcott(model::RotorOnlyStator(ks));
+  const auto m = Jeffcott(model::MakeRotorOnlyStator(ks));
   const double k = ks * m.contact.stiffness / (ks + m.contact.stiffness);
   const analytic::Receptance s(model::MakeModalRotor(m.rotor), m.stator);
   for (double rpm : {100.0, 200.0}) {
@@ -133,10 +133,7 @@ TEST(RotorOnlyStatorTransient, RollsOnTheRadiusOfEquation17) {
 }
 
 model::Stator Nested() {
-  model::Stator s;
-  s.type = model::StatorType::kNested;
-  s.layers = {{139, 3.361e6, 216}, {400, 8e6, 900}};
-  return s;
+  return model::NestedStator{{{139, 3.361e6, 216}, {400, 8e6, 900}}};
 }
 
 TEST(NestedStatorTransient, CarriesEveryLayerRollsInsideTheBandAndWhipsAtItsUpperEdge) {
@@ -147,10 +144,9 @@ TEST(NestedStatorTransient, CarriesEveryLayerRollsInsideTheBandAndWhipsAtItsUppe
 
 TEST(ModalStatorTransient, OneModeRunsAsThePointMassStator) {
   const double ms = 139, ks = 3.361e6, cs = 216;
-  model::Stator modal;
-  modal.type = model::StatorType::kModal;
+  model::ModalStator modal;
   modal.modes = {{std::sqrt(ks / ms) / (2 * M_PI), ms, cs / (2 * std::sqrt(ks * ms))}};
-  const auto a = RunFromAnalytic(Jeffcott(model::PointMassStator(ms, ks, cs)), 120), b = RunFromAnalytic(Jeffcott(modal), 120);
+  const auto a = RunFromAnalytic(Jeffcott(model::MakePointMassStator(ms, ks, cs)), 120), b = RunFromAnalytic(Jeffcott(modal), 120);
   ASSERT_FALSE(a.failed || b.failed) << a.error << b.error;
   EXPECT_EQ(a.regime, b.regime);
   EXPECT_NEAR(b.precession_hz, a.precession_hz, 1e-7 * std::abs(a.precession_hz));
@@ -158,8 +154,7 @@ TEST(ModalStatorTransient, OneModeRunsAsThePointMassStator) {
 }
 
 TEST(ModalStatorTransient, TwoModesRollInsideTheBandAndWhipAtItsUpperEdge) {
-  model::Stator modal;
-  modal.type = model::StatorType::kModal;
+  model::ModalStator modal;
   modal.modes = {{24.7, 139, 0.02}, {60, 40, 0.03}};
   const auto m = Jeffcott(modal);
   ExpectRollingWhirl(m, 120);

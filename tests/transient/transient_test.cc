@@ -85,7 +85,7 @@ TEST(TransientJeffcott, PointMassStatorWhirlsRollsAndWhipsAsTheAnalyticModelSays
 
 TEST(TransientJeffcott, RotorOnlyStatorRollsInsideTheBandAndRollsOutwardAboveIt) {
   auto m = Stiff(SimpleJeffcott());
-  m.stator = model::RotorOnlyStator(m.stator.stiffness);  // Yu et al.'s Eq. (17): k_s in series with the contact
+  m.stator = model::MakeRotorOnlyStator(testing::PointMass(m.stator).stiffness);  // Yu et al.'s Eq. (17): k_s in series with the contact
   const auto whirl = SimulateRun(m, Config(), 100);
   ASSERT_FALSE(whirl.failed) << whirl.error;
   EXPECT_EQ(whirl.regime, Regime::kBackwardWhirl);
@@ -143,7 +143,7 @@ TEST_P(ContactLaws, WhirlObeysRollingKinematics) {
   const auto [law, stator_mass] = GetParam();
   m.contact.law = law;
   m.contact.stiffness = law == model::ContactLaw::kLinear ? 1e8 : 1e11;  // N/m, N/m^1.5
-  if (stator_mass == 0) m.stator = model::RotorOnlyStator(m.stator.stiffness);
+  if (stator_mass == 0) m.stator = model::MakeRotorOnlyStator(testing::PointMass(m.stator).stiffness);
   const auto r = SimulateRun(m, Config(), 150);
   ASSERT_FALSE(r.failed) << r.error;
   EXPECT_EQ(r.regime, Regime::kBackwardWhirl);
