@@ -168,6 +168,27 @@ TEST(ModalStator, BetaIsTheSumOfItsModes) {
   EXPECT_NO_THROW(Analyze(m, 80));
 }
 
+TEST(SealStator, BetaIsTheRingOnItsMountAndAJeffcottRotorWhipsNearTheCoupledFrequency) {
+  // The whip lies near sqrt((k_r + k_s) / (m_r + m_s)), the rotor and the
+  // ring moving together on both springs; with mu = 0.25 the band ends where
+  // mu* = mu, 2 % below that undamped frequency.
+  const double ms = 60, ks = 2e6, cs = 400;
+  const auto m = Jeffcott(model::SealStator{ms, ks, cs});
+  const auto s = Receptances(m);
+  for (double hz : {1.0, 7.0, 29.0}) {
+    const double w = kTwoPi * hz;
+    const Complex expected = 1.0 / Complex(ks - ms * w * w, cs * w);
+    EXPECT_NEAR(std::abs(s.Stator(w) - expected), 0, 1e-14 * std::abs(expected)) << hz;
+  }
+  const auto whip = Analyze(m);
+  ASSERT_TRUE(whip.whip_hz);
+  const auto& r = studyrun::testing::Jeffcott(m.rotor);
+  const double coupled_hz = std::sqrt((r.stiffness + ks) / (r.mass + ms)) / kTwoPi;
+  EXPECT_LT(*whip.whip_hz, coupled_hz);
+  EXPECT_GT(*whip.whip_hz, 0.97 * coupled_hz);
+  ExpectSameBands(whip, Analyze(Jeffcott(model::MakePointMassStator(ms, ks, cs))), 1e-14);
+}
+
 model::Stator Nested(std::vector<model::StatorLayer> layers) {
   return model::NestedStator{std::move(layers)};
 }

@@ -41,6 +41,19 @@ TEST(Model, AValidBeamBuildsWithItsDefaults) {
   EXPECT_EQ(m.contact.law, ContactLaw::kLinear);
 }
 
+TEST(SealStator, ARingHasItsMassAndIsRefusedWithout) {
+  auto v = Beam();
+  v[ParameterIndex("stator.type")] = std::string("seal");
+  EXPECT_EQ(FirstIssue(v), "");
+  const Model m = BuildModel(v);
+  ASSERT_NE(m.stator.As<SealStator>(), nullptr);
+  EXPECT_EQ(m.stator.As<SealStator>()->mass, 139);
+  v[ParameterIndex("stator.mass")] = 0.0;  // Black's massless stator is a point_mass, not a seal
+  EXPECT_EQ(FirstIssue(v).rfind("stator.mass: a seal ring has its mass: must be > 0, got 0", 0), 0u) << FirstIssue(v);
+  v[ParameterIndex("stator.type")] = std::string("point_mass");
+  EXPECT_EQ(FirstIssue(v), "");
+}
+
 TEST(Model, CrossParameterRulesAreNamed) {
   auto v = Beam();
   v[ParameterIndex("rotor.contact_location")] = 13.0;

@@ -24,6 +24,20 @@ Stator Nested(std::vector<StatorLayer> layers) { return NestedStator{std::move(l
 
 Stator Modal(std::vector<StatorMode> modes) { return ModalStator{std::move(modes)}; }
 
+TEST(SealStator, IsOneDegreeOfFreedomTheRingOnItsMount) {
+  const double ms = 12, ks = 4e7, cs = 900;
+  const auto d = DescribeStator(SealStator{ms, ks, cs});
+  EXPECT_EQ(d.form, Form::kDynamic);
+  ASSERT_EQ(d.dofs(), 1);
+  EXPECT_EQ(d.masses[0], ms);
+  ASSERT_EQ(d.springs.size(), 1u);
+  EXPECT_EQ(d.springs[0].to, StatorSpring::kGround);
+  EXPECT_EQ(d.static_stiffness, ks);
+  ASSERT_EQ(d.resonances.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.resonances[0].frequency, std::sqrt(ks / ms));
+  EXPECT_DOUBLE_EQ(d.resonances[0].damping_ratio, cs / (2 * std::sqrt(ks * ms)));
+}
+
 TEST(StatorDescription, EachTypeIsItsDegreesOfFreedomOrASpecialForm) {
   const auto point = DescribeStator(MakePointMassStator(139, 3.361e6, 216));
   EXPECT_EQ(point.form, Form::kDynamic);

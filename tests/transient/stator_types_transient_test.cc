@@ -61,6 +61,12 @@ void ExpectWhipAtTheAnalyticFrequency(const model::Model& m, double rpm) {
   EXPECT_NEAR(-r.precession_hz, *a.whirl.whip_hz, kWhipTolerance * *a.whirl.whip_hz) << rpm;
 }
 
+TEST(SealStatorTransient, RollsInsideTheBandAndWhipsAtItsUpperEdge) {
+  const auto m = Jeffcott(model::SealStator{139, 3.361e6, 216});
+  ExpectRollingWhirl(m, 120);
+  ExpectWhipAtTheAnalyticFrequency(m, 400);
+}
+
 TEST(MasslessPointMassStatorTransient, RollsInsideTheBandAndWhipsAtItsUpperEdge) {
   // Black's Eq. (13): the stator deflects under the normal and the friction force.
   const auto m = Jeffcott(model::MakePointMassStator(0, 3.361e6, 216));
