@@ -20,3 +20,6 @@ set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/layers_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/consumer_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(consumer PROPERTIES TIMEOUT 600)
+
+# The JSON schema for editors (python3-jsonschema): valid 2020-12, accepts every shipped study.
+add_test(NAME study_schema COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/schema/test_study_schema.py -v)

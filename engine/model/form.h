@@ -24,6 +24,7 @@
 //       belongs to each of them.
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <string_view>
 #include <utility>
 #include <variant>
@@ -32,11 +33,36 @@
 
 namespace studyrun::model {
 
-enum class Rule {
-  kAny,          ///< any finite value
-  kPositive,     ///< > 0
-  kNonNegative,  ///< >= 0
+/// A field's rule: the interval its values lie in, each end open or closed
+/// (infinite ends: any finite value). One rule serves the reader, the
+/// validation, the README's rule column, the `parameters` table and the JSON
+/// schema.
+struct Rule {
+  double low = -std::numeric_limits<double>::infinity();
+  double high = std::numeric_limits<double>::infinity();
+  bool low_closed = false;
+  bool high_closed = false;
+
+  static const Rule kAny;          ///< any finite value
+  static const Rule kPositive;     ///< > 0
+  static const Rule kNonNegative;  ///< >= 0
+  /// [low, high), (low, high), ...: `closed` says which ends belong to it.
+  static constexpr Rule Between(double low, bool low_closed, double high, bool high_closed) {
+    return {low, high, low_closed, high_closed};
+  }
+  bool Holds(double x) const {
+    return (low_closed ? x >= low : x > low) && (high_closed ? x <= high : x < high);
+  }
+  bool HasLow() const { return low > -std::numeric_limits<double>::infinity(); }
+  bool HasHigh() const { return high < std::numeric_limits<double>::infinity(); }
+  bool operator==(const Rule& o) const {
+    return low == o.low && high == o.high && low_closed == o.low_closed && high_closed == o.high_closed;
+  }
+  bool operator!=(const Rule& o) const { return !(*this == o); }
 };
+inline constexpr Rule Rule::kAny{};
+inline constexpr Rule Rule::kPositive{0, std::numeric_limits<double>::infinity(), false, false};
+inline constexpr Rule Rule::kNonNegative{0, std::numeric_limits<double>::infinity(), true, false};
 
 /// What a field is besides its name.
 struct Field {

@@ -18,13 +18,8 @@ KindIssues NestedStator::Check() const {
 }
 
 KindIssues ModalStator::Check() const {
-  KindIssues issues;
-  if (modes.empty()) issues.push_back({"modes", "must list at least one mode"});
-  for (size_t j = 0; j < modes.size(); ++j)
-    if (modes[j].damping_ratio >= 1)
-      issues.push_back({"modes", fmt::format("entry {}: damping_ratio must be < 1 (an underdamped mode), got {:g}", j + 1,
-                                             modes[j].damping_ratio)});
-  return issues;
+  if (modes.empty()) return {{"modes", "must list at least one mode"}};
+  return {};
 }
 
 KindIssues SealStator::Check() const {
@@ -47,11 +42,10 @@ namespace {
 // analysis solves the full model densely, O(dofs^3).
 constexpr double kMaxElements = 500;
 
-std::string CheckNumber(Rule rule, bool integer, double x) {
+std::string CheckNumber(const Rule& rule, bool integer, double x) {
   if (!std::isfinite(x)) return fmt::format("must be a finite number, got {}", x);
   if (integer && x != std::floor(x)) return fmt::format("must be a whole number, got {:g}", x);
-  if (rule == Rule::kPositive && !(x > 0)) return fmt::format("must be > 0, got {:g}", x);
-  if (rule == Rule::kNonNegative && !(x >= 0)) return fmt::format("must be >= 0, got {:g}", x);
+  if (!rule.Holds(x)) return fmt::format("must be {}, got {:g}", ToString(rule), x);
   return {};
 }
 std::string CheckNumber(const ParameterSpec& spec, double x) {
@@ -157,11 +151,6 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
     issues.push_back({has_g ? I().rotor_material_poisson_ratio : I().rotor_material_shear_modulus,
                       has_g ? "give exactly one of rotor.material.shear_modulus and rotor.material.poisson_ratio, not both"
                             : "is required, or rotor.material.poisson_ratio instead (exactly one of the two)"});
-  if (has_nu) {
-    const double nu = Real(v, I().rotor_material_poisson_ratio);
-    if (!(nu > -1 && nu < 0.5))
-      issues.push_back({I().rotor_material_poisson_ratio, fmt::format("must be in (-1, 0.5), got {:g}", nu)});
-  }
   const auto sections = Records(v, I().rotor_sections);
   if (sections.empty()) issues.push_back({I().rotor_sections, "must list at least one shaft section"});
   double elements = 0;
@@ -253,18 +242,10 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   CheckStator(typed.stator, issues);
   if (beam || fe) {
     const double modes = Real(values, I().rotor_modes);
-    if (modes > 64) issues.push_back({I().rotor_modes, fmt::format("must be <= 64, got {:g}", modes)});
     const auto& zeta = values[I().rotor_damping_ratio];
     if (const auto* l = std::get_if<std::vector<double>>(&zeta); l && l->size() != static_cast<size_t>(modes))
       issues.push_back({I().rotor_damping_ratio,
                         fmt::format("a list must have one value per mode: rotor.modes = {:g}, list has {}", modes, l->size())});
-    auto check_zeta = [&](double z) {
-      if (z >= 1)
-        issues.push_back({I().rotor_damping_ratio, fmt::format("must be < 1 (underdamped modes), got {:g}", z)});
-    };
-    if (const auto* d = std::get_if<double>(&zeta)) check_zeta(*d);
-    if (const auto* l = std::get_if<std::vector<double>>(&zeta))
-      for (double z : *l) check_zeta(z);
   }
   return issues;
 }

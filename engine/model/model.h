@@ -38,9 +38,12 @@ const char* ToString(FrictionDirection d);
 
 // Fields that several kinds share (one parameter each): listed once here.
 namespace fields {
-inline const Field kModes{"", Rule::kPositive, "number n of bending modes kept"};
-inline const Field kDampingRatio{"", Rule::kNonNegative,
-                                 "modal damping ratio zeta_i: one value for every mode, or a list of n", 0.0};
+// The modal analysis keeps at most 64 modes; a damping ratio below 1 keeps a
+// mode underdamped (a frequency of its own).
+inline const Field kModes{"", Rule::Between(0, false, 64, true), "number n of bending modes kept"};
+inline const Field kDampingRatio{"", Rule::Between(0, true, 1, false),
+                                 "modal damping ratio zeta_i (underdamped: < 1): one value for every mode, or a list of n",
+                                 0.0};
 inline const Field kContactLocation{"m", Rule::kPositive, "contact location b, from one end (z = 0), on the rotor"};
 inline const Field kImbalanceLocation{"m", Rule::kPositive,
                                       "axial location of the imbalance (default: the contact location)", {}, true,
@@ -169,7 +172,7 @@ struct FiniteElementRotor {
              {"Pa", Rule::kPositive, "shear modulus G (give exactly one of shear_modulus and poisson_ratio)", {}, true,
               "one of two"});
     a->Visit("material.poisson_ratio", &poisson_ratio,
-             {"", Rule::kAny, "Poisson ratio nu, -1 < nu < 0.5: G = E / (2 (1 + nu))", {}, true, "one of two"});
+             {"", Rule::Between(-1, false, 0.5, false), "Poisson ratio nu: G = E / (2 (1 + nu))", {}, true, "one of two"});
     a->VisitList("sections", &sections,
                  {"", Rule::kAny, "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}"});
     a->VisitList("disks", &disks,
@@ -236,7 +239,8 @@ struct StatorMode {
   void Serialize(Archive* a) {
     a->Visit("frequency_hz", &frequency_hz, {"Hz", Rule::kPositive, "natural frequency"});
     a->Visit("modal_mass", &modal_mass, {"kg", Rule::kPositive, "modal mass at the contact"});
-    a->Visit("damping_ratio", &damping_ratio, {"", Rule::kNonNegative, "modal damping ratio, < 1", 0.0});
+    a->Visit("damping_ratio", &damping_ratio,
+             {"", Rule::Between(0, true, 1, false), "modal damping ratio (underdamped: < 1)", 0.0});
   }
 };
 

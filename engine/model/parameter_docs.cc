@@ -73,4 +73,155 @@ std::optional<std::string> WithReadmeParameterTable(std::string_view readme) {
   return std::string(readme.substr(0, body)) + ReadmeParameterTable() + std::string(readme.substr(end));
 }
 
+namespace {
+
+std::string JsonString(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A JSON object written member by member, pretty-printed as Python's
+// json.dump(indent=2) does.
+class JsonObject {
+ public:
+  explicit JsonObject(int indent) : indent_(indent) {}
+  JsonObject& Add(std::string_view key, const std::string& value_text) {
+    members_ += fmt::format("{}\n{:{}}{}: {}", members_.empty() ? "" : ",", "", indent_ + 2, JsonString(key), value_text);
+    return *this;
+  }
+  std::string Text() const { return members_.empty() ? "{}" : fmt::format("{{{}\n{:{}}}}", members_, "", indent_); }
+  int inner() const { return indent_ + 2; }
+
+ private:
+  int indent_;
+  std::string members_;
+};
+
+std::string JsonList(const std::vector<std::string>& items, int indent) {
+  if (items.empty()) return "[]";
+  std::string out = "[";
+  for (size_t i = 0; i < items.size(); ++i) out += fmt::format("{}\n{:{}}{}", i ? "," : "", "", indent + 2, items[i]);
+  return out + fmt::format("\n{:{}}]", "", indent);
+}
+
+std::string JsonNumber(double x) { return fmt::format("{}", x); }
+
+// The members that say a number's type and rule.
+void AddNumber(JsonObject& o, bool integer, const Rule& rule) {
+  o.Add("type", JsonString(integer ? "integer" : "number"));
+  if (rule.HasLow()) o.Add(rule.low_closed ? "minimum" : "exclusiveMinimum", JsonNumber(rule.low));
+  if (rule.HasHigh()) o.Add(rule.high_closed ? "maximum" : "exclusiveMaximum", JsonNumber(rule.high));
+}
+
+std::string NumberSchema(bool integer, const Rule& rule, int indent) {
+  JsonObject o(indent);
+  AddNumber(o, integer, rule);
+  return o.Text();
+}
+
+std::string Described(std::string_view doc, std::string_view unit, const std::string& applies) {
+  std::string out(doc);
+  if (!unit.empty()) out += fmt::format(" [{}]", unit);
+  if (applies != "all") out += fmt::format(" ({})", applies);
+  return out;
+}
+
+std::string ParameterSchema(const ParameterSpec& spec, int indent) {
+  JsonObject o(indent);
+  o.Add("description", JsonString(Described(spec.doc, spec.unit, AppliesText(spec))));
+  switch (spec.kind) {
+    case ParameterKind::kReal:
+    case ParameterKind::kInteger:
+      AddNumber(o, spec.kind == ParameterKind::kInteger, spec.rule);
+      break;
+    case ParameterKind::kBoolean:
+      o.Add("type", JsonString("boolean"));
+      break;
+    case ParameterKind::kWord: {
+      std::vector<std::string> words;
+      for (auto w : spec.words) words.push_back(JsonString(w));
+      o.Add("type", JsonString("string")).Add("enum", JsonList(words, o.inner()));
+      break;
+    }
+    case ParameterKind::kRealOrList: {  // one value for every mode, or one per mode
+      const int item = o.inner() + 2;
+      JsonObject list(item);
+      list.Add("type", JsonString("array")).Add("items", NumberSchema(false, spec.rule, list.inner())).Add("minItems", "1");
+      o.Add("oneOf", JsonList({NumberSchema(false, spec.rule, item), list.Text()}, o.inner()));
+      break;
+    }
+    case ParameterKind::kRecords: {
+      JsonObject record(o.inner());
+      JsonObject fields(record.inner());
+      std::vector<std::string> required;
+      for (const auto& f : spec.fields) {
+        JsonObject field(fields.inner());
+        field.Add("description", JsonString(Described(f.doc, f.unit, "all")));
+        AddNumber(field, f.integer, f.rule);
+        fields.Add(f.name, field.Text());
+        if (!f.fallback) required.push_back(JsonString(f.name));
+      }
+      record.Add("type", JsonString("object")).Add("additionalProperties", "false");
+      if (!required.empty()) record.Add("required", JsonList(required, record.inner()));
+      record.Add("properties", fields.Text());
+      o.Add("type", JsonString("array")).Add("items", record.Text());
+      break;
+    }
+  }
+  return o.Text();
+}
+
+// The keys below `prefix` (e.g. "rotor."), in form order: a key's own schema,
+// a group's (rotor.material) object of its keys.
+std::string GroupSchema(const std::string& prefix, int indent) {
+  JsonObject group(indent);
+  JsonObject properties(group.inner());
+  std::vector<std::string> seen;
+  for (size_t p : FormOrder()) {
+    const ParameterSpec& spec = ModelParameters()[p];
+    if (spec.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = spec.path.substr(prefix.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
+    seen.push_back(name);
+    properties.Add(name, rest.find('.') == std::string::npos ? ParameterSchema(spec, properties.inner())
+                                                             : GroupSchema(prefix + name + ".", properties.inner()));
+  }
+  group.Add("type", JsonString("object")).Add("additionalProperties", "false").Add("properties", properties.Text());
+  return group.Text();
+}
+
+}  // namespace
+
+std::string ModelSchemaJson(int indent) { return GroupSchema("", indent); }
+
+std::optional<std::string> WithModelSchema(std::string_view schema) {
+  // The top-level "properties" object's "model" member: the first `"model":`
+  // that opens an object two levels deep.
+  constexpr std::string_view kKey = "\n    \"model\": {";
+  const size_t key = schema.find(kKey);
+  if (key == std::string_view::npos) return std::nullopt;
+  const size_t open = key + kKey.size() - 1;
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = open; i < schema.size(); ++i) {
+    const char c = schema[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{') {
+      ++depth;
+    } else if (c == '}' && --depth == 0) {
+      return std::string(schema.substr(0, open)) + ModelSchemaJson(4) + std::string(schema.substr(i + 1));
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace studyrun::model

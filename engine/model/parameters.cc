@@ -214,8 +214,13 @@ int ParameterSpec::FieldIndex(std::string_view name) const {
   return -1;
 }
 
-const char* ToString(Rule rule) {
-  return rule == Rule::kPositive ? "> 0" : rule == Rule::kNonNegative ? ">= 0" : "";
+std::string ToString(const Rule& rule) {
+  if (!rule.HasHigh()) {
+    if (!rule.HasLow()) return "";
+    return fmt::format("{} {:g}", rule.low_closed ? ">=" : ">", rule.low);
+  }
+  if (!rule.HasLow()) return fmt::format("{} {:g}", rule.high_closed ? "<=" : "<", rule.high);
+  return fmt::format("in {}{:g}, {:g}{}", rule.low_closed ? "[" : "(", rule.low, rule.high, rule.high_closed ? "]" : ")");
 }
 
 std::optional<size_t> FindParameter(std::string_view path) {

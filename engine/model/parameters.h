@@ -24,8 +24,8 @@ enum class ParameterKind {
                 ///< held flat: record r's field f at [r * fields.size() + f]
 };
 
-/// The rule as text: "> 0", ">= 0" or "".
-const char* ToString(Rule rule);
+/// The rule as text: "> 0", ">= 0", "in [0, 1)", "in (-1, 0.5)" or "" (any).
+std::string ToString(const Rule& rule);
 
 /// One numeric field of a kRecords parameter (e.g. a disk's mass).
 struct RecordField {

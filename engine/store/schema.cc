@@ -244,7 +244,7 @@ void WriteRegistries(Database& db) {
                       " VALUES (?,?,?,?,?,?,?,?)");
   for (const auto& spec : model::ModelParameters()) {
     static const char* kinds[] = {"real", "integer", "word", "real_or_list", "boolean", "records"};
-    const char* rule = model::ToString(spec.rule);
+    const std::string rule = model::ToString(spec.rule);
     const std::string applies = model::AppliesText(spec);
     parameter.Bind(1, std::string_view("model." + std::string(spec.path))).Bind(2, std::string_view(model::ColumnName(spec)));
     parameter.Bind(3, std::string_view(kinds[static_cast<int>(spec.kind)])).Bind(4, spec.unit).Bind(5, std::string_view(rule));

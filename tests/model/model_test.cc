@@ -66,7 +66,7 @@ TEST(Model, CrossParameterRulesAreNamed) {
   EXPECT_EQ(FirstIssue(v), "rotor.damping_ratio: a list must have one value per mode: rotor.modes = 3, list has 2");
   v = Beam();
   v[ParameterIndex("rotor.damping_ratio")] = 1.0;
-  EXPECT_EQ(FirstIssue(v), "rotor.damping_ratio: must be < 1 (underdamped modes), got 1");
+  EXPECT_EQ(FirstIssue(v), "rotor.damping_ratio: must be in [0, 1), got 1");
   v = Beam();
   v[ParameterIndex("rotor.mass")] = 10.0;
   EXPECT_EQ(FirstIssue(v), "rotor.mass: applies to rotor type jeffcott, not uniform_beam");

@@ -1,11 +1,14 @@
 // schemas/study.schema.json (for editors) must list exactly the keys the
 // reader accepts. JSON is YAML, so yaml-cpp reads it.
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <set>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "engine/model/parameter_docs.h"
 #include "engine/model/parameters.h"
 #include "engine/study/analysis_settings.h"
 #include "engine/study/study_reader.h"
@@ -50,6 +53,30 @@ YAML::Node SchemaNode(const YAML::Node& schema, std::string_view path) {
     if (dot == std::string_view::npos) return node;
     start = dot + 1;
   }
+}
+
+TEST_F(StudySchema, CommittedModelSectionIsTheGeneratedOne) {
+  std::ifstream in(STUDYRUN_SOURCE_DIR "/schemas/study.schema.json", std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto generated = model::WithModelSchema(text.str());
+  ASSERT_TRUE(generated);
+  EXPECT_TRUE(*generated == text.str()) << "schemas/study.schema.json's model section is not the generated one: run "
+                                           "scripts/regenerate-docs";
+}
+
+TEST_F(StudySchema, NumbersCarryTheirRulesEnds) {
+  // [0, 1): a damping ratio; (-1, 0.5): a Poisson ratio; (0, 64]: a mode count.
+  const auto zeta = SchemaNode(schema_, "rotor.damping_ratio")["oneOf"][0];
+  EXPECT_EQ(zeta["minimum"].as<double>(), 0);
+  EXPECT_EQ(zeta["exclusiveMaximum"].as<double>(), 1);
+  const auto nu = SchemaNode(schema_, "rotor.material.poisson_ratio");
+  EXPECT_EQ(nu["exclusiveMinimum"].as<double>(), -1);
+  EXPECT_EQ(nu["exclusiveMaximum"].as<double>(), 0.5);
+  const auto modes = SchemaNode(schema_, "rotor.modes");
+  EXPECT_EQ(modes["type"].Scalar(), "integer");
+  EXPECT_EQ(modes["exclusiveMinimum"].as<double>(), 0);
+  EXPECT_EQ(modes["maximum"].as<double>(), 64);
 }
 
 TEST_F(StudySchema, ListsEveryModelParameterOfTheRegistryAndNoOther) {

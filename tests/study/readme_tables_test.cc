@@ -44,7 +44,7 @@ TEST(ReadmeTables, ModelParameterTableIsTheGeneratedOne) {
 TEST(ReadmeTables, GeneratedTableHasARowPerModelParameterAndField) {
   const std::string readme = model::ReadmeParameterTable();
   for (const auto& spec : model::ModelParameters()) {
-    const char* rule = model::ToString(spec.rule);
+    const std::string rule = model::ToString(spec.rule);
     const std::string applies = model::AppliesText(spec);
     const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
     const std::string end = " | " + std::string(rule) + " | " + applies + " | " + std::string(spec.doc) + " |";
