@@ -372,7 +372,7 @@ TEST(SynchronousRub, ARotorOnlyStatorsSpringDeflectsAlongTheNormalOnly) {
   // Eq. (6) with beta = 0 and gamma = 1/k_s: |C_r + N/k_s + alpha (1 + j mu) N| = |alpha m a w^2|.
   const auto s = Receptances(m);
   const double w = 150 * M_PI / 30, n = r.synchronous[0].normal_force_n;
-  const Complex lhs = m.contact.clearance + n / studyrun::testing::PointMass(m.stator).stiffness + s.Rotor(w) * Complex(1, m.contact.friction) * n;
+  const Complex lhs = m.contact.clearance + n / m.stator.As<model::RotorOnlyStator>()->stiffness + s.Rotor(w) * Complex(1, m.contact.friction) * n;
   EXPECT_NEAR(std::abs(lhs), std::abs(s.RotorCross(w)) * m.rotor.imbalance * w * w, 1e-9 * std::abs(lhs));
 }
 
