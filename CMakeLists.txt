@@ -40,6 +40,10 @@ install(TARGETS ${STUDYRUN_MODULES} studyrun_engine EXPORT studyrunTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/studyrun)
 install(TARGETS studyrun EXPORT studyrunTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The report's Python (studyrun report runs share/studyrun/scripts/report).
+install(PROGRAMS scripts/report scripts/plot DESTINATION ${CMAKE_INSTALL_DATADIR}/studyrun/scripts)
+install(DIRECTORY scripts/studyrun_report scripts/studyrun_plot scripts/studyrun_data DESTINATION ${CMAKE_INSTALL_DATADIR}/studyrun/scripts
+  PATTERN __pycache__ EXCLUDE)
 install(DIRECTORY engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/studyrun/engine FILES_MATCHING PATTERN "*.h")
 install(EXPORT studyrunTargets NAMESPACE studyrun:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/studyrun)
 configure_package_config_file(cmake/studyrunConfig.cmake.in ${PROJECT_BINARY_DIR}/studyrunConfig.cmake

@@ -97,8 +97,11 @@ target_link_libraries(studyrun_engine INTERFACE ${STUDYRUN_MODULES})
 set_target_properties(studyrun_engine PROPERTIES EXPORT_NAME engine)
 set(STUDYRUN_MODULES ${STUDYRUN_MODULES} PARENT_SCOPE)
 
-add_executable(studyrun cli/main.cc cli/commands.cc cli/program.cc cli/sensitivity.cc cli/submit.cc cli/table_printer.cc)
+add_executable(studyrun cli/main.cc cli/commands.cc cli/program.cc cli/report.cc cli/sensitivity.cc cli/submit.cc
+  cli/table_printer.cc)
 target_link_libraries(studyrun PRIVATE studyrun::engine CLI11::CLI11 OpenMP::OpenMP_CXX fmt::fmt)
+# `studyrun report` runs scripts/report: from the install (share/studyrun/scripts) or this source tree.
+target_compile_definitions(studyrun PRIVATE STUDYRUN_SOURCE_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 # Writes the documentation derived from the model's form (scripts/regenerate-docs).
 add_executable(studyrun_docs cli/docs_main.cc)

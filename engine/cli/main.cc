@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/cli/commands.h"
+#include "engine/cli/report.h"
 #include "engine/cli/sensitivity.h"
 #include "engine/cli/submit.h"
 #include "engine/study/diagnostics.h"
@@ -34,6 +35,7 @@ Examples:
   studyrun merge study.db study-shard-*-of-4.db           # one database, as if one machine ran them
   studyrun submit study.yaml --tasks 8 --time 02:00:00    # the same as a Slurm job array + merge job
   studyrun sensitivity study.db --output whip.onset_rpm   # Sobol indices of a sweep.sample saltelli design
+  studyrun report study.db --out reports                  # -> reports/<study>-report.html, one page, opens from the file
 
 Views: cases, whirl_ranges, whip, analytic, friction_curve, synchronous_rub,
 transient, series, precession_track, whirl_whip_map, rotor_modes, modes
@@ -48,7 +50,7 @@ Exit status:
   130  interrupted by Ctrl-C (143: SIGTERM): finished cases are stored, a case
        stopped in flight is discarded; run again to resume)EX";
 
-const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit", "sensitivity"};
+const std::vector<std::string> kCommands = {"run", "plan", "status", "query", "merge", "submit", "sensitivity", "report"};
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
       std::find(kCommands.begin(), kCommands.end(), std::string(argv[1])) == kCommands.end()) {
     const std::string near = studyrun::study::NearestWord(argv[1], kCommands);
     std::cerr << "error: unknown command '" << argv[1] << "'"
-              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; commands: run, plan, status, query, merge, submit"
+              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; commands: run, plan, status, query, merge, submit, sensitivity, report"
               << " (studyrun --help)\n";
     return studyrun::cli::kExitInvalidInput;
   }
@@ -147,6 +149,14 @@ int main(int argc, char** argv) {
       "Example: studyrun sensitivity whip-onset.db --output whip.onset_rpm\n"
       "Prints a table and writes it to the database's `sensitivity` table (one row per parameter).");
 
+  studyrun::cli::ReportArguments report_args;
+  auto* report = app.add_subcommand(
+      "report", "Write one self-contained HTML page of a study database (figures, tables; no network, opens from the file)");
+  report->add_option("DB", report_args.database, "results database")->required();
+  report->add_option("--out", report_args.out_dir, "folder of the page <study>-report.html (default: the current folder)");
+  report->footer("Example: studyrun report two-disk-rotor.db --out reports\n"
+                 "Needs Debian's python3-plotly and python3-pandas (scripts/setup installs them).");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -174,6 +184,7 @@ int main(int argc, char** argv) {
     return studyrun::cli::Submit(submit_args);
   }
   if (*merge) return studyrun::cli::MergeCommand(merge_out, merge_in);
+  if (*report) return studyrun::cli::Report(report_args);
   if (*sensitivity) {
     if (*speed_option) sensitivity_args.speed_rpm = sensitivity_speed;
     return studyrun::cli::Sensitivity(sensitivity_args);
