@@ -15,6 +15,12 @@ gtest_discover_tests(studyrun_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plot.py -v)
 set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
 
+# studyrun report in headless Chromium, the page loaded from its file with the
+# network off (about 40 s); exit 77 = skipped: Chromium cannot start here.
+add_test(NAME report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report.py)
+set_tests_properties(report PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 300
+                                       SKIP_RETURN_CODE 77)
+
 # The build's own guarantees: the layer check refuses violations, and the
 # installed engine serves another CMake project.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/layers_test.sh ${PROJECT_SOURCE_DIR})
