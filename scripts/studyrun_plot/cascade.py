@@ -1,5 +1,5 @@
 """cascade: full-spectrum cascade of a run whose speed varies, with the time-resolved precession."""
-from .common import MissingData, case_label, case_row, default_output, pyplot, save, series, study_name
+from .common import MissingData, case_label, case_row, output_path, pyplot, save, series, study_name
 
 def plot(con, args):
     import numpy as np
@@ -50,7 +50,7 @@ def plot(con, args):
     ax.set_ylabel("running speed [rpm]")
     ax.set_title(f"{study_name(con)}: full-spectrum cascade, {case_label(con, case)}")
     # Below the axes: inside, it covered the whip trace.
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3)
-    save(fig, args.output or default_output(con, "cascade", [c]))
+    legend = ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3)
+    save(fig, output_path(con, args, "cascade", [c], speed), extra=[legend])  # the legend below was cropped off
 
 

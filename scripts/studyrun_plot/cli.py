@@ -2,7 +2,8 @@
 
 DOC = """Plots of a studyrun results database.
 
-    scripts/plot KIND DB [--case N ...] [--speed RPM] [--x COLUMN --y COLUMN] [--where SQL] [--value COLUMN] [--output FILE]
+    scripts/plot KIND DB [--case N ...] [--speed RPM] [--x COLUMN --y COLUMN] [--where SQL] [--value COLUMN]
+                [--output FILE | --format png|svg|pdf]
 
 KIND
   friction-curve  required friction mu*(Omega) of one or more cases against the
@@ -10,13 +11,16 @@ KIND
                   bands shaded and the whip frequency marked (the paper's Figs.
                   4, 5, 8, 10). Needs analyses.analytic.curve_points > 0.
   map             --x speed_rpm --y PARAMETER: the observed regime of every
-                  transient run as coloured cells, with the analytic whirl band
-                  and whip onset overlaid; the regimes in the legend. With --x
-                  and --y two swept model parameters of an analytic study: a
-                  map of --value (whip_hz, onset_rpm or friction_threshold),
-                  the mean over other swept parameters only where every case
-                  has one. --where "contact_friction = 0.2" picks the cases
-                  when other parameters vary (a regime map refuses to overdraw).
+                  transient run as a cell centred on its speed (cells only
+                  where runs are), with every analytic whirl band and the whip
+                  onset overlaid; --speed-axis linear|log|category (auto: log
+                  where the speeds span a decade). With --x and --y two swept
+                  model parameters of an analytic study: a map of --value
+                  (whip_hz, onset_rpm or friction_threshold), --scale
+                  linear|log|clip. Where other parameters vary too, pick them
+                  with --where "contact_friction = 0.2" (recorded in the
+                  title), or ask for the mean with --average (the title says
+                  over what); neither map averages or overdraws unasked.
   orbit           --case N --speed RPM: rotor and stator orbits at the contact,
                   and their relative motion inside the clearance circle.
                   Needs analyses.transient.store_series > 0.
@@ -26,15 +30,18 @@ KIND
                   Needs analyses.transient.store_series > 0.
   campbell        --case N: whirl frequencies of the modal analysis against
                   running speed, forward and backward branches, the 1x line,
-                  and the critical speeds where a branch crosses it (marked,
-                  listed on the plot and printed). Needs analyses.modal.
+                  and the critical speeds where a forward branch crosses it
+                  (marked, listed and printed; backward crossings apart: an
+                  unbalance does not excite them on isotropic supports),
+                  points coloured by log decrement; --max-speed RPM,
+                  --max-frequency HZ limit the axes. Needs analyses.modal.
   sensitivity     [--value OUTPUT]: the first-order and total Sobol indices of
                   one output (default: the first in the table) as bars with
                   their 95 % intervals. Needs `studyrun sensitivity` first.
 
 Every plot has units on its axes and a title naming the study and the case;
---output takes a .png or .svg path (default: <study>-case<N>-<kind>.png in the
-current folder). Exit 0 with the file written; 2 with a one-line message when
+--output takes a .png, .svg or .pdf path (default: <study>-case<N>-<kind>.<format>
+in the current folder, with the speed for an orbit: <study>-case2-400rpm-orbit.png). Exit 0 with the file written; 2 with a one-line message when
 the database lacks what the plot needs.
 
 Examples
@@ -68,7 +75,17 @@ def main(argv):
     parser.add_argument("--where", help="map: an SQL condition on the cases columns, e.g. \"contact_friction = 0.2\"")
     parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold; "
                         "sensitivity: the output (whip.onset_rpm)")
-    parser.add_argument("--output", help="output .png or .svg")
+    parser.add_argument("--output", help="output .png, .svg or .pdf")
+    parser.add_argument("--format", choices=["png", "svg", "pdf"],
+                        help="file format of the default output name (with --output: its extension must agree)")
+    parser.add_argument("--scale", choices=["linear", "log", "clip"], default="linear",
+                        help="map of an analytic study: colour scale; clip: the 5th-95th percentiles (outliers saturate)")
+    parser.add_argument("--average", action="store_true",
+                        help="map of an analytic study: average over the other swept parameters (refused without it)")
+    parser.add_argument("--speed-axis", choices=["auto", "linear", "log", "category"], default="auto",
+                        help="regime map: the speed axis; auto = log where the speeds span a decade or more")
+    parser.add_argument("--max-speed", type=float, help="campbell: upper limit of the speed axis [rpm]")
+    parser.add_argument("--max-frequency", type=float, help="campbell: upper limit of the frequency axis [Hz]")
     args = parser.parse_args(argv)
     try:
         con = connect(args.db)

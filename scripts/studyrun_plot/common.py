@@ -115,7 +115,7 @@ def swept_columns(con):
 def case_label(con, case):
     parts = [f"case {case['case_id']}"]
     for col in swept_columns(con):
-        parts.append(f"{col}={case[col]:g}" if isinstance(case[col], float) else f"{col}={case[col]}")
+        parts.append(f"{col}={tick(case[col])}")
     return ", ".join(parts)
 
 
@@ -129,17 +129,52 @@ def pyplot():
     return plt
 
 
+FORMATS = ("png", "svg", "pdf")
+
+
 def save(fig, path, extra=()):
-    """Writes the figure; `extra`: artists outside the axes to keep in the tight box."""
-    if not (path.endswith(".png") or path.endswith(".svg")):
-        raise MissingData(f"--output must end in .png or .svg, got {path}")
-    fig.savefig(path, dpi=130, bbox_inches="tight", bbox_extra_artists=list(extra))
+    """Writes the figure; `extra`: artists outside the axes (a suptitle, legends below) to keep in the tight box."""
+    if not path.endswith(tuple("." + f for f in FORMATS)):
+        raise MissingData(f"--output must end in .png, .svg or .pdf, got {path}")
+    extra = list(extra) + [t for t in (fig._suptitle,) if t is not None]
+    fig.savefig(path, dpi=130, bbox_inches="tight", bbox_extra_artists=extra, pad_inches=0.15)
     print(path)
 
 
-def default_output(con, kind, cases):
+def output_path(con, args, kind, cases, speed=None):
+    """--output, or <study>-case<N>[-<speed>rpm]-<kind>.<format> (a speed in the name: one file per run)."""
+    fmt = getattr(args, "format", None)
+    if args.output:
+        if fmt and not args.output.endswith("." + fmt):
+            raise MissingData(f"--output {args.output} does not end in .{fmt} (--format {fmt})")
+        return args.output
     tag = "-case" + "-".join(str(c) for c in cases) if cases else ""
-    return f"{study_name(con)}{tag}-{kind}.png"
+    if speed is not None:
+        tag += f"-{speed:g}rpm"
+    return f"{study_name(con)}{tag}-{kind}.{fmt or 'png'}"
+
+
+def tick(value):
+    """A tick or cell label with 4 significant digits and a short exponent: 2.812e8, 0.3, 1200 (not 2.81171e+08)."""
+    if not isinstance(value, float):
+        return str(value)
+    text = f"{value:.4g}"
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        text = f"{mantissa}e{int(exponent)}"
+    return text
+
+
+def settle_fraction(con):
+    """analyses.transient.settle_fraction of the study as its latest run read it (0.6, the default, when not given)."""
+    row = con.execute("SELECT study_text FROM runs ORDER BY run_id DESC LIMIT 1").fetchone()
+    try:
+        import yaml
+
+        study = yaml.safe_load(row[0]) if row else {}
+        return float(((study.get("analyses") or {}).get("transient") or {}).get("settle_fraction", 0.6))
+    except Exception:  # an unreadable text: the engine's default
+        return 0.6
 
 
 def series(con, case_id, speed):

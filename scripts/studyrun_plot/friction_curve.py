@@ -1,5 +1,5 @@
 """friction-curve: required friction mu*(Omega) against the backward precession (the paper's Figs. 4, 5, 8, 10)."""
-from .common import MissingData, case_label, case_row, default_output, pyplot, save, study_name
+from .common import MissingData, case_label, case_row, output_path, pyplot, save, study_name
 
 def plot(con, args):
     import numpy as np
@@ -47,6 +47,6 @@ def plot(con, args):
         legend = ax.legend(handles, labels, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1)
     else:
         legend = ax.legend(handles, labels, fontsize=8, loc="upper right")
-    save(fig, args.output or default_output(con, "friction-curve", cases), extra=[legend])
+    save(fig, output_path(con, args, "friction-curve", cases), extra=[legend])
 
 

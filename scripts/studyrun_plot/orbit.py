@@ -1,5 +1,8 @@
 """orbit: rotor and stator orbits at the contact and their relative motion inside the clearance."""
-from .common import MissingData, case_label, case_row, default_output, pyplot, save, series, study_name
+import textwrap
+
+from .common import MissingData, case_label, case_row, output_path, pyplot, save, series, settle_fraction, study_name
+
 
 def plot(con, args):
     import numpy as np
@@ -13,18 +16,21 @@ def plot(con, args):
                       (c, speed)).fetchone()
     clearance = case["contact_clearance"]
     t = s[:, 0]
-    keep = t >= 0.6 * t[-1]
+    fraction = settle_fraction(con)  # the window the run's averages use, as the study set it
+    keep = t >= fraction * t[-1]
     zr = s[keep, 1] + 1j * s[keep, 2]
     zs = s[keep, 3] + 1j * s[keep, 4]
     e = zr - zs
     plt = pyplot()
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 5))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 5.6))
+    fig.subplots_adjust(wspace=0.3, top=0.8)
     a1.plot(zr.real * 1e3, zr.imag * 1e3, lw=0.7, label="rotor $Z_r(b)$")
     a1.plot(zs.real * 1e3, zs.imag * 1e3, lw=0.7, label="stator $Z_s$")
     a1.set_aspect("equal")
     a1.set_xlabel("x [mm]")
     a1.set_ylabel("y [mm]")
-    a1.set_title("orbits at the contact (last 40 % of the run)")
+    a1.set_title(f"orbits at the contact\n(last {100 * (1 - fraction):.3g} % of the run, settle_fraction {fraction:g})",
+                 fontsize=10)
     a1.legend(fontsize=8)
     phi = np.linspace(0, 2 * np.pi, 400)
     # The relative orbit rides on the clearance in contact: draw the circle on
@@ -42,11 +48,13 @@ def plot(con, args):
     a2.set_ylabel("y [mm]")
     if run and run[1] is not None:
         direction = "backward" if run[1] < 0 else "forward"
-        a2.set_title(f"relative motion: {run[0]}, {direction} precession {run[1]:+.3f} Hz")
+        a2.set_title(f"relative motion: {run[0]}\n{direction} precession {run[1]:+.3f} Hz", fontsize=10)
     else:  # no contact in the window: no precession is defined
-        a2.set_title(f"relative motion: {run[0] if run else '?'}")
+        a2.set_title(f"relative motion: {run[0] if run else '?'}", fontsize=10)
     a2.legend(fontsize=8, loc="lower right")
-    fig.suptitle(f"{study_name(con)}: {case_label(con, case)}, {speed:g} rpm (spin counter-clockwise)")
-    save(fig, args.output or default_output(con, "orbit", [c]))
+    # Wrapped, and kept in the saved box (save() adds the suptitle): it was cropped off before.
+    fig.suptitle("\n".join(textwrap.wrap(f"{study_name(con)}: {case_label(con, case)}, {speed:g} rpm "
+                                         "(spin counter-clockwise)", 90)), fontsize=12)
+    save(fig, output_path(con, args, "orbit", [c], speed))
 
 

@@ -1,24 +1,58 @@
-"""map: the observed regime of every transient run against the analytic prediction, or the analytic whip frequency over two swept parameters."""
-from .common import MissingData, axis_label, default_output, pyplot, regime_colour, regimes, save, study_name
+"""map: the observed regime of every transient run against the analytic prediction, or an analytic quantity over two swept parameters."""
+import math
+
+from .common import MissingData, axis_label, output_path, pyplot, regime_colour, regimes, save, study_name, swept_columns, tick
 
 # The analytic quantities a map can show, with their axis labels.
 VALUES = {"whip_hz": "whip frequency [Hz]", "onset_rpm": "whip onset speed [rpm]",
           "friction_threshold": "friction threshold (mu above which whirl exists) [-]"}
 
 
-def overlapping(con, rows, args, source):
+def overlapping(con, rows, args):
     """Refuses cells that would overdraw: several runs on one (y, speed) cell."""
     seen = {}
     for y, x, _, case_id in rows:
         seen.setdefault((y, x), set()).add(case_id)
     if max(len(v) for v in seen.values()) <= 1:
         return
-    from .common import swept_columns
     others = [c for c in swept_columns(con) if c not in (args.y,)]
     example = others[0] if others else "case_id"
     value = con.execute(f'SELECT "{example}" FROM cases LIMIT 1').fetchone()[0] if others else 1
     raise MissingData(f"several runs fall on each cell: {', '.join(others) or 'other parameters'} also vary; choose one "
                       f"with --where, e.g. --where \"{example} = {value!r}\"")
+
+
+def speed_axis(speeds, choice):
+    """linear, log or category; auto: log where the speeds span a decade or more (40-3000 rpm), else linear."""
+    if choice == "auto":
+        return "log" if min(speeds) > 0 and max(speeds) / min(speeds) >= 10 else "linear"
+    if choice == "log" and min(speeds) <= 0:
+        raise MissingData("--speed-axis log needs speeds above 0 rpm")
+    return choice
+
+
+def cell_edges(row, scale):
+    """(left, right) of each run's cell on its row: halfway to a neighbour, but never wider than half the row's
+    median spacing each side (in log10 on a log axis), so a cell stays where its run is: a lone 3000 rpm run after
+    1000 rpm does not fill 1000-3000 rpm."""
+    u = [math.log10(x) for x in row] if scale == "log" else list(row)
+    gaps = [b - a for a, b in zip(u, u[1:])]
+    if gaps:
+        cap = sorted(gaps)[len(gaps) // 2] / 2
+    else:
+        cap = 0.05 if scale == "log" else max(abs(u[0]) * 0.05, 1.0)
+    out = []
+    for i, x in enumerate(u):
+        left = min(gaps[i - 1] / 2, cap) if i > 0 else cap
+        right = min(gaps[i] / 2, cap) if i < len(gaps) else cap
+        out.append((x - left, x + right))
+    if scale == "log":
+        out = [(10 ** a, 10 ** b) for a, b in out]
+    return out
+
+
+def where_note(args):
+    return f" (where {args.where})" if args.where else ""
 
 
 def plot(con, args):
@@ -36,21 +70,21 @@ def plot(con, args):
         if not rows:
             raise MissingData("no transient runs stored: the map needs analyses.transient in the study"
                               + (f" (or --where {args.where} selects none)" if args.where else ""))
-        overlapping(con, rows, args, "whirl_whip_map m")
+        overlapping(con, rows, args)
         ys = sorted({r[0] for r in rows})
         xs = sorted({r[1] for r in rows})
+        scale = speed_axis(xs, args.speed_axis)
+        # On a category axis each speed is a column of equal width; band edges are placed between them by interpolation.
+        place = (lambda v: float(np.interp(v, xs, range(len(xs))))) if scale == "category" else (lambda v: v)
         fig, ax = plt.subplots(figsize=(9, 2.2 + 0.5 * len(ys)))
-        dx = np.diff(xs).min() if len(xs) > 1 else 1.0
-        # Each run's cell reaches halfway to its neighbours on its row, so the
-        # uneven speeds of a refined study (sweep.refine) tile the row.
         for j, y in enumerate(ys):
-            row = sorted((x, regime) for yy, x, regime, _ in rows if yy == y)
-            row_x = [x for x, _ in row]
-            for i, (x, regime) in enumerate(row):
-                left = (row_x[i - 1] + x) / 2 if i > 0 else x - dx / 2
-                right = (x + row_x[i + 1]) / 2 if i + 1 < len(row) else x + dx / 2
-                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, color=regime_colour(regime)))
-            ax.plot(row_x, [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
+            row = sorted((x, regime, cid) for yy, x, regime, cid in rows if yy == y)
+            row_x = [x for x, _, _ in row]
+            edges = [(i - 0.4, i + 0.4) for i in (xs.index(x) for x in row_x)] if scale == "category" else cell_edges(row_x, scale)
+            for (x, regime, cid), (left, right) in zip(row, edges):
+                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, color=regime_colour(regime),
+                                           gid=f"cell-{cid}-{x:g}"))
+            ax.plot([place(x) for x in row_x], [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
         refined = con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'regime_boundaries'").fetchone()[0]
         if refined:
             for j, y in enumerate(ys):
@@ -58,7 +92,8 @@ def plot(con, args):
                     f'SELECT b.below_value, b.above_value FROM regime_boundaries b JOIN cases c USING (case_id) '
                     f'WHERE c."{args.y}" = ?{where}', (y,)).fetchall()
                 for k, (lo, hi) in enumerate(found):
-                    ax.errorbar([(lo + hi) / 2], [j + 0.45], xerr=[[(hi - lo) / 2], [(hi - lo) / 2]], fmt="v", color="crimson",
+                    mid, left, right = place((lo + hi) / 2), place(lo), place(hi)
+                    ax.errorbar([mid], [j + 0.45], xerr=[[mid - left], [right - mid]], fmt="v", color="crimson",
                                 ms=6, capsize=3, label="observed boundary (bracket)" if j == 0 and k == 0 else None)
             # Boundaries found along the --y parameter (sweep.refine on a model axis): between its rows, at their speed.
             column = [c for c in con.execute("PRAGMA table_info(regime_boundaries)")]
@@ -68,23 +103,39 @@ def plot(con, args):
                         "JOIN parameters p ON p.path = b.axis WHERE p.column_name = ? AND b.speed_rpm IS NOT NULL",
                         (args.y,)).fetchall()):
                     if lo in ys and hi in ys:
-                        ax.plot([speed], [(ys.index(lo) + ys.index(hi)) / 2], marker="D", color="crimson", ms=6,
+                        ax.plot([place(speed)], [(ys.index(lo) + ys.index(hi)) / 2], marker="D", color="crimson", ms=6,
                                 label="observed boundary along the y axis" if n == 0 else None)
+        # Every analytic whirl band of the row's case (not only the first), and its whip onset.
+        first_band = True
         for j, y in enumerate(ys):
-            band = con.execute(
-                f'SELECT r.low_rpm, r.high_rpm, w.onset_rpm FROM cases c LEFT JOIN whirl_ranges r ON r.case_id = c.case_id '
-                f'AND r.k = 1 LEFT JOIN whip w ON w.case_id = c.case_id WHERE c."{args.y}" = ?{where} LIMIT 1',
-                (y,)).fetchone()
-            if band and band[0] is not None:
-                ax.plot([band[0], band[1]], [j, j], color="k", lw=2.5, solid_capstyle="butt",
-                        label="analytic whirl band" if j == 0 else None)
-            if band and band[2] is not None:
-                ax.plot([band[2]], [j], marker=">", color="k", ms=9, label="analytic whip onset" if j == 0 else None)
-        ax.set_xlim(min(xs) - dx, max(xs) + dx)
+            case = con.execute(f'SELECT c.case_id FROM cases c WHERE c."{args.y}" = ?{where} LIMIT 1',
+                               (y,)).fetchone()
+            if case is None:
+                continue
+            for k, low, high in con.execute("SELECT k, low_rpm, high_rpm FROM whirl_ranges WHERE case_id = ? ORDER BY k",
+                                            (case[0],)):
+                ax.plot([place(low), place(high)], [j, j], color="k", lw=2.5, solid_capstyle="butt", gid=f"analytic-band-{case[0]}-{k}",
+                        label="analytic whirl band" if first_band else None)
+                first_band = False
+            onset = con.execute("SELECT onset_rpm FROM whip WHERE case_id = ?", (case[0],)).fetchone()
+            if onset and onset[0] is not None:
+                ax.plot([place(onset[0])], [j], marker=">", color="k", ms=9, label="analytic whip onset" if j == 0 else None)
+        if scale == "category":
+            ax.set_xlim(-0.6, len(xs) - 0.4)
+            ax.set_xticks(range(len(xs)))
+            ax.set_xticklabels([tick(x) for x in xs], rotation=45 if len(xs) > 12 else 0)
+        else:
+            lows, highs = zip(*[e for y in ys for e in cell_edges(sorted(x for yy, x, _, _ in rows if yy == y), scale)])
+            if scale == "log":
+                ax.set_xscale("log")
+                ax.set_xlim(min(lows) / 1.1, max(highs) * 1.1)
+            else:
+                pad = 0.02 * (max(highs) - min(lows))
+                ax.set_xlim(min(lows) - pad, max(highs) + pad)
         ax.set_ylim(-0.6, len(ys) - 0.2)
         ax.set_yticks(range(len(ys)))
-        ax.set_yticklabels([f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
-        ax.set_xlabel("running speed [rpm]")
+        ax.set_yticklabels([tick(y) for y in ys])
+        ax.set_xlabel("running speed [rpm]" + {"log": " (log scale)", "category": " (one column per speed run)"}.get(scale, ""))
         ax.set_ylabel(axis_label(con, args.y))
         names = [name for name, _ in regimes(con)]
         handles = [plt.Rectangle((0, 0), 1, 1, color=regime_colour(name)) for name in names]
@@ -94,7 +145,7 @@ def plot(con, args):
         ax.add_artist(leg1)
         leg2 = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside: boundaries sit at the top
         extra = [leg1, leg2]
-        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines)")
+        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines){where_note(args)}")
     else:
         for c in (args.x, args.y):
             if c not in cols:
@@ -118,32 +169,62 @@ def plot(con, args):
             if w is not None:
                 sums[ys.index(y), xs.index(x)] += w
                 counts[ys.index(y), xs.index(x)] += 1
-        # A cell is the mean over the other swept parameters only where every
-        # case of it has the value; where some lack it (no whip), the mean
+        # Several cases on a cell: other swept parameters vary. A mean over them is asked for, never silent.
+        others = []
+        if cases.max() > 1:
+            for c in swept_columns(con):
+                if c in (args.x, args.y):
+                    continue
+                n = con.execute(f'SELECT count(DISTINCT c."{c}") FROM cases c JOIN analytic a USING (case_id) '
+                                f"WHERE c.status = 'done'{where}").fetchone()[0]
+                if n > 1:
+                    others.append((c, n))
+            if not args.average:
+                names = ", ".join(c for c, _ in others) or "other parameters"
+                example = others[0][0] if others else "case_id"
+                value = con.execute(f'SELECT "{example}" FROM cases LIMIT 1').fetchone()[0]
+                raise MissingData(f"each cell holds {int(cases.max())} cases: {names} also vary; pick one with --where "
+                                  f"\"{example} = {value!r}\", or ask for their mean with --average")
+        # A cell is the mean only where every case of it has the value; where some lack it (no whip), the mean
         # would hide them: the cell stays blank and says how many have it.
         complete = (counts == cases) & (counts > 0)
         grid = np.where(complete, sums / np.maximum(counts, 1), np.nan)
-        fig, ax = plt.subplots(figsize=(1.6 + 1.1 * len(xs), 1.6 + 0.6 * len(ys)))
+        fig, ax = plt.subplots(figsize=(2.4 + 1.1 * len(xs), 2.0 + 0.6 * len(ys)))
+        import matplotlib.colors
+
+        finite = grid[np.isfinite(grid)]
+        norm, extend, scale_note = None, "neither", ""
+        if args.scale == "log":
+            if finite.size and finite.min() <= 0:
+                raise MissingData(f"--scale log needs values above 0; {value} has {finite.min():.4g}")
+            norm, scale_note = matplotlib.colors.LogNorm(), " (log scale)"
+        elif args.scale == "clip" and finite.size:
+            lo, hi = np.percentile(finite, [5, 95])
+            norm = matplotlib.colors.Normalize(vmin=lo, vmax=hi)
+            extend, scale_note = "both", f" (colours clipped to {tick(float(lo))}-{tick(float(hi))})"
         # Equal cells per swept value (sweeps are rarely evenly spaced), labelled.
         mesh = ax.pcolormesh(np.arange(len(xs) + 1) - 0.5, np.arange(len(ys) + 1) - 0.5, grid, shading="flat",
-                             cmap="viridis")
+                             cmap="viridis", norm=norm)
         for j in range(len(ys)):
             for i in range(len(xs)):
                 if complete[j, i]:
-                    ax.text(i, j, f"{grid[j, i]:.4g}", ha="center", va="center", fontsize=8, color="w")
+                    ax.text(i, j, tick(float(grid[j, i])), ha="center", va="center", fontsize=8, color="w")
                 elif counts[j, i]:
                     ax.text(i, j, f"{int(counts[j, i])} of {int(cases[j, i])}", ha="center", va="center", fontsize=7)
-        fig.colorbar(mesh, ax=ax, label=VALUES[value])
+        fig.colorbar(mesh, ax=ax, label=VALUES[value] + scale_note, extend=extend)
         ax.set_xticks(range(len(xs)))
-        ax.set_xticklabels([f"{x:g}" if isinstance(x, float) else str(x) for x in xs])
+        ax.set_xticklabels([tick(x) for x in xs])
         ax.set_yticks(range(len(ys)))
-        ax.set_yticklabels([f"{y:g}" if isinstance(y, float) else str(y) for y in ys])
+        ax.set_yticklabels([tick(y) for y in ys])
         ax.set_xlabel(axis_label(con, args.x))
         ax.set_ylabel(axis_label(con, args.y))
-        averaged = " (mean over the other swept parameters)" if cases.max() > 1 else ""
-        ax.set_title(f"{study_name(con)}: {VALUES[value].split(' [')[0]}{averaged}; blank: none predicted"
-                     + ("; 'k of n': only k of the cell's n cases have one" if (counts < cases).any() and cases.max() > 1 else ""),
+        averaged = ""
+        if cases.max() > 1:
+            averaged = "\nmean over " + ", ".join(f"{c} ({n} values)" for c, n in others)
+            if (counts < cases).any():
+                averaged += "; 'k of n': only k of the cell's n cases have one"
+        ax.set_title(f"{study_name(con)}: {VALUES[value].split(' [')[0]}{where_note(args)}; blank: none predicted{averaged}",
                      fontsize=9)
-    save(fig, args.output or default_output(con, "map", []), extra=extra if args.x == "speed_rpm" else [])
+    save(fig, output_path(con, args, "map", []), extra=extra if args.x == "speed_rpm" else [])
 
 

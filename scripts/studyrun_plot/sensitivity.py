@@ -1,10 +1,5 @@
 """sensitivity: first-order and total Sobol indices of one output (studyrun sensitivity), as bars."""
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .common import MissingData, default_output, save, study_name  # noqa: E402
+from .common import MissingData, output_path, pyplot, save, study_name
 
 
 def plot(con, args):
@@ -17,6 +12,7 @@ def plot(con, args):
     rows = con.execute("SELECT parameter, first_order, first_low, first_high, total, total_low, total_high, rows "
                        "FROM sensitivity WHERE output = ? ORDER BY total DESC", (output,)).fetchall()
     names = [r[0].replace("model.", "") for r in rows]
+    plt = pyplot()
     y = range(len(rows))
     fig, ax = plt.subplots(figsize=(7.5, 0.5 * len(rows) + 1.6))
     h = 0.38
@@ -33,4 +29,4 @@ def plot(con, args):
     ax.axvline(0, color="black", lw=0.8)
     ax.grid(axis="x", alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
-    save(fig, args.output or default_output(con, "sensitivity", []))
+    save(fig, output_path(con, args, "sensitivity", []))
