@@ -14,6 +14,8 @@ gtest_discover_tests(studyrun_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The plot commands (Python 3 with Debian's matplotlib) on small databases.
 add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plot.py -v)
 set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
+add_test(NAME data COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_data.py -v)
+set_tests_properties(data PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 300)
 
 # studyrun report in headless Chromium, the page loaded from its file with the
 # network off (about 40 s); exit 77 = skipped: Chromium cannot start here.

@@ -111,8 +111,8 @@ class Database:
         params = self.parameter_units()
         out = {}
         for c in columns if columns is not None else self.columns(name):
-            if c in params:
-                out[c] = params[c] or "-"
+            if c in params:  # '' in the registry: dimensionless; None: a list field the registry has no row for
+                out[c] = None if params[c] is None else (params[c] or "-")
             elif any(c.startswith(p + "_") and params[p] for p in params):
                 # A unit-named alias (rotor_damping_n_s_per_m) carries its parameter's unit.
                 out[c] = max(((p, u) for p, u in params.items() if c.startswith(p + "_") and u), key=lambda pu: len(pu[0]))[1]
