@@ -82,7 +82,7 @@ studyrun_module(results
   SOURCES results/case_result.cc results/sensitivity.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
-  SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_transient.cc
+  SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_modal.cc run/preflight_model.cc run/preflight_transient.cc
           run/refine.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
