@@ -1,8 +1,6 @@
 """The analytic sections: the whirl/whip map over the swept parameters (one
 panel per value of any further swept axis: never averaged across one) and
 the friction curves mu*(Omega) of Eq. (12)."""
-import itertools
-
 import numpy as np
 import plotly.graph_objects as go
 
@@ -66,13 +64,31 @@ def whip_map(db, labels):
     others = swept[2:]
     xs = sorted(frame[x].unique())
     ys = sorted(frame[y].unique())
-    combos = list(itertools.product(*[sorted(frame[o].unique()) for o in others])) if others else [()]
+    groups = [((), frame)] if not others else list(frame.groupby(others, sort=True))
+    # A grid (every x with every y in each panel) is a heatmap; a space-filling design (sweep.sample: every case
+    # its own value of every axis) would be a sparse, enormous grid: its cases are points, coloured by the value.
+    if len(xs) * len(ys) > 4 * max(len(g) for _, g in groups) or len(groups) > 4 * MAX_PANELS:
+        has = frame[frame["whip_hz"].notna()]
+        none = frame[frame["whip_hz"].isna()]
+        fig = go.Figure()
+        if len(none):
+            fig.add_trace(go.Scatter(x=none[x], y=none[y], mode="markers", text=none["_hover"], hoverinfo="text",
+                                     marker=dict(color="#bbbbbb", size=6), name="no whip predicted"))
+        fig.add_trace(go.Scatter(x=has[x], y=has[y], mode="markers", text=has["_hover"], hoverinfo="text",
+                                 marker=dict(color=has["whip_hz"], colorscale="Viridis", cmin=zmin, cmax=zmax, size=7,
+                                             colorbar=dict(title="whip [Hz]" + (f"<br>clipped at {fmt(zmax)}"
+                                                                                if clipped else ""))),
+                                 name="whip frequency"))
+        fig.update_layout(**layout(title=f"{db_title(db)}: whip frequency of each case over {x} and {y}",
+                                   xaxis_title=x + unit(x), yaxis_title=y + unit(y)))
+        s.figure("fig-analytic-map", fig.to_plotly_json(),
+                 f"{len(frame)} cases of a design that varies {', '.join(swept)}: each a point (hover for all its values); "
+                 "grey: no whip predicted." if others else "")
+        return s
+    combos = [key if isinstance(key, tuple) else (key,) for key, _ in groups]
     shown = combos[:MAX_PANELS]
     traces, names = [], []
-    for combo in shown:
-        sub = frame
-        for o, v in zip(others, combo):
-            sub = sub[sub[o] == v]
+    for combo, (_, sub) in zip(shown, groups):
         z = [[None] * len(xs) for _ in ys]
         text = [[""] * len(xs) for _ in ys]
         for r in sub.to_dict("records"):

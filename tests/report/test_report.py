@@ -117,8 +117,10 @@ class Page(unittest.TestCase):
             page = f.read()
         self.assertIn('<section id="sensitivity">', page)
         self.assertIn("what drives whip.whip_hz", page)
-        # Two swept axes, a sample design: the map's cells hold single cases, never a mean.
+        # A space-filling design: each case a point over its axes (a heatmap of 64 x 64 sparse cells, or one over
+        # the product of every axis's values, is what took 22 GB on the 8192-case gallery study).
         self.assertIn('<section id="analytic-map">', page)
+        self.assertIn("whip frequency of each case over stator_stiffness and contact_friction", page)
 
 
 class InBrowser(unittest.TestCase):
