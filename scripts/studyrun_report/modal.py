@@ -65,7 +65,7 @@ def campbell(db, labels):
                 pt.append(labels.text(c, f"{whirl} mode {k}", f"{fmt(speed)} rpm: {fmt(f)} Hz", f"ζ = {fmt(zeta)}, δ = {fmt(d)}"))
         fig.add_trace(go.Scatter(x=px, y=py, mode="markers", text=pt, hoverinfo="text", name="log decrement δ",
                                  marker=dict(size=6, color=pc, colorscale="Viridis", showscale=True,
-                                             colorbar=dict(title="log decrement δ", x=1.02))))
+                                             colorbar=dict(title="log<br>decrement δ"))))
         top = max(r[0] for r in rows)
         fig.add_trace(go.Scatter(x=[0, top], y=[0, top / 60], mode="lines", line=dict(color="black", width=1),
                                  name="1× (synchronous)", hoverinfo="skip"))
@@ -82,9 +82,9 @@ def campbell(db, labels):
                                      marker=dict(color="black", size=10, symbol="circle-open"),
                                      name="backward crossing (not excited by unbalance)",
                                      text=[f"backward mode {k} crosses 1× at {x:.0f} rpm" for x, k in bwd], hoverinfo="text"))
-        fig.update_layout(**layout(title=f"{db_title(db)}: Campbell diagram, {labels.short[c]}", height=520,
+        fig.update_layout(**layout(title=f"{db_title(db)}: Campbell diagram, {labels.short[c]}", height=600,
                                    xaxis_title="running speed [rpm]", yaxis_title="whirl frequency [Hz]",
-                                   legend=dict(x=1.18)))
+                                   legend=dict(orientation="h", y=-0.18)))
         listing = ", ".join(f"{x:.0f} rpm (mode {k})" for x, k in sorted(fwd)) or "none in range"
         blisting = ", ".join(f"{x:.0f} rpm (mode {k})" for x, k in sorted(bwd)) or "none"
         s.figure(f"fig-campbell-{c}", fig.to_plotly_json(),
