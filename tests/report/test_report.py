@@ -101,6 +101,32 @@ class Page(unittest.TestCase):
         self.assertIn("<th>margin_hz [Hz]</th>", page)
         self.assertNotIn("table-view-empty_future", page)  # a view without rows: no section, no table
 
+    def test_views_other_engineers_add_get_their_sections_where_they_exist(self):
+        # The views later releases add (mode shapes, unbalance response, critical speeds, a log decrement column):
+        # made here from the stored ones, with the columns they are expected to have.
+        copy = os.path.join(self.dir, "future.db")
+        shutil.copy(os.path.join(self.dir, "s.db"), copy)
+        con = sqlite3.connect(copy)
+        con.executescript("""
+          CREATE VIEW mode_shapes AS SELECT m.case_id, m.speed_rpm, m.whirl, m.k, z.z_m, z.z_m * m.k AS displacement
+            FROM modes m, (SELECT 0.0 AS z_m UNION ALL SELECT 3.01 UNION ALL SELECT 6.02) z WHERE m.speed_rpm = 0;
+          CREATE VIEW unbalance_response AS SELECT case_id, speed_rpm, 1e-4 * speed_rpm AS amplitude_m FROM transient;
+          CREATE VIEW critical_speeds AS SELECT case_id, 1 AS k, 1656.0 AS speed_rpm FROM study_cases;
+          DROP VIEW modes;
+          CREATE VIEW modes AS SELECT v.*, 2 * 3.14159265 * v.damping_ratio AS log_decrement FROM all_modes v;
+        """)
+        con.commit()
+        con.close()
+        r = run("report", copy, "--out", "future", cwd=self.dir)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.dir, "future", "report-check-report.html"), encoding="utf-8") as f:
+            page = f.read()
+        for sid in ("mode-shapes", "unbalance", "campbell"):
+            self.assertIn(f'<section id="{sid}">', page)
+        self.assertIn('<div class="figure" id="fig-mode-shapes">', page)
+        self.assertIn('<div class="figure" id="fig-unbalance-response">', page)
+        self.assertIn('id="table-view-critical_speeds"', page)
+
     def test_sensitivity_section_where_the_table_has_rows(self):
         d = os.path.join(self.dir, "salt")
         os.makedirs(d)
