@@ -40,9 +40,10 @@ KIND
                   their 95 % intervals. Needs `studyrun sensitivity` first.
 
 Every plot has units on its axes and a title naming the study and the case;
---output takes a .png, .svg or .pdf path (default: <study>-case<N>-<kind>.<format>
-in the current folder, with the speed for an orbit: <study>-case2-400rpm-orbit.png). Exit 0 with the file written; 2 with a one-line message when
-the database lacks what the plot needs.
+--output takes a .png, .svg or .pdf path (default, in the current folder:
+<study>-case<N>-<kind>.<format>, with the run's speed for an orbit or cascade:
+<study>-case2-400rpm-orbit.png). Exit 0 with the file written; 2 with a
+one-line message when the database lacks what the plot needs.
 
 Examples
   scripts/plot friction-curve simple-shaft.db --case 1 --case 2
