@@ -46,9 +46,12 @@ def whip_map(db, labels):
                 "its onset speed and friction threshold. A blank cell: no whip predicted in the sweep.")
     hover_rows = []
     for r in frame.to_dict("records"):
-        hover_rows.append(labels.text(r["case_id"], f"whip = {fmt(r['whip_hz'])} Hz", f"onset = {fmt(r['onset_rpm'])} rpm",
-                                      f"friction threshold = {fmt(r['friction_threshold'])}",
-                                      f"bands = {fmt(r['band_count'])}, search: {r['whip_search']}"))
+        # .get: a database of an earlier release lacks some columns (whip_search came with schema step 5).
+        hover_rows.append(labels.text(r["case_id"], f"whip = {fmt(r.get('whip_hz'))} Hz",
+                                      f"onset = {fmt(r.get('onset_rpm'))} rpm",
+                                      f"friction threshold = {fmt(r.get('friction_threshold'))}",
+                                      f"bands = {fmt(r.get('band_count'))}"
+                                      + (f", search: {r['whip_search']}" if "whip_search" in r else "")))
     frame = frame.assign(_hover=hover_rows)
     zmin, zmax, clipped = colour_range(frame["whip_hz"].tolist())
     if len(swept) == 1:

@@ -127,6 +127,15 @@ class Page(unittest.TestCase):
         self.assertIn('<div class="figure" id="fig-unbalance-response">', page)
         self.assertIn('id="table-view-critical_speeds"', page)
 
+    def test_databases_of_every_earlier_release(self):
+        releases = os.path.join(ROOT, "tests", "fixtures", "releases")
+        steps = sorted(d for d in os.listdir(releases) if d.startswith("step"))
+        self.assertGreaterEqual(len(steps), 6)
+        for step in steps:
+            r = run("report", os.path.join(releases, step, "schema-fixture.db"), "--out", os.path.join("releases", step),
+                    cwd=self.dir)
+            self.assertEqual(r.returncode, 0, f"{step}: {r.stderr}")
+
     def test_sensitivity_section_where_the_table_has_rows(self):
         d = os.path.join(self.dir, "salt")
         os.makedirs(d)
