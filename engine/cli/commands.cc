@@ -137,6 +137,25 @@ std::string Cell(const store::Statement& s, int i, bool csv) {
 
 // status and query read an existing database; refuse a missing one up front
 // (opening it read-only would otherwise fail less clearly).
+// status of a study with cases still to run: what its modal analysis will
+// cost, from the study text its latest run stored (the pre-flight's estimate,
+// as plan says it). Status only reads: a text it cannot read again adds nothing.
+void AnnounceModalCost(const std::string& database) {
+  try {
+    store::ResultReader reader(database);
+    const auto studies = reader.StudiesByLatestRun();
+    if (studies.empty()) return;
+    const auto stored = reader.LatestStudy(studies.front());
+    if (!stored) return;
+    const study::Study s = study::ParseStudy(stored->text, stored->file);
+    if (!s.modal) return;
+    const study::Plan plan(s);
+    for (const auto& w : run::Preflight(plan).warnings)
+      if (w.rfind("analyses.modal:", 0) == 0) std::cout << "note: " << w << "\n";
+  } catch (const std::exception&) {
+  }
+}
+
 bool RequireDatabase(const std::string& database) {
   if (access(database.c_str(), R_OK) == 0) return true;
   std::cerr << "error: no database " << database << "\n";
@@ -451,6 +470,7 @@ int Status(const std::vector<std::string>& databases) {
                                  "the cases of the missing shards; studyrun merge them in\n",
                                  gap.present.size(), gap.shard_count, gap.study, gap.missing.size(), fmt::join(missing, ", "));
       }
+      if (total.pending > 0) AnnounceModalCost(databases.front());
       const auto runs = store::ReadRuns(databases.front());
       bool copied = false;
       for (const auto& r : runs) copied = copied || r.copied_while_running;

@@ -44,5 +44,25 @@ TEST(ModalCost, PlanSaysWhatAFineMeshOverManySpeedsCosts) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(ModalCost, StatusSaysItWhileCasesOfALargeModalStudyArePending) {
+  const std::string dir = testing::TempDir("modal-cost-status");
+  testing::WriteFile(dir + "/s.yaml", Study(45, "[0, 3000, 6000]"));
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  auto r = testing::RunStudyrun("status s.db", dir);
+  EXPECT_EQ(r.output.find("analyses.modal: solving"), std::string::npos) << r.output;  // small, and done
+  // The database as a run of the 601-speed study leaves it before its case is stored (a minute and a half of
+  // modal analysis, too long to wait for here): that study's text with its run, its case without a result.
+  const std::string big = Study(45, "{range: [0, 12000, 20]}");
+  testing::WriteFile(dir + "/big.yaml", big);
+  ASSERT_EQ(testing::RunShell("sqlite3 s.db \"UPDATE runs SET study_text = CAST(readfile('big.yaml') AS TEXT); "
+                              "DELETE FROM whirl_mode_rows; DELETE FROM rotor_mode_sets; DELETE FROM case_results\"", dir)
+                .exit_code, 0);
+  r = testing::RunStudyrun("status s.db", dir);
+  EXPECT_NE(r.output.find("pending 1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("note: analyses.modal: solving the full model at 601 speeds for 1 case"), std::string::npos)
+      << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
