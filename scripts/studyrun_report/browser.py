@@ -198,6 +198,8 @@ class Browser:
                     self.proc.kill()
                     self.proc.wait()
         finally:
+            if self.proc.stderr:
+                self.proc.stderr.close()
             for fd in (self.to_child, self.from_child):
                 try:
                     os.close(fd)

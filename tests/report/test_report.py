@@ -52,25 +52,44 @@ def run(*args, cwd):
     return subprocess.run([STUDYRUN, *args], cwd=cwd, capture_output=True, text=True)
 
 
+DIR = None
+PAGE_PATH = None
+
+
+def setUpModule():
+    """The study run once and its page written once by `studyrun report` (the command, as a user runs it)."""
+    global DIR, PAGE_PATH
+    DIR = tempfile.mkdtemp(prefix="studyrun-report-")
+    with open(os.path.join(DIR, "s.yaml"), "w") as f:
+        f.write(STUDY)
+    r = run("run", "s.yaml", "--db", "s.db", "--quiet", cwd=DIR)
+    assert r.returncode == 0, r.stderr
+    r = run("report", "s.db", "--out", "pages", cwd=DIR)
+    assert r.returncode == 0, r.stderr
+    PAGE_PATH = os.path.join(DIR, "pages", "report-check-report.html")
+
+
+def tearDownModule():
+    shutil.rmtree(DIR)
+
+
+def render(path):
+    """The page of a database, drawn in this process (what scripts/report writes, without a second interpreter)."""
+    import studyrun_data
+    from studyrun_report.page import render as render_page
+
+    with studyrun_data.open(path) as db:
+        return render_page(db)
+
+
 class Page(unittest.TestCase):
     """The page as a file: sections, tables, unknown views (no browser needed)."""
 
     @classmethod
     def setUpClass(cls):
-        cls.dir = tempfile.mkdtemp(prefix="studyrun-report-")
-        with open(os.path.join(cls.dir, "s.yaml"), "w") as f:
-            f.write(STUDY)
-        r = run("run", "s.yaml", "--db", "s.db", "--quiet", cwd=cls.dir)
-        assert r.returncode == 0, r.stderr
-        r = run("report", "s.db", "--out", "pages", cwd=cls.dir)
-        assert r.returncode == 0, r.stderr
-        cls.path = os.path.join(cls.dir, "pages", "report-check-report.html")
-        with open(cls.path, encoding="utf-8") as f:
+        cls.dir = DIR
+        with open(PAGE_PATH, encoding="utf-8") as f:
             cls.page = f.read()
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.dir)
 
     def test_every_section_whose_view_has_rows_and_none_other(self):
         for sid in ("study", "analytic-map", "friction-curves", "campbell", "regime-map", "orbits", "brackets", "cases"):
@@ -93,10 +112,7 @@ class Page(unittest.TestCase):
         con.execute("CREATE VIEW empty_future AS SELECT case_id FROM study_cases WHERE 0")
         con.commit()
         con.close()
-        r = run("report", copy, "--out", "unknown", cwd=self.dir)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        with open(os.path.join(self.dir, "unknown", "report-check-report.html"), encoding="utf-8") as f:
-            page = f.read()
+        page = render(copy)
         self.assertIn('<table class="sortable" id="table-view-future_diagnostics">', page)
         self.assertIn("<th>margin_hz [Hz]</th>", page)
         self.assertNotIn("table-view-empty_future", page)  # a view without rows: no section, no table
@@ -117,10 +133,7 @@ class Page(unittest.TestCase):
         """)
         con.commit()
         con.close()
-        r = run("report", copy, "--out", "future", cwd=self.dir)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        with open(os.path.join(self.dir, "future", "report-check-report.html"), encoding="utf-8") as f:
-            page = f.read()
+        page = render(copy)
         for sid in ("mode-shapes", "unbalance", "campbell"):
             self.assertIn(f'<section id="{sid}">', page)
         self.assertIn('<div class="figure" id="fig-mode-shapes">', page)
@@ -132,9 +145,7 @@ class Page(unittest.TestCase):
         steps = sorted(d for d in os.listdir(releases) if d.startswith("step"))
         self.assertGreaterEqual(len(steps), 6)
         for step in steps:
-            r = run("report", os.path.join(releases, step, "schema-fixture.db"), "--out", os.path.join("releases", step),
-                    cwd=self.dir)
-            self.assertEqual(r.returncode, 0, f"{step}: {r.stderr}")
+            self.assertIn("<section id=\"cases\">", render(os.path.join(releases, step, "schema-fixture.db")), step)
 
     def test_sensitivity_section_where_the_table_has_rows(self):
         d = os.path.join(self.dir, "salt")
@@ -146,10 +157,7 @@ class Page(unittest.TestCase):
                       "      model.contact.friction: {range: [0.3, 0.5]}\n")
         self.assertEqual(run("run", "s.yaml", "--db", "s.db", "--quiet", cwd=d).returncode, 0)
         self.assertEqual(run("sensitivity", "s.db", "--output", "whip.whip_hz", cwd=d).returncode, 0)
-        r = run("report", "s.db", cwd=d)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        with open(os.path.join(d, "report-salt-report.html"), encoding="utf-8") as f:
-            page = f.read()
+        page = render(os.path.join(d, "s.db"))
         self.assertIn('<section id="sensitivity">', page)
         self.assertIn("what drives whip.whip_hz", page)
         # A space-filling design: each case a point over its axes (a heatmap of 64 x 64 sparse cells, or one over
@@ -163,7 +171,7 @@ class InBrowser(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        Page.setUpClass.__func__(cls)
+        cls.dir, cls.path = DIR, PAGE_PATH
         try:
             cls.browser = Browser(width=1280, height=1400)
         except BrowserUnavailable as e:
@@ -178,7 +186,6 @@ class InBrowser(unittest.TestCase):
     def tearDownClass(cls):
         if hasattr(cls, "browser"):
             cls.browser.close()
-        Page.tearDownClass.__func__(cls)
 
     def js(self, expression):
         return self.browser.evaluate(expression)
