@@ -94,6 +94,17 @@ def round5(a):
     return [float(f"{v:.5g}") for v in a]
 
 
+def full_spectrum(t, z):
+    """Signed frequencies [Hz] and amplitudes of the complex motion z(t) (forward > 0, backward < 0), Hann-windowed.
+    A whirl A e^{j w t} peaks at A times the window's sum (no one-sided doubling: the full spectrum keeps forward
+    and backward apart), so the peak reads the orbit's radius."""
+    dt = np.median(np.diff(t)) if len(t) > 1 else 1.0
+    z = z - z.mean()
+    w = np.hanning(len(z))
+    spec = np.fft.fftshift(np.abs(np.fft.fft(z * w))) / max(w.sum(), 1e-300)
+    return np.fft.fftshift(np.fft.fftfreq(len(z), dt)), spec
+
+
 def run_figures(db, labels, case_id, speed, fraction):
     s = np.array(db.con.execute("SELECT t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m FROM series WHERE case_id = ? "
                                 "AND abs(speed_rpm - ?) < 1e-9 ORDER BY i", (case_id, speed)).fetchall(), dtype=float)
@@ -126,10 +137,7 @@ def run_figures(db, labels, case_id, speed, fraction):
     orbit.update_yaxes(title_text="y [mm]", scaleanchor="x", row=1, col=1)
     orbit.update_yaxes(title_text="y [mm]", scaleanchor="x2", row=1, col=2)
     # Full spectrum of the relative motion (forward > 0, backward < 0) over the same window, Hann-windowed.
-    dt = np.median(np.diff(t[keep])) if keep.sum() > 1 else 1.0
-    z = e - e.mean()
-    spec = np.fft.fftshift(np.abs(np.fft.fft(z * np.hanning(len(z))))) * 2 / max(1, len(z) / 2)
-    freqs = np.fft.fftshift(np.fft.fftfreq(len(z), dt))
+    freqs, spec = full_spectrum(t[keep], e)
     peak = abs(freqs[np.argmax(spec)]) if len(spec) else 1.0
     rolling = speed / 60 * case[1] / clearance
     fmax = min(freqs.max() if len(freqs) else 1.0, 3 * max(peak, rolling, speed / 60, 1.0))

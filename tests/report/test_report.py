@@ -147,6 +147,19 @@ class Page(unittest.TestCase):
         for step in steps:
             self.assertIn("<section id=\"cases\">", render(os.path.join(releases, step, "schema-fixture.db")), step)
 
+    def test_the_full_spectrum_reads_a_whirl_at_its_signed_frequency_and_radius(self):
+        import numpy as np
+        from studyrun_report.transient import full_spectrum
+
+        t = np.arange(4096) / 512.0  # 8 s at 512 Hz: 7.25 Hz is on a bin (58 periods)
+        z = 0.03 * np.exp(-2j * np.pi * 7.25 * t) + 0.004 * np.exp(2j * np.pi * 20.0 * t)  # backward whirl, forward 1x
+        f, a = full_spectrum(t, z)
+        self.assertAlmostEqual(f[np.argmax(a)], -7.25)
+        self.assertAlmostEqual(a.max(), 0.03, delta=1e-3)
+        forward = a[f > 0]
+        self.assertAlmostEqual(f[f > 0][np.argmax(forward)], 20.0)
+        self.assertAlmostEqual(forward.max(), 0.004, delta=2e-4)
+
     def test_sensitivity_section_where_the_table_has_rows(self):
         d = os.path.join(self.dir, "salt")
         os.makedirs(d)
