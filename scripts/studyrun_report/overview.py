@@ -3,8 +3,9 @@ the table of cases with their results, and every other view as a table (a
 view the report does not know yet included: it shows up sortable)."""
 from .html import TABLE_ROWS, Section, esc
 
-# Views a figure section already shows, and raw point views too long for a table.
-DRAWN = {"cases", "analytic", "whirl_whip_map", "regime_boundaries", "synchronous_rub", "unbalance_response", "mode_shapes"}
+# Views a section already shows whole, and raw point views too long for a table. (`analytic` is tabled in full:
+# the case table has a few of its columns, and the columns a later release adds to it show up there.)
+DRAWN = {"cases", "whirl_whip_map", "regime_boundaries", "synchronous_rub", "unbalance_response", "mode_shapes"}
 RAW = {"series", "friction_curve", "precession_track"}
 
 

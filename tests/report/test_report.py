@@ -128,6 +128,8 @@ class Page(unittest.TestCase):
             FROM modes m, (SELECT 0.0 AS z_m UNION ALL SELECT 3.01 UNION ALL SELECT 6.02) z WHERE m.speed_rpm = 0;
           CREATE VIEW unbalance_response AS SELECT case_id, speed_rpm, 1e-4 * speed_rpm AS amplitude_m FROM transient;
           CREATE VIEW critical_speeds AS SELECT case_id, 1 AS k, 1656.0 AS speed_rpm FROM study_cases;
+          DROP VIEW whip;
+          CREATE VIEW whip AS SELECT v.*, 0.5 AS whip_margin FROM all_whip v;
           DROP VIEW modes;
           CREATE VIEW modes AS SELECT v.*, 2 * 3.14159265 * v.damping_ratio AS log_decrement FROM all_modes v;
         """)
@@ -139,6 +141,7 @@ class Page(unittest.TestCase):
         self.assertIn('<div class="figure" id="fig-mode-shapes">', page)
         self.assertIn('<div class="figure" id="fig-unbalance-response">', page)
         self.assertIn('id="table-view-critical_speeds"', page)
+        self.assertIn("<th>whip_margin</th>", page)  # a column a later release adds to a known view is shown
 
     def test_databases_of_every_earlier_release(self):
         releases = os.path.join(ROOT, "tests", "fixtures", "releases")
