@@ -33,8 +33,9 @@ class Cost final : public Contribution {
 
   void Look(const study::Plan& plan, const CaseView& c, Findings&) override {
     const model::Rotor& rotor = c.built().rotor;
-    if (rotor.type != model::RotorType::kFiniteElement) return;
-    const int dofs = 2 * static_cast<int>(model::BuildMesh(rotor.fe).nodes.size());
+    const auto* fe = rotor.As<model::FiniteElementRotor>();
+    if (!fe) return;
+    const int dofs = 2 * static_cast<int>(model::BuildMesh(*fe).nodes.size());
     const double per_speed = kSecondsPerSpeed * std::pow(dofs / kReferenceDofs, kCostExponent);
     seconds_ += per_speed * static_cast<double>(plan.study().modal->speeds_rpm.size());
     if (dofs > most_dofs_) {
