@@ -66,7 +66,7 @@ studyrun_module(model
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
-          analytic/whirl_bands.cc
+          analytic/whirl_bands.cc analytic/whip_diagnosis.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc
@@ -83,7 +83,7 @@ studyrun_module(results
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
   SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_transient.cc
-          run/refine.cc run/runner.cc
+          run/refine.cc run/regime_words.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc

@@ -97,6 +97,9 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
     for (const auto& band : out.whirl.bands) diverges = diverges || (band.high_hz == *out.whirl.whip_hz && band.diverges);
     out.onset_rpm = rolling_rpm(*out.whirl.whip_hz, diverges);
   }
+  out.whip_search = JudgeWhipSearch(s, m.contact.friction, config.max_frequency_hz, normal, out.whirl,
+                                    WhipProbeFrequencyHz(rotor, m.stator, normal));
+  out.whip_mode = IdentifyWhipMode(m, rotor, out.whirl);
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = config.max_frequency_hz * i / config.curve_points;
     const auto v = s.Backward(HzToRadS(f));

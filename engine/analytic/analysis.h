@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/analytic/whip_diagnosis.h"
 #include "engine/analytic/whirl_bands.h"
 #include "engine/model/modal_rotor.h"
 
@@ -41,6 +42,10 @@ struct AnalyticCaseResult {
   /// Running speeds [rpm] of each band's edges (rolling without slip), and the whip onset.
   std::vector<std::pair<double, double>> band_rpm;
   std::optional<double> onset_rpm;
+  /// Why there is a whip or not, and what a larger sweep would do (whip_diagnosis.h).
+  WhipSearchVerdict whip_search;
+  /// The rotor mode the whip belongs to (with a whip only).
+  std::optional<WhipMode> whip_mode;
   /// The band speeds come from the compliant rolling orbit (contact_compliance).
   bool contact_compliance = false;
   std::vector<FrictionCurvePoint> curve;

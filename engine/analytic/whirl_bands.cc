@@ -322,6 +322,36 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
     }
   }
 
+  // The any-band threshold: the lowest sampled mu* over every Re S < 0
+  // sample where an orbit exists, refined between its neighbours. Where that
+  // sample lies in the first region it is the first region's threshold
+  // itself, so the two agree to the bit there.
+  {
+    size_t best = n;
+    for (size_t i = 0; i < n; ++i)
+      if (re[i] < 0 && orbit_exists(i) && (best == n || -im[i] / re[i] < -im[best] / re[best])) best = i;
+    if (best < n) {
+      const double sampled = -im[best] / re[best];
+      if (out.friction_threshold && !(sampled < *out.friction_threshold)) {
+        out.any_band_friction_threshold = out.friction_threshold;
+        out.any_band_friction_threshold_hz = out.friction_threshold_hz;
+      } else {
+        const auto m = Minimum(
+            [&](double x) {
+              const Complex v = s.BackwardPoleFree(x);
+              return v.real() < 0 && (springs <= 0 || hf(x) > 0) ? -v.imag() / v.real() : HUGE_VAL;
+            },
+            w[best > 0 ? best - 1 : 0], w[std::min(best + 1, n - 1)]);
+        out.any_band_friction_threshold = std::min(m.second, sampled);
+        out.any_band_friction_threshold_hz = (m.second < sampled ? m.first : w[best]) / kTwoPi;
+        if (out.friction_threshold && *out.friction_threshold < *out.any_band_friction_threshold) {
+          out.any_band_friction_threshold = out.friction_threshold;
+          out.any_band_friction_threshold_hz = out.friction_threshold_hz;
+        }
+      }
+    }
+  }
+
   if (divergence_hz && (!out.sign_change_hz || *divergence_hz < *out.sign_change_hz)) out.sign_change_hz = divergence_hz;
   if (out.sign_change_hz) {
     for (const auto& band : out.bands)

@@ -74,6 +74,14 @@ struct WhirlAnalysis {
   /// the first whirl band exists, and where [Hz].
   std::optional<double> friction_threshold;
   std::optional<double> friction_threshold_hz;
+  /// Lowest mu* over every Re S < 0 region inside the sweep: the friction
+  /// factor above which some whirl band exists in (0, max_frequency_hz], and
+  /// where [Hz]. Never above friction_threshold; lower where a band above the
+  /// first pinned frequency (no whip) needs less friction than the first one.
+  /// It depends on the sweep's end when the last region runs past it (above
+  /// the highest retained mode Re S < 0 and mu* falls towards 0).
+  std::optional<double> any_band_friction_threshold;
+  std::optional<double> any_band_friction_threshold_hz;
 };
 
 /// Bands and whip for friction factor mu (>= 0) over (0, max_frequency_hz],

@@ -9,6 +9,7 @@
 #include "engine/analytic/receptance.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
+#include "engine/run/regime_words.h"
 #include "engine/transient/simulate.h"
 
 namespace studyrun::run {
@@ -78,17 +79,33 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
       r.transient.resize(speeds.size());
       const transient::TransientConfig own = CaseTransientConfig(study, values);
       std::vector<transient::TransientConfig> configs(speeds.size(), own);
-      if (study.transient->initial_from_analytic) {
-        // The analytic solution of this same case (the study's own, or one
-        // swept to the derived frequency when the study has none).
-        const analytic::AnalyticCaseResult a =
-            r.analytic ? *r.analytic : analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
-        for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, a, m, rub.rotor, speeds[i]);
+      // The analytic solution of this same case (the study's own, or one
+      // swept to the derived frequency when the study has none or its sweep
+      // ends below the pinned frequency): the start and the words read it.
+      // Only the start may fail the case: the words do without.
+      std::optional<analytic::AnalyticCaseResult> a;
+      if (r.analytic && (study.transient->initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
+        a = *r.analytic;
+      } else {
+        try {
+          a = analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
+        } catch (const std::exception&) {
+          if (study.transient->initial_from_analytic) throw;
+        }
       }
+      if (study.transient->initial_from_analytic)
+        for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, *a, m, rub.rotor, speeds[i]);
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)
       for (long i = 0; i < n; ++i)
         r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, configs[static_cast<size_t>(i)], speeds[static_cast<size_t>(i)], stop);
+      // Each run in the analytic model's words (regime_words.h).
+      const analytic::Receptance s(rub.rotor, m.stator, m.contact.clearance / m.rotor.radius);
+      for (auto& t : r.transient) {
+        if (t.interrupted) continue;
+        t.observed_regime = ObservedRegime(t, a ? a->whirl.sign_change_hz : std::nullopt);
+        if (r.analytic) t.expected_regime = ExpectedRegime(*r.analytic, m, s, t.speed_rpm);
+      }
     }
   } catch (const std::exception& e) {
     r.failed = true;

@@ -60,6 +60,30 @@ void BindOptional(Statement& s, int index, const std::optional<double>& v) {
     s.BindNull(index);
 }
 
+void BindText(Statement& s, int index, const std::string& v) {
+  if (v.empty())
+    s.BindNull(index);
+  else
+    s.Bind(index, std::string_view(v));
+}
+
+// What the analytic answer means (issue 23): columns first..first+10 of case_results.
+void BindAnswers(Statement& s, int first, const analytic::AnalyticCaseResult& a) {
+  const auto& v = a.whip_search;
+  s.Bind(first, std::string_view(analytic::Name(v.search)));
+  BindText(s, first + 1, v.reason);
+  BindOptional(s, first + 2, v.suggested_max_frequency_hz);
+  BindOptional(s, first + 3, a.whirl.any_band_friction_threshold);
+  BindOptional(s, first + 4, a.whirl.any_band_friction_threshold_hz);
+  if (const auto& m = a.whip_mode) {
+    s.Bind(first + 5, static_cast<int64_t>(m->k)).Bind(first + 6, m->mode_hz).Bind(first + 7, m->pinned_hz);
+    s.Bind(first + 8, m->share).Bind(first + 9, static_cast<int64_t>(m->coincidence.empty() ? 0 : 1));
+    BindText(s, first + 10, m->coincidence);
+  } else {
+    for (int i = 5; i <= 10; ++i) s.BindNull(first + i);
+  }
+}
+
 }  // namespace
 
 // The exclusive writer's lock: flock(2) on the database file itself, taken
@@ -88,7 +112,10 @@ struct ResultStore::Statements {
   explicit Statements(Database& db)
       : outcome(db,
                 "INSERT OR REPLACE INTO case_results (case_id, status, error, run_id, elapsed_s, max_frequency_hz, band_count,"
-                " whip_hz, onset_rpm, sign_change_hz, friction_threshold, friction_threshold_hz) VALUES (?,?,?,?,?,?,?,?,?,?,?,?)"),
+                " whip_hz, onset_rpm, sign_change_hz, friction_threshold, friction_threshold_hz, whip_search, whip_search_reason,"
+                " suggested_max_frequency_hz, any_band_friction_threshold, any_band_friction_threshold_hz, whip_mode_k,"
+                " whip_mode_hz, whip_mode_pinned_hz, whip_mode_share, coincidence, coincidence_reason)"
+                " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
         clear_bands(db, "DELETE FROM whirl_bands WHERE case_id = ?"),
         clear_curve(db, "DELETE FROM friction_curve_points WHERE case_id = ?"),
         clear_sync(db, "DELETE FROM synchronous_points WHERE case_id = ?"),
@@ -112,8 +139,8 @@ struct ResultStore::Statements {
         transient(db,
                   "INSERT INTO transient_runs (case_id, speed_rpm, status, error, precession_hz, regime, slip_ratio,"
                   " contact_fraction, mean_eccentricity, peak_normal_force_n, mean_normal_force_n, spectrum_forward_hz,"
-                  " spectrum_backward_hz, dominant_hz, end_speed_rpm, steps, rejected_steps, wall_s)"
-                  " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
+                  " spectrum_backward_hz, dominant_hz, end_speed_rpm, steps, rejected_steps, wall_s, observed_regime,"
+                  " expected_regime) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
         series(db,
                "INSERT INTO series_points (case_id, speed_rpm, i, t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m,"
                " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)"),
@@ -304,6 +331,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
     BindOptional(outcome, 10, w.sign_change_hz);
     BindOptional(outcome, 11, w.friction_threshold);
     BindOptional(outcome, 12, w.friction_threshold_hz);
+    BindAnswers(outcome, 13, a);
     for (size_t k = 0; k < w.bands.size(); ++k) {
       const auto& b = w.bands[k];
       st.band.Bind(1, r.case_id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, b.low_hz).Bind(4, b.high_hz);
@@ -367,7 +395,11 @@ void ResultStore::WriteTransientRun(int64_t case_id, const transient::TransientR
     transient.Bind(15, t.end_speed_rpm);
   }
   transient.Bind(16, static_cast<int64_t>(t.steps)).Bind(17, static_cast<int64_t>(t.rejected_steps));
-  transient.Bind(18, t.wall_s).Run();
+  transient.Bind(18, t.wall_s);
+  // The analytic model's words for what the run did and what it expects (run/ fills them; empty: NULL).
+  BindText(transient, 19, t.observed_regime);
+  BindText(transient, 20, t.expected_regime);
+  transient.Run();
   int i = 0;
   for (const auto& p : t.series) {
     st.series.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);

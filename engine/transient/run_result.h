@@ -44,6 +44,13 @@ struct TransientRunResult {
   double peak_normal_force_n = 0, mean_normal_force_n = 0;
   double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;
   double end_speed_rpm = 0;
+  /// The run in the analytic model's words (filled by run/, empty = NULL):
+  /// `regime`, but a bouncing whip, backward precession at the coupled
+  /// frequency with intermittent contact, is backward_whip (run/regime_words.h).
+  std::string observed_regime;
+  /// The regime the analytic model expects at this speed, in the same words
+  /// (empty without analyses.analytic).
+  std::string expected_regime;
   long steps = 0, rejected_steps = 0;
   double wall_s = 0;
   std::vector<SeriesPoint> series;

@@ -2,7 +2,10 @@
 // finite-element simple shaft) is run and every view dumped with
 // scripts/dump-views, rows sorted and doubles exact, then compared with the
 // dump recorded from 244eeee (tests/fixtures/hashes/fe-simple-shaft.views.txt).
-// The model's form, its columns and its hash codec all show up in it.
+// The model's form, its columns and its hash codec all show up in it. The
+// dump is taken `--as` the recorded one: its views and columns, in its order,
+// since a published view may gain columns and views (the contract: extend,
+// never break) but never lose or change one.
 #include <fstream>
 #include <sstream>
 
@@ -26,7 +29,9 @@ TEST(PublishedViews, FiniteElementSimpleShaftDumpsAsRecordedFrom244eeee) {
       "run " STUDYRUN_SOURCE_DIR "/studies/fe-simple-shaft.yaml --db " + dir + "/fe.db --jobs 1", dir);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto dump = testing::RunShell(
-      "STUDYRUN=\"$STUDYRUN\" " STUDYRUN_SOURCE_DIR "/scripts/dump-views fe.db > fe.views.txt", dir);
+      "STUDYRUN=\"$STUDYRUN\" " STUDYRUN_SOURCE_DIR "/scripts/dump-views fe.db --as " STUDYRUN_SOURCE_DIR
+      "/tests/fixtures/hashes/fe-simple-shaft.views.txt > fe.views.txt",
+      dir);
   ASSERT_EQ(dump.exit_code, 0) << dump.output;
   const std::string recorded = ReadAll(STUDYRUN_SOURCE_DIR "/tests/fixtures/hashes/fe-simple-shaft.views.txt");
   ASSERT_FALSE(recorded.empty());
