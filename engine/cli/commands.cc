@@ -232,11 +232,16 @@ int Run(const RunArguments& args) {
     store::ResultReader stored(sink.db());  // what the run stored, through its own connection
     if (!args.quiet && s.analytic) {
       // NULL whip must never hide "you looked in the wrong place".
-      const int64_t beyond = stored.BeyondSweepCases(s.name);
+      // Said only where a larger sweep end was tried and found the whip
+      // (whip_search = 'beyond_sweep'); a case with no whip at any sweep end
+      // says why in whip_search_reason instead.
+      const auto [beyond, suggested] = stored.BeyondSweepAdvice(s.name);
       if (beyond > 0)
-        std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
-                                 "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
-                                 beyond, beyond == 1 ? "" : "s");
+        std::cerr << fmt::format("note: {} case{} a whip above the analytic sweep (whip_search = 'beyond_sweep' "
+                                 "in the analytic view): raise analyses.analytic.max_frequency_hz{}\n",
+                                 beyond, beyond == 1 ? " has" : "s have",
+                                 suggested > 0 ? fmt::format(" to {:g} Hz (the largest suggested_max_frequency_hz)", suggested)
+                                               : "");
     }
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.

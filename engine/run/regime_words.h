@@ -25,10 +25,13 @@ std::string ObservedRegime(const transient::TransientRunResult& t, std::optional
 
 /// What the analytic model sustains at `speed_rpm` once the rotor rubs, in
 /// the observed words, first rule that holds:
+///   backward_whirl  the speed lies inside some whirl band's speed range
+///                   (rolling: friction drives a touching rotor into it, and
+///                   a transient with a synchronous-rub solution at the same
+///                   speed rolls too, tested on Black's Jeffcott rotor);
 ///   forward_rub     Black's synchronous full-annular rub (Eqs. 4-7) has a
 ///                   solution at that speed for the case's imbalance;
 ///   backward_whip   a whip is predicted and the speed is above its onset;
-///   backward_whirl  the speed lies inside some whirl band's speed range;
 ///   no_contact      else: no steady rub is sustained.
 /// It does not say whether a run's start reaches the stator: no_contact
 /// observed against backward_whip expected means the start did not.

@@ -59,6 +59,14 @@ int64_t ResultReader::BeyondSweepCases(const std::string& study) {
   return s.Step() ? s.Int(0) : 0;
 }
 
+std::pair<int64_t, double> ResultReader::BeyondSweepAdvice(const std::string& study) {
+  Statement s(db_,
+              "SELECT count(*), coalesce(max(a.suggested_max_frequency_hz), 0) FROM analytic a JOIN study_cases c"
+              " USING (case_id) WHERE c.study = ? AND a.whip_search = 'beyond_sweep'");
+  s.Bind(1, std::string_view(study));
+  return s.Step() ? std::pair{s.Int(0), s.Double(1)} : std::pair<int64_t, double>{0, 0};
+}
+
 ContactCounts ResultReader::TransientContact(const std::string& study) {
   Statement s(db_,
               "SELECT count(*), coalesce(sum(t.regime NOT IN ('no_contact', 'failed')), 0)"

@@ -47,6 +47,9 @@ class ResultReader final : public results::StoredResults {
 
   /// Cases of `study` that found no whip inside the analytic sweep (whip_search = beyond_sweep).
   int64_t BeyondSweepCases(const std::string& study);
+  /// Those cases and the largest sweep end they suggest (suggested_max_frequency_hz;
+  /// 0 when only cases stored before it was recorded are beyond the sweep).
+  std::pair<int64_t, double> BeyondSweepAdvice(const std::string& study);
   /// The transient runs of `study`'s current cases.
   ContactCounts TransientContact(const std::string& study);
   /// nullopt when the database holds no refinement.

@@ -152,7 +152,7 @@ TEST_F(NewUser, TheDefaultSweepCoversTheSystemAndAMissedWhipIsSaid) {
   WriteFile(dir_ + "/e.yaml", "study: e\n" + kFiftyHertzJeffcott + "analyses:\n  analytic: {max_frequency_hz: 50}\n");
   const auto e = RunStudyrun("run e.yaml", dir_);
   EXPECT_EQ(Count("e.db", "SELECT count(*) FROM analytic WHERE whip_hz IS NULL AND whip_search = 'beyond_sweep'"), 1);
-  EXPECT_NE(e.output.find("1 case found no whip inside the analytic sweep"), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find("1 case has a whip above the analytic sweep"), std::string::npos) << e.output;
   EXPECT_NE(RunStudyrun("plan d.yaml", dir_).output.find("analytic sweep of case 1 to 125.8 Hz (derived"), std::string::npos);
 }
 
