@@ -136,7 +136,9 @@ int Sensitivity(const SensitivityArguments& args) {
     const auto r = results::SobolIndices(outputs, s.sample.size());
     const std::string output = view + "." + column;
     std::vector<store::SensitivityRow> stored;
-    for (size_t i = 0; i < r.indices.size(); ++i) stored.push_back({s.sample[i].Key(), r.indices[i], r.rows});
+    // Base rows left out: a row needs the output at A, B and every AB_i.
+    const size_t dropped = s.design->count - r.rows;
+    for (size_t i = 0; i < r.indices.size(); ++i) stored.push_back({s.sample[i].Key(), r.indices[i], r.rows, dropped});
     writer.WriteSensitivity(output, stored, args.speed_rpm);
     std::cerr << note;
     std::vector<std::vector<std::string>> rows;
@@ -148,6 +150,17 @@ int Sensitivity(const SensitivityArguments& args) {
     std::cout << fmt::format("{}: Sobol indices over {} base rows of {} (N = {}, d = {}){}\n", output, r.rows,
                              s.design->count, s.design->count, s.sample.size(),
                              missing ? fmt::format("; {} design points without a value left their rows out", missing) : "");
+    if (dropped > 0) {
+      // Leaving rows out conditions the indices on the part of the design
+      // where the output exists: say so, and name an output defined everywhere.
+      const bool whip_output = view == "whip" || view == "analytic";
+      std::cerr << fmt::format(
+          "note: {} of {} base rows dropped for {}: it is missing (NULL{}) at {} design point{} of theirs, so the indices "
+          "describe only the rest of the design and are biased towards it. {}\n",
+          dropped, s.design->count, output, whip_output ? ": no whip" : "", missing, missing == 1 ? "" : "s",
+          whip_output ? "analytic.whip_found (1 with a whip, 0 without) is defined at every point: --output analytic.whip_found"
+                      : "an output defined at every point (e.g. analytic.whip_found, 1 with a whip, 0 without) has no such bias");
+    }
     PrintTable(std::cout, {"parameter", "first_order", "95% CI", "total", "95% CI"}, rows, false);
     std::cout << fmt::format("written to the sensitivity table of {}\n", args.database);
     return kExitOk;

@@ -438,7 +438,7 @@ void ResultStore::WriteSensitivity(const std::string& output, const std::vector<
   drop.Bind(1, std::string_view(output)).Run();
   Statement put(*db_,
                 "INSERT INTO sensitivity (output, parameter, first_order, first_low, first_high, total, "
-                "total_low, total_high, rows, speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?)");
+                "total_low, total_high, rows, speed_rpm, dropped_rows) VALUES (?,?,?,?,?,?,?,?,?,?,?)");
   for (const auto& row : rows) {
     const auto& x = row.index;
     put.Bind(1, std::string_view(output)).Bind(2, std::string_view(row.parameter));
@@ -448,6 +448,7 @@ void ResultStore::WriteSensitivity(const std::string& output, const std::vector<
       put.Bind(10, *speed_rpm);
     else
       put.BindNull(10);
+    put.Bind(11, static_cast<int64_t>(row.dropped));
     put.Run();
   }
   txn.Commit();

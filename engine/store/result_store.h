@@ -28,6 +28,7 @@ struct SensitivityRow {
   std::string parameter;  ///< the sample axis, e.g. model.contact.friction
   results::SensitivityIndex index;
   size_t rows = 0;        ///< base rows used
+  size_t dropped = 0;     ///< base rows left out: the output missing at one of their design points
 };
 
 class ResultStore final : public results::RefinementSink {

@@ -169,3 +169,51 @@ TEST(SensitivityCommand, IsRefusedWhileARunWritesTheDatabase) {
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+// Friction across its threshold (about 0.0097 at c = 182 N s/m): part of the
+// design has no whip, so whip.onset_rpm is missing there.
+const std::string kAcrossThreshold = "study: across\n" + testing::PaperJeffcottModelYaml() + R"(analyses:
+  analytic: {max_frequency_hz: 30}
+sweep:
+  sample:
+    method: saltelli
+    count: 256
+    seed: 5
+    axes:
+      model.contact.friction: {range: [0.002, 0.03]}
+      model.stator.stiffness: {range: [2.0e6, 5.0e6]}
+)";
+
+TEST(SensitivityCommand, SaysHowManyRowsItDroppedAndOffersAnOutputDefinedEverywhere) {
+  const std::string dir = testing::TempDir("sensitivity-dropped");
+  testing::WriteFile(dir + "/s.yaml", kAcrossThreshold);
+  ASSERT_EQ(testing::RunStudyrun("run s.yaml --db s.db --quiet", dir).exit_code, 0);
+  const std::string db = dir + "/s.db";
+  const auto r = testing::RunStudyrun("sensitivity s.db --output whip.onset_rpm", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const int64_t used = testing::QueryCount(db, "SELECT DISTINCT rows FROM sensitivity WHERE output = 'whip.onset_rpm'");
+  const int64_t dropped = testing::QueryCount(db, "SELECT DISTINCT dropped_rows FROM sensitivity WHERE output = 'whip.onset_rpm'");
+  EXPECT_GT(dropped, 0);
+  EXPECT_EQ(used + dropped, 256);
+  EXPECT_NE(r.output.find(std::to_string(dropped) + " of 256 base rows dropped for whip.onset_rpm"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("--output analytic.whip_found"), std::string::npos) << r.output;
+  // The indicator is defined everywhere: every row used, none dropped, and
+  // friction, which alone crosses the threshold, drives it.
+  const auto f = testing::RunStudyrun("sensitivity s.db --output analytic.whip_found", dir);
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  EXPECT_EQ(f.output.find("dropped"), std::string::npos) << f.output;
+  EXPECT_EQ(testing::QueryCount(db, "SELECT count(*) FROM sensitivity WHERE output = 'analytic.whip_found'"
+                                    " AND rows = 256 AND dropped_rows = 0"),
+            2);
+  EXPECT_GT(testing::QueryReal(db, "SELECT total FROM sensitivity WHERE output = 'analytic.whip_found'"
+                                   " AND parameter = 'model.contact.friction'"),
+            0.9);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace studyrun
