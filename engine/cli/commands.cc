@@ -24,6 +24,7 @@
 #include "engine/run/preflight.h"
 #include "engine/run/refine.h"
 #include "engine/run/runner.h"
+#include "engine/run/touch_advice.h"
 #include "engine/study/study_reader.h"
 
 namespace studyrun::cli {
@@ -246,12 +247,7 @@ int Run(const RunArguments& args) {
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.
       const auto [runs, contact] = stored.TransientContact(s.name);
-      if (runs > 0 && contact == 0)
-        std::cerr << fmt::format(
-            "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
-            "analyses.transient.initial: {{from: analytic}} starts each run on the analytic whirl or whip orbit, "
-            "or raise initial.eccentricity above 1\n",
-            runs, runs == 1 ? "" : "s");
+      if (runs > 0 && contact == 0) std::cerr << run::NoContactNote(plan, static_cast<size_t>(runs));
     }
     if (s.refine && shard_count > 1 && !args.quiet)
       // A shard holds every N-th case of the plan, so its neighbours along an

@@ -81,6 +81,11 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "`analytic.contact_compliance` ω r / (C_r + δ(N)) on the compliant orbit), on the whip orbit above the onset "
        "(else as `default`: eccentricity and precession_hz above)",
        "analytic", &T::initial_from_analytic},
+      {"analyses.transient.initial.impact_velocity", K::kNumber, Positive, "> 0", 0, "m/s", "none",
+       "a radial impact: at t = 0 the contact point moves outward into the stator at this speed, on top of the default "
+       "start (a rub that really begins, where a start at rest bounces off and never touches again; with "
+       "`from: analytic` only the runs that start as `default` get it)",
+       "0.5", &T::initial_impact_velocity},
       {"analyses.transient.relative_tolerance", K::kNumber, Tolerance, "in [1e-14, 1e-2]", 0, "-", "1e-6",
        "integrator error per step (converged: halving it moves precession by < 1e-6)", "1e-7", &T::relative_tolerance},
       {"analyses.transient.absolute_tolerance", K::kNumber, Positive, "> 0", 0, "m, m/s", "1e-10",

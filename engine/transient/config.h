@@ -31,6 +31,11 @@ struct TransientConfig {
   /// inside the first band's speeds, on the whip orbit (precession -whip_hz)
   /// above the whip onset, else at initial_precession_hz.
   bool initial_from_analytic = false;
+  /// initial.impact_velocity: the contact point moves radially outward, into
+  /// the stator, at this speed [m/s] at t = 0 (on top of the default start's
+  /// eccentricity and precession): a start whose rub really begins, as a
+  /// knock or a blade loss would begin it. Absent: at rest radially.
+  std::optional<double> initial_impact_velocity;
   std::optional<OrbitStart> orbit_start;  ///< set per run when initial_from_analytic finds an orbit
   double relative_tolerance = 1e-6;      ///< integrator relative error per step
   double absolute_tolerance = 1e-10;     ///< integrator absolute error per step [m, m/s]

@@ -43,7 +43,7 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
     throw std::invalid_argument("a free spin needs model.rotor.polar_inertia > 0");
 }
 
-State RubSystem::InitialState(double eccentricity, double precession_hz) const {
+State RubSystem::InitialState(double eccentricity, double precession_hz, double radial_velocity) const {
   State y = State::Zero(size());
   int first = 0;
   while (first < modes_ && std::abs(terms_[first].phi_b) < 1e-9 * max_phi_b_) ++first;
@@ -52,6 +52,9 @@ State RubSystem::InitialState(double eccentricity, double precession_hz) const {
   const double w = HzToRadS(precession_hz);
   y[2 * first] = eta;                       // eta = eta0 (real)
   y[2 * modes_ + 2 * first + 1] = w * eta;  // eta' = j w eta0
+  // A radial impact: Z_r(b)' = phi_b eta' gains the real (outward, along
+  // Z_r(b) = C_r e) velocity radial_velocity.
+  y[2 * modes_ + 2 * first] = radial_velocity / terms_[first].phi_b;
   y[phi_ + 1] = speed_.start_rad_s;
   return y;
 }

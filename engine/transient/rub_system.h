@@ -89,7 +89,7 @@ class RubSystem {
 
   /// Initial state: the first mode that moves the contact displaced to
   /// |Z_r(b)| = eccentricity * C_r along x, precessing at precession_hz.
-  State InitialState(double eccentricity, double precession_hz) const;
+  State InitialState(double eccentricity, double precession_hz, double radial_velocity = 0) const;
   /// The steady state of the linear system under a contact force F0 e^{j w t}
   /// (w = 2 pi precession_hz, signed): each mode at its receptance,
   /// eta_i = Phi_i(b) F0 / (omega_i^2 - w^2 + 2 j zeta_i omega_i w), the stator

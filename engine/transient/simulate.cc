@@ -236,7 +236,8 @@ TransientRunResult SimulateRun(const RubModel& m, const TransientConfig& config,
     options.initial_step = options.max_step * 1e-3;
     options.stop = stop;
     const State y0 = config.orbit_start ? system.OrbitState(*config.orbit_start)
-                                        : system.InitialState(config.initial_eccentricity, config.initial_precession_hz);
+                                        : system.InitialState(config.initial_eccentricity, config.initial_precession_hz,
+                                                              config.initial_impact_velocity.value_or(0.0));
     WindowStatistics stats(system, config);
     const bool speed_varies = config.speed_profile || speed.free_spin;
     const int track = config.track_windows >= 0 ? config.track_windows : (speed_varies ? kAutomaticTrackWindows : 0);

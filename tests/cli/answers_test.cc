@@ -230,3 +230,70 @@ TEST_F(Answers, BarthasStiffContactRunIsABouncingWhip) {
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+std::string ImpactStudy(const std::string& study, const std::string& initial, double imbalance = 0) {
+  return "study: " + study + R"(
+model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889, imbalance: )" +
+         std::to_string(imbalance) + R"(}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient:
+    speeds_rpm: [120, 200, 330]
+    duration_s: 10
+)" + initial;
+}
+
+TEST_F(Answers, ARadialImpactStartsARubThatTheDefaultStartNeverReaches) {
+  // Black's Jeffcott rotor from the default start: it bounces off and never
+  // touches again, and the note names what would touch.
+  WriteFile(dir_ + "/d.yaml", ImpactStudy("d", ""));
+  const auto d = RunStudyrun("run d.yaml --db d.db", dir_);
+  ASSERT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_EQ(Count("d.db", "SELECT count(*) FROM transient WHERE regime = 'no_contact'"), 3);
+  for (const char* said : {"none of the 3 transient runs reached contact", "started just touching (|Z_r(b)| = 1.0005 C_r)",
+                           "impact_velocity", "from: analytic", "model.rotor.imbalance = "})
+    EXPECT_NE(d.output.find(said), std::string::npos) << said << "\n" << d.output;
+  EXPECT_EQ(d.output.find("raise initial.eccentricity above 1"), std::string::npos) << d.output;
+  // Struck at 1 m/s into the stator the rub begins and settles where the
+  // analytic model says: rolling at omega r / C_r in the band, whip above the onset.
+  WriteFile(dir_ + "/i.yaml", ImpactStudy("i", "    initial: {impact_velocity: 1.0}\n"));
+  const auto i = RunStudyrun("run i.yaml --db i.db", dir_);
+  ASSERT_EQ(i.exit_code, 0) << i.output;
+  EXPECT_EQ(i.output.find("reached contact"), std::string::npos) << i.output;
+  EXPECT_EQ(Count("i.db", "SELECT count(*) FROM whirl_whip_map WHERE observed_regime = expected_regime"), 3);
+  // (rolling on the contact spring's deflection: |e| = C_r + N / k_L)
+  for (const double rpm : {120.0, 200.0}) {
+    const std::string at = " FROM transient WHERE speed_rpm = " + std::to_string(rpm);
+    const double rolling = rpm / 60 * 0.0889 / (0.04445 + Real("i.db", "SELECT mean_normal_force_n" + at) / 1.0e9);
+    EXPECT_NEAR(Real("i.db", "SELECT precession_hz" + at), -rolling, 1e-3 * rolling);
+  }
+  EXPECT_NEAR(Real("i.db", "SELECT precession_hz FROM transient WHERE speed_rpm = 330"),
+              -Real("i.db", "SELECT whip_hz FROM whip"), 0.02 * 8.3);
+}
+
+TEST_F(Answers, TheImbalanceTheNoteNamesDoesTouch) {
+  WriteFile(dir_ + "/d.yaml", ImpactStudy("d", ""));
+  const auto d = RunStudyrun("run d.yaml --db d.db", dir_);
+  const auto at = d.output.find("touches at ");
+  ASSERT_NE(at, std::string::npos) << d.output;
+  const double rpm = std::stod(d.output.substr(at + 11));
+  const auto from = d.output.find("model.rotor.imbalance = ", at);
+  const double imbalance = std::stod(d.output.substr(from + 24));
+  EXPECT_EQ(rpm, 200);  // the study's speed nearest the 148 rpm critical speed needs the least
+  // Its free response at the contact is C_r: m a omega^2 / |k - m omega^2 + j c omega| (Jeffcott).
+  const double w = rpm * 2 * M_PI / 60;
+  EXPECT_NEAR(imbalance * w * w / std::hypot(2.832e5 - 1171 * w * w, 182 * w), 0.04445, 0.04445 * 2e-3);
+  // With 1.5 times that imbalance the run at that speed touches.
+  WriteFile(dir_ + "/u.yaml", ImpactStudy("u", "", 1.5 * imbalance));
+  ASSERT_LE(RunStudyrun("run u.yaml --db u.db --quiet", dir_).exit_code, 1);
+  EXPECT_EQ(Count("u.db", "SELECT count(*) FROM transient WHERE speed_rpm = 200 AND regime <> 'no_contact'"), 1);
+}
+
+}  // namespace
+}  // namespace studyrun
