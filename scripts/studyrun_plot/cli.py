@@ -13,7 +13,7 @@ KIND
                   transient run as coloured cells, with the analytic whirl band
                   and whip onset overlaid; the regimes in the legend. With --x
                   and --y two swept model parameters of an analytic study: a
-                  map of --value (whip_hz, onset_rpm or friction_threshold),
+                  map of --value (whip_hz, onset_rpm, friction_threshold, any_band_friction_threshold, whip_mode_k),
                   the mean over other swept parameters only where every case
                   has one. --where "contact_friction = 0.2" picks the cases
                   when other parameters vary (a regime map refuses to overdraw).
@@ -66,7 +66,7 @@ def main(argv):
     parser.add_argument("--x", help="column for the x axis (map)")
     parser.add_argument("--y", help="column for the y axis (map)")
     parser.add_argument("--where", help="map: an SQL condition on the cases columns, e.g. \"contact_friction = 0.2\"")
-    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold; "
+    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm, friction_threshold (the first band's), any_band_friction_threshold or whip_mode_k; "
                         "sensitivity: the output (whip.onset_rpm)")
     parser.add_argument("--output", help="output .png or .svg")
     args = parser.parse_args(argv)

@@ -3,7 +3,9 @@ from .common import MissingData, axis_label, default_output, pyplot, regime_colo
 
 # The analytic quantities a map can show, with their axis labels.
 VALUES = {"whip_hz": "whip frequency [Hz]", "onset_rpm": "whip onset speed [rpm]",
-          "friction_threshold": "friction threshold (mu above which whirl exists) [-]"}
+          "friction_threshold": "first-band friction threshold (mu above which the first band, and whip, exist) [-]",
+          "any_band_friction_threshold": "any-band friction threshold (mu above which some whirl band exists in the sweep) [-]",
+          "whip_mode_k": "rotor mode the whip belongs to (whip_mode_k) [-]"}
 
 
 def overlapping(con, rows, args, source):
@@ -32,7 +34,13 @@ def plot(con, args):
     if args.x == "speed_rpm":
         if args.y not in cols:
             raise MissingData(f"--y {args.y} is not a column of cases")
-        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, m.regime, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
+        # The observed regime in the analytic model's words (a bouncing whip is
+        # backward_whip, drawn hatched); a database before it has regime only.
+        map_columns = {c[1] for c in con.execute("PRAGMA table_info(whirl_whip_map)")}
+        observed = "m.observed_regime" if "observed_regime" in map_columns else "m.regime"
+        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, {observed}, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
+        bouncing = set(con.execute(f"SELECT m.case_id, m.speed_rpm FROM whirl_whip_map m WHERE {observed} = 'backward_whip' "
+                                   f"AND m.contact_fraction < 0.99{where}").fetchall())
         if not rows:
             raise MissingData("no transient runs stored: the map needs analyses.transient in the study"
                               + (f" (or --where {args.where} selects none)" if args.where else ""))
@@ -44,12 +52,14 @@ def plot(con, args):
         # Each run's cell reaches halfway to its neighbours on its row, so the
         # uneven speeds of a refined study (sweep.refine) tile the row.
         for j, y in enumerate(ys):
-            row = sorted((x, regime) for yy, x, regime, _ in rows if yy == y)
-            row_x = [x for x, _ in row]
-            for i, (x, regime) in enumerate(row):
+            row = sorted((x, regime, case_id) for yy, x, regime, case_id in rows if yy == y)
+            row_x = [x for x, _, _ in row]
+            for i, (x, regime, case_id) in enumerate(row):
                 left = (row_x[i - 1] + x) / 2 if i > 0 else x - dx / 2
                 right = (x + row_x[i + 1]) / 2 if i + 1 < len(row) else x + dx / 2
-                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, color=regime_colour(regime)))
+                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, facecolor=regime_colour(regime),
+                                           edgecolor="white" if (case_id, x) in bouncing else "none",
+                                           hatch="//" if (case_id, x) in bouncing else None, lw=0))
             ax.plot(row_x, [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
         refined = con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'regime_boundaries'").fetchone()[0]
         if refined:
@@ -88,6 +98,9 @@ def plot(con, args):
         ax.set_ylabel(axis_label(con, args.y))
         names = [name for name, _ in regimes(con)]
         handles = [plt.Rectangle((0, 0), 1, 1, color=regime_colour(name)) for name in names]
+        if bouncing:
+            handles.append(plt.Rectangle((0, 0), 1, 1, facecolor=regime_colour("backward_whip"), edgecolor="white", hatch="//"))
+            names = names + ["backward_whip, bouncing"]
         # The regimes' legend under the axes, the analytic lines' inside.
         leg1 = ax.legend(handles, names, fontsize=7, ncol=6, loc="upper center", bbox_to_anchor=(0.5, -0.18),
                          title="observed regime", title_fontsize=7)

@@ -153,7 +153,13 @@ class PlotTest(unittest.TestCase):
                                                        "onset_rpm"], ["whip onset speed [rpm]"])
         self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
                                                        "friction_threshold", "--where", "rotor_modes = 3"],
-                          ["friction threshold"])
+                          ["first-band friction threshold", "the first band, and whip, exist"])
+        # One meaning per threshold (issue 23): the any-band one says so, and a map can colour by the whip's mode.
+        self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
+                                                       "any_band_friction_threshold", "--where", "rotor_modes = 3"],
+                          ["any-band friction threshold", "some whirl band exists"])
+        self.check_writes("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
+                                                       "whip_mode_k"], ["rotor mode the whip belongs to"])
         self.check_refuses("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
                                                         "nonsense"], ["--value"])
 
