@@ -66,7 +66,7 @@ studyrun_module(model
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
-          analytic/whirl_bands.cc analytic/whip_diagnosis.cc
+          analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc

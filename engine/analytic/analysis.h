@@ -46,6 +46,10 @@ struct AnalyticCaseResult {
   WhipSearchVerdict whip_search;
   /// The rotor mode the whip belongs to (with a whip only).
   std::optional<WhipMode> whip_mode;
+  /// The whip frequency with the gyroscopic moments at each transient speed
+  /// [rpm, Hz] (whip_at_speed.h; nullopt: no whip at that speed); filled by
+  /// run/ for a study with both analyses.
+  std::vector<std::pair<double, std::optional<double>>> whip_at_speed;
   /// The band speeds come from the compliant rolling orbit (contact_compliance).
   bool contact_compliance = false;
   std::vector<FrictionCurvePoint> curve;

@@ -7,6 +7,7 @@
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
 #include "engine/analytic/receptance.h"
+#include "engine/analytic/whip_at_speed.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/run/regime_words.h"
@@ -22,11 +23,22 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   // band, none elsewhere. Rolling is Omega = omega r / C_r on the rigid
   // contact (Eq. 12), or, when the band speeds came from the compliant orbit,
   // Omega = omega r / (C_r + delta(N(Omega))) solved inside the band.
-  const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
+  // A gyroscopic rotor whips spinning at the running speed, not the rolling
+  // one: its whip orbit is the one at that speed (whip_at_speed.h), with the
+  // receptance whose spin kappa Omega is the running speed there.
+  double kappa = m.contact.clearance / m.rotor.radius;
   double omega_hz = 0;
   if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm) {
     omega_hz = *a.whirl.whip_hz;
-  } else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second) {
+    if (!rotor.gyroscopic.empty())
+      for (const auto& [rpm, hz] : a.whip_at_speed)
+        if (rpm == speed_rpm && hz) {
+          omega_hz = *hz;
+          kappa = RpmToRadS(speed_rpm) / HzToRadS(*hz);
+        }
+  }
+  const analytic::Receptance s(rotor, m.stator, kappa);
+  if (omega_hz <= 0 && !a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second) {
     if (!a.contact_compliance) {
       omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
     } else if (const auto hz = analytic::CompliantRollingPrecessionHz(m, s, a.whirl.bands.front(), speed_rpm)) {
@@ -82,6 +94,11 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
       // The analytic solution of this same case (the study's own, or one
       // swept to the derived frequency when the study has none or its sweep
       // ends below the pinned frequency): the start and the words read it.
+      // The whip with the gyroscopic moments at each running speed (whip_at_speed.h).
+      if (r.analytic)
+        for (double speed : speeds)
+          r.analytic->whip_at_speed.emplace_back(speed,
+                                                 analytic::WhipAtSpeedHz(*r.analytic, *study.analytic, m, rub.rotor, speed));
       // Only the start may fail the case: the words do without.
       std::optional<analytic::AnalyticCaseResult> a;
       if (r.analytic && (study.transient->initial_from_analytic || r.analytic->whirl.sign_change_hz)) {

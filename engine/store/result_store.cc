@@ -124,6 +124,8 @@ struct ResultStore::Statements {
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
         clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whirl_modes(db, "DELETE FROM whirl_mode_rows WHERE case_id = ?"),
+        clear_whip_speeds(db, "DELETE FROM whip_speed_points WHERE case_id = ?"),
+        whip_speed(db, "INSERT INTO whip_speed_points (case_id, speed_rpm, whip_hz) VALUES (?,?,?)"),
         rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
         whirl_mode(db,
@@ -160,7 +162,7 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whirl_modes, rotor_modes, case_setting, whirl_mode;
+  Statement clear_rotor_modes, clear_whirl_modes, clear_whip_speeds, whip_speed, rotor_modes, case_setting, whirl_mode;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
 };
 
@@ -319,7 +321,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before)
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whirl_modes})
+                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whirl_modes, &st.clear_whip_speeds})
       clear->Bind(1, r.case_id).Run();
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -343,6 +345,11 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.curve.Bind(1, r.case_id).Bind(2, ++i).Bind(3, p.frequency_hz);
       BindOptional(st.curve, 4, std::isfinite(p.mu_required) ? std::optional(p.mu_required) : std::nullopt);
       st.curve.Bind(5, p.re_s).Bind(6, p.im_s).Run();
+    }
+    for (const auto& [rpm, hz] : a.whip_at_speed) {
+      st.whip_speed.Bind(1, r.case_id).Bind(2, rpm);
+      BindOptional(st.whip_speed, 3, hz);
+      st.whip_speed.Run();
     }
     for (const auto& p : a.synchronous) {
       st.sync.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, p.branch);
@@ -457,7 +464,7 @@ void ResultStore::WriteSensitivity(const std::string& output, const std::vector<
 void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                           &st.clear_track})
+                           &st.clear_track, &st.clear_whip_speeds})
     clear->Bind(1, r.case_id).Run();
   st.outcome.Bind(1, r.case_id).Bind(2, std::string_view(results::kStatusFailed)).Bind(3, std::string_view(r.error));
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
@@ -510,7 +517,8 @@ void ResultStore::ResetStatements() {
   // Step resets a statement that failed; this clears the bindings an aborted
   // case left on the others.
   Statements& st = *statements_;
-  for (Statement* s : {&st.outcome, &st.band, &st.curve, &st.sync, &st.transient, &st.series, &st.track, &st.insert_case})
+  for (Statement* s : {&st.outcome, &st.band, &st.curve, &st.sync, &st.transient, &st.series, &st.track, &st.insert_case,
+                       &st.whip_speed})
     s->Reset();
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "engine/common/units.h"
@@ -64,9 +65,29 @@ State RubSystem::OrbitState(const OrbitStart& orbit) const {
   const double w = HzToRadS(orbit.precession_hz);
   const Complex f0 = -Complex(orbit.normal_force_n, orbit.friction_force_n);  // F_r at t = 0, contact along +x
   const Complex jw(0, w);
+  // A coupled rotor's modes move together on the orbit: eta0 solves
+  // (Lambda - w^2 + j w (diag(2 zeta omega_n) + C_m) + omega w G_m) eta0 = Phi_b F_r(0),
+  // the modal equations (Derivative) for eta = eta0 e^{j w t} at spin omega.
+  Eigen::VectorXcd coupled_eta;
+  if (!damping_coupling_.empty() || !gyroscopic_.empty()) {
+    const double omega = speed_.start_rad_s;
+    Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(modes_, modes_);
+    Eigen::VectorXcd rhs(modes_);
+    for (int i = 0; i < modes_; ++i) {
+      const auto& t = terms_[i];
+      a(i, i) = Complex(t.w2 - w * w, t.two_zeta_w * w);
+      rhs(i) = t.phi_b * f0;
+      for (int j = 0; j < modes_; ++j) {
+        const size_t k = static_cast<size_t>(i) * static_cast<size_t>(modes_) + static_cast<size_t>(j);
+        if (!damping_coupling_.empty()) a(i, j) += jw * damping_coupling_[k];
+        if (!gyroscopic_.empty()) a(i, j) += omega * w * gyroscopic_[k];
+      }
+    }
+    coupled_eta = a.partialPivLu().solve(rhs);
+  }
   for (int i = 0; i < modes_; ++i) {
     const auto& t = terms_[i];
-    const Complex eta = t.phi_b * f0 / Complex(t.w2 - w * w, t.two_zeta_w * w);
+    const Complex eta = coupled_eta.size() > 0 ? coupled_eta(i) : t.phi_b * f0 / Complex(t.w2 - w * w, t.two_zeta_w * w);
     const Complex rate = jw * eta;
     y[2 * i] = eta.real();
     y[2 * i + 1] = eta.imag();

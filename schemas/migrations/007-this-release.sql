@@ -96,4 +96,23 @@ CREATE VIEW all_whirl_whip_map AS
   LEFT JOIN case_results a ON a.case_id = t.case_id
   LEFT JOIN whirl_bands b ON b.case_id = t.case_id AND b.k = 1;
 CREATE VIEW whirl_whip_map AS SELECT v.* FROM all_whirl_whip_map v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+-- The whip with the gyroscopic moments at the running speed of each transient
+-- run (in whip the rotor slips and spins at the running speed, not at the
+-- rolling speed Omega C_r / r the whirl bands use), beside the rolling whip
+-- and the transient's own whip at that speed.
+CREATE TABLE IF NOT EXISTS whip_speed_points (
+  case_id   INTEGER NOT NULL REFERENCES study_cases(case_id),
+  speed_rpm REAL NOT NULL,
+  whip_hz   REAL,                 -- NULL: no whip at that speed
+  PRIMARY KEY (case_id, speed_rpm)
+) WITHOUT ROWID;
+CREATE VIEW IF NOT EXISTS all_whip_at_speed AS
+  SELECT p.case_id, p.speed_rpm, p.whip_hz, o.whip_hz AS rolling_whip_hz,
+         CASE WHEN coalesce(t.observed_regime, t.regime) = 'backward_whip' THEN -t.precession_hz END AS transient_whip_hz,
+         CASE WHEN coalesce(t.observed_regime, t.regime) = 'backward_whip' THEN -t.precession_hz - p.whip_hz END AS difference_hz
+  FROM whip_speed_points p
+  LEFT JOIN case_results o ON o.case_id = p.case_id
+  LEFT JOIN transient_runs t ON t.case_id = p.case_id AND t.speed_rpm = p.speed_rpm;
+CREATE VIEW IF NOT EXISTS whip_at_speed AS
+  SELECT v.* FROM all_whip_at_speed v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
 -- (end answers) ---------------------------------------------------------------

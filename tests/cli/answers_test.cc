@@ -297,3 +297,56 @@ TEST_F(Answers, TheImbalanceTheNoteNamesDoesTouch) {
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+TEST_F(Answers, WhipAtSpeedFollowsTheTransientOfAGyroscopicRotor) {
+  // A 300 kg disk of polar inertia 300 kg m^2 on the simple shaft, rubbing
+  // 2 m from a support: whipping, the rotor spins at the running speed and
+  // the tilting mode softens, so the whip falls with speed; the rolling
+  // whip (gyroscopics at Omega C_r / r) does not move.
+  WriteFile(dir_ + "/g.yaml", R"(study: gyro
+model:
+  rotor:
+    type: finite_element
+    beam: euler_bernoulli
+    material: {density: 7833, youngs_modulus: 2.068e11, poisson_ratio: 0.3}
+    sections:
+      - {length: 12.04, diameter: 0.1778, elements: 24}
+    disks:
+      - {location: 2.0, mass: 300, polar_inertia: 300, diametral_inertia: 150}
+    bearings:
+      - {location: 0, stiffness: 1.0e12}
+      - {location: 12.04, stiffness: 1.0e12}
+    modes: 3
+    damping_ratio: 0.005
+    gyroscopic: true
+    contact_location: 2.0
+    radius: 0.0889
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25}
+analyses:
+  analytic: {max_frequency_hz: 50}
+  transient:
+    speeds_rpm: [600, 1500]
+    duration_s: 10
+    initial: {from: analytic}
+)");
+  ASSERT_EQ(RunStudyrun("run g.yaml --db g.db --quiet", dir_).exit_code, 0);
+  EXPECT_EQ(Count("g.db", "SELECT count(*) FROM whip_at_speed WHERE transient_whip_hz IS NOT NULL"), 2);
+  for (const char* rpm : {"600", "1500"}) {
+    const std::string at = std::string(" FROM whip_at_speed WHERE speed_rpm = ") + rpm;
+    const double at_speed = Real("g.db", "SELECT whip_hz" + at), rolling = Real("g.db", "SELECT rolling_whip_hz" + at);
+    const double observed = Real("g.db", "SELECT transient_whip_hz" + at);
+    EXPECT_LT(at_speed, rolling) << rpm;
+    EXPECT_LT(std::abs(observed - at_speed), 0.01 * at_speed) << rpm;
+    EXPECT_LT(std::abs(observed - at_speed), 0.5 * std::abs(observed - rolling)) << rpm;
+    EXPECT_NEAR(Real("g.db", "SELECT difference_hz" + at), observed - at_speed, 1e-12) << rpm;
+  }
+  EXPECT_LT(Real("g.db", "SELECT whip_hz FROM whip_at_speed WHERE speed_rpm = 1500"),
+            Real("g.db", "SELECT whip_hz FROM whip_at_speed WHERE speed_rpm = 600"));
+}
+
+}  // namespace
+}  // namespace studyrun
