@@ -7,7 +7,8 @@
 -- transient run says what it observed in the analytic model's words
 -- (observed_regime: a bouncing whip is backward_whip) and what that model
 -- expects at its speed (expected_regime); sensitivity counts the rows it left
--- out. Rows written before this step keep NULL in the new columns; the views
+-- out; whip_at_speed gives the whip with the gyroscopics at each transient
+-- speed. Rows written before this step keep NULL in the new columns; the views
 -- then fall back on the rules of the earlier steps. This part recreates
 -- all_analytic, all_whip, all_transient, all_whirl_whip_map and their
 -- current-plan views (another part extending these views must start from here).
