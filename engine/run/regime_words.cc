@@ -26,8 +26,8 @@ std::string ObservedRegime(const transient::TransientRunResult& t, std::optional
 
 std::string ExpectedRegime(const analytic::AnalyticCaseResult& a, const model::Model& m, const analytic::Receptance& s,
                            double speed_rpm) {
-  for (const auto& [low, high] : a.band_rpm)
-    if (speed_rpm >= low && speed_rpm <= high) return transient::Name(transient::Regime::kBackwardWhirl);
+  auto inside = [&](const std::pair<double, double>& band) { return speed_rpm >= band.first && speed_rpm <= band.second; };
+  if (!a.band_rpm.empty() && inside(a.band_rpm.front())) return transient::Name(transient::Regime::kBackwardWhirl);
   if (m.rotor.imbalance > 0) {
     analytic::AnalyticConfig config;
     config.contact_compliance = a.contact_compliance;
@@ -38,6 +38,8 @@ std::string ExpectedRegime(const analytic::AnalyticCaseResult& a, const model::M
       return transient::Name(transient::Regime::kForwardRub);
   }
   if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm) return transient::Name(transient::Regime::kBackwardWhip);
+  for (const auto& band : a.band_rpm)
+    if (inside(band)) return transient::Name(transient::Regime::kBackwardWhirl);
   return transient::Name(transient::Regime::kNoContact);
 }
 

@@ -25,13 +25,16 @@ std::string ObservedRegime(const transient::TransientRunResult& t, std::optional
 
 /// What the analytic model sustains at `speed_rpm` once the rotor rubs, in
 /// the observed words, first rule that holds:
-///   backward_whirl  the speed lies inside some whirl band's speed range
-///                   (rolling: friction drives a touching rotor into it, and
-///                   a transient with a synchronous-rub solution at the same
-///                   speed rolls too, tested on Black's Jeffcott rotor);
+///   backward_whirl  the speed lies inside the first whirl band's speeds
+///                   (rolling: a touching rotor there rolls, even where a
+///                   synchronous rub also exists: tested on Black's Jeffcott
+///                   rotor);
 ///   forward_rub     Black's synchronous full-annular rub (Eqs. 4-7) has a
 ///                   solution at that speed for the case's imbalance;
-///   backward_whip   a whip is predicted and the speed is above its onset;
+///   backward_whip   a whip is predicted and the speed is above its onset
+///                   (also where a higher band's speeds reach: the simple
+///                   shaft at L/4 whips there);
+///   backward_whirl  the speed lies inside another band's speeds;
 ///   no_contact      else: no steady rub is sustained.
 /// It does not say whether a run's start reaches the stator: no_contact
 /// observed against backward_whip expected means the start did not.

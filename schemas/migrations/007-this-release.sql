@@ -91,7 +91,19 @@ CREATE VIEW all_whirl_whip_map AS
                         AND t.speed_rpm >= r.low_rpm AND t.speed_rpm <= r.high_rpm) THEN 'backward_whirl'
            ELSE 'no_contact'
          END AS expected_regime,
-         a.whip_mode_k, a.coincidence
+         a.whip_mode_k, a.coincidence,
+         -- The deepest penetration, from the peak normal force through the
+         -- contact law without its damping (linear N / k_L, Hunt-Crossley
+         -- (N / k_NL)^(1/m)), in metres and in clearances: a penalty law
+         -- stands for a local surface compliance, so a run that sinks more than
+         -- a fifth of the clearance into the stator has left the range where
+         -- it means anything (contact_law_valid = 0).
+         CASE WHEN c.contact_law = 'hunt_crossley' THEN pow(t.peak_normal_force_n / c.contact_stiffness, 1.0 / c.contact_exponent)
+              ELSE t.peak_normal_force_n / c.contact_stiffness END AS peak_penetration_m,
+         CASE WHEN c.contact_law = 'hunt_crossley' THEN pow(t.peak_normal_force_n / c.contact_stiffness, 1.0 / c.contact_exponent)
+              ELSE t.peak_normal_force_n / c.contact_stiffness END / c.contact_clearance AS peak_penetration_ratio,
+         (CASE WHEN c.contact_law = 'hunt_crossley' THEN pow(t.peak_normal_force_n / c.contact_stiffness, 1.0 / c.contact_exponent)
+               ELSE t.peak_normal_force_n / c.contact_stiffness END <= 0.2 * c.contact_clearance) AS contact_law_valid
   FROM transient_runs t
   JOIN all_cases c ON c.case_id = t.case_id
   LEFT JOIN case_results a ON a.case_id = t.case_id

@@ -350,3 +350,54 @@ analyses:
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+TEST_F(Answers, OnTheShippedSimpleShaftTheExpectedRegimeIsTheObservedOneButAtTheTransition) {
+  const auto r = RunStudyrun("run " STUDYRUN_SOURCE_DIR "/studies/childs2007-simple-shaft-transient.yaml --db s.db --quiet", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map"), 20);
+  // The one disagreement: rolling just above the whip onset (Fig. 11's transition).
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE observed_regime <> expected_regime"), 1);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE observed_regime <> expected_regime AND"
+                          " rotor_contact_location = 6.02 AND speed_rpm = 260 AND observed_regime = 'backward_whirl'"
+                          " AND speed_rpm > onset_rpm"),
+            1);
+  // At L/4 the 360 rpm run whips inside the second band's speeds: whip is expected there.
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE rotor_contact_location = 3.01 AND speed_rpm = 360"
+                          " AND expected_regime = 'backward_whip' AND predicted_regime = 'backward_whip'"),
+            1);
+  // The paper's model rubs well inside its contact law's range (about 0.09 C_r at most).
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE contact_law_valid = 0"), 0);
+  EXPECT_LT(Real("s.db", "SELECT max(peak_penetration_ratio) FROM whirl_whip_map"), 0.1);
+}
+
+TEST_F(Answers, ARunThatSinksDeepIntoTheStatorIsFlagged) {
+  // Black's Jeffcott rotor struck into a soft linear contact (1e6 N/m) at
+  // 200 rpm sinks its normal force's N / k_L, far more than a fifth of C_r.
+  WriteFile(dir_ + "/p.yaml", R"(study: p
+model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient:
+    speeds_rpm: [200]
+    duration_s: 10
+    initial: {impact_velocity: 1.0}
+sweep:
+  grid:
+    model.contact.stiffness: [1.0e6, 1.0e9]
+)");
+  ASSERT_LE(RunStudyrun("run p.yaml --db p.db --quiet", dir_).exit_code, 1);
+  const std::string soft = " FROM whirl_whip_map WHERE contact_stiffness = 1.0e6";
+  EXPECT_EQ(Count("p.db", "SELECT contact_law_valid" + soft), 0);
+  EXPECT_NEAR(Real("p.db", "SELECT peak_penetration_m" + soft), Real("p.db", "SELECT peak_normal_force_n" + soft) / 1.0e6,
+              1e-12);
+  EXPECT_EQ(Count("p.db", "SELECT contact_law_valid FROM whirl_whip_map WHERE contact_stiffness = 1.0e9"), 1);
+}
+
+}  // namespace
+}  // namespace studyrun
