@@ -404,7 +404,14 @@ int PlanCommand(const std::string& study_file, int rows, bool json) {
     for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
       const auto values = plan.Case(i);
       std::vector<std::string> row = {std::to_string(i + 1), plan.Hash(values).substr(0, 12)};
-      for (const study::SweepAxis* axis : plan.swept()) row.push_back(model::DisplayText(axis->ValueIn(values)));
+      for (const study::SweepAxis* axis : plan.swept()) {
+        const auto value = axis->ValueIn(values);
+        // A swept start shows its word (stored as 1 = analytic, 0 = default).
+        if (axis->IsSetting() && s.setting_axes[static_cast<size_t>(axis->setting)].flag)
+          row.push_back(std::get<double>(value) != 0 ? "analytic" : "default");
+        else
+          row.push_back(model::DisplayText(value));
+      }
       table.push_back(row);
     }
     PrintTable(std::cout, header, table, false);

@@ -64,7 +64,13 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
 transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::CaseValues& values) {
   // A swept start setting: this case's value.
   transient::TransientConfig own = *study.transient;
-  for (size_t k = 0; k < study.setting_axes.size(); ++k) own.*(study.setting_axes[k].member) = values.settings[k];
+  for (size_t k = 0; k < study.setting_axes.size(); ++k) {
+    const auto& axis = study.setting_axes[k];
+    if (axis.flag)
+      own.*(axis.flag) = values.settings[k] != 0;  // initial.from: 1 = analytic
+    else
+      own.*(axis.member) = values.settings[k];
+  }
   return own;
 }
 
@@ -101,16 +107,16 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
                                                  analytic::WhipAtSpeedHz(*r.analytic, *study.analytic, m, rub.rotor, speed));
       // Only the start may fail the case: the words do without.
       std::optional<analytic::AnalyticCaseResult> a;
-      if (r.analytic && (study.transient->initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
+      if (r.analytic && (own.initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
         a = *r.analytic;
       } else {
         try {
           a = analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
         } catch (const std::exception&) {
-          if (study.transient->initial_from_analytic) throw;
+          if (own.initial_from_analytic) throw;
         }
       }
-      if (study.transient->initial_from_analytic)
+      if (own.initial_from_analytic)
         for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, *a, m, rub.rotor, speeds[i]);
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)

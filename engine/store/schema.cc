@@ -26,8 +26,15 @@ std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes, const
   for (const auto& axis : record_axes)
     columns += fmt::format(", json_extract(c.{}, '{}') AS {}", axis.list_column, axis.json_path, axis.column_name);
   for (const auto& column : setting_columns)
-    columns += fmt::format(", (SELECT s.value FROM case_settings s WHERE s.case_id = c.case_id AND s.column_name = '{0}') AS {0}",
-                           column);
+    // The start (analyses.transient.initial.from) is stored as 1 = analytic,
+    // 0 = default, and shown as its word.
+    columns += column == "transient_initial_from"
+                   ? fmt::format(", (SELECT CASE s.value WHEN 1 THEN 'analytic' ELSE 'default' END FROM case_settings s"
+                                 " WHERE s.case_id = c.case_id AND s.column_name = '{0}') AS {0}",
+                                 column)
+                   : fmt::format(", (SELECT s.value FROM case_settings s WHERE s.case_id = c.case_id AND"
+                                 " s.column_name = '{0}') AS {0}",
+                                 column);
   columns += aliases;
   return fmt::format(
       "DROP VIEW IF EXISTS all_cases;\n"

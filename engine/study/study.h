@@ -26,7 +26,10 @@ inline constexpr int kMaxSeriesPoints = 100'000;
 /// Study::setting_axes.
 struct SettingAxis {
   std::string path;                              ///< "analyses.transient.initial.eccentricity"
-  double transient::TransientConfig::*member;    ///< where a case's value goes
+  double transient::TransientConfig::*member;    ///< where a case's value goes (nullptr for a switch)
+  /// A swept switch instead (analyses.transient.initial.from: the value 1 is
+  /// `analytic`, 0 `default`); nullptr for a number.
+  bool transient::TransientConfig::*flag = nullptr;
 };
 
 /// SweepAxis::parameter of an axis that sweeps an analysis setting.

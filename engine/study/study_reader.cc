@@ -535,10 +535,13 @@ void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_no
                      std::vector<SweepAxis>& axes) {
   const AnalysisSetting* setting = FindSetting(key);
   const auto* member = setting ? std::get_if<double transient::TransientConfig::*>(&setting->member) : nullptr;
-  if (!setting || !member || setting->kind != SettingKind::kNumber || key.rfind("analyses.transient.initial.", 0) != 0) {
+  const auto* flag = setting ? std::get_if<bool transient::TransientConfig::*>(&setting->member) : nullptr;
+  const bool start_from = flag && setting->kind == SettingKind::kStartFrom;
+  if (!setting || (!start_from && (!member || setting->kind != SettingKind::kNumber)) ||
+      key.rfind("analyses.transient.initial.", 0) != 0) {
     r.Error(key_node, key,
-            "not a setting that can be swept (analyses.transient.initial.eccentricity and "
-            "analyses.transient.initial.precession_hz can)");
+            "not a setting that can be swept (analyses.transient.initial.eccentricity, "
+            "analyses.transient.initial.precession_hz and analyses.transient.initial.from can)");
     return;
   }
   for (const auto& earlier : s.setting_axes)
@@ -546,6 +549,33 @@ void ReadSettingAxis(Reader& r, const std::string& key, const YAML::Node& key_no
       r.Error(key_node, key, "is swept twice (each parameter may be one axis only)");
       return;
     }
+  if (start_from) {
+    // Where runs start, as words: each case runs from one start, so a study
+    // keeps every attractor a speed admits from the starts given.
+    if (!node.IsSequence() || node.size() == 0) {
+      r.Error(node, key, "must be a list of starts, e.g. [analytic, default]");
+      return;
+    }
+    SweepAxis axis{kSettingAxis, {}, MarkOf(key_node), -1, key.substr(std::string("analyses.").size()), MarkOf(node),
+                   static_cast<int>(s.setting_axes.size())};
+    for (const auto& item : node) {
+      const std::string word = item.IsScalar() ? item.Scalar() : "";
+      if (word != "default" && word != "analytic") {
+        r.Error(item, key, fmt::format("a start is default or analytic, got {}", item.IsScalar() ? word : "a non-word"));
+        return;
+      }
+      const double v = word == "analytic" ? 1.0 : 0.0;
+      for (const auto& earlier : axis.values)
+        if (std::get<double>(earlier) == v) {
+          r.Error(item, key, fmt::format("{} appears twice on this axis (the same cases twice)", word));
+          return;
+        }
+      axis.values.push_back(v);
+    }
+    s.setting_axes.push_back({key, nullptr, *flag});
+    axes.push_back(std::move(axis));
+    return;
+  }
   auto xs = r.NumberList(node, key);
   if (!xs) return;
   SweepAxis axis{kSettingAxis, {}, MarkOf(key_node), -1, key.substr(std::string("analyses.").size()), MarkOf(node),
@@ -574,7 +604,8 @@ void CompleteSettingAxes(Reader& r, Study& s) {
             "a swept transient setting needs analyses.transient (add it, with its speeds_rpm, or remove the axis)");
     return;
   }
-  for (const auto& axis : s.setting_axes) s.base_settings.push_back((*s.transient).*axis.member);
+  for (const auto& axis : s.setting_axes)
+    s.base_settings.push_back(axis.flag ? ((*s.transient).*axis.flag ? 1.0 : 0.0) : (*s.transient).*axis.member);
 }
 
 // One sweep axis: a list form of values of the parameter's kind.

@@ -401,3 +401,61 @@ sweep:
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+const std::string kStartSwept = R"(study: starts
+model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient:
+    speeds_rpm: [200, 330]
+    duration_s: 10
+sweep:
+  grid:
+)";
+
+TEST_F(Answers, TheStartIsASweepAxisSoEveryAttractorReachedIsKept) {
+  WriteFile(dir_ + "/s.yaml", kStartSwept + "    analyses.transient.initial.from: [analytic, default]\n");
+  const auto plan = RunStudyrun("plan s.yaml", dir_);
+  ASSERT_EQ(plan.exit_code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("analytic"), std::string::npos) << plan.output;
+  ASSERT_EQ(RunStudyrun("run s.yaml --db s.db --quiet", dir_).exit_code, 0);
+  // From the analytic orbits the rotor whirls and whips; from the default start it never touches.
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE transient_initial_from = 'analytic'"
+                          " AND observed_regime = expected_regime"),
+            2);
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE transient_initial_from = 'default'"
+                          " AND observed_regime = 'no_contact'"),
+            2);
+  EXPECT_EQ(Count("s.db", "SELECT count(DISTINCT hash) FROM cases"), 2);
+  // The analytic start's case is the case of the study that fixes it there
+  // (its runs start the same way): the same precession to the bit.
+  std::string fixed = kStartSwept + "    model.contact.friction: [0.25]\n";
+  fixed.replace(fixed.find("    duration_s: 10\n"), 19, "    duration_s: 10\n    initial: {from: analytic}\n");
+  WriteFile(dir_ + "/a.yaml", fixed);
+  ASSERT_EQ(RunStudyrun("run a.yaml --db a.db --quiet", dir_).exit_code, 0);
+  for (const char* rpm : {"200", "330"})
+    EXPECT_EQ(Real("a.db", std::string("SELECT precession_hz FROM transient WHERE speed_rpm = ") + rpm),
+              Real("s.db", std::string("SELECT precession_hz FROM whirl_whip_map WHERE transient_initial_from = 'analytic'"
+                                       " AND speed_rpm = ") + rpm));
+}
+
+TEST_F(Answers, AStartThatIsNoneOfTheWordsIsRefusedWhereItIsWritten) {
+  WriteFile(dir_ + "/s.yaml", kStartSwept + "    analyses.transient.initial.from: [analytic, sideways]\n");
+  const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:13:49:"), std::string::npos) << r.output;  // the word itself
+  EXPECT_NE(r.output.find("analyses.transient.initial.from"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a start is default or analytic, got sideways"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/s.db"));
+  WriteFile(dir_ + "/t.yaml", kStartSwept + "    analyses.transient.initial.from: [default, default]\n");
+  EXPECT_EQ(RunStudyrun("plan t.yaml", dir_).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace studyrun
