@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/stator_receptance.h"
@@ -68,20 +69,45 @@ WhipSearchVerdict JudgeWhipSearch(const Receptance& s, double mu, double max_fre
   return v;
 }
 
-double RotorMass(const model::Rotor& r) {
+namespace {
+
+double MassOf(const model::JeffcottRotor& j) { return j.mass; }
+double MassOf(const model::UniformBeamRotor& b) { return b.density * model::SectionArea(b) * b.length; }
+double MassOf(const model::FiniteElementRotor& fe) {
+  double mass = 0;
+  for (const auto& s : fe.sections)
+    mass += fe.density * kPi / 4 * (s.diameter * s.diameter - s.inner_diameter * s.inner_diameter) * s.length;
+  for (const auto& d : fe.disks) mass += d.mass;
+  return mass;
+}
+
+// The rotor as a variant of its kinds (main after issue 20) or as a type word
+// with a field per kind (before it): the first overload wins where it
+// compiles, and the second is never instantiated then. Once both are merged
+// the second can go.
+struct MassOfKind {
+  template <class Kind>
+  double operator()(const Kind& k) const {
+    return MassOf(k);
+  }
+};
+template <class R>
+auto MassOfRotor(const R& r, int) -> decltype(std::visit(MassOfKind{}, r.kind)) {
+  return std::visit(MassOfKind{}, r.kind);
+}
+template <class R>
+double MassOfRotor(const R& r, long) {
   switch (r.type) {
-    case model::RotorType::kJeffcott: return r.jeffcott.mass;
-    case model::RotorType::kUniformBeam: return r.beam.density * model::SectionArea(r.beam) * r.beam.length;
-    case model::RotorType::kFiniteElement: {
-      double mass = 0;
-      for (const auto& s : r.fe.sections)
-        mass += r.fe.density * kPi / 4 * (s.diameter * s.diameter - s.inner_diameter * s.inner_diameter) * s.length;
-      for (const auto& d : r.fe.disks) mass += d.mass;
-      return mass;
-    }
+    case decltype(r.type)::kJeffcott: return MassOf(r.jeffcott);
+    case decltype(r.type)::kUniformBeam: return MassOf(r.beam);
+    case decltype(r.type)::kFiniteElement: return MassOf(r.fe);
   }
   return 0;
 }
+
+}  // namespace
+
+double RotorMass(const model::Rotor& r) { return MassOfRotor(r, 0); }
 
 std::optional<WhipMode> IdentifyWhipMode(const model::Model& m, const model::ModalRotor& rotor, const WhirlAnalysis& w) {
   if (!w.whip_hz || !w.sign_change_hz || rotor.modes.empty()) return std::nullopt;

@@ -3,6 +3,7 @@
 // g = Im S + mu Re S, checked against a direct solve of the modal matrices.
 #include <cmath>
 #include <complex>
+#include <string>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -42,13 +43,13 @@ analyses:
 )";
 
 model::Model GyroShaft(bool gyroscopic = true) {
-  const study::Study s = study::ParseStudy(kGyroShaft, "gyro.yaml");
+  std::string text = kGyroShaft;
+  if (!gyroscopic) text.replace(text.find("gyroscopic: true"), 16, "gyroscopic: false");
+  const study::Study s = study::ParseStudy(text, "gyro.yaml");
   const study::Plan plan(s);
   model::CaseValues v;
   plan.CaseInto(0, v);
-  model::Model m = model::BuildModel(v.model);
-  m.rotor.fe.gyroscopic = gyroscopic;
-  return m;
+  return model::BuildModel(v.model);
 }
 
 // g = Im S + mu Re S at backward precession hz with the rotor spinning at
@@ -68,8 +69,8 @@ double DirectG(const model::Model& m, const model::ModalRotor& r, double hz, dou
     a(i, i) += std::pow(r.modes[ui].natural_frequency, 2) - w * w;
   }
   const std::complex<double> alpha = phi.transpose() * a.partialPivLu().solve(phi);
-  const auto& st = m.stator;
-  const std::complex<double> beta = 1.0 / std::complex<double>(st.stiffness - st.mass * w * w, -st.damping * w);
+  // The point-mass stator 139 kg, 3.361e6 N/m, 216 N s/m at -w, Eq. (7).
+  const std::complex<double> beta = 1.0 / std::complex<double>(3.361e6 - 139 * w * w, -216 * w);
   const std::complex<double> s = alpha + beta;
   return s.imag() + m.contact.friction * s.real();
 }

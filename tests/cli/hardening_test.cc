@@ -101,6 +101,14 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
     for (const auto& view : views) db.Exec("DROP VIEW " + view);
     db.Exec("DROP TABLE record_axes; DROP TABLE rotor_mode_sets; DROP TABLE whirl_mode_rows; DROP TABLE plan_ranges;"
             "DROP TABLE setting_axes; DROP TABLE case_settings;");
+    // Step 7's columns and table (the answers of issue 23).
+    for (const char* column : {"whip_search", "whip_search_reason", "suggested_max_frequency_hz",
+                               "any_band_friction_threshold", "any_band_friction_threshold_hz", "whip_mode_k",
+                               "whip_mode_hz", "whip_mode_pinned_hz", "whip_mode_share", "coincidence",
+                               "coincidence_reason"})
+      db.Exec(std::string("ALTER TABLE case_results DROP COLUMN ") + column);
+    db.Exec("ALTER TABLE transient_runs DROP COLUMN observed_regime; ALTER TABLE transient_runs DROP COLUMN expected_regime;"
+            "DROP TABLE whip_speed_points; ALTER TABLE sensitivity DROP COLUMN dropped_rows;");
     const auto& specs = model::ModelParameters();
     for (size_t p = model::kFirstReleaseParameters; p < specs.size(); ++p)
       db.Exec("ALTER TABLE study_cases DROP COLUMN " + model::ColumnName(specs[p]));

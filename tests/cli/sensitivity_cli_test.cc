@@ -74,7 +74,7 @@ TEST(SensitivityCommand, AViewOrColumnItCannotReadIsAnOptionErrorNamingTheChoice
     EXPECT_NE(r.output.find(std::string("error: --by ") + by + ": not a view of case results; one of analytic, cases, "),
               std::string::npos)
         << r.output;
-    EXPECT_NE(r.output.find(", whip, whirl_ranges, whirl_whip_map\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(", whip, whip_at_speed, whirl_ranges, whirl_whip_map\n"), std::string::npos) << r.output;
   }
   auto r = testing::RunStudyrun("sensitivity s.db --output whip.nope", dir);
   EXPECT_EQ(r.exit_code, 2);
