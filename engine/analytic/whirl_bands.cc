@@ -109,10 +109,13 @@ double Root(F f, double a, double b, double fa, double fb) {
 }
 
 template <class F>
-std::pair<double, double> Minimum(F f, double a, double b) {
+std::pair<double, double> Minimum(F f, double a, double b, int bits = kRootBits / 2) {
   std::uintmax_t iterations = kMaxIterations;
-  return boost::math::tools::brent_find_minima(f, a, b, kRootBits / 2, iterations);
+  return boost::math::tools::brent_find_minima(f, a, b, bits, iterations);
 }
+// The any-band threshold's minimum: f is flat there, so 2^-12 in frequency
+// is ~1e-7 in mu* and takes half the evaluations of the first band's.
+constexpr int kAnyBandMinimumBits = 12;
 
 }  // namespace
 
@@ -341,7 +344,7 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
               const Complex v = s.BackwardPoleFree(x);
               return v.real() < 0 && (springs <= 0 || hf(x) > 0) ? -v.imag() / v.real() : HUGE_VAL;
             },
-            w[best > 0 ? best - 1 : 0], w[std::min(best + 1, n - 1)]);
+            w[best > 0 ? best - 1 : 0], w[std::min(best + 1, n - 1)], kAnyBandMinimumBits);
         out.any_band_friction_threshold = std::min(m.second, sampled);
         out.any_band_friction_threshold_hz = (m.second < sampled ? m.first : w[best]) / kTwoPi;
         if (out.friction_threshold && *out.friction_threshold < *out.any_band_friction_threshold) {
