@@ -38,13 +38,29 @@ def plot(con, args):
         # backward_whip, drawn hatched); a database before it has regime only.
         map_columns = {c[1] for c in con.execute("PRAGMA table_info(whirl_whip_map)")}
         observed = "m.observed_regime" if "observed_regime" in map_columns else "m.regime"
+        # A swept start (analyses.transient.initial.from) keeps one run per
+        # start on each cell: drawn as stacked strips, analytic above default.
+        starts = []
+        if "transient_initial_from" in map_columns:
+            starts = [r[0] for r in con.execute(f"SELECT DISTINCT m.transient_initial_from FROM whirl_whip_map m WHERE "
+                                                f"m.transient_initial_from IS NOT NULL{where} ORDER BY 1").fetchall()]
+        start_of = {}
+        if len(starts) > 1:
+            start_of = dict(con.execute(f"SELECT m.case_id, m.transient_initial_from FROM whirl_whip_map m WHERE 1{where}").fetchall())
         rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, {observed}, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
         bouncing = set(con.execute(f"SELECT m.case_id, m.speed_rpm FROM whirl_whip_map m WHERE {observed} = 'backward_whip' "
                                    f"AND m.contact_fraction < 0.99{where}").fetchall())
         if not rows:
             raise MissingData("no transient runs stored: the map needs analyses.transient in the study"
                               + (f" (or --where {args.where} selects none)" if args.where else ""))
-        overlapping(con, rows, args, "whirl_whip_map m")
+        if start_of:
+            by_start = {}
+            for r in rows:
+                by_start.setdefault(start_of.get(r[3]), []).append(r)
+            for part in by_start.values():
+                overlapping(con, part, args, "whirl_whip_map m")
+        else:
+            overlapping(con, rows, args, "whirl_whip_map m")
         ys = sorted({r[0] for r in rows})
         xs = sorted({r[1] for r in rows})
         fig, ax = plt.subplots(figsize=(9, 2.2 + 0.5 * len(ys)))
@@ -55,9 +71,15 @@ def plot(con, args):
             row = sorted((x, regime, case_id) for yy, x, regime, case_id in rows if yy == y)
             row_x = [x for x, _, _ in row]
             for i, (x, regime, case_id) in enumerate(row):
-                left = (row_x[i - 1] + x) / 2 if i > 0 else x - dx / 2
-                right = (x + row_x[i + 1]) / 2 if i + 1 < len(row) else x + dx / 2
-                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, facecolor=regime_colour(regime),
+                others = [xx for xx, _, c in row if start_of.get(c) == start_of.get(case_id)] if start_of else row_x
+                k = others.index(x)
+                left = (others[k - 1] + x) / 2 if k > 0 else x - dx / 2
+                right = (x + others[k + 1]) / 2 if k + 1 < len(others) else x + dx / 2
+                # Strip of this run's start (the whole cell without a swept start).
+                n_starts = len(starts) if start_of else 1
+                slot = starts[::-1].index(start_of[case_id]) if start_of else 0
+                bottom = j - 0.4 + 0.8 * slot / n_starts
+                ax.add_patch(plt.Rectangle((left, bottom), right - left, 0.8 / n_starts, facecolor=regime_colour(regime),
                                            edgecolor="white" if (case_id, x) in bouncing else "none",
                                            hatch="//" if (case_id, x) in bouncing else None, lw=0))
             ax.plot(row_x, [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
@@ -107,7 +129,8 @@ def plot(con, args):
         ax.add_artist(leg1)
         leg2 = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside: boundaries sit at the top
         extra = [leg1, leg2]
-        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines)")
+        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines)"
+                     + (f"\neach cell from top to bottom: initial.from = {', '.join(starts)}" if start_of else ""))
     else:
         for c in (args.x, args.y):
             if c not in cols:

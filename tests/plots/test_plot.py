@@ -21,6 +21,18 @@ STUDIES = {
     "analytic": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30, curve_points: 300}\n"
     "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n    model.rotor.modes: [1, 3]\n",
     "plain": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n",
+    # Black's Jeffcott rotor from two starts (issue 23): the analytic orbits and the default start.
+    "starts": """model:
+  rotor: {type: jeffcott, mass: 1171, stiffness: 2.832e5, damping: 182, radius: 0.0889}
+  stator: {mass: 139, stiffness: 3.361e6, damping: 216}
+  contact: {clearance: 0.04445, friction: 0.25, stiffness: 1.0e9}
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient: {speeds_rpm: [200, 330], duration_s: 5}
+sweep:
+  grid:
+    analyses.transient.initial.from: [analytic, default]
+""",
     "transient": MODEL + "analyses:\n  analytic: {max_frequency_hz: 30}\n  transient:\n    speeds_rpm: [50, 180, 360]\n"
     "    duration_s: 2\n    store_series: 2000\n    initial: {eccentricity: 1.0005, precession_hz: -5}\n"
     "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n",
@@ -162,6 +174,10 @@ class PlotTest(unittest.TestCase):
                                                        "whip_mode_k"], ["rotor mode the whip belongs to"])
         self.check_refuses("map", self.db("analytic"), ["--x", "rotor_contact_location", "--y", "rotor_modes", "--value",
                                                         "nonsense"], ["--value"])
+
+    def test_regime_map_of_a_swept_start_draws_a_strip_per_start(self):
+        self.check_writes("map", self.db("starts"), ["--x", "speed_rpm", "--y", "contact_friction"],
+                          ["initial.from = analytic, default"])
 
     def test_regime_map_refuses_to_overdraw_and_where_picks(self):
         # The transient study sweeps contact location only; mapping against
