@@ -248,6 +248,17 @@ int Run(const RunArguments& args) {
       // Where a run starts decides what it finds: say so when none reached the stator.
       const auto [runs, contact] = stored.TransientContact(s.name);
       if (runs > 0 && contact == 0) std::cerr << run::NoContactNote(plan, static_cast<size_t>(runs));
+      // Several backward orbits at a speed: what a run finds depends on its
+      // start, so say how to keep each (unless the start is swept already).
+      bool start_swept = false;
+      for (const auto& axis : s.setting_axes) start_swept = start_swept || axis.flag != nullptr;
+      if (const int64_t several = s.analytic && !start_swept ? stored.SeveralAttractorRuns(s.name) : 0; several > 0)
+        std::cerr << fmt::format(
+            "note: {} transient run{} at speeds where the analytic model has more than one whirl band below the "
+            "rolling precession omega r / C_r, so more than one orbit a run can settle on: sweep the start "
+            "(sweep: {{grid: {{analyses.transient.initial.from: [analytic, default]}}}}) to see which start reaches "
+            "which\n",
+            several, several == 1 ? " is" : "s are");
     }
     if (s.refine && shard_count > 1 && !args.quiet)
       // A shard holds every N-th case of the plan, so its neighbours along an

@@ -67,6 +67,15 @@ std::pair<int64_t, double> ResultReader::BeyondSweepAdvice(const std::string& st
   return s.Step() ? std::pair{s.Int(0), s.Double(1)} : std::pair<int64_t, double>{0, 0};
 }
 
+int64_t ResultReader::SeveralAttractorRuns(const std::string& study) {
+  Statement s(db_,
+              "SELECT count(*) FROM transient t JOIN cases c USING (case_id) WHERE c.study = ? AND"
+              " (SELECT count(*) FROM whirl_ranges w WHERE w.case_id = t.case_id"
+              "  AND w.low_hz < t.speed_rpm / 60.0 * c.rotor_radius / c.contact_clearance) > 1");
+  s.Bind(1, std::string_view(study));
+  return s.Step() ? s.Int(0) : 0;
+}
+
 ContactCounts ResultReader::TransientContact(const std::string& study) {
   Statement s(db_,
               "SELECT count(*), coalesce(sum(t.regime NOT IN ('no_contact', 'failed')), 0)"

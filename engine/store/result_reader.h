@@ -50,6 +50,10 @@ class ResultReader final : public results::StoredResults {
   /// Those cases and the largest sweep end they suggest (suggested_max_frequency_hz;
   /// 0 when only cases stored before it was recorded are beyond the sweep).
   std::pair<int64_t, double> BeyondSweepAdvice(const std::string& study);
+  /// Transient runs of `study` at a speed where the analytic model has more
+  /// than one whirl band starting below the rolling precession omega r / C_r
+  /// (so more than one backward orbit a run can settle on).
+  int64_t SeveralAttractorRuns(const std::string& study);
   /// The transient runs of `study`'s current cases.
   ContactCounts TransientContact(const std::string& study);
   /// nullopt when the database holds no refinement.

@@ -355,9 +355,19 @@ namespace studyrun {
 namespace {
 
 TEST_F(Answers, OnTheShippedSimpleShaftTheExpectedRegimeIsTheObservedOneButAtTheTransition) {
-  const auto r = RunStudyrun("run " STUDYRUN_SOURCE_DIR "/studies/childs2007-simple-shaft-transient.yaml --db s.db --quiet", dir_);
+  const auto r = RunStudyrun("run " STUDYRUN_SOURCE_DIR "/studies/childs2007-simple-shaft-transient.yaml --db s.db", dir_);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map"), 20);
+  // At L/4 and 360 rpm two bands start below the rolling precession (12 Hz):
+  // more than one orbit to settle on, and the run says how to see both.
+  const int64_t several = Count("s.db", "SELECT count(*) FROM transient t JOIN cases c USING (case_id) WHERE"
+                                        " (SELECT count(*) FROM whirl_ranges w WHERE w.case_id = t.case_id AND"
+                                        " w.low_hz < t.speed_rpm / 60.0 * 2) > 1");
+  EXPECT_EQ(several, 1);
+  EXPECT_NE(r.output.find("note: 1 transient run is at speeds where the analytic model has more than one whirl band"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("analyses.transient.initial.from: [analytic, default]"), std::string::npos) << r.output;
   // The one disagreement: rolling just above the whip onset (Fig. 11's transition).
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE observed_regime <> expected_regime"), 1);
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE observed_regime <> expected_regime AND"
