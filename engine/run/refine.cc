@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/receptance.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/run/evaluate_case.h"
 #include "engine/run/preflight.h"
+#include "engine/run/regime_words.h"
 #include "engine/transient/simulate.h"
 
 namespace studyrun::run {
@@ -121,6 +123,15 @@ RefineSummary RefineSpeeds(const study::Plan& plan, results::RefinementSink& sin
       transient::TransientConfig config = c.config;
       if (config.initial_from_analytic) config = AnalyticStart(config, c.analytic, c.model, c.rub->rotor, job.speed_rpm);
       results[static_cast<size_t>(j)] = transient::SimulateRun(*c.rub, config, job.speed_rpm, stop);
+      // In the analytic model's words, as the plan's own runs (regime_words.h).
+      auto& t = results[static_cast<size_t>(j)];
+      if (!t.interrupted) {
+        t.observed_regime = ObservedRegime(t, c.analytic.whirl.sign_change_hz);
+        if (s.analytic)
+          t.expected_regime = ExpectedRegime(
+              c.analytic, c.model, analytic::Receptance(c.rub->rotor, c.model.stator, c.model.contact.clearance / c.model.rotor.radius),
+              t.speed_rpm);
+      }
     }
     // A round a signal cut short is dropped whole: stored, its finished runs
     // would change the next round's brackets and the budget's cut, so the
