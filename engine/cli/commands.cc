@@ -24,6 +24,7 @@
 #include "engine/run/preflight.h"
 #include "engine/run/refine.h"
 #include "engine/run/runner.h"
+#include "engine/run/touch_advice.h"
 #include "engine/study/study_reader.h"
 
 namespace studyrun::cli {
@@ -251,21 +252,32 @@ int Run(const RunArguments& args) {
     store::ResultReader stored(sink.db());  // what the run stored, through its own connection
     if (!args.quiet && s.analytic) {
       // NULL whip must never hide "you looked in the wrong place".
-      const int64_t beyond = stored.BeyondSweepCases(s.name);
+      // Said only where a larger sweep end was tried and found the whip
+      // (whip_search = 'beyond_sweep'); a case with no whip at any sweep end
+      // says why in whip_search_reason instead.
+      const auto [beyond, suggested] = stored.BeyondSweepAdvice(s.name);
       if (beyond > 0)
-        std::cerr << fmt::format("note: {} case{} found no whip inside the analytic sweep (whip_search = 'beyond_sweep' "
-                                 "in the analytic view): raise analyses.analytic.max_frequency_hz\n",
-                                 beyond, beyond == 1 ? "" : "s");
+        std::cerr << fmt::format("note: {} case{} a whip above the analytic sweep (whip_search = 'beyond_sweep' "
+                                 "in the analytic view): raise analyses.analytic.max_frequency_hz{}\n",
+                                 beyond, beyond == 1 ? " has" : "s have",
+                                 suggested > 0 ? fmt::format(" to {:g} Hz (the largest suggested_max_frequency_hz)", suggested)
+                                               : "");
     }
     if (!args.quiet && s.transient) {
       // Where a run starts decides what it finds: say so when none reached the stator.
       const auto [runs, contact] = stored.TransientContact(s.name);
-      if (runs > 0 && contact == 0)
+      if (runs > 0 && contact == 0) std::cerr << run::NoContactNote(plan, static_cast<size_t>(runs));
+      // Several backward orbits at a speed: what a run finds depends on its
+      // start, so say how to keep each (unless the start is swept already).
+      bool start_swept = false;
+      for (const auto& axis : s.setting_axes) start_swept = start_swept || axis.flag != nullptr;
+      if (const int64_t several = s.analytic && !start_swept ? stored.SeveralAttractorRuns(s.name) : 0; several > 0)
         std::cerr << fmt::format(
-            "note: none of the {} transient run{} reached contact: the start decides what a run finds. "
-            "analyses.transient.initial: {{from: analytic}} starts each run on the analytic whirl or whip orbit, "
-            "or raise initial.eccentricity above 1\n",
-            runs, runs == 1 ? "" : "s");
+            "note: {} transient run{} at speeds where the analytic model has more than one whirl band below the "
+            "rolling precession omega r / C_r, so more than one orbit a run can settle on: sweep the start "
+            "(sweep: {{grid: {{analyses.transient.initial.from: [analytic, default]}}}}) to see which start reaches "
+            "which\n",
+            several, several == 1 ? " is" : "s are");
     }
     if (s.refine && shard_count > 1 && !args.quiet)
       // A shard holds every N-th case of the plan, so its neighbours along an
@@ -422,7 +434,14 @@ int PlanCommand(const std::string& study_file, int rows, bool json) {
     for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {
       const auto values = plan.Case(i);
       std::vector<std::string> row = {std::to_string(i + 1), plan.Hash(values).substr(0, 12)};
-      for (const study::SweepAxis* axis : plan.swept()) row.push_back(model::DisplayText(axis->ValueIn(values)));
+      for (const study::SweepAxis* axis : plan.swept()) {
+        const auto value = axis->ValueIn(values);
+        // A swept start shows its word (stored as 1 = analytic, 0 = default).
+        if (axis->IsSetting() && s.setting_axes[static_cast<size_t>(axis->setting)].flag)
+          row.push_back(std::get<double>(value) != 0 ? "analytic" : "default");
+        else
+          row.push_back(model::DisplayText(value));
+      }
       table.push_back(row);
     }
     PrintTable(std::cout, header, table, false);

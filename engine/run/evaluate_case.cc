@@ -7,8 +7,10 @@
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
 #include "engine/analytic/receptance.h"
+#include "engine/analytic/whip_at_speed.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
+#include "engine/run/regime_words.h"
 #include "engine/transient/simulate.h"
 
 namespace studyrun::run {
@@ -21,11 +23,22 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
   // band, none elsewhere. Rolling is Omega = omega r / C_r on the rigid
   // contact (Eq. 12), or, when the band speeds came from the compliant orbit,
   // Omega = omega r / (C_r + delta(N(Omega))) solved inside the band.
-  const analytic::Receptance s(rotor, m.stator, m.contact.clearance / m.rotor.radius);
+  // A gyroscopic rotor whips spinning at the running speed, not the rolling
+  // one: its whip orbit is the one at that speed (whip_at_speed.h), with the
+  // receptance whose spin kappa Omega is the running speed there.
+  double kappa = m.contact.clearance / m.rotor.radius;
   double omega_hz = 0;
   if (a.onset_rpm && a.whirl.whip_hz && speed_rpm > *a.onset_rpm) {
     omega_hz = *a.whirl.whip_hz;
-  } else if (!a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second) {
+    if (!rotor.gyroscopic.empty())
+      for (const auto& [rpm, hz] : a.whip_at_speed)
+        if (rpm == speed_rpm && hz) {
+          omega_hz = *hz;
+          kappa = RpmToRadS(speed_rpm) / HzToRadS(*hz);
+        }
+  }
+  const analytic::Receptance s(rotor, m.stator, kappa);
+  if (omega_hz <= 0 && !a.band_rpm.empty() && speed_rpm >= a.band_rpm.front().first && speed_rpm <= a.band_rpm.front().second) {
     if (!a.contact_compliance) {
       omega_hz = speed_rpm / 60 * m.rotor.radius / m.contact.clearance;
     } else if (const auto hz = analytic::CompliantRollingPrecessionHz(m, s, a.whirl.bands.front(), speed_rpm)) {
@@ -51,7 +64,13 @@ transient::TransientConfig AnalyticStart(const transient::TransientConfig& given
 transient::TransientConfig CaseTransientConfig(const study::Study& study, const model::CaseValues& values) {
   // A swept start setting: this case's value.
   transient::TransientConfig own = *study.transient;
-  for (size_t k = 0; k < study.setting_axes.size(); ++k) own.*(study.setting_axes[k].member) = values.settings[k];
+  for (size_t k = 0; k < study.setting_axes.size(); ++k) {
+    const auto& axis = study.setting_axes[k];
+    if (axis.flag)
+      own.*(axis.flag) = values.settings[k] != 0;  // initial.from: 1 = analytic
+    else
+      own.*(axis.member) = values.settings[k];
+  }
   return own;
 }
 
@@ -78,17 +97,38 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
       r.transient.resize(speeds.size());
       const transient::TransientConfig own = CaseTransientConfig(study, values);
       std::vector<transient::TransientConfig> configs(speeds.size(), own);
-      if (study.transient->initial_from_analytic) {
-        // The analytic solution of this same case (the study's own, or one
-        // swept to the derived frequency when the study has none).
-        const analytic::AnalyticCaseResult a =
-            r.analytic ? *r.analytic : analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
-        for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, a, m, rub.rotor, speeds[i]);
+      // The analytic solution of this same case (the study's own, or one
+      // swept to the derived frequency when the study has none or its sweep
+      // ends below the pinned frequency): the start and the words read it.
+      // The whip with the gyroscopic moments at each running speed (whip_at_speed.h).
+      if (r.analytic)
+        for (double speed : speeds)
+          r.analytic->whip_at_speed.emplace_back(speed,
+                                                 analytic::WhipAtSpeedHz(*r.analytic, *study.analytic, m, rub.rotor, speed));
+      // Only the start may fail the case: the words do without.
+      std::optional<analytic::AnalyticCaseResult> a;
+      if (r.analytic && (own.initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
+        a = *r.analytic;
+      } else {
+        try {
+          a = analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
+        } catch (const std::exception&) {
+          if (own.initial_from_analytic) throw;
+        }
       }
+      if (own.initial_from_analytic)
+        for (size_t i = 0; i < speeds.size(); ++i) configs[i] = AnalyticStart(own, *a, m, rub.rotor, speeds[i]);
       const auto n = static_cast<long>(speeds.size());
 #pragma omp taskloop grainsize(1) default(shared)
       for (long i = 0; i < n; ++i)
         r.transient[static_cast<size_t>(i)] = transient::SimulateRun(rub, configs[static_cast<size_t>(i)], speeds[static_cast<size_t>(i)], stop);
+      // Each run in the analytic model's words (regime_words.h).
+      const analytic::Receptance s(rub.rotor, m.stator, m.contact.clearance / m.rotor.radius);
+      for (auto& t : r.transient) {
+        if (t.interrupted) continue;
+        t.observed_regime = ObservedRegime(t, a ? a->whirl.sign_change_hz : std::nullopt);
+        if (r.analytic) t.expected_regime = ExpectedRegime(*r.analytic, m, s, t.speed_rpm);
+      }
     }
   } catch (const std::exception& e) {
     r.failed = true;

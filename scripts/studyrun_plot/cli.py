@@ -16,7 +16,8 @@ KIND
                   onset overlaid; --speed-axis linear|log|category (auto: log
                   where the speeds span a decade). With --x and --y two swept
                   model parameters of an analytic study: a map of --value
-                  (whip_hz, onset_rpm or friction_threshold), --scale
+                  (whip_hz, onset_rpm, friction_threshold: the first band's,
+                  any_band_friction_threshold or whip_mode_k), --scale
                   linear|log|clip. Where other parameters vary too, pick them
                   with --where "contact_friction = 0.2" (recorded in the
                   title), or ask for the mean with --average (the title says
@@ -74,7 +75,7 @@ def main(argv):
     parser.add_argument("--x", help="column for the x axis (map)")
     parser.add_argument("--y", help="column for the y axis (map)")
     parser.add_argument("--where", help="map: an SQL condition on the cases columns, e.g. \"contact_friction = 0.2\"")
-    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm or friction_threshold; "
+    parser.add_argument("--value", help="map of an analytic study: whip_hz (default), onset_rpm, friction_threshold (the first band's), any_band_friction_threshold or whip_mode_k; "
                         "sensitivity: the output (whip.onset_rpm)")
     parser.add_argument("--output", help="output .png, .svg or .pdf")
     parser.add_argument("--format", choices=["png", "svg", "pdf"],

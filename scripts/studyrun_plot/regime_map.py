@@ -5,7 +5,9 @@ from .common import MissingData, axis_label, output_path, pyplot, regime_colour,
 
 # The analytic quantities a map can show, with their axis labels.
 VALUES = {"whip_hz": "whip frequency [Hz]", "onset_rpm": "whip onset speed [rpm]",
-          "friction_threshold": "friction threshold (mu above which whirl exists) [-]"}
+          "friction_threshold": "first-band friction threshold (mu above which the first band, and whip, exist) [-]",
+          "any_band_friction_threshold": "any-band friction threshold (mu above which some whirl band exists in the sweep) [-]",
+          "whip_mode_k": "rotor mode the whip belongs to (whip_mode_k) [-]"}
 
 
 def overlapping(con, rows, args):
@@ -66,11 +68,33 @@ def plot(con, args):
     if args.x == "speed_rpm":
         if args.y not in cols:
             raise MissingData(f"--y {args.y} is not a column of cases")
-        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, m.regime, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
+        # The observed regime in the analytic model's words (a bouncing whip is
+        # backward_whip, drawn hatched); a database before it has regime only.
+        map_columns = {c[1] for c in con.execute("PRAGMA table_info(whirl_whip_map)")}
+        observed = "m.observed_regime" if "observed_regime" in map_columns else "m.regime"
+        # A swept start (analyses.transient.initial.from) keeps one run per
+        # start on each cell: drawn as stacked strips, analytic above default.
+        starts = []
+        if "transient_initial_from" in map_columns:
+            starts = [r[0] for r in con.execute(f"SELECT DISTINCT m.transient_initial_from FROM whirl_whip_map m WHERE "
+                                                f"m.transient_initial_from IS NOT NULL{where} ORDER BY 1").fetchall()]
+        start_of = {}
+        if len(starts) > 1:
+            start_of = dict(con.execute(f"SELECT m.case_id, m.transient_initial_from FROM whirl_whip_map m WHERE 1{where}").fetchall())
+        rows = con.execute(f'SELECT m."{args.y}", m.speed_rpm, {observed}, m.case_id FROM whirl_whip_map m WHERE 1{where}').fetchall()
+        bouncing = set(con.execute(f"SELECT m.case_id, m.speed_rpm FROM whirl_whip_map m WHERE {observed} = 'backward_whip' "
+                                   f"AND m.contact_fraction < 0.99{where}").fetchall())
         if not rows:
             raise MissingData("no transient runs stored: the map needs analyses.transient in the study"
                               + (f" (or --where {args.where} selects none)" if args.where else ""))
-        overlapping(con, rows, args)
+        if start_of:
+            by_start = {}
+            for r in rows:
+                by_start.setdefault(start_of.get(r[3]), []).append(r)
+            for part in by_start.values():
+                overlapping(con, part, args)
+        else:
+            overlapping(con, rows, args)
         ys = sorted({r[0] for r in rows})
         xs = sorted({r[1] for r in rows})
         scale = speed_axis(xs, args.speed_axis)
@@ -80,10 +104,23 @@ def plot(con, args):
         for j, y in enumerate(ys):
             row = sorted((x, regime, cid) for yy, x, regime, cid in rows if yy == y)
             row_x = [x for x, _, _ in row]
-            edges = [(i - 0.4, i + 0.4) for i in (xs.index(x) for x in row_x)] if scale == "category" else cell_edges(row_x, scale)
-            for (x, regime, cid), (left, right) in zip(row, edges):
-                ax.add_patch(plt.Rectangle((left, j - 0.4), right - left, 0.8, color=regime_colour(regime),
-                                           gid=f"cell-{cid}-{x:g}"))
+            # One strip per start (the whole cell without a swept start); each
+            # strip's cells tile that start's own runs.
+            n_starts = len(starts) if start_of else 1
+            for start in (starts if start_of else [None]):
+                part = [(x, regime, cid) for x, regime, cid in row if not start_of or start_of.get(cid) == start]
+                part_x = [x for x, _, _ in part]
+                if not part:
+                    continue
+                edges = ([(i - 0.4, i + 0.4) for i in (xs.index(x) for x in part_x)] if scale == "category"
+                         else cell_edges(part_x, scale))
+                slot = starts[::-1].index(start) if start_of else 0
+                bottom = j - 0.4 + 0.8 * slot / n_starts
+                for (x, regime, cid), (left, right) in zip(part, edges):
+                    hatched = (cid, x) in bouncing
+                    ax.add_patch(plt.Rectangle((left, bottom), right - left, 0.8 / n_starts, facecolor=regime_colour(regime),
+                                               edgecolor="white" if hatched else "none", hatch="//" if hatched else None,
+                                               lw=0, gid=f"cell-{cid}-{x:g}"))
             ax.plot([place(x) for x in row_x], [j] * len(row_x), "|", color="0.25", ms=6, label="run" if j == 0 else None)
         refined = con.execute("SELECT count(*) FROM sqlite_master WHERE name = 'regime_boundaries'").fetchone()[0]
         if refined:
@@ -139,13 +176,17 @@ def plot(con, args):
         ax.set_ylabel(axis_label(con, args.y))
         names = [name for name, _ in regimes(con)]
         handles = [plt.Rectangle((0, 0), 1, 1, color=regime_colour(name)) for name in names]
+        if bouncing:
+            handles.append(plt.Rectangle((0, 0), 1, 1, facecolor=regime_colour("backward_whip"), edgecolor="white", hatch="//"))
+            names = names + ["backward_whip, bouncing"]
         # The regimes' legend under the axes, the analytic lines' inside.
         leg1 = ax.legend(handles, names, fontsize=7, ncol=6, loc="upper center", bbox_to_anchor=(0.5, -0.18),
                          title="observed regime", title_fontsize=7)
         ax.add_artist(leg1)
         leg2 = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # beside: boundaries sit at the top
         extra = [leg1, leg2]
-        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines){where_note(args)}")
+        ax.set_title(f"{study_name(con)}: observed regime (cells) and analytic prediction (lines){where_note(args)}"
+                     + (f"\neach cell from top to bottom: initial.from = {', '.join(starts)}" if start_of else ""))
     else:
         for c in (args.x, args.y):
             if c not in cols:
