@@ -81,33 +81,11 @@ double MassOf(const model::FiniteElementRotor& fe) {
   return mass;
 }
 
-// The rotor as a variant of its kinds (main after issue 20) or as a type word
-// with a field per kind (before it): the first overload wins where it
-// compiles, and the second is never instantiated then. Once both are merged
-// the second can go.
-struct MassOfKind {
-  template <class Kind>
-  double operator()(const Kind& k) const {
-    return MassOf(k);
-  }
-};
-template <class R>
-auto MassOfRotor(const R& r, int) -> decltype(std::visit(MassOfKind{}, r.kind)) {
-  return std::visit(MassOfKind{}, r.kind);
-}
-template <class R>
-double MassOfRotor(const R& r, long) {
-  switch (r.type) {
-    case decltype(r.type)::kJeffcott: return MassOf(r.jeffcott);
-    case decltype(r.type)::kUniformBeam: return MassOf(r.beam);
-    case decltype(r.type)::kFiniteElement: return MassOf(r.fe);
-  }
-  return 0;
-}
-
 }  // namespace
 
-double RotorMass(const model::Rotor& r) { return MassOfRotor(r, 0); }
+double RotorMass(const model::Rotor& r) {
+  return std::visit([](const auto& kind) { return MassOf(kind); }, r.kind);
+}
 
 std::optional<WhipMode> IdentifyWhipMode(const model::Model& m, const model::ModalRotor& rotor, const WhirlAnalysis& w) {
   if (!w.whip_hz || !w.sign_change_hz || rotor.modes.empty()) return std::nullopt;
