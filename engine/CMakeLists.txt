@@ -63,10 +63,12 @@ add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
   SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
           model/parameter_docs.cc
+          model/rotor_stations.cc model/whirl_arnoldi.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
           analytic/whirl_bands.cc
+          analytic/orbit.cc analytic/unbalance_response.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc
@@ -84,9 +86,11 @@ studyrun_module(results
 studyrun_module(run
   SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_transient.cc
           run/refine.cc run/runner.cc
+          run/preflight_unbalance.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
+          store/modal_rows.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The engine as one library for other projects: find_package(studyrun) and

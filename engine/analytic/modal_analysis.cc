@@ -1,19 +1,155 @@
 #include "engine/analytic/modal_analysis.h"
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
 #include "engine/common/units.h"
-#include "engine/model/modal_rotor.h"
-#include "engine/model/whirl_modes.h"
+#include "engine/model/rotor_stations.h"
 
 namespace studyrun::analytic {
 
-std::vector<WhirlModePoint> EvaluateModal(const ModalConfig& config, const model::Model& m) {
-  const model::ModalRotor full = model::MakeFullModalRotor(m.rotor, config.modes);
-  std::vector<WhirlModePoint> out;
-  for (double rpm : config.speeds_rpm) {
-    int forward = 0, backward = 0;
-    for (const auto& mode : model::WhirlModes(full, RpmToRadS(rpm), config.modes))
-      out.push_back({rpm, mode.forward, mode.forward ? ++forward : ++backward, mode.frequency_hz, mode.damping_ratio});
+namespace {
+
+using model::WhirlEigenpair;
+
+// The phasors of every station of one mode.
+std::vector<PlanePhasors> StationPhasors(const model::FullModalModel& full, const WhirlEigenpair& p) {
+  const Eigen::VectorXcd z = full.station_shapes.cast<Complex>() * p.eta;
+  std::vector<PlanePhasors> out;
+  for (Eigen::Index i = 0; i < z.size(); ++i) out.push_back(FromComplexPlane(z(i), p.s.imag() > 0));
+  return out;
+}
+
+// The whirl direction from the orbits: every station that moves (more than
+// 1e-6 of the largest orbit) and does not move along a line votes.
+Whirl WhirlOf(const std::vector<PlanePhasors>& stations, bool eigen_forward) {
+  double largest = 0;
+  std::vector<Orbit> orbits;
+  for (const auto& s : stations) {
+    orbits.push_back(OrbitOf(s));
+    largest = std::max(largest, orbits.back().major);
   }
+  bool any_forward = false, any_backward = false;
+  for (const auto& o : orbits) {
+    if (o.major <= 1e-6 * largest) continue;
+    const int d = o.Direction();
+    any_forward |= d > 0;
+    any_backward |= d < 0;
+  }
+  if (any_forward && any_backward) return Whirl::kMixed;
+  if (any_forward) return Whirl::kForward;
+  if (any_backward) return Whirl::kBackward;
+  return eigen_forward ? Whirl::kForward : Whirl::kBackward;
+}
+
+void AppendShape(const model::FullModalModel& full, const std::vector<PlanePhasors>& stations, double rpm, Whirl whirl,
+                 int k, std::vector<ModeShapePoint>& out) {
+  // Normalise: the largest amplitude 1, its phase 0.
+  double largest = 0;
+  Complex reference = 1;
+  for (const auto& s : stations)
+    for (Complex c : {s.x, s.y})
+      if (std::abs(c) > largest) {
+        largest = std::abs(c);
+        reference = c;
+      }
+  const Complex scale = largest > 0 ? std::conj(reference) / (largest * largest) : Complex(1);
+  for (size_t i = 0; i < stations.size(); ++i) {
+    const Complex x = stations[i].x * scale, y = stations[i].y * scale;
+    out.push_back({rpm, whirl, k, static_cast<int>(i), full.station_z[i], std::abs(x), PhaseDeg(x), std::abs(y), PhaseDeg(y)});
+  }
+}
+
+// The k-th forward mode's frequency minus the running speed [Hz] (nullopt: no such mode there).
+std::optional<double> CrossingGap(const model::FullModalModel& full, int k, int count, double rpm, const ModalConfig& c,
+                                  double* zeta = nullptr) {
+  const auto solved = model::SolveWhirlModes(full.modal, RpmToRadS(rpm), count, false, c.solver);
+  if (solved.forward.size() < static_cast<size_t>(k)) return std::nullopt;
+  const WhirlEigenpair& p = solved.forward[static_cast<size_t>(k - 1)];
+  if (zeta) *zeta = p.DampingRatio();
+  return p.FrequencyHz() - rpm / 60;
+}
+
+// Refines a bracketed crossing of the 1x line (Illinois false position on the
+// gap, to 1e-10 of the speed).
+std::optional<CriticalSpeed> Refine(const model::FullModalModel& full, int k, int count, double a, double ga, double b,
+                                    double gb, const ModalConfig& c) {
+  int side = 0;
+  double x = b;
+  for (int iteration = 0; iteration < 100 && std::abs(b - a) > 1e-10 * std::max(1.0, std::abs(b)); ++iteration) {
+    x = (a * gb - b * ga) / (gb - ga);
+    const auto gx = CrossingGap(full, k, count, x, c);
+    if (!gx) return std::nullopt;
+    if (*gx == 0) break;
+    if ((*gx > 0) == (ga > 0)) {
+      a = x, ga = *gx;
+      if (side == -1) gb /= 2;
+      side = -1;
+    } else {
+      b = x, gb = *gx;
+      if (side == 1) ga /= 2;
+      side = 1;
+    }
+  }
+  double zeta = 0;
+  if (!CrossingGap(full, k, count, x, c, &zeta)) return std::nullopt;
+  return CriticalSpeed{k, Whirl::kForward, x, zeta};
+}
+
+}  // namespace
+
+double LogDecrement(double zeta) { return kTwoPi * zeta / std::sqrt(1 - zeta * zeta); }
+
+ModalResult EvaluateModal(const ModalConfig& config, const model::Model& m) {
+  const model::FullModalModel full = model::MakeFullModalModel(m.rotor, config.modes);
+  ModalResult out;
+  // The k-th forward mode's gap to 1x at each speed, for the crossings.
+  std::vector<std::pair<double, std::vector<double>>> gaps;
+  const bool vectors = true;  // the whirl direction is read from the orbits
+  for (double rpm : config.speeds_rpm) {
+    const auto solved = model::SolveWhirlModes(full.modal, RpmToRadS(rpm), config.modes, vectors, config.solver);
+    std::vector<double> gap;
+    int rank[3] = {0, 0, 0};  // k counts within each whirl word
+    for (const auto* side : {&solved.forward, &solved.backward}) {
+      for (const auto& p : *side) {
+        const auto stations = StationPhasors(full, p);
+        const Whirl whirl = WhirlOf(stations, p.s.imag() > 0);
+        const int k = ++rank[static_cast<int>(whirl)];
+        const double zeta = p.DampingRatio();
+        // delta = -Re s T_d with T_d = 2 pi / |Im s|: the closed form without 1 - zeta^2's cancellation.
+        out.modes.push_back({rpm, p.s.imag() > 0, whirl, k, p.FrequencyHz(), zeta, -kTwoPi * p.s.real() / std::abs(p.s.imag())});
+        if (config.shapes) AppendShape(full, stations, rpm, whirl, k, out.shapes);
+        if (side == &solved.forward) gap.push_back(p.FrequencyHz() - rpm / 60);
+      }
+    }
+    gaps.emplace_back(rpm, std::move(gap));
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (int k = 1; k <= config.modes; ++k)
+    for (size_t i = 1; i < gaps.size(); ++i) {
+      const auto& [a, ga] = gaps[i - 1];
+      const auto& [b, gb] = gaps[i];
+      const auto kk = static_cast<size_t>(k - 1);
+      if (ga.size() <= kk || gb.size() <= kk) continue;
+      if (ga[kk] == 0) {  // on a grid speed exactly
+        double zeta = 0;
+        if (CrossingGap(full, k, config.modes, a, config, &zeta)) out.critical_speeds.push_back({k, Whirl::kForward, a, zeta});
+        continue;
+      }
+      if ((ga[kk] > 0) == (gb[kk] > 0) || gb[kk] == 0) continue;
+      if (auto c = Refine(full, k, config.modes, a, ga[kk], b, gb[kk], config)) out.critical_speeds.push_back(*c);
+    }
+  if (!gaps.empty())
+    for (int k = 1; k <= config.modes; ++k) {  // a crossing exactly at the highest speed
+      const auto& [b, gb] = gaps.back();
+      double zeta = 0;
+      if (gb.size() >= static_cast<size_t>(k) && gb[static_cast<size_t>(k - 1)] == 0 &&
+          CrossingGap(full, k, config.modes, b, config, &zeta))
+        out.critical_speeds.push_back({k, Whirl::kForward, b, zeta});
+    }
+  std::sort(out.critical_speeds.begin(), out.critical_speeds.end(),
+            [](const CriticalSpeed& x, const CriticalSpeed& y) { return x.k != y.k ? x.k < y.k : x.speed_rpm < y.speed_rpm; });
   return out;
 }
 

@@ -143,7 +143,7 @@ std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh) {
                      nodes.empty() ? "no bearing holds it" : "one bearing location lets it tilt");
 }
 
-ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes) {
+ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes, FeModeShapes* shapes) {
   const FeMatrices fe = Assemble(rotor);
   const int dofs = fe.dofs();
   const int kept = all_modes ? dofs : rotor.modes;
@@ -178,6 +178,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   }
   out.damping_coupling = Project(fe.damping, phi);
   if (rotor.gyroscopic) out.gyroscopic = Project(fe.gyroscopic, phi);
+  if (shapes) *shapes = {fe, phi};
   return out;
 }
 

@@ -35,13 +35,22 @@ struct FeMatrices {
 };
 FeMatrices Assemble(const FiniteElementRotor& rotor);
 
+/// The physical side of a reduction: the assembled model and the mode shapes
+/// (column i of phi is mode i of the ModalRotor, with its sign).
+struct FeModeShapes {
+  FeMatrices fe;
+  Eigen::MatrixXd phi;
+};
+
 /// Reduces the rotor to its `rotor.modes` lowest undamped, non-rotating
 /// bending modes (mass-normalised; Phi_i(b) >= 0), with the bearings' damping
 /// and (gyroscopic: true) the gyroscopic matrix projected on them as full
 /// matrices. `all_modes` keeps every mode of the mesh instead (the modal
-/// analysis's full model). Throws std::invalid_argument for a rotor that is
-/// free to move as a rigid body.
-ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes = false);
+/// analysis's full model). `shapes`, when given, receives the matrices and
+/// the mode shapes. Throws std::invalid_argument for a rotor that is free to
+/// move as a rigid body.
+ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes = false,
+                                    FeModeShapes* shapes = nullptr);
 
 /// "" when the bearings hold the rotor (springs of stiffness > 0 at two or
 /// more nodes, which makes K positive definite), else why not.

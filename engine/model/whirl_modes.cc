@@ -7,41 +7,69 @@
 #include <Eigen/Eigenvalues>
 
 #include "engine/common/units.h"
+#include "engine/model/whirl_arnoldi.h"
 
 namespace studyrun::model {
 
-std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin, int count) {
-  const auto n = static_cast<Eigen::Index>(rotor.modes.size());
-  // First-order form in the balanced coordinates x = (W eta, eta'), W =
-  // diag(omega_n): x' = A x, A = [0 W; -W -(D - j spin G)]. Its norm is
-  // omega_max, not omega_max^2, so the lowest frequencies keep their relative
-  // precision when the full model's highest mode is far above them.
-  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double w = rotor.modes[static_cast<size_t>(i)].natural_frequency;
-    a(i, n + i) = w;
-    a(n + i, i) = -w;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const auto ui = static_cast<size_t>(i), uj = static_cast<size_t>(j);
-      a(n + i, n + j) = -std::complex<double>(rotor.Damping(ui, uj), -spin * rotor.Gyroscopic(ui, uj));
+namespace {
+
+using Complex = std::complex<double>;
+
+// Below this many modes the dense solve is as fast as the iteration.
+constexpr Eigen::Index kDenseBelow = 24;
+
+// The count lowest of each direction, ascending; overdamped (real) eigenvalues left out.
+WhirlSolution Select(std::vector<WhirlEigenpair> pairs, int count) {
+  WhirlSolution out;
+  for (auto& p : pairs) {
+    if (std::abs(p.s.imag()) <= 1e-9 * std::abs(p.s)) continue;  // overdamped: no whirl
+    (p.s.imag() > 0 ? out.forward : out.backward).push_back(std::move(p));
+  }
+  auto by_frequency = [](const WhirlEigenpair& x, const WhirlEigenpair& y) { return std::abs(x.s.imag()) < std::abs(y.s.imag()); };
+  const auto keep = static_cast<size_t>(std::max(count, 0));
+  for (auto* side : {&out.forward, &out.backward}) {
+    std::stable_sort(side->begin(), side->end(), by_frequency);
+    if (side->size() > keep) side->resize(keep);
+  }
+  return out;
+}
+
+// Every eigenpair of the balanced first-order matrix (whirl_arnoldi.h).
+std::vector<WhirlEigenpair> DensePairs(const FirstOrderWhirl& problem, bool vectors) {
+  const Eigen::MatrixXcd a = problem.Dense();
+  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(a, vectors);
+  std::vector<WhirlEigenpair> out;
+  for (Eigen::Index k = 0; k < a.rows(); ++k) {
+    WhirlEigenpair p{solver.eigenvalues()(k), {}};
+    if (vectors) p.eta = problem.ModalCoordinates(solver.eigenvectors().col(k));
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
+
+double WhirlEigenpair::FrequencyHz() const { return std::abs(s.imag()) / kTwoPi; }
+double WhirlEigenpair::DampingRatio() const { return -s.real() / std::abs(s); }
+
+WhirlSolution SolveWhirlModes(const ModalRotor& rotor, double spin, int count, bool vectors, WhirlSolver solver) {
+  const FirstOrderWhirl problem(rotor, spin);
+  if (solver == WhirlSolver::kAuto && problem.Modes() >= kDenseBelow) {
+    if (auto pairs = ArnoldiLowestWhirl(problem, count, vectors)) {
+      WhirlSolution out = Select(std::move(*pairs), count);
+      out.iterative = true;
+      return out;
     }
   }
-  Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(a, /*computeEigenvectors=*/false);
-  std::vector<WhirlMode> forward, backward;
-  for (Eigen::Index k = 0; k < 2 * n; ++k) {
-    const std::complex<double> s = solver.eigenvalues()(k);
-    if (std::abs(s.imag()) <= 1e-9 * std::abs(s)) continue;  // overdamped: no whirl
-    WhirlMode m{std::abs(s.imag()) / kTwoPi, -s.real() / std::abs(s), s.imag() > 0};
-    (m.forward ? forward : backward).push_back(m);
-  }
-  auto by_frequency = [](const WhirlMode& x, const WhirlMode& y) { return x.frequency_hz < y.frequency_hz; };
-  std::sort(forward.begin(), forward.end(), by_frequency);
-  std::sort(backward.begin(), backward.end(), by_frequency);
-  const auto keep = static_cast<size_t>(std::max(count, 0));
-  if (forward.size() > keep) forward.resize(keep);
-  if (backward.size() > keep) backward.resize(keep);
-  forward.insert(forward.end(), backward.begin(), backward.end());
-  return forward;
+  return Select(DensePairs(problem, vectors), count);
+}
+
+std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin, int count) {
+  const WhirlSolution solved = SolveWhirlModes(rotor, spin, count, /*vectors=*/false);
+  std::vector<WhirlMode> out;
+  for (const auto* side : {&solved.forward, &solved.backward})
+    for (const auto& p : *side) out.push_back({p.FrequencyHz(), p.DampingRatio(), p.s.imag() > 0});
+  return out;
 }
 
 }  // namespace studyrun::model

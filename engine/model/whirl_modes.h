@@ -3,7 +3,10 @@
 // eigenvalues of its modal equations (modal_rotor.h) with the gyroscopic
 // matrix at that speed. What the modal analysis (analyses.modal, the `modes`
 // view) and the Campbell diagram show.
+#include <complex>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "engine/model/modal_rotor.h"
 
@@ -20,5 +23,28 @@ struct WhirlMode {
 ///   s^2 eta + s (D - j spin G) eta + Lambda eta = 0,
 /// with eta ~ e^{s t}; overdamped (real) eigenvalues have no whirl and are left out.
 std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin_rad_s, int count);
+
+/// One eigenpair: s and its modal coordinates eta (unit 2-norm; empty when
+/// vectors were not asked for).
+struct WhirlEigenpair {
+  std::complex<double> s;
+  Eigen::VectorXcd eta;
+  double FrequencyHz() const;
+  double DampingRatio() const;
+};
+
+enum class WhirlSolver {
+  kAuto,   ///< shift-invert Arnoldi where it pays, checked; else (or when a check fails) dense
+  kDense,  ///< every eigenvalue of the first-order matrix (the reference)
+};
+
+struct WhirlSolution {
+  std::vector<WhirlEigenpair> forward, backward;  ///< the `count` lowest of each, ascending in frequency
+  bool iterative = false;                         ///< found by the checked Arnoldi iteration
+};
+
+/// The same modes with their vectors, by the solver chosen.
+WhirlSolution SolveWhirlModes(const ModalRotor& rotor, double spin_rad_s, int count, bool vectors,
+                              WhirlSolver solver = WhirlSolver::kAuto);
 
 }  // namespace studyrun::model

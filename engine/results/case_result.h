@@ -8,6 +8,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/unbalance_response.h"
 #include "engine/transient/run_result.h"
 
 namespace studyrun::results {
@@ -32,7 +33,8 @@ struct CaseResult {
   std::optional<analytic::AnalyticCaseResult> analytic;
   std::vector<transient::TransientRunResult> transient;
   std::vector<RotorModeRow> rotor_modes;                 ///< every case that built its model
-  std::optional<std::vector<analytic::WhirlModePoint>> modal;  ///< analyses.modal
+  std::optional<analytic::ModalResult> modal;           ///< analyses.modal
+  std::optional<analytic::UnbalanceResult> unbalance;   ///< analyses.unbalance
 
   /// A case counts as failed when it, or any of its transient runs, failed.
   bool Failed() const;

@@ -6,6 +6,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/unbalance_response.h"
 #include "engine/analytic/receptance.h"
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
@@ -67,6 +68,7 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
       r.rotor_modes.push_back({w / kTwoPi, modes.Damping(k, k) / (2 * w), modes.modes[k].shape_at_contact});
     }
     if (study.modal) r.modal = analytic::EvaluateModal(*study.modal, m);
+    if (study.unbalance) r.unbalance = analytic::EvaluateUnbalance(*study.unbalance, m);
     if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);
     if (study.transient) {
       const transient::RubModel rub = transient::MakeRubModel(m, std::move(modes));

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/store/modal_rows.h"
 #include "engine/store/schema.h"
 #include "engine/common/sha256.h"
 #include "engine/common/version.h"
@@ -96,11 +97,8 @@ struct ResultStore::Statements {
         clear_series(db, "DELETE FROM series_points WHERE case_id = ?"),
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
         clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
-        clear_whirl_modes(db, "DELETE FROM whirl_mode_rows WHERE case_id = ?"),
         rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
-        whirl_mode(db,
-                   "INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES (?,?,?,?,?,?)"),
         track(db,
               "INSERT INTO track_points (case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction,"
               " mean_normal_force_n) VALUES (?,?,?,?,?,?,?,?)"),
@@ -121,7 +119,8 @@ struct ResultStore::Statements {
                   "SELECT c.case_id, o.status, r.engine_version, r.git_revision FROM study_cases c"
                   " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                   " WHERE c.study = ? AND c.hash = ?"),
-        insert_case(db, InsertCaseSql()) {}
+        insert_case(db, InsertCaseSql()),
+        modal_rows(db) {}
 
   static std::string InsertCaseSql() {
     std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
@@ -133,8 +132,9 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whirl_modes, rotor_modes, case_setting, whirl_mode;
+  Statement clear_rotor_modes, rotor_modes, case_setting;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
+  ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
 };
 
 ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
@@ -290,10 +290,12 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
 
 void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
-  if (r.seen_before)
+  if (r.seen_before) {
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whirl_modes})
+                             &st.clear_track, &st.clear_rotor_modes})
       clear->Bind(1, r.case_id).Run();
+    st.modal_rows.Clear(r.case_id);
+  }
   auto& outcome = st.outcome;
   if (r.analytic) {
     const auto& a = *r.analytic;
@@ -333,11 +335,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
     json += "]";
     st.rotor_modes.Bind(1, r.case_id).Bind(2, std::string_view(json)).Run();
   }
-  if (r.modal)
-    for (const auto& p : *r.modal) {
-      st.whirl_mode.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, std::string_view(p.forward ? "forward" : "backward"));
-      st.whirl_mode.Bind(4, static_cast<int64_t>(p.k)).Bind(5, p.frequency_hz).Bind(6, p.damping_ratio).Run();
-    }
+  st.modal_rows.Write(r);
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
   outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? results::kStatusFailed : results::kStatusDone));  // analytic columns bound above
@@ -426,6 +424,7 @@ void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
   for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
                            &st.clear_track})
     clear->Bind(1, r.case_id).Run();
+  st.modal_rows.Clear(r.case_id);
   st.outcome.Bind(1, r.case_id).Bind(2, std::string_view(results::kStatusFailed)).Bind(3, std::string_view(r.error));
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
@@ -479,6 +478,7 @@ void ResultStore::ResetStatements() {
   Statements& st = *statements_;
   for (Statement* s : {&st.outcome, &st.band, &st.curve, &st.sync, &st.transient, &st.series, &st.track, &st.insert_case})
     s->Reset();
+  st.modal_rows.Reset();
 }
 
 void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) {

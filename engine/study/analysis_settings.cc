@@ -12,6 +12,7 @@ namespace {
 using A = analytic::AnalyticConfig;
 using T = transient::TransientConfig;
 using M = analytic::ModalConfig;
+using U = analytic::UnbalanceConfig;
 
 bool Positive(double x) { return x > 0; }
 bool Fraction(double x) { return x >= 0 && x < 1; }
@@ -33,6 +34,18 @@ void AppendLine(std::string& out, const std::string& key, bool on, SettingKind k
 }
 void AppendLine(std::string& out, const std::string& key, const std::optional<double>& v) {
   if (v) AppendLine(out, key, *v);  // absent: no line (hashes of studies without it unchanged)
+}
+// A record list: each record's fields in order, an absent location as '-'.
+std::string Location(const std::optional<double>& z) { return z ? fmt::format("{:.17g}", *z) : "-"; }
+void AppendLine(std::string& out, const std::string& key, const std::vector<analytic::UnbalanceMass>& v) {
+  out += key + "=";
+  for (const auto& u : v) out += fmt::format("[{},{:.17g},{:.17g}]", Location(u.location), u.magnitude, u.phase_deg);
+  out += "\n";
+}
+void AppendLine(std::string& out, const std::string& key, const std::vector<analytic::UnbalanceProbe>& v) {
+  out += key + "=";
+  for (const auto& p : v) out += fmt::format("[{},{:.17g}]", Location(p.location), p.angle_deg);
+  out += "\n";
 }
 void AppendLine(std::string& out, const std::string& key, const std::optional<transient::SpeedProfile>& v) {
   if (v) out += fmt::format("{}={:.17g},{:.17g}\n", key, v->from_rpm, v->to_rpm);
@@ -102,6 +115,20 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "running speeds (>= 0) of the whirl modes (`modes` view, Campbell diagram)", "[0, 1500, 3000]", &M::speeds_rpm},
       {"analyses.modal.modes", K::kCount, nullptr, "", 1000, "-", "16",
        "frequencies kept per whirl direction at each speed, from the full model", "8", &M::modes},
+      {"analyses.modal.shapes", K::kBoolean, nullptr, "", 0, "-", "false",
+       "`true`: store every mode's shape at every station and speed (`mode_shapes` view; many rows)", "true",
+       &M::shapes},
+      {"analyses.unbalance.speeds_rpm", K::kSpeeds, nullptr, "", 0, "rpm", "required",
+       "running speeds of the steady unbalance response (`unbalance_response`, `bearing_loads` views)", "[1000, 2000]",
+       &U::speeds_rpm},
+      {"analyses.unbalance.unbalances", K::kUnbalances, nullptr, "", 0, "m, kg m, deg", "required",
+       "`[{location, magnitude, phase_deg}]`: unbalances m e at a location on the rotor (none on a Jeffcott rotor), at "
+       "an angle on the shaft from x at t = 0 (phase_deg defaults to 0)",
+       "[{location: 0.3, magnitude: 1.0e-4, phase_deg: 90}]", &U::unbalances},
+      {"analyses.unbalance.probes", K::kProbes, nullptr, "", 0, "m, deg", "required",
+       "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor) and along which direction, "
+       "from x towards y (angle_deg defaults to 0)",
+       "[{location: 0.3, angle_deg: 90}]", &U::probes},
   };
   return settings;
 }
@@ -110,7 +137,11 @@ std::string AnalysesCanonicalText(const Study& s) {
   std::string out;
   for (const auto& setting : AnalysisSettings()) {
     const std::string_view section = setting.section();
-    if (section == "analytic" ? !s.analytic : section == "transient" ? !s.transient : !s.modal) continue;
+    const bool present = section == "analytic"    ? s.analytic.has_value()
+                         : section == "transient" ? s.transient.has_value()
+                         : section == "unbalance" ? s.unbalance.has_value()
+                                                  : s.modal.has_value();
+    if (!present) continue;
     const std::string key = std::string(section) + "." + std::string(setting.key());
     std::visit(
         [&](auto member) {

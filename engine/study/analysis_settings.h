@@ -14,6 +14,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/unbalance_response.h"
 #include "engine/transient/config.h"
 
 namespace studyrun::study {
@@ -28,6 +29,8 @@ enum class SettingKind {
   kSpeedProfile,  ///< {from_rpm, to_rpm}, both > 0
   kStartFrom,     ///< `default` or `analytic` (where transient runs start)
   kBoolean,       ///< true or false
+  kUnbalances,    ///< a list of {location, magnitude, phase_deg} (analyses.unbalance)
+  kProbes,        ///< a list of {location, angle_deg}
 };
 
 using SettingMember =
@@ -35,7 +38,10 @@ using SettingMember =
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
                  std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*, std::optional<double> transient::TransientConfig::*,
-                 std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*>;
+                 std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*, bool analytic::ModalConfig::*,
+                 std::vector<double> analytic::UnbalanceConfig::*,
+                 std::vector<analytic::UnbalanceMass> analytic::UnbalanceConfig::*,
+                 std::vector<analytic::UnbalanceProbe> analytic::UnbalanceConfig::*>;
 
 /// The config class a SettingMember points into.
 template <class Member>
@@ -53,6 +59,8 @@ auto& ConfigOf(StudyT& study, Member) {
     return *study.analytic;
   else if constexpr (std::is_same_v<C, transient::TransientConfig>)
     return *study.transient;
+  else if constexpr (std::is_same_v<C, analytic::UnbalanceConfig>)
+    return *study.unbalance;
   else
     return *study.modal;
 }
@@ -67,7 +75,7 @@ struct AnalysisSetting {
   std::string_view example;  ///< a valid value other than the default (YAML), for tests and docs
   SettingMember member;
 
-  /// Its analysis: "analytic", "transient" or "modal".
+  /// Its analysis: "analytic", "transient", "modal" or "unbalance".
   std::string_view section() const;
   /// The path below its analysis section ("initial.eccentricity").
   std::string_view key() const;

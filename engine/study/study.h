@@ -9,6 +9,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/unbalance_response.h"
 #include "engine/model/parameters.h"
 #include "engine/study/diagnostics.h"
 #include "engine/study/sampling.h"
@@ -108,6 +109,7 @@ struct Study {
   std::optional<analytic::AnalyticConfig> analytic;
   std::optional<transient::TransientConfig> transient;
   std::optional<analytic::ModalConfig> modal;
+  std::optional<analytic::UnbalanceConfig> unbalance;
   std::vector<SettingAxis> setting_axes;     ///< swept analysis settings, in the order of their values in a case
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together

@@ -415,6 +415,56 @@ const AnalysisSetting* FindSetting(const std::string& path) {
   return nullptr;
 }
 
+// The fields of one record of analyses.unbalance.unbalances or .probes.
+struct UnbalanceFields {
+  std::optional<double> location;
+  std::map<std::string, double> numbers;
+  double Get(const std::string& k) const {
+    const auto it = numbers.find(k);
+    return it == numbers.end() ? 0.0 : it->second;
+  }
+};
+
+// A non-empty list of records with the given keys: location >= 0 (optional
+// here: a Jeffcott rotor takes none; the pre-flight checks it against each
+// case's rotor), magnitude > 0 (required where it is a key), angles any
+// finite number. Each record's marks are kept for the pre-flight.
+template <class Add>
+void ReadUnbalanceRecords(Reader& r, const YAML::Node& v, const std::string& full, Study& s, Add add,
+                          const std::vector<std::string>& keys) {
+  if (!v.IsSequence() || v.size() == 0) {
+    r.Error(v, full, fmt::format("must be a non-empty list of {{{}}}", fmt::join(keys, ", ")));
+    return;
+  }
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string here = fmt::format("{}[{}]", full, i);
+    s.setting_marks[here] = MarkOf(v[i]);
+    UnbalanceFields fields;
+    if (!v[i].IsMap()) {
+      r.Error(v[i], here, fmt::format("must be a map {{{}}}, got {}", fmt::join(keys, ", "), TypeName(v[i])));
+      continue;
+    }
+    r.ForEachEntry(v[i], here, keys, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+      const std::string key = here + "." + k;
+      s.setting_marks[key] = MarkOf(x);
+      double number = 0;
+      if (k == "location") {
+        r.NumberInto(x, key, number, [](double y) { return y >= 0; }, ">= 0");
+        fields.location = number;
+      } else if (k == "magnitude") {
+        r.NumberInto(x, key, number, [](double y) { return y > 0; }, "> 0 (kg m)");
+        fields.numbers[k] = number;
+      } else {
+        r.NumberInto(x, key, number, [](double) { return true; }, "");
+        fields.numbers[k] = number;
+      }
+    });
+    if (std::find(keys.begin(), keys.end(), "magnitude") != keys.end() && !fields.numbers.count("magnitude"))
+      r.Error(v[i], here + ".magnitude", "is required (the unbalance m e, kg m)");
+    add(fields);
+  }
+}
+
 // Reads one registered setting's value into its place in the study's configs.
 void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v, Study& s) {
   const std::string full(setting.path);
@@ -440,6 +490,18 @@ void ReadSetting(Reader& r, const AnalysisSetting& setting, const YAML::Node& v,
             value = v.Scalar() == "analytic";
         } else if constexpr (std::is_same_v<V, std::vector<double>>) {
           if (auto xs = r.Speeds(v, full, setting.kind == SettingKind::kSpeedsFromRest)) value = *xs;
+        } else if constexpr (std::is_same_v<V, std::vector<analytic::UnbalanceMass>>) {
+          ReadUnbalanceRecords(r, v, full, s, [&](auto& fields) {
+            analytic::UnbalanceMass u;
+            u.location = fields.location;
+            u.magnitude = fields.Get("magnitude");
+            u.phase_deg = fields.Get("phase_deg");
+            value.push_back(u);
+          }, {"location", "magnitude", "phase_deg"});
+        } else if constexpr (std::is_same_v<V, std::vector<analytic::UnbalanceProbe>>) {
+          ReadUnbalanceRecords(r, v, full, s, [&](auto& fields) {
+            value.push_back({fields.location, fields.Get("angle_deg")});
+          }, {"location", "angle_deg"});
         } else {  // the speed profile
           transient::SpeedProfile p;
           int seen = 0;
@@ -1005,9 +1067,17 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      ReadModel(r, v, s);
                    } else if (key == "analyses") {
                      has_analyses = true;
-                     r.ForEachEntry(v, "analyses", {"analytic", "transient", "modal"},
+                     r.ForEachEntry(v, "analyses", {"analytic", "transient", "modal", "unbalance"},
                                     [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
                                       if (a == "analytic") s.analytic.emplace();
+                                      if (a == "unbalance") {
+                                        s.unbalance.emplace();
+                                        for (const char* k : {"speeds_rpm", "unbalances", "probes"})
+                                          if (!body.IsMap() || !body[k])
+                                            r.Error(body, std::string("analyses.unbalance.") + k,
+                                                    "is required (the unbalance response needs speeds_rpm, unbalances "
+                                                    "and probes)");
+                                      }
                                       if (a == "modal") {
                                         s.modal.emplace();
                                         if (!body.IsMap() || !body["speeds_rpm"])
@@ -1029,8 +1099,9 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   CompleteSettingAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
-  if (!has_analyses || (!s.analytic && !s.transient && !s.modal))
-    r.Error(MarkOf(root), "analyses", "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal");
+  if (!has_analyses || (!s.analytic && !s.transient && !s.modal && !s.unbalance))
+    r.Error(MarkOf(root), "analyses",
+            "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal, analyses.unbalance");
   if (s.transient && s.transient->series_rate_hz && s.transient->store_series > 0)
     r.Error(transient_node, "analyses.transient", "give either store_series (points) or series_rate_hz (a sample rate), not both");
   // series_rate_hz x duration_s points are stored per run, at most kMaxSeriesPoints

@@ -116,6 +116,12 @@ TEST_F(StudySchema, ListsEveryAnalysisSettingOfTheRegistryWithItsTypeAndNoOther)
       case SettingKind::kStartFrom: EXPECT_EQ(node["enum"].size(), 2u) << setting.path; break;
       case SettingKind::kBoolean: EXPECT_EQ(node["type"].Scalar(), "boolean") << setting.path; break;
       case SettingKind::kSpeedProfile: EXPECT_EQ(Keys(node["properties"]), (std::set<std::string>{"from_rpm", "to_rpm"})); break;
+      case SettingKind::kUnbalances:
+        EXPECT_EQ(Keys(node["items"]["properties"]), (std::set<std::string>{"location", "magnitude", "phase_deg"})) << setting.path;
+        break;
+      case SettingKind::kProbes:
+        EXPECT_EQ(Keys(node["items"]["properties"]), (std::set<std::string>{"location", "angle_deg"})) << setting.path;
+        break;
     }
   }
   // Leaves of the schema below analyses (a group such as initial is not a leaf).

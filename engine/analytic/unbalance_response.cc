@@ -1,0 +1,76 @@
+#include "engine/analytic/unbalance_response.h"
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "engine/analytic/orbit.h"
+#include "engine/common/units.h"
+#include "engine/model/rotor_stations.h"
+
+namespace studyrun::analytic {
+
+namespace {
+
+Eigen::RowVectorXd ShapeOrRefuse(const model::FullModalModel& full, std::optional<double> z, const std::string& what) {
+  if (!full.located && z) throw std::invalid_argument(what + ": a Jeffcott rotor is one point: give no location");
+  try {
+    return full.ShapeAt(z);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Model& m) {
+  const model::FullModalModel full = model::MakeFullModalModel(m.rotor, 1);
+  const auto n = static_cast<Eigen::Index>(full.modal.modes.size());
+  const Complex j(0, 1);
+  // The modal force per Omega^2: sum_u S(z_u)^T U_u e^{j phi_u}.
+  Eigen::VectorXcd force = Eigen::VectorXcd::Zero(n);
+  for (size_t u = 0; u < config.unbalances.size(); ++u) {
+    const auto& mass = config.unbalances[u];
+    const Eigen::RowVectorXd s = ShapeOrRefuse(full, mass.location, fmt::format("analyses.unbalance.unbalances[{}].location", u));
+    force += s.transpose().cast<Complex>() * (mass.magnitude * std::polar(1.0, mass.phase_deg * kPi / 180));
+  }
+  std::vector<Eigen::RowVectorXd> probes;
+  for (size_t p = 0; p < config.probes.size(); ++p)
+    probes.push_back(ShapeOrRefuse(full, config.probes[p].location, fmt::format("analyses.unbalance.probes[{}].location", p)));
+  UnbalanceResult out;
+  Eigen::MatrixXcd a(n, n);
+  for (double rpm : config.speeds_rpm) {
+    const double w = RpmToRadS(rpm);
+    for (Eigen::Index r = 0; r < n; ++r)
+      for (Eigen::Index c = 0; c < n; ++c) {
+        const auto ur = static_cast<size_t>(r), uc = static_cast<size_t>(c);
+        a(r, c) = j * w * full.modal.Damping(ur, uc) + w * w * full.modal.Gyroscopic(ur, uc);
+      }
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const double wn = full.modal.modes[static_cast<size_t>(r)].natural_frequency;
+      a(r, r) += wn * wn - w * w;
+    }
+    const Eigen::VectorXcd h = a.partialPivLu().solve(force * (w * w));
+    for (size_t p = 0; p < probes.size(); ++p) {
+      const Complex z = probes[p].cast<Complex>() * h;
+      const PlanePhasors phasors = FromComplexPlane(z, true);
+      const Complex reading = ProbeReading(phasors, config.probes[p].angle_deg);
+      const Orbit orbit = OrbitOf(phasors);
+      out.response.push_back({rpm, static_cast<int>(p + 1), std::abs(reading), PhaseDeg(reading), orbit.major, orbit.minor});
+    }
+    for (size_t b = 0; b < full.supports.size(); ++b) {
+      const auto& s = full.supports[b];
+      const Complex load = Complex(s.stiffness, w * s.damping) * Complex(s.shape.cast<Complex>() * h);
+      const PlanePhasors phasors = FromComplexPlane(load, true);
+      const Orbit orbit = OrbitOf(phasors);
+      out.bearing_loads.push_back({rpm, static_cast<int>(b + 1), s.z, orbit.major, orbit.minor, std::abs(phasors.x),
+                                   PhaseDeg(phasors.x), std::abs(phasors.y), PhaseDeg(phasors.y)});
+    }
+  }
+  return out;
+}
+
+}  // namespace studyrun::analytic
