@@ -106,14 +106,19 @@ ModalResult EvaluateModal(const ModalConfig& config, const model::Model& m) {
   ModalResult out;
   // The k-th forward mode's gap to 1x at each speed, for the crossings.
   std::vector<std::pair<double, std::vector<double>>> gaps;
-  const bool vectors = true;  // the whirl direction is read from the orbits
+  // The one-plane model's mode Z e^{s t} draws a circle at every station,
+  // turning with the sign of Im s: its orbit's direction is that sign, so the
+  // vectors (and the orbits read from them) are needed only for the shapes.
+  // A two-plane model reads every mode's direction from its orbits (mixed
+  // where stations disagree), as WhirlOf does.
+  const bool vectors = config.shapes;
   for (double rpm : config.speeds_rpm) {
     const auto solved = model::SolveWhirlModes(full.modal, RpmToRadS(rpm), config.modes, vectors, config.solver);
     std::vector<double> gap;
     int rank[3] = {0, 0, 0};  // k counts within each whirl word
     for (const auto* side : {&solved.forward, &solved.backward}) {
       for (const auto& p : *side) {
-        const auto stations = StationPhasors(full, p);
+        const auto stations = vectors ? StationPhasors(full, p) : std::vector<PlanePhasors>{};
         const Whirl whirl = WhirlOf(stations, p.s.imag() > 0);
         const int k = ++rank[static_cast<int>(whirl)];
         const double zeta = p.DampingRatio();

@@ -14,7 +14,7 @@ namespace {
 using Complex = std::complex<double>;
 
 constexpr double kResidual = 1e-11;   // accepted Ritz residual, relative to |theta|
-constexpr double kReach = 3.0;        // R >= kReach x the highest kept frequency
+constexpr double kReach = 2.0;        // R >= kReach x the highest kept frequency
 
 }  // namespace
 
@@ -58,7 +58,7 @@ Eigen::VectorXcd FirstOrderWhirl::ModalCoordinates(const Eigen::VectorXcd& x) co
 std::optional<std::vector<WhirlEigenpair>> ArnoldiLowestWhirl(const FirstOrderWhirl& problem, int count, bool vectors) {
   const Eigen::Index n = 2 * problem.Modes();
   const Eigen::Index limit = n / 2;
-  Eigen::Index m = std::min<Eigen::Index>(limit, 4 * count + 24);
+  Eigen::Index m = std::min<Eigen::Index>(limit, 3 * count + 16);
   if (count < 1 || m < 2 * count) return std::nullopt;
   Eigen::MatrixXcd v(n, limit + 1);
   Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(limit + 1, limit);
@@ -124,7 +124,7 @@ std::optional<std::vector<WhirlEigenpair>> ArnoldiLowestWhirl(const FirstOrderWh
       }
     }
     if (m == limit) return std::nullopt;
-    m = std::min(limit, 2 * m);
+    m = std::min(limit, m + m / 2);
   }
 }
 

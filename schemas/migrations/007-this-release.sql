@@ -11,7 +11,10 @@
 -- the unbalance response and the bearing loads it causes.
 DROP VIEW IF EXISTS modes;
 DROP VIEW IF EXISTS all_modes;
-CREATE TABLE whirl_mode_rows_new (
+-- (No ALTER TABLE RENAME: SQLite re-checks every view on a rename.)
+CREATE TABLE whirl_mode_rows_step6 AS SELECT * FROM whirl_mode_rows;
+DROP TABLE whirl_mode_rows;
+CREATE TABLE whirl_mode_rows (
   case_id       INTEGER NOT NULL REFERENCES study_cases(case_id),
   speed_rpm     REAL NOT NULL,
   whirl         TEXT NOT NULL CHECK (whirl IN ('forward', 'backward', 'mixed')),
@@ -21,12 +24,11 @@ CREATE TABLE whirl_mode_rows_new (
   log_decrement REAL,                  -- 2 pi zeta / sqrt(1 - zeta^2) = -2 pi Re s / |Im s|
   PRIMARY KEY (case_id, speed_rpm, whirl, k)
 ) WITHOUT ROWID;
-INSERT INTO whirl_mode_rows_new (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio, log_decrement)
+INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio, log_decrement)
   SELECT case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio,
          6.283185307179586 * damping_ratio / sqrt(1 - damping_ratio * damping_ratio)
-  FROM whirl_mode_rows;
-DROP TABLE whirl_mode_rows;
-ALTER TABLE whirl_mode_rows_new RENAME TO whirl_mode_rows;
+  FROM whirl_mode_rows_step6;
+DROP TABLE whirl_mode_rows_step6;
 CREATE VIEW all_modes AS
   SELECT case_id, speed_rpm, k, frequency_hz, damping_ratio, whirl, log_decrement FROM whirl_mode_rows;
 CREATE VIEW modes AS SELECT v.* FROM all_modes v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);

@@ -126,14 +126,19 @@ TEST(Plan, NegativeZeroIsZeroInTheHash) {
 TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
   // Every analysis present with its one required key; each setting in turn
   // set to its example value (replacing the required key when it is that one).
-  const std::vector<std::pair<std::string, std::string>> required = {
-      {"analytic", "max_frequency_hz: 50"}, {"transient", "speeds_rpm: [180]"}, {"modal", "speeds_rpm: [0]"}};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> required = {
+      {"analytic", {"max_frequency_hz: 50"}},
+      {"transient", {"speeds_rpm: [180]"}},
+      {"modal", {"speeds_rpm: [0]"}},
+      {"unbalance", {"speeds_rpm: [500]", "unbalances: [{magnitude: 1.0e-3}]", "probes: [{angle_deg: 0}]"}}};
   auto analyses = [&](const std::string& section, const std::string& key, const std::string& yaml) {
     std::string text = "analyses:\n";
-    for (const auto& [name, line] : required) {
+    for (const auto& [name, lines] : required) {
       text += "  " + name + ":\n";
-      const bool replaced = name == section && line.rfind(key + ":", 0) == 0;
-      if (!replaced) text += "    " + line + "\n";
+      for (const auto& line : lines) {
+        const bool replaced = name == section && line.rfind(key + ":", 0) == 0;
+        if (!replaced) text += "    " + line + "\n";
+      }
       if (name == section) text += "    " + yaml + "\n";
     }
     return text;
