@@ -101,8 +101,13 @@ std::optional<CriticalSpeed> Refine(const model::FullModalModel& full, int k, in
 
 double LogDecrement(double zeta) { return kTwoPi * zeta / std::sqrt(1 - zeta * zeta); }
 
-ModalResult EvaluateModal(const ModalConfig& config, const model::Model& m) {
-  const model::FullModalModel full = model::MakeFullModalModel(m.rotor, config.modes);
+ModalResult EvaluateModal(const ModalConfig& given, const model::Model& m) {
+  const model::FullModalModel full = model::MakeFullModalModel(m.rotor, given.modes);
+  // Once the iteration has had to hand a speed to the dense solve (too many
+  // modes asked for it to pay), the dense solve takes the case's other speeds
+  // at once: the speeds are visited in the order given, so this does not
+  // depend on threads, and the two agree to ~1e-13 anyway.
+  ModalConfig config = given;
   ModalResult out;
   // The k-th forward mode's gap to 1x at each speed, for the crossings.
   std::vector<std::pair<double, std::vector<double>>> gaps;
@@ -114,6 +119,7 @@ ModalResult EvaluateModal(const ModalConfig& config, const model::Model& m) {
   const bool vectors = config.shapes;
   for (double rpm : config.speeds_rpm) {
     const auto solved = model::SolveWhirlModes(full.modal, RpmToRadS(rpm), config.modes, vectors, config.solver);
+    if (!solved.iterative) config.solver = model::WhirlSolver::kDense;
     std::vector<double> gap;
     int rank[3] = {0, 0, 0};  // k counts within each whirl word
     for (const auto* side : {&solved.forward, &solved.backward}) {

@@ -14,7 +14,7 @@ namespace {
 using Complex = std::complex<double>;
 
 constexpr double kResidual = 1e-11;   // accepted Ritz residual, relative to |theta|
-constexpr double kReach = 2.0;        // R >= kReach x the highest kept frequency
+constexpr double kReach = 3.0;        // R >= kReach x the highest kept frequency: 1 / sqrt(1 - kOverdamped^2)
 
 }  // namespace
 
@@ -58,7 +58,7 @@ Eigen::VectorXcd FirstOrderWhirl::ModalCoordinates(const Eigen::VectorXcd& x) co
 std::optional<std::vector<WhirlEigenpair>> ArnoldiLowestWhirl(const FirstOrderWhirl& problem, int count, bool vectors) {
   const Eigen::Index n = 2 * problem.Modes();
   const Eigen::Index limit = n / 2;
-  Eigen::Index m = std::min<Eigen::Index>(limit, 3 * count + 16);
+  Eigen::Index m = std::min<Eigen::Index>(limit, 4 * count + 24);
   if (count < 1 || m < 2 * count) return std::nullopt;
   Eigen::MatrixXcd v(n, limit + 1);
   Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(limit + 1, limit);
@@ -105,7 +105,7 @@ std::optional<std::vector<WhirlEigenpair>> ArnoldiLowestWhirl(const FirstOrderWh
       std::vector<double> forward, backward;
       for (Eigen::Index k : found) {
         const Complex s = 1.0 / ritz.eigenvalues()(k);
-        if (std::abs(s.imag()) <= 1e-9 * std::abs(s)) continue;
+        if (std::abs(s.imag()) <= 1e-9 * std::abs(s) || !(-s.real() / std::abs(s) < kOverdamped)) continue;
         (s.imag() > 0 ? forward : backward).push_back(std::abs(s.imag()));
       }
       auto covered = [&](std::vector<double>& side) {

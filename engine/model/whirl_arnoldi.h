@@ -34,13 +34,13 @@ class FirstOrderWhirl {
 };
 
 /// Every eigenpair with |s| <= R found by the iteration, where R is at least
-/// 2 x the frequency (rad/s) of the `count`-th whirl mode of each direction,
-/// so the `count` lowest of each direction are among them unless a mode
-/// below them has a damping ratio above sqrt(3)/2 = 0.866 (|s| > 2 |Im s|).
-/// Each pair is accepted only when its Ritz residual is below 1e-11 |1/s|
-/// and every Ritz value larger than it in |1/s| converged too. nullopt when
-/// the iteration does not get there within half the dimension (the caller
-/// then solves densely).
+/// 3 x the frequency (rad/s) of the `count`-th whirl mode of each direction
+/// (overdamped ones, damping ratio >= kOverdamped, not counted): every whirl
+/// mode below it that is not overdamped has |s| = |Im s| / sqrt(1 - zeta^2)
+/// < 3 |Im s| and is among them. Each pair is accepted only when its Ritz
+/// residual is below 1e-11 |1/s| and every Ritz value larger than it in |1/s|
+/// converged too. nullopt when the iteration does not get there within half
+/// the dimension (the caller then solves densely).
 std::optional<std::vector<WhirlEigenpair>> ArnoldiLowestWhirl(const FirstOrderWhirl& problem, int count, bool vectors);
 
 }  // namespace studyrun::model

@@ -18,11 +18,13 @@ using Complex = std::complex<double>;
 // Below this many modes the dense solve is as fast as the iteration.
 constexpr Eigen::Index kDenseBelow = 24;
 
-// The count lowest of each direction, ascending; overdamped (real) eigenvalues left out.
-WhirlSolution Select(std::vector<WhirlEigenpair> pairs, int count) {
+// The count lowest of each direction, ascending; overdamped (real)
+// eigenvalues left out, and with `cut` also those damped beyond kOverdamped.
+WhirlSolution Select(std::vector<WhirlEigenpair> pairs, int count, bool cut) {
   WhirlSolution out;
   for (auto& p : pairs) {
     if (std::abs(p.s.imag()) <= 1e-9 * std::abs(p.s)) continue;  // overdamped: no whirl
+    if (cut && !(p.DampingRatio() < kOverdamped)) continue;
     (p.s.imag() > 0 ? out.forward : out.backward).push_back(std::move(p));
   }
   auto by_frequency = [](const WhirlEigenpair& x, const WhirlEigenpair& y) { return std::abs(x.s.imag()) < std::abs(y.s.imag()); };
@@ -56,16 +58,18 @@ WhirlSolution SolveWhirlModes(const ModalRotor& rotor, double spin, int count, b
   const FirstOrderWhirl problem(rotor, spin);
   if (solver == WhirlSolver::kAuto && problem.Modes() >= kDenseBelow) {
     if (auto pairs = ArnoldiLowestWhirl(problem, count, vectors)) {
-      WhirlSolution out = Select(std::move(*pairs), count);
+      WhirlSolution out = Select(std::move(*pairs), count, true);
       out.iterative = true;
       return out;
     }
   }
-  return Select(DensePairs(problem, vectors), count);
+  return Select(DensePairs(problem, vectors), count, true);
 }
 
 std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin, int count) {
-  const WhirlSolution solved = SolveWhirlModes(rotor, spin, count, /*vectors=*/false);
+  // Every eigenvalue, and every complex one kept: what the analytic
+  // receptance's damped resonances have always read.
+  const WhirlSolution solved = Select(DensePairs(FirstOrderWhirl(rotor, spin), false), count, false);
   std::vector<WhirlMode> out;
   for (const auto* side : {&solved.forward, &solved.backward})
     for (const auto& p : *side) out.push_back({p.FrequencyHz(), p.DampingRatio(), p.s.imag() > 0});

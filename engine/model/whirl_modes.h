@@ -21,7 +21,8 @@ struct WhirlMode {
 /// The whirl modes at spin `spin_rad_s`, the `count` lowest of each
 /// direction, forward first, each ascending in frequency. Eigenvalues s of
 ///   s^2 eta + s (D - j spin G) eta + Lambda eta = 0,
-/// with eta ~ e^{s t}; overdamped (real) eigenvalues have no whirl and are left out.
+/// with eta ~ e^{s t}; overdamped (real) eigenvalues have no whirl and are
+/// left out. Dense; every complex eigenvalue counts (the analytic receptance's resonances).
 std::vector<WhirlMode> WhirlModes(const ModalRotor& rotor, double spin_rad_s, int count);
 
 /// One eigenpair: s and its modal coordinates eta (unit 2-norm; empty when
@@ -43,7 +44,13 @@ struct WhirlSolution {
   bool iterative = false;                         ///< found by the checked Arnoldi iteration
 };
 
-/// The same modes with their vectors, by the solver chosen.
+/// Damping ratios from here up are overdamped for the modal analysis: no
+/// whirl, left out like real eigenvalues (the amplitude falls by e^56 or more
+/// per period). sqrt(8)/3, where |s| = 3 |Im s|: the iteration's reach.
+inline constexpr double kOverdamped = 0.94280904158206336;
+
+/// The same modes with their vectors, by the solver chosen, without the
+/// overdamped ones (damping ratio >= kOverdamped).
 WhirlSolution SolveWhirlModes(const ModalRotor& rotor, double spin_rad_s, int count, bool vectors,
                               WhirlSolver solver = WhirlSolver::kAuto);
 
