@@ -41,6 +41,7 @@ const std::vector<std::string>& ShippedStudies() {
       "studies/fe-simple-shaft.yaml",
       "studies/jeffcott-refine.yaml",
       "studies/two-disk-rotor.yaml",
+      "studies/two-disk-unbalance.yaml",  // issue 21 (recorded when added)
       "studies/whip-onset-sensitivity.yaml",
       "studies/yu2002-rig.yaml",
       "studies/bench/analytic-100k.yaml",
