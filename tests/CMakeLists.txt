@@ -14,6 +14,8 @@ gtest_discover_tests(studyrun_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The plot commands (Python 3 with Debian's matplotlib) on small databases.
 add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_plot.py -v)
 set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
+add_test(NAME plots_rotordynamics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_rotordynamics_plot.py -v)
+set_tests_properties(plots_rotordynamics PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
 
 # The build's own guarantees: the layer check refuses violations, and the
 # installed engine serves another CMake project.

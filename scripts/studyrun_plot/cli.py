@@ -28,6 +28,13 @@ KIND
                   running speed, forward and backward branches, the 1x line,
                   and the critical speeds where a branch crosses it (marked,
                   listed on the plot and printed). Needs analyses.modal.
+  bode            --case N: the unbalance response of every probe (0-peak
+                  amplitude, log scale, and phase) against running speed, the
+                  critical speeds marked. Needs analyses.unbalance.
+  polar           --case N: the same response as a phasor path per probe.
+  mode-shape      --case N [--speed RPM]: the normalised x deflection of every
+                  stored mode along the rotor, with its frequency and log
+                  decrement. Needs analyses.modal.shapes: true.
   sensitivity     [--value OUTPUT]: the first-order and total Sobol indices of
                   one output (default: the first in the table) as bars with
                   their 95 % intervals. Needs `studyrun sensitivity` first.
@@ -44,16 +51,19 @@ Examples
   scripts/plot cascade rundown.db --case 1
   scripts/plot campbell two-disk-rotor.db --case 1
   scripts/plot sensitivity whip-onset.db --value whip.onset_rpm
+  scripts/plot bode two-disk-unbalance.db --case 1
+  scripts/plot mode-shape two-disk-unbalance.db --case 1 --speed 3000
 """
 import argparse
 import sqlite3
 import sys
 
-from . import campbell, cascade, friction_curve, orbit, regime_map, sensitivity
+from . import campbell, cascade, friction_curve, orbit, regime_map, rotordynamics, sensitivity
 from .common import MissingData, connect
 
 KINDS = {"friction-curve": friction_curve.plot, "map": regime_map.plot, "orbit": orbit.plot, "cascade": cascade.plot,
-         "campbell": campbell.plot, "sensitivity": sensitivity.plot}
+         "campbell": campbell.plot, "sensitivity": sensitivity.plot,
+         "bode": rotordynamics.bode, "polar": rotordynamics.polar, "mode-shape": rotordynamics.mode_shape}
 
 
 def main(argv):
