@@ -37,7 +37,7 @@ analyses:
     modes: 4
     shapes: true
   unbalance:
-    speeds_rpm: {range: [100, 12000, 50]}
+    speeds_rpm: {range: [100, 12000, 10]}   # 10 rpm: the first peak is 25 rpm wide (2 zeta N)
     unbalances:
       - {location: 0.24, magnitude: 1.6e-5, phase_deg: 0}
     probes:

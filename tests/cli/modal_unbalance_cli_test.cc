@@ -43,17 +43,17 @@ TEST_F(ModalUnbalanceCli, TheShippedStudyFillsEveryView) {
   // Two forward crossings of 1x below 12000 rpm; the first near 1235 rpm.
   EXPECT_EQ(Count("SELECT count(*) FROM critical_speeds WHERE whirl = 'forward'"), 2);
   EXPECT_NEAR(Real("SELECT speed_rpm FROM critical_speeds WHERE k = 1"), 1234.93, 0.01);
-  // 239 speeds x 3 probes; 239 speeds x 2 bearings.
-  EXPECT_EQ(Count("SELECT count(*) FROM unbalance_response"), 239 * 3);
-  EXPECT_EQ(Count("SELECT count(*) FROM bearing_loads"), 239 * 2);
+  // 1191 speeds x 3 probes; x 2 bearings.
+  EXPECT_EQ(Count("SELECT count(*) FROM unbalance_response"), 1191 * 3);
+  EXPECT_EQ(Count("SELECT count(*) FROM bearing_loads"), 1191 * 2);
   // Probes 1 and 2 (0 and 90 degrees on the first disk) read one circle.
   EXPECT_EQ(Count("SELECT count(*) FROM unbalance_response a JOIN unbalance_response b USING (case_id, speed_rpm) "
                   "WHERE a.probe = 1 AND b.probe = 2 AND abs(a.amplitude_m - b.amplitude_m) > 1e-15"),
             0);
-  // The response peaks at the critical speed's grid neighbourhood.
+  // The response peaks within a 10 rpm step of the first critical speed.
   EXPECT_NEAR(Real("SELECT speed_rpm FROM unbalance_response WHERE probe = 1 AND speed_rpm < 3000 "
                    "ORDER BY amplitude_m DESC LIMIT 1"),
-              1250, 1e-9);
+              Real("SELECT speed_rpm FROM critical_speeds WHERE k = 1"), 10);
 }
 
 const char* kJeffcott = R"(study: jeffcott-unbalance
