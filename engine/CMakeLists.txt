@@ -68,7 +68,7 @@ studyrun_module(model
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
           analytic/whirl_bands.cc
-          analytic/orbit.cc analytic/unbalance_response.cc
+          analytic/orbit.cc analytic/unbalance_response.cc analytic/static_deflection.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
   SOURCES transient/contact_law.cc transient/rub_system.cc transient/run_result.cc transient/simulate.cc

@@ -32,6 +32,7 @@ model:
   stator: {mass: 0.5, stiffness: 1.2e5, damping: 20}
   contact: {clearance: 0.000376, friction: 0.3}
 analyses:
+  static: {gravity: true}   # the sag and bearing loads under the rotor's weight
   modal:
     speeds_rpm: {range: [0, 12000, 250]}
     modes: 4

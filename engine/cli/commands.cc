@@ -352,6 +352,7 @@ void PrintPlanJson(const study::Study& s, const study::Plan& plan, const std::ve
   if (s.transient) analyses.push_back("\"transient\"");
   if (s.modal) analyses.push_back("\"modal\"");
   if (s.unbalance) analyses.push_back("\"unbalance\"");
+  if (s.statics) analyses.push_back("\"static\"");
   for (const auto& w : plan_warnings) warnings.push_back(JsonString(w));
   for (const study::SweepAxis* axis : plan.swept()) columns.push_back(JsonString(model::ColumnName(axis->path)));
   for (size_t i = 0; i < plan.size() && static_cast<int>(i) < rows; ++i) {

@@ -8,6 +8,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
 #include "engine/transient/run_result.h"
 
@@ -35,6 +36,7 @@ struct CaseResult {
   std::vector<RotorModeRow> rotor_modes;                 ///< every case that built its model
   std::optional<analytic::ModalResult> modal;           ///< analyses.modal
   std::optional<analytic::UnbalanceResult> unbalance;   ///< analyses.unbalance
+  std::optional<analytic::StaticResult> statics;        ///< analyses.static
 
   /// A case counts as failed when it, or any of its transient runs, failed.
   bool Failed() const;

@@ -6,6 +6,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
 #include "engine/analytic/receptance.h"
 #include "engine/common/units.h"
@@ -69,6 +70,7 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
     }
     if (study.modal) r.modal = analytic::EvaluateModal(*study.modal, m);
     if (study.unbalance) r.unbalance = analytic::EvaluateUnbalance(*study.unbalance, m);
+    if (study.statics) r.statics = analytic::EvaluateStatic(*study.statics, m);
     if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);
     if (study.transient) {
       const transient::RubModel rub = transient::MakeRubModel(m, std::move(modes));

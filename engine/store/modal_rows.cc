@@ -10,6 +10,8 @@ ModalRowWriter::ModalRowWriter(Database& db)
       clear_critical_(db, "DELETE FROM critical_speed_rows WHERE case_id = ?"),
       clear_unbalance_(db, "DELETE FROM unbalance_rows WHERE case_id = ?"),
       clear_loads_(db, "DELETE FROM bearing_load_rows WHERE case_id = ?"),
+      clear_static_(db, "DELETE FROM static_deflection_rows WHERE case_id = ?"),
+      clear_static_loads_(db, "DELETE FROM static_bearing_load_rows WHERE case_id = ?"),
       mode_(db,
             "INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio, log_decrement)"
             " VALUES (?,?,?,?,?,?,?)"),
@@ -22,14 +24,18 @@ ModalRowWriter::ModalRowWriter(Database& db)
                  " VALUES (?,?,?,?,?,?,?)"),
       load_(db,
             "INSERT INTO bearing_load_rows (case_id, speed_rpm, bearing, z, major_n, minor_n, x_amplitude_n, x_phase_deg,"
-            " y_amplitude_n, y_phase_deg) VALUES (?,?,?,?,?,?,?,?,?,?)") {}
+            " y_amplitude_n, y_phase_deg) VALUES (?,?,?,?,?,?,?,?,?,?)"),
+      static_(db, "INSERT INTO static_deflection_rows (case_id, node, z, deflection_m) VALUES (?,?,?,?)"),
+      static_load_(db, "INSERT INTO static_bearing_load_rows (case_id, bearing, z, load_n) VALUES (?,?,?,?)") {}
 
 void ModalRowWriter::Clear(int64_t id) {
-  for (Statement* s : {&clear_modes_, &clear_shapes_, &clear_critical_, &clear_unbalance_, &clear_loads_}) s->Bind(1, id).Run();
+  for (Statement* s : {&clear_modes_, &clear_shapes_, &clear_critical_, &clear_unbalance_, &clear_loads_, &clear_static_,
+                       &clear_static_loads_})
+    s->Bind(1, id).Run();
 }
 
 void ModalRowWriter::Reset() {
-  for (Statement* s : {&mode_, &shape_, &critical_, &unbalance_, &load_}) s->Reset();
+  for (Statement* s : {&mode_, &shape_, &critical_, &unbalance_, &load_, &static_, &static_load_}) s->Reset();
 }
 
 void ModalRowWriter::Write(const results::CaseResult& r) {
@@ -53,6 +59,10 @@ void ModalRowWriter::Write(const results::CaseResult& r) {
     for (const auto& b : r.unbalance->bearing_loads)
       load_.Bind(1, id).Bind(2, b.speed_rpm).Bind(3, b.bearing).Bind(4, b.z).Bind(5, b.major_n).Bind(6, b.minor_n)
           .Bind(7, b.x_amplitude_n).Bind(8, b.x_phase_deg).Bind(9, b.y_amplitude_n).Bind(10, b.y_phase_deg).Run();
+  }
+  if (r.statics) {
+    for (const auto& p : r.statics->deflection) static_.Bind(1, id).Bind(2, p.node).Bind(3, p.z).Bind(4, p.deflection_m).Run();
+    for (const auto& b : r.statics->bearing_loads) static_load_.Bind(1, id).Bind(2, b.bearing).Bind(3, b.z).Bind(4, b.load_n).Run();
   }
 }
 

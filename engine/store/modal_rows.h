@@ -1,7 +1,7 @@
 #pragma once
 // Writes the rows of the modal analysis (whirl modes, mode shapes, critical
-// speeds) and of the unbalance response (probe readings, bearing loads) of
-// one case, with statements prepared once per store (schema step 7).
+// speeds), of the unbalance response (probe readings, bearing loads) and of
+// the static deflection under gravity of one case, with statements prepared once per store (schema step 7).
 #include <cstdint>
 
 #include "engine/results/case_result.h"
@@ -19,8 +19,8 @@ class ModalRowWriter {
   void Reset();
 
  private:
-  Statement clear_modes_, clear_shapes_, clear_critical_, clear_unbalance_, clear_loads_;
-  Statement mode_, shape_, critical_, unbalance_, load_;
+  Statement clear_modes_, clear_shapes_, clear_critical_, clear_unbalance_, clear_loads_, clear_static_, clear_static_loads_;
+  Statement mode_, shape_, critical_, unbalance_, load_, static_, static_load_;
 };
 
 }  // namespace studyrun::store

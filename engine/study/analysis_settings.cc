@@ -13,6 +13,7 @@ using A = analytic::AnalyticConfig;
 using T = transient::TransientConfig;
 using M = analytic::ModalConfig;
 using U = analytic::UnbalanceConfig;
+using S = analytic::StaticConfig;
 
 bool Positive(double x) { return x > 0; }
 bool Fraction(double x) { return x >= 0 && x < 1; }
@@ -129,6 +130,10 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor) and along which direction, "
        "from x towards y (angle_deg defaults to 0)",
        "[{location: 0.3, angle_deg: 90}]", &U::probes},
+      {"analyses.static.gravity", K::kBoolean, nullptr, "", 0, "-", "false",
+       "`true`: the static deflection and bearing loads under the rotor's weight, gravity along -y "
+       "(`static_deflection`, `static_bearing_loads` views)",
+       "true", &S::gravity},
   };
   return settings;
 }
@@ -140,6 +145,7 @@ std::string AnalysesCanonicalText(const Study& s) {
     const bool present = section == "analytic"    ? s.analytic.has_value()
                          : section == "transient" ? s.transient.has_value()
                          : section == "unbalance" ? s.unbalance.has_value()
+                         : section == "static"    ? s.statics.has_value()
                                                   : s.modal.has_value();
     if (!present) continue;
     const std::string key = std::string(section) + "." + std::string(setting.key());

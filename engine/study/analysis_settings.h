@@ -14,6 +14,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
 #include "engine/transient/config.h"
 
@@ -41,7 +42,7 @@ using SettingMember =
                  std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*, bool analytic::ModalConfig::*,
                  std::vector<double> analytic::UnbalanceConfig::*,
                  std::vector<analytic::UnbalanceMass> analytic::UnbalanceConfig::*,
-                 std::vector<analytic::UnbalanceProbe> analytic::UnbalanceConfig::*>;
+                 std::vector<analytic::UnbalanceProbe> analytic::UnbalanceConfig::*, bool analytic::StaticConfig::*>;
 
 /// The config class a SettingMember points into.
 template <class Member>
@@ -61,6 +62,8 @@ auto& ConfigOf(StudyT& study, Member) {
     return *study.transient;
   else if constexpr (std::is_same_v<C, analytic::UnbalanceConfig>)
     return *study.unbalance;
+  else if constexpr (std::is_same_v<C, analytic::StaticConfig>)
+    return *study.statics;
   else
     return *study.modal;
 }
@@ -75,7 +78,7 @@ struct AnalysisSetting {
   std::string_view example;  ///< a valid value other than the default (YAML), for tests and docs
   SettingMember member;
 
-  /// Its analysis: "analytic", "transient", "modal" or "unbalance".
+  /// Its analysis: "analytic", "transient", "modal", "unbalance" or "static".
   std::string_view section() const;
   /// The path below its analysis section ("initial.eccentricity").
   std::string_view key() const;

@@ -9,6 +9,7 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
 #include "engine/model/parameters.h"
 #include "engine/study/diagnostics.h"
@@ -110,6 +111,7 @@ struct Study {
   std::optional<transient::TransientConfig> transient;
   std::optional<analytic::ModalConfig> modal;
   std::optional<analytic::UnbalanceConfig> unbalance;
+  std::optional<analytic::StaticConfig> statics;  ///< analyses.static
   std::vector<SettingAxis> setting_axes;     ///< swept analysis settings, in the order of their values in a case
   std::vector<SweepAxis> grid;               ///< Cartesian product, in file order
   std::vector<SweepAxis> zip;                ///< equal lengths, varied together

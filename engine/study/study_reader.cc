@@ -1067,9 +1067,10 @@ Study ParseStudy(const std::string& text, const std::string& file) {
                      ReadModel(r, v, s);
                    } else if (key == "analyses") {
                      has_analyses = true;
-                     r.ForEachEntry(v, "analyses", {"analytic", "transient", "modal", "unbalance"},
+                     r.ForEachEntry(v, "analyses", {"analytic", "transient", "modal", "unbalance", "static"},
                                     [&](const std::string& a, const YAML::Node&, const YAML::Node& body) {
                                       if (a == "analytic") s.analytic.emplace();
+                                      if (a == "static") s.statics.emplace();
                                       if (a == "unbalance") {
                                         s.unbalance.emplace();
                                         for (const char* k : {"speeds_rpm", "unbalances", "probes"})
@@ -1099,9 +1100,10 @@ Study ParseStudy(const std::string& text, const std::string& file) {
   CompleteSettingAxes(r, s);
   if (s.name.empty() && !root["study"]) r.Error(MarkOf(root), "study", "is required (the study's name)");
   if (!has_model) r.Error(MarkOf(root), "model", "is required");
-  if (!has_analyses || (!s.analytic && !s.transient && !s.modal && !s.unbalance))
+  if (!has_analyses || (!s.analytic && !s.transient && !s.modal && !s.unbalance && !s.statics))
     r.Error(MarkOf(root), "analyses",
-            "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal, analyses.unbalance");
+            "is required: name at least one of analyses.analytic, analyses.transient, analyses.modal, "
+            "analyses.unbalance, analyses.static");
   if (s.transient && s.transient->series_rate_hz && s.transient->store_series > 0)
     r.Error(transient_node, "analyses.transient", "give either store_series (points) or series_rate_hz (a sample rate), not both");
   // series_rate_hz x duration_s points are stored per run, at most kMaxSeriesPoints

@@ -97,3 +97,25 @@ CREATE VIEW IF NOT EXISTS all_bearing_loads AS
   FROM bearing_load_rows;
 CREATE VIEW IF NOT EXISTS bearing_loads AS
   SELECT v.* FROM all_bearing_loads v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+-- analyses.static (gravity: true): the deflection under the rotor's weight
+-- (gravity along -y) at every station, and the load on every bearing.
+CREATE TABLE IF NOT EXISTS static_deflection_rows (
+  case_id      INTEGER NOT NULL REFERENCES study_cases(case_id),
+  node         INTEGER NOT NULL,   -- station from z = 0, as in mode_shapes
+  z            REAL NOT NULL,      -- m
+  deflection_m REAL NOT NULL,      -- y, negative downward
+  PRIMARY KEY (case_id, node)
+) WITHOUT ROWID;
+CREATE VIEW IF NOT EXISTS all_static_deflection AS SELECT case_id, node, z, deflection_m FROM static_deflection_rows;
+CREATE VIEW IF NOT EXISTS static_deflection AS
+  SELECT v.* FROM all_static_deflection v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+CREATE TABLE IF NOT EXISTS static_bearing_load_rows (
+  case_id INTEGER NOT NULL REFERENCES study_cases(case_id),
+  bearing INTEGER NOT NULL,   -- 1 = the first of model.rotor.bearings (a beam: its pins; a Jeffcott: its spring)
+  z       REAL NOT NULL,      -- m
+  load_n  REAL NOT NULL,      -- the downward load the rotor puts on it
+  PRIMARY KEY (case_id, bearing)
+) WITHOUT ROWID;
+CREATE VIEW IF NOT EXISTS all_static_bearing_loads AS SELECT case_id, bearing, z, load_n FROM static_bearing_load_rows;
+CREATE VIEW IF NOT EXISTS static_bearing_loads AS
+  SELECT v.* FROM all_static_bearing_loads v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);

@@ -130,7 +130,8 @@ TEST(Plan, EveryAnalysisSettingChangesTheCaseHash) {
       {"analytic", {"max_frequency_hz: 50"}},
       {"transient", {"speeds_rpm: [180]"}},
       {"modal", {"speeds_rpm: [0]"}},
-      {"unbalance", {"speeds_rpm: [500]", "unbalances: [{magnitude: 1.0e-3}]", "probes: [{angle_deg: 0}]"}}};
+      {"unbalance", {"speeds_rpm: [500]", "unbalances: [{magnitude: 1.0e-3}]", "probes: [{angle_deg: 0}]"}},
+      {"static", {}}};
   auto analyses = [&](const std::string& section, const std::string& key, const std::string& yaml) {
     std::string text = "analyses:\n";
     for (const auto& [name, lines] : required) {

@@ -1,0 +1,77 @@
+// Static deflection under gravity (analyses.static): a finite-element shaft
+// on rigid bearings against the pinned beam's 5 q L^4 / (384 E I) at
+// mid-span, its bearing loads summing to its weight (disks included), and
+// the Jeffcott rotor's m g / k.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/analytic/static_deflection.h"
+#include "engine/common/units.h"
+#include "engine/model/paper_models.h"
+#include "tests/analytic/rotor_examples.h"
+
+namespace studyrun::analytic {
+namespace {
+
+TEST(StaticDeflection, NothingWithoutGravity) {
+  EXPECT_TRUE(EvaluateStatic({}, examples::TwoDiskRotor(10)).deflection.empty());
+}
+
+TEST(StaticDeflection, FiniteElementShaftOnRigidBearingsIsThePinnedBeam) {
+  // The paper's simple shaft as 40 Euler-Bernoulli elements on 1e12 N/m bearings.
+  const auto m = model::PaperSimpleShaftFe(1, 6.02, 40, model::BeamTheory::kEulerBernoulli);
+  const auto r = EvaluateStatic({true}, m);
+  const double d = 0.1778, l = 12.04;
+  const double area = kPi / 4 * d * d, inertia = kPi / 64 * d * d * d * d;
+  const double q = 7833 * area * kStandardGravity, ei = 2.068e11 * inertia;
+  const double midspan = -5 * q * l * l * l * l / (384 * ei);
+  bool found = false;
+  for (const auto& p : r.deflection)
+    if (std::abs(p.z - l / 2) < 1e-9) {
+      EXPECT_NEAR(p.deflection_m, midspan, 1e-6 * std::abs(midspan));  // cubic elements: exact at nodes, up to the bearings' give
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  ASSERT_EQ(r.bearing_loads.size(), 2u);
+  for (const auto& b : r.bearing_loads) EXPECT_NEAR(b.load_n, q * l / 2, 1e-9 * q * l);
+  // The closed form of the uniform beam model agrees.
+  const auto beam = EvaluateStatic({true}, model::PaperSimpleShaft(1, 6.02));
+  EXPECT_NEAR(beam.deflection[10].deflection_m, midspan, 1e-12 * std::abs(midspan));
+  EXPECT_NEAR(beam.bearing_loads[0].load_n + beam.bearing_loads[1].load_n, q * l, 1e-9 * q * l);
+}
+
+TEST(StaticDeflection, BearingLoadsCarryTheWeightOfShaftAndDisks) {
+  const auto m = examples::TwoDiskRotor(28);
+  const auto r = EvaluateStatic({true}, m);
+  const double shaft = 7810 * kPi / 4 * 0.01 * 0.01 * 0.56;
+  const double weight = (shaft + 2 * 0.8) * kStandardGravity;
+  ASSERT_EQ(r.bearing_loads.size(), 2u);
+  EXPECT_NEAR(r.bearing_loads[0].load_n + r.bearing_loads[1].load_n, weight, 1e-9 * weight);
+  // The disks sit symmetrically about mid-span (0.24 and 0.32 m): equal loads.
+  EXPECT_NEAR(r.bearing_loads[0].load_n, r.bearing_loads[1].load_n, 1e-9 * weight);
+  for (const auto& p : r.deflection) EXPECT_LT(p.deflection_m, 0);
+}
+
+// Moments about z = 0: R2 L = W_shaft L / 2 + sum W_disk z_disk (rigid bearings).
+TEST(StaticDeflection, BearingLoadsBalanceTheMoments) {
+  auto m = examples::TwoDiskRotor(28);
+  m.rotor.fe.disks[1].location = 0.46;
+  for (auto& b : m.rotor.fe.bearings) b.stiffness = 1e12;
+  const auto r = EvaluateStatic({true}, m);
+  const double l = 0.56, shaft = 7810 * kPi / 4 * 0.01 * 0.01 * l * kStandardGravity, disk = 0.8 * kStandardGravity;
+  const double r2 = (shaft * l / 2 + disk * 0.24 + disk * 0.46) / l;
+  ASSERT_EQ(r.bearing_loads.size(), 2u);
+  EXPECT_NEAR(r.bearing_loads[1].load_n, r2, 1e-6 * r2);
+  EXPECT_NEAR(r.bearing_loads[0].load_n, shaft + 2 * disk - r2, 1e-6 * r2);
+}
+
+TEST(StaticDeflection, JeffcottSagsByItsWeightOverItsStiffness) {
+  const auto r = EvaluateStatic({true}, examples::Jeffcott(1171, 2.832e5, 182));
+  ASSERT_EQ(r.deflection.size(), 1u);
+  EXPECT_NEAR(r.deflection[0].deflection_m, -1171 * kStandardGravity / 2.832e5, 1e-15);
+  EXPECT_NEAR(r.bearing_loads[0].load_n, 1171 * kStandardGravity, 1e-9);
+}
+
+}  // namespace
+}  // namespace studyrun::analytic
