@@ -56,6 +56,23 @@ TEST_F(ModalUnbalanceCli, TheShippedStudyFillsEveryView) {
               Real("SELECT speed_rpm FROM critical_speeds WHERE k = 1"), 10);
 }
 
+// Results do not depend on --jobs: three cases on one and on two threads
+// dump the same views, bit for bit.
+TEST_F(ModalUnbalanceCli, ResultsDoNotDependOnTheJobs) {
+  std::string text = testing::RunShell("cat " STUDYRUN_SOURCE_DIR "/studies/two-disk-unbalance.yaml", dir_).output;
+  text += "sweep:\n  grid:\n    model.rotor.disks[0].mass: [0.8, 1.6, 2.4]\n";
+  WriteFile(dir_ + "/s.yaml", text);
+  for (const char* jobs : {"1", "2"})
+    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --quiet --db j") + jobs + ".db --jobs " + jobs, dir_).exit_code, 0);
+  const auto diff = testing::RunShell(
+      "STUDYRUN=\"$STUDYRUN\" " STUDYRUN_SOURCE_DIR "/scripts/dump-views j1.db > j1.txt && STUDYRUN=\"$STUDYRUN\" "
+      STUDYRUN_SOURCE_DIR "/scripts/dump-views j2.db > j2.txt && grep -c '' j1.txt && cmp j1.txt j2.txt",
+      dir_);
+  EXPECT_EQ(diff.exit_code, 0) << diff.output;
+  EXPECT_GT(testing::QueryCount(dir_ + "/j1.db", "SELECT count(*) FROM mode_shapes"), 0);
+  EXPECT_EQ(testing::QueryCount(dir_ + "/j1.db", "SELECT count(*) FROM static_bearing_loads"), 6);
+}
+
 const char* kJeffcott = R"(study: jeffcott-unbalance
 model:
   rotor: {type: jeffcott, mass: 20, stiffness: 8.0e5, damping: 400, radius: 0.05}

@@ -158,6 +158,31 @@ TEST(SchemaSteps, AParameterWithoutAColumnIsRefusedAndNothingIsMigrated) {
   fs::remove_all(dir);
 }
 
+// Step 7 rebuilds whirl_mode_rows (the `mixed` whirl, log_decrement): rows
+// stored before keep every value and gain delta = 2 pi zeta / sqrt(1 - zeta^2).
+TEST(SchemaSteps, StepSevenKeepsTheStoredModesAndGivesThemTheirLogDecrement) {
+  const std::string dir = TempDir("schema-steps");
+  {
+    Database db(dir + "/t.db", Database::Mode::kReadWriteCreate);
+    CreateAtStep(db, 6);
+    db.Exec("INSERT INTO study_cases (case_id, study, hash, plan_index) VALUES (1, 's', 'a', 0)");
+    db.Exec("INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES"
+            " (1, 0, 'forward', 1, 20.5, 0.01), (1, 0, 'backward', 1, 20.5, 0.1)");
+    EnsureSchema(db);
+    EXPECT_EQ(db.QueryInt("SELECT count(*) FROM all_modes"), 2);
+    EXPECT_EQ(db.QueryInt("SELECT count(*) FROM all_modes WHERE frequency_hz = 20.5"), 2);
+    EXPECT_EQ(db.QueryInt("SELECT count(*) FROM all_modes WHERE whirl = 'backward' AND "
+                          "abs(log_decrement - 0.6314838833996552) < 1e-15"),
+              1);
+    db.Exec("INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio) VALUES"
+            " (1, 0, 'mixed', 1, 30, 0.01)");  // the wider CHECK
+    EXPECT_THROW(db.Exec("INSERT INTO whirl_mode_rows (case_id, speed_rpm, whirl, k, frequency_hz, damping_ratio)"
+                         " VALUES (1, 0, 'sideways', 1, 30, 0.01)"),
+                 std::exception);
+  }
+  fs::remove_all(dir);
+}
+
 // Step 6's data move: a case stored before with a stator mass becomes a point-mass stator.
 TEST(SchemaSteps, StepSixMakesAStoredStatorMassAPointMassStator) {
   const std::string dir = TempDir("schema-steps");
