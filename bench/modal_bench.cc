@@ -8,6 +8,7 @@
 
 #include "engine/analytic/modal_analysis.h"
 #include "engine/model/model.h"
+#include "engine/model/rotor_kind.h"
 
 namespace {
 
@@ -16,9 +17,7 @@ using studyrun::model::WhirlSolver;
 
 studyrun::model::Model TwoDiskRotor(int elements) {
   studyrun::model::Model m;
-  auto& r = m.rotor;
-  r.type = studyrun::model::RotorType::kFiniteElement;
-  auto& fe = r.fe;
+  studyrun::model::FiniteElementRotor fe;
   fe.beam = studyrun::model::BeamTheory::kTimoshenko;
   fe.density = 7810;
   fe.youngs_modulus = 2.11e11;
@@ -31,7 +30,8 @@ studyrun::model::Model TwoDiskRotor(int elements) {
   fe.gyroscopic = true;
   fe.contact_location = 0.366;
   fe.imbalance_location = 0.366;
-  r.radius = 0.005;
+  studyrun::model::SetKind(m.rotor, fe);
+  m.rotor.radius = 0.005;
   return m;
 }
 

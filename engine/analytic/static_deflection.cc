@@ -4,6 +4,7 @@
 
 #include "engine/model/fe_rotor.h"
 #include "engine/model/modal_rotor.h"
+#include "engine/model/rotor_kind.h"
 
 namespace studyrun::analytic {
 
@@ -45,9 +46,9 @@ StaticResult Beam(const model::UniformBeamRotor& b) {
 
 StaticResult EvaluateStatic(const StaticConfig& config, const model::Model& m) {
   if (!config.gravity) return {};
-  if (m.rotor.type == model::RotorType::kFiniteElement) return FiniteElement(m.rotor.fe);
-  if (m.rotor.type == model::RotorType::kUniformBeam) return Beam(m.rotor.beam);
-  const auto& j = m.rotor.jeffcott;
+  if (const auto* fe = model::AsFiniteElement(m.rotor)) return FiniteElement(*fe);
+  if (const auto* beam = model::AsUniformBeam(m.rotor)) return Beam(*beam);
+  const auto& j = *model::AsJeffcott(m.rotor);
   const double weight = j.mass * kStandardGravity;
   return {{{0, 0.0, -weight / j.stiffness}}, {{1, 0.0, weight}}};
 }

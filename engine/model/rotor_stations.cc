@@ -8,6 +8,7 @@
 
 #include "engine/common/units.h"
 #include "engine/model/fe_rotor.h"
+#include "engine/model/rotor_kind.h"
 
 namespace studyrun::model {
 
@@ -47,22 +48,22 @@ Eigen::RowVectorXd FullModalModel::ShapeAt(std::optional<double> z) const {
 
 FullModalModel MakeFullModalModel(const Rotor& rotor, int modes) {
   FullModalModel out;
-  if (rotor.type == RotorType::kFiniteElement) {
+  if (const FiniteElementRotor* fe = AsFiniteElement(rotor)) {
     FeModeShapes shapes;
-    out.modal = ReduceFiniteElementRotor(rotor.fe, /*all_modes=*/true, &shapes);
+    out.modal = ReduceFiniteElementRotor(*fe, /*all_modes=*/true, &shapes);
     out.nodes = shapes.fe.mesh.nodes;
     out.phi = std::move(shapes.phi);
     out.length = shapes.fe.mesh.length;
     out.station_z = out.nodes;
     out.station_shapes.resize(static_cast<Eigen::Index>(out.nodes.size()), out.phi.cols());
     for (size_t i = 0; i < out.nodes.size(); ++i) out.station_shapes.row(static_cast<Eigen::Index>(i)) = out.phi.row(static_cast<Eigen::Index>(2 * i));
-    for (const auto& b : rotor.fe.bearings)
+    for (const auto& b : fe->bearings)
       out.supports.push_back({b.location, b.stiffness, b.damping, out.ShapeAt(b.location)});
     return out;
   }
   out.modal = MakeFullModalRotor(rotor, modes);
-  if (rotor.type == RotorType::kUniformBeam) {
-    const auto& b = rotor.beam;
+  if (const UniformBeamRotor* beam = AsUniformBeam(rotor)) {
+    const auto& b = *beam;
     out.length = b.length;
     out.beam_amplitude = std::sqrt(2.0 / (b.density * SectionArea(b) * b.length));  // Eq. (20)
     for (size_t i = 1; i <= out.modal.modes.size(); ++i) out.beam_wave_numbers.push_back(static_cast<double>(i) * kPi / b.length);
@@ -77,7 +78,8 @@ FullModalModel MakeFullModalModel(const Rotor& rotor, int modes) {
   out.located = false;
   out.station_z = {0.0};
   out.station_shapes = Eigen::MatrixXd::Constant(1, 1, out.modal.modes[0].shape_at_contact);
-  out.supports.push_back({0.0, rotor.jeffcott.stiffness, rotor.jeffcott.damping, out.station_shapes.row(0)});
+  const JeffcottRotor& j = *AsJeffcott(rotor);
+  out.supports.push_back({0.0, j.stiffness, j.damping, out.station_shapes.row(0)});
   return out;
 }
 

@@ -4,6 +4,7 @@
 // Refused with the record's own file:line:col, before anything is written.
 #include <fmt/format.h>
 
+#include "engine/model/rotor_kind.h"
 #include "engine/run/preflight_contribution.h"
 
 namespace studyrun::run::preflight {
@@ -11,8 +12,8 @@ namespace studyrun::run::preflight {
 namespace {
 
 double RotorLength(const model::Rotor& r) {
-  if (r.type == model::RotorType::kFiniteElement) return r.fe.Length();
-  if (r.type == model::RotorType::kUniformBeam) return r.beam.length;
+  if (const auto* fe = model::AsFiniteElement(r)) return fe->Length();
+  if (const auto* beam = model::AsUniformBeam(r)) return beam->length;
   return 0;
 }
 
@@ -28,7 +29,7 @@ class Locations final : public Contribution {
     } catch (const std::exception&) {
       return;  // an invalid model is the model's refusal
     }
-    const bool jeffcott = m->rotor.type == model::RotorType::kJeffcott;
+    const bool jeffcott = model::AsJeffcott(m->rotor) != nullptr;
     const double length = RotorLength(m->rotor);
     auto check = [&](const std::string& list, size_t i, const std::optional<double>& z) {
       const std::string here = fmt::format("analyses.unbalance.{}[{}]", list, i);

@@ -11,6 +11,7 @@
 #include "engine/common/units.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/model/paper_models.h"
+#include "engine/model/rotor_kind.h"
 #include "engine/model/rotor_stations.h"
 #include "engine/model/whirl_modes.h"
 #include "tests/analytic/rotor_examples.h"
@@ -165,7 +166,7 @@ TEST(ModalAnalysis, BeamModeShapesAreSines) {
   config.shapes = true;
   const auto r = EvaluateModal(config, m);
   ASSERT_EQ(r.shapes.size(), 2u * 6u * 21u);
-  const double length = m.rotor.beam.length;
+  const double length = model::AsUniformBeam(m.rotor)->length;
   for (const auto& p : r.shapes) {
     const double expected = std::abs(std::sin(p.k * kPi * p.z / length));
     EXPECT_NEAR(p.x_amplitude, expected, 1e-9) << "k " << p.k << " z " << p.z;

@@ -2,15 +2,14 @@
 // Rotors the modal and unbalance tests share: studies/two-disk-rotor.yaml's
 // rotor on any mesh, and a Jeffcott rotor.
 #include "engine/model/model.h"
+#include "engine/model/rotor_kind.h"
 
 namespace studyrun::analytic::examples {
 
 inline model::Model TwoDiskRotor(int elements, double bearing_damping = 40, double damping_ratio = 0.01,
                                  bool gyroscopic = true) {
   model::Model m;
-  auto& r = m.rotor;
-  r.type = model::RotorType::kFiniteElement;
-  auto& fe = r.fe;
+  model::FiniteElementRotor fe;
   fe.beam = model::BeamTheory::kTimoshenko;
   fe.density = 7810;
   fe.youngs_modulus = 2.11e11;
@@ -23,14 +22,14 @@ inline model::Model TwoDiskRotor(int elements, double bearing_damping = 40, doub
   fe.gyroscopic = gyroscopic;
   fe.contact_location = 0.366;
   fe.imbalance_location = 0.366;
-  r.radius = 0.005;
+  model::SetKind(m.rotor, fe);
+  m.rotor.radius = 0.005;
   return m;
 }
 
 inline model::Model Jeffcott(double mass, double stiffness, double damping) {
   model::Model m;
-  m.rotor.type = model::RotorType::kJeffcott;
-  m.rotor.jeffcott = {mass, stiffness, damping};
+  model::SetKind(m.rotor, model::JeffcottRotor{mass, stiffness, damping});
   m.rotor.radius = 0.1;
   return m;
 }

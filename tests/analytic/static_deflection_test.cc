@@ -9,6 +9,7 @@
 #include "engine/analytic/static_deflection.h"
 #include "engine/common/units.h"
 #include "engine/model/paper_models.h"
+#include "engine/model/rotor_kind.h"
 #include "tests/analytic/rotor_examples.h"
 
 namespace studyrun::analytic {
@@ -56,8 +57,9 @@ TEST(StaticDeflection, BearingLoadsCarryTheWeightOfShaftAndDisks) {
 // Moments about z = 0: R2 L = W_shaft L / 2 + sum W_disk z_disk (rigid bearings).
 TEST(StaticDeflection, BearingLoadsBalanceTheMoments) {
   auto m = examples::TwoDiskRotor(28);
-  m.rotor.fe.disks[1].location = 0.46;
-  for (auto& b : m.rotor.fe.bearings) b.stiffness = 1e12;
+  model::FiniteElementRotor& fe = *model::AsFiniteElement(m.rotor);
+  fe.disks[1].location = 0.46;
+  for (auto& b : fe.bearings) b.stiffness = 1e12;
   const auto r = EvaluateStatic({true}, m);
   const double l = 0.56, shaft = 7810 * kPi / 4 * 0.01 * 0.01 * l * kStandardGravity, disk = 0.8 * kStandardGravity;
   const double r2 = (shaft * l / 2 + disk * 0.24 + disk * 0.46) / l;

@@ -13,6 +13,7 @@
 #include "engine/analytic/unbalance_response.h"
 #include "engine/common/units.h"
 #include "engine/model/fe_rotor.h"
+#include "engine/model/rotor_kind.h"
 #include "engine/model/rotor_stations.h"
 #include "tests/analytic/rotor_examples.h"
 
@@ -117,7 +118,8 @@ void ExpectPhysical(const model::Model& m, const std::string& what) {
   c.unbalances = {{0.24, 1e-5, 0}, {0.3013, 4e-6, 120}};  // on a disk's node, and between nodes
   c.probes = {{0.24, 0}, {0.3013, 0}, {0.4567, 45}};
   const auto r = EvaluateUnbalance(c, m);
-  const Physical reference{model::Assemble(m.rotor.fe), m.rotor.fe.gyroscopic};
+  const model::FiniteElementRotor& fe = *model::AsFiniteElement(m.rotor);
+  const Physical reference{model::Assemble(fe), fe.gyroscopic};
   ASSERT_EQ(r.response.size(), 12u);
   ASSERT_EQ(r.bearing_loads.size(), 8u);
   for (size_t s = 0; s < c.speeds_rpm.size(); ++s) {
@@ -132,7 +134,7 @@ void ExpectPhysical(const model::Model& m, const std::string& what) {
       EXPECT_NEAR(got.phase_deg, std::arg(z) * 180 / kPi, 1e-8) << what << " rpm " << c.speeds_rpm[s] << " probe " << p + 1;
     }
     for (size_t b = 0; b < 2; ++b) {
-      const auto& bearing = m.rotor.fe.bearings[b];
+      const auto& bearing = fe.bearings[b];
       const Complex load = Complex(bearing.stiffness, w * bearing.damping) * reference.At(q, bearing.location);
       const auto& got = r.bearing_loads[s * 2 + b];
       EXPECT_EQ(got.bearing, static_cast<int>(b + 1));
