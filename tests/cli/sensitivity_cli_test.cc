@@ -71,9 +71,11 @@ TEST(SensitivityCommand, AViewOrColumnItCannotReadIsAnOptionErrorNamingTheChoice
   for (const char* by : {"sqlite_master", "runs", "all_whip", "current_cases", "nothing"}) {
     const auto r = testing::RunStudyrun(std::string("sensitivity s.db --output rootpage --by ") + by, dir);
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find(std::string("error: --by ") + by + ": not a view of case results; one of analytic, cases, "),
+    // The views in name order (issue 21's bearing_loads, critical_speeds, ... among them).
+    EXPECT_NE(r.output.find(std::string("error: --by ") + by + ": not a view of case results; one of analytic, "),
               std::string::npos)
         << r.output;
+    EXPECT_NE(r.output.find(", cases, "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(", whip, whirl_ranges, whirl_whip_map\n"), std::string::npos) << r.output;
   }
   auto r = testing::RunStudyrun("sensitivity s.db --output whip.nope", dir);
