@@ -23,6 +23,9 @@ add_test(NAME report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report
 set_tests_properties(report PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 300
                                        SKIP_RETURN_CODE 77)
 
+add_test(NAME plots_rotordynamics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_rotordynamics_plot.py -v)
+set_tests_properties(plots_rotordynamics PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
+
 # The build's own guarantees: the layer check refuses violations, and the
 # installed engine serves another CMake project.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/packaging/layers_test.sh ${PROJECT_SOURCE_DIR})

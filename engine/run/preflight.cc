@@ -33,6 +33,7 @@ PreflightReport Preflight(const study::Plan& plan) {
   contributions.push_back(preflight::AnalyticCoverage());
   contributions.push_back(preflight::TransientLimits());
   contributions.push_back(preflight::ModalCost());
+  contributions.push_back(preflight::UnbalanceLocations());
   size_t cases = 0;
   for (const auto& c : contributions) cases = std::max(cases, c->Cases(plan));
   preflight::Findings findings;

@@ -69,5 +69,6 @@ std::unique_ptr<Contribution> ModelPlausibility();
 std::unique_ptr<Contribution> AnalyticCoverage();
 std::unique_ptr<Contribution> TransientLimits();
 std::unique_ptr<Contribution> ModalCost();
+std::unique_ptr<Contribution> UnbalanceLocations();
 
 }  // namespace studyrun::run::preflight

@@ -14,6 +14,8 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
+#include "engine/analytic/static_deflection.h"
+#include "engine/analytic/unbalance_response.h"
 #include "engine/transient/config.h"
 
 namespace studyrun::study {
@@ -28,6 +30,8 @@ enum class SettingKind {
   kSpeedProfile,  ///< {from_rpm, to_rpm}, both > 0
   kStartFrom,     ///< `default` or `analytic` (where transient runs start)
   kBoolean,       ///< true or false
+  kUnbalances,    ///< a list of {location, magnitude, phase_deg} (analyses.unbalance)
+  kProbes,        ///< a list of {location, angle_deg}
 };
 
 using SettingMember =
@@ -35,7 +39,10 @@ using SettingMember =
                  std::vector<double> analytic::AnalyticConfig::*, double transient::TransientConfig::*,
                  int transient::TransientConfig::*, std::vector<double> transient::TransientConfig::*,
                  std::optional<transient::SpeedProfile> transient::TransientConfig::*, bool transient::TransientConfig::*, std::optional<double> transient::TransientConfig::*,
-                 std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*>;
+                 std::vector<double> analytic::ModalConfig::*, int analytic::ModalConfig::*, bool analytic::ModalConfig::*,
+                 std::vector<double> analytic::UnbalanceConfig::*,
+                 std::vector<analytic::UnbalanceMass> analytic::UnbalanceConfig::*,
+                 std::vector<analytic::UnbalanceProbe> analytic::UnbalanceConfig::*, bool analytic::StaticConfig::*>;
 
 /// The config class a SettingMember points into.
 template <class Member>
@@ -53,6 +60,10 @@ auto& ConfigOf(StudyT& study, Member) {
     return *study.analytic;
   else if constexpr (std::is_same_v<C, transient::TransientConfig>)
     return *study.transient;
+  else if constexpr (std::is_same_v<C, analytic::UnbalanceConfig>)
+    return *study.unbalance;
+  else if constexpr (std::is_same_v<C, analytic::StaticConfig>)
+    return *study.statics;
   else
     return *study.modal;
 }
@@ -67,7 +78,7 @@ struct AnalysisSetting {
   std::string_view example;  ///< a valid value other than the default (YAML), for tests and docs
   SettingMember member;
 
-  /// Its analysis: "analytic", "transient" or "modal".
+  /// Its analysis: "analytic", "transient", "modal", "unbalance" or "static".
   std::string_view section() const;
   /// The path below its analysis section ("initial.eccentricity").
   std::string_view key() const;
