@@ -11,6 +11,11 @@
 // eigenproblem's cube takes over on larger meshes, so this underestimates
 // those: it is a warning, not a promise).
 // A uniform beam's closed form and a Jeffcott rotor cost nothing to speak of.
+// Those figures are the dense solve's. Since issue 21 a few modes per
+// direction come from a shift-invert Arnoldi iteration (4 modes of the
+// 45-element rotor at 61 speeds: 0.27 s against 4.5 s), and the dense solve is
+// its fallback (16 modes, the default, fall back): the estimate is the most
+// the analysis takes, and `modes` is named as the way to a quicker one.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -47,9 +52,10 @@ class Cost final : public Contribution {
 
   void Finish(const study::Plan& plan, Findings& f) override {
     if (seconds_ <= kWarnSeconds) return;
-    f.Warn("modal cost", fmt::format("analyses.modal: solving the full model at {} speeds for {} case{} takes about {:.0f} "
-                                     "s of CPU time ({} degrees of freedom: about {:.2g} s per speed); fewer speeds_rpm "
-                                     "or a coarser mesh give a quicker first look",
+    f.Warn("modal cost", fmt::format("analyses.modal: solving the full model at {} speeds for {} case{} may take up to "
+                                     "{:.0f} s of CPU time ({} degrees of freedom: about {:.2g} s per speed for the dense "
+                                     "solve); fewer analyses.modal.modes (4 or so are found iteratively, far faster), "
+                                     "fewer speeds_rpm or a coarser mesh give a quicker first look",
                                      plan.study().modal->speeds_rpm.size(), cases_, cases_ == 1 ? "" : "s", seconds_,
                                      most_dofs_, most_per_speed_));
   }

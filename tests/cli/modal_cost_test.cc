@@ -25,15 +25,15 @@ TEST(ModalCost, PlanSaysWhatAFineMeshOverManySpeedsCosts) {
   testing::WriteFile(dir + "/many.yaml", Study(45, "{range: [0, 12000, 20]}"));  // 601 speeds
   auto r = testing::RunStudyrun("plan many.yaml", dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("warning: analyses.modal: solving the full model at 601 speeds for 1 case takes about"),
+  EXPECT_NE(r.output.find("warning: analyses.modal: solving the full model at 601 speeds for 1 case may take up to"),
             std::string::npos) << r.output;
   EXPECT_NE(r.output.find("fewer speeds_rpm or a coarser mesh"), std::string::npos) << r.output;
   // Twice the elements: about four times the cost (the square of the degrees of freedom).
   testing::WriteFile(dir + "/fine.yaml", Study(90, "{range: [0, 12000, 20]}"));
   const auto fine = testing::RunStudyrun("plan fine.yaml", dir);
   auto seconds = [](const std::string& text) {
-    const auto at = text.find("takes about ");
-    return at == std::string::npos ? 0.0 : std::stod(text.substr(at + 12));
+    const auto at = text.find("may take up to ");
+    return at == std::string::npos ? 0.0 : std::stod(text.substr(at + 15));
   };
   EXPECT_NEAR(seconds(fine.output) / seconds(r.output), 3.8, 0.4) << fine.output;
   // A few speeds on the same mesh: nothing to say.

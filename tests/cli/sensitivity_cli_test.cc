@@ -76,8 +76,7 @@ TEST(SensitivityCommand, AViewOrColumnItCannotReadIsAnOptionErrorNamingTheChoice
               std::string::npos)
         << r.output;
     EXPECT_NE(r.output.find(", cases, "), std::string::npos) << r.output;
-    EXPECT_NE(r.output.find(", whip, whip_at_speed, whirl_ranges, whirl_whip_map
-"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(", whip, whip_at_speed, whirl_ranges, whirl_whip_map\n"), std::string::npos) << r.output;
   }
   auto r = testing::RunStudyrun("sensitivity s.db --output whip.nope", dir);
   EXPECT_EQ(r.exit_code, 2);
