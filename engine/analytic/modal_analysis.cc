@@ -101,7 +101,7 @@ std::optional<CriticalSpeed> Refine(const model::FullModalModel& full, int k, in
 
 double LogDecrement(double zeta) { return kTwoPi * zeta / std::sqrt(1 - zeta * zeta); }
 
-ModalResult EvaluateModal(const ModalConfig& given, const model::Model& m) {
+ModalResult EvaluateModal(const ModalConfig& given, const model::Model& m, const std::atomic<bool>* stop) {
   const model::FullModalModel full = model::MakeFullModalModel(m.rotor, given.modes);
   // Once the iteration has had to hand a speed to the dense solve (too many
   // modes asked for it to pay), the dense solve takes the case's other speeds
@@ -118,6 +118,10 @@ ModalResult EvaluateModal(const ModalConfig& given, const model::Model& m) {
   // where stations disagree), as WhirlOf does.
   const bool vectors = config.shapes;
   for (double rpm : config.speeds_rpm) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      out.interrupted = true;
+      return out;
+    }
     const auto solved = model::SolveWhirlModes(full.modal, RpmToRadS(rpm), config.modes, vectors, config.solver);
     if (!solved.iterative) config.solver = model::WhirlSolver::kDense;
     std::vector<double> gap;

@@ -6,6 +6,7 @@
 // gyroscopic moments at that speed; each mode's log decrement, its whirl
 // direction read from its orbit at every station, optionally its shape; and
 // the speeds where a forward mode crosses the 1x line.
+#include <atomic>
 #include <vector>
 
 #include "engine/analytic/orbit.h"
@@ -54,12 +55,16 @@ struct ModalResult {
   std::vector<WhirlModePoint> modes;        ///< speeds in the order given
   std::vector<ModeShapePoint> shapes;       ///< empty unless config.shapes
   std::vector<CriticalSpeed> critical_speeds;  ///< ascending in k, then speed
+  /// A stop request (Ctrl-C) came between two speeds: the result is partial
+  /// and its case is discarded, to run again on resume.
+  bool interrupted = false;
 };
 
 /// The log decrement of a damping ratio in [0, 1).
 double LogDecrement(double damping_ratio);
 
-/// The modal analysis of one case.
-ModalResult EvaluateModal(const ModalConfig& config, const model::Model& model);
+/// The modal analysis of one case; `stop` (Ctrl-C) is read before each speed.
+ModalResult EvaluateModal(const ModalConfig& config, const model::Model& model,
+                          const std::atomic<bool>* stop = nullptr);
 
 }  // namespace studyrun::analytic

@@ -19,6 +19,7 @@ std::string CaseResult::FailureReason() const {
 }
 
 bool CaseResult::Interrupted() const {
+  if (modal && modal->interrupted) return true;
   for (const auto& t : transient)
     if (t.interrupted) return true;
   return false;

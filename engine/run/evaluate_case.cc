@@ -87,7 +87,10 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
       const double w = modes.modes[k].natural_frequency;
       r.rotor_modes.push_back({w / kTwoPi, modes.Damping(k, k) / (2 * w), modes.modes[k].shape_at_contact});
     }
-    if (study.modal) r.modal = analytic::EvaluateModal(*study.modal, m);
+    if (study.modal) {
+      r.modal = analytic::EvaluateModal(*study.modal, m, stop);
+      if (r.modal->interrupted) return r;  // discarded whole by the runner (CaseResult::Interrupted)
+    }
     if (study.unbalance) r.unbalance = analytic::EvaluateUnbalance(*study.unbalance, m);
     if (study.statics) r.statics = analytic::EvaluateStatic(*study.statics, m);
     if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);

@@ -134,6 +134,37 @@ TEST_F(Interrupt, CtrlCStopsALongTransientCaseWithinSecondsAndExits130) {
   EXPECT_EQ(Count(db, "SELECT count(*) FROM pragma_integrity_check WHERE integrity_check = 'ok'"), 1);
 }
 
+TEST_F(Interrupt, CtrlCStopsALongModalAnalysisBetweenTwoSpeeds) {
+  // A fine finite-element mesh at 1201 speeds, every mode (the dense solve):
+  // minutes of work, which ran to its end after SIGINT and exited 0.
+  WriteFile(dir_ + "/m.yaml",
+            "study: modal-stop\nmodel:\n  rotor:\n    type: finite_element\n"
+            "    material: {density: 7810, youngs_modulus: 2.11e11, shear_modulus: 8.12e10}\n"
+            "    sections: [{length: 0.56, diameter: 0.01, elements: 120}]\n"
+            "    bearings: [{location: 0.0, stiffness: 2.0e6, damping: 40}, {location: 0.56, stiffness: 2.0e6, damping: 40}]\n"
+            "    modes: 4\n    gyroscopic: true\n    contact_location: 0.366\n    radius: 0.005\n"
+            "  stator: {mass: 0.5, stiffness: 1.2e5, damping: 20}\n  contact: {clearance: 0.000376, friction: 0.3}\n"
+            "analyses:\n  modal: {speeds_rpm: {range: [0, 12000, 10]}, modes: 40}\n");
+  const std::string db = dir_ + "/modal-stop.db";
+  const pid_t pid = Start({"run", dir_ + "/m.yaml", "--db", db, "--jobs", "1"});
+  ASSERT_TRUE(WaitFor(db, "SELECT count(*) FROM runs", 60)) << Log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const auto sent = Clock::now();
+  kill(pid, SIGINT);
+  int status = WaitExit(pid, 20);
+  const double took = std::chrono::duration<double>(Clock::now() - sent).count();
+  if (status == -1) {
+    kill(pid, SIGKILL);
+    waitpid(pid, &status, 0);
+    FAIL() << "still running 20 s after SIGINT\n" << Log();
+  }
+  EXPECT_LT(took, 10) << "a generous bound: one speed's solve on a loaded machine";
+  ASSERT_TRUE(WIFEXITED(status)) << Log();
+  EXPECT_EQ(WEXITSTATUS(status), 130) << Log();
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM cases WHERE status = 'pending'"), 1) << Log();
+  EXPECT_EQ(Count(db, "SELECT count(*) FROM modes"), 0);
+}
+
 TEST_F(Interrupt, AResumeAfterCtrlCGivesTheResultsOfAnUninterruptedRun) {
   WriteFile(dir_ + "/t.yaml", ShaftStudy("resume", "[180, 300]", 10,
                                          "sweep:\n  grid:\n    model.rotor.contact_location: [6.02, 3.01]\n"
