@@ -61,7 +61,7 @@ studyrun_module(common
   SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
-  SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
           model/parameter_docs.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
@@ -82,7 +82,7 @@ studyrun_module(results
   SOURCES results/case_result.cc results/sensitivity.cc
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
-  SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_transient.cc
+  SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_model.cc run/preflight_supports.cc run/preflight_transient.cc
           run/refine.cc run/runner.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store

@@ -17,12 +17,16 @@ struct ModalConfig {
 struct WhirlModePoint {
   double speed_rpm = 0;
   bool forward = true;
+  bool mixed = false;        ///< two-plane model: the nodes' orbits turn both ways (`forward` then false)
   int k = 1;                 ///< 1 = the lowest of its direction at its speed
   double frequency_hz = 0;
   double damping_ratio = 0;
 };
 
-/// The modal analysis of one case, speeds in the order given.
+/// The modal analysis of one case, speeds in the order given. A
+/// finite-element rotor on anisotropic or cross-coupled bearings or seals is
+/// solved on the two-plane model (two_plane.h); every other rotor on its
+/// one-plane complex model.
 std::vector<WhirlModePoint> EvaluateModal(const ModalConfig& config, const model::Model& model);
 
 }  // namespace studyrun::analytic

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/bearing_coefficients.h"
 #include "engine/model/fe_eigen.h"
 #include "engine/model/fe_soft_support.h"
 #include "engine/model/shaft_element.h"
@@ -41,6 +42,7 @@ FeMesh BuildMesh(const FiniteElementRotor& rotor) {
   std::vector<double> extra = {rotor.contact_location, rotor.imbalance_location};
   for (const auto& d : rotor.disks) extra.push_back(d.location);
   for (const auto& b : rotor.bearings) extra.push_back(b.location);
+  for (const auto& b : rotor.seals) extra.push_back(b.location);
   for (double x : extra) {
     const auto it = std::lower_bound(mesh.nodes.begin(), mesh.nodes.end(), x);
     const bool near_next = it != mesh.nodes.end() && std::abs(*it - x) <= tolerance;
@@ -79,11 +81,16 @@ FeMatrices Assemble(const FiniteElementRotor& rotor) {
     out.mass.At(u + 1, u + 1) += d.diametral_inertia;
     out.gyroscopic.At(u + 1, u + 1) += d.polar_inertia;
   }
-  for (const auto& b : rotor.bearings) {  // isotropic spring and damper to ground
-    const int u = 2 * out.mesh.NodeAt(b.location);
-    out.stiffness.At(u, u) += b.stiffness;
-    out.damping.At(u, u) += b.damping;
-  }
+  // Springs and dampers to ground: the one plane carries each record's mean
+  // direct terms, exact for an isotropic one (an anisotropic or cross-coupled
+  // record needs the two-plane model, two_plane.h).
+  for (const auto* list : {&rotor.bearings, &rotor.seals})
+    for (const auto& b : *list) {
+      const SupportCoefficients s = Coefficients(b);
+      const int u = 2 * out.mesh.NodeAt(b.location);
+      out.stiffness.At(u, u) += s.MeanStiffness();
+      out.damping.At(u, u) += s.MeanDamping();
+    }
   return out;
 }
 
@@ -133,8 +140,9 @@ std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh) {
   // The free beam's stiffness vanishes on its two rigid motions (translation
   // and tilt); point springs at two different nodes remove both, one cannot.
   std::vector<int> nodes;
+  // A bearing holds its node when it is stiff in both planes (x and y).
   for (const auto& b : rotor.bearings)
-    if (b.stiffness > 0) nodes.push_back(mesh.NodeAt(b.location));
+    if (const SupportCoefficients s = Coefficients(b); s.k(0, 0) > 0 && s.k(1, 1) > 0) nodes.push_back(mesh.NodeAt(b.location));
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   if (nodes.size() >= 2) return {};
@@ -143,8 +151,9 @@ std::string CheckSupports(const FiniteElementRotor& rotor, const FeMesh& mesh) {
                      nodes.empty() ? "no bearing holds it" : "one bearing location lets it tilt");
 }
 
-ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes) {
-  const FeMatrices fe = Assemble(rotor);
+ModalBasis SolveModalBasis(const FiniteElementRotor& rotor, bool all_modes) {
+  ModalBasis out{Assemble(rotor), {}, {}};
+  const FeMatrices& fe = out.fe;
   const int dofs = fe.dofs();
   const int kept = all_modes ? dofs : rotor.modes;
   if (auto rule = CheckModeCount(rotor, fe.mesh); !all_modes && !rule.empty())
@@ -154,14 +163,17 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   // Bearings far softer than the shaft (a rotor nearly free) defeat the direct
   // solve: split off the rigid-body motions (fe_soft_support.h).
   BandMatrix bearings(dofs);
-  for (const auto& bearing : rotor.bearings) bearings.At(2 * fe.mesh.NodeAt(bearing.location), 2 * fe.mesh.NodeAt(bearing.location)) += bearing.stiffness;
+  for (const auto* list : {&rotor.bearings, &rotor.seals})
+    for (const auto& bearing : *list) {
+      const int u = 2 * fe.mesh.NodeAt(bearing.location);
+      bearings.At(u, u) += Coefficients(bearing).MeanStiffness();
+    }
   const Eigen::MatrixXd rigid = RigidBodyMotions(fe.mesh.nodes);
   const LowestModes solved = SolveSupportedRotorModes(fe.stiffness, fe.mass, bearings, rigid, kept);
-  const Eigen::VectorXd& lambda = solved.lambda;
-  Eigen::MatrixXd phi = solved.shapes;
+  out.lambda = solved.lambda;
+  out.shapes = solved.shapes;
+  Eigen::MatrixXd& phi = out.shapes;
   const int b = 2 * fe.mesh.NodeAt(rotor.contact_location);
-  const int u = 2 * fe.mesh.NodeAt(rotor.imbalance_location);
-  ModalRotor out;
   for (int i = 0; i < kept; ++i) {
     // A deterministic sign: Phi_i(b) >= 0, or (a node of mode i at b) the
     // largest displacement positive.
@@ -173,8 +185,20 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
       reference = phi(largest, i);
     }
     if (reference < 0) phi.col(i) = -phi.col(i);
+  }
+  return out;
+}
+
+ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_modes) {
+  const ModalBasis basis = SolveModalBasis(rotor, all_modes);
+  const FeMatrices& fe = basis.fe;
+  const Eigen::MatrixXd& phi = basis.shapes;
+  const int b = 2 * fe.mesh.NodeAt(rotor.contact_location);
+  const int u = 2 * fe.mesh.NodeAt(rotor.imbalance_location);
+  ModalRotor out;
+  for (int i = 0; i < static_cast<int>(basis.lambda.size()); ++i) {
     const size_t zeta_index = std::min(static_cast<size_t>(i), rotor.damping_ratio.size() - 1);
-    out.modes.push_back({std::sqrt(lambda(i)), phi(b, i), phi(u, i), rotor.damping_ratio[zeta_index]});
+    out.modes.push_back({std::sqrt(basis.lambda(i)), phi(b, i), phi(u, i), rotor.damping_ratio[zeta_index]});
   }
   out.damping_coupling = Project(fe.damping, phi);
   if (rotor.gyroscopic) out.gyroscopic = Project(fe.gyroscopic, phi);

@@ -35,6 +35,17 @@ struct FeMatrices {
 };
 FeMatrices Assemble(const FiniteElementRotor& rotor);
 
+/// The undamped, non-rotating modes of the one-plane model (K with each
+/// bearing's and seal's mean direct stiffness): omega_i^2 ascending, and the
+/// mass-normalised shapes (signed as ReduceFiniteElementRotor's), the
+/// `rotor.modes` lowest or (all_modes) every one. Throws as it does.
+struct ModalBasis {
+  FeMatrices fe;
+  Eigen::VectorXd lambda;
+  Eigen::MatrixXd shapes;
+};
+ModalBasis SolveModalBasis(const FiniteElementRotor& rotor, bool all_modes);
+
 /// Reduces the rotor to its `rotor.modes` lowest undamped, non-rotating
 /// bending modes (mass-normalised; Phi_i(b) >= 0), with the bearings' damping
 /// and (gyroscopic: true) the gyroscopic matrix projected on them as full

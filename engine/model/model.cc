@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/bearing_coefficients.h"
 #include "engine/model/fe_rotor.h"
 
 namespace studyrun::model {
@@ -118,6 +119,7 @@ struct Index {
   size_t rotor_sections = ParameterIndex("rotor.sections");
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
+  size_t rotor_seals = ParameterIndex("rotor.seals");
   size_t stator_layers = ParameterIndex("stator.layers");
   size_t stator_modes = ParameterIndex("stator.modes");
 };
@@ -181,6 +183,13 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   };
   for (size_t d = 0; d < fe.disks.size(); ++d) check_location(I().rotor_disks, "entry", d + 1, fe.disks[d].location);
   for (size_t b = 0; b < fe.bearings.size(); ++b) check_location(I().rotor_bearings, "entry", b + 1, fe.bearings[b].location);
+  for (size_t b = 0; b < fe.seals.size(); ++b) check_location(I().rotor_seals, "entry", b + 1, fe.seals[b].location);
+  for (size_t b = 0; b < fe.bearings.size(); ++b)
+    if (auto rule = CheckCoefficientForms(fe.bearings[b]); !rule.empty())
+      issues.push_back({I().rotor_bearings, fmt::format("entry {}: {}", b + 1, rule)});
+  for (size_t b = 0; b < fe.seals.size(); ++b)
+    if (auto rule = CheckCoefficientForms(fe.seals[b]); !rule.empty())
+      issues.push_back({I().rotor_seals, fmt::format("entry {}: {}", b + 1, rule)});
   if (!on_shaft(fe.contact_location))
     issues.push_back({I().rotor_contact_location,
                       fmt::format("must lie on the shaft, 0 <= b <= {:g} m, got {:g}", length, fe.contact_location)});

@@ -123,15 +123,33 @@ struct Disk {
              {"kg m^2", Rule::kNonNegative, "diametral moment of inertia I_d", 0.0});
   }
 };
+/// A bearing or a seal: a linear spring and damper to ground at one node,
+/// the force on the shaft f = -K (x, y) - C (x', y') with the eight
+/// coefficients K = [kxx kxy; kyx kyy], C = [cxx cxy; cyx cyy] (Friswell et
+/// al. 2010, Eq. 5.109). `stiffness`/`damping` are the isotropic shorthand of
+/// the first release (kxx = kyy, cxx = cyy, no cross terms); a record names
+/// the shorthand or the eight, not both (bearing_coefficients.h resolves
+/// them). Fields added after the shorthand are 0 when unnamed, and a record
+/// that leaves them all at 0 hashes as before (case_encoding.cc).
 struct Bearing {
   double location = 0;   ///< z [m] on the shaft
-  double stiffness = 0;  ///< [N/m]
-  double damping = 0;    ///< [N s/m]
+  double stiffness = 0;  ///< [N/m] isotropic shorthand
+  double damping = 0;    ///< [N s/m] isotropic shorthand
+  double kxx = 0, kxy = 0, kyx = 0, kyy = 0;  ///< [N/m]
+  double cxx = 0, cxy = 0, cyx = 0, cyy = 0;  ///< [N s/m]
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
-    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "bearing stiffness"});
-    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "bearing damping", 0.0});
+    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "isotropic shorthand: kxx = kyy = stiffness", 0.0});
+    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "isotropic shorthand: cxx = cyy = damping", 0.0});
+    a->Visit("kxx", &kxx, {"N/m", Rule::kAny, "direct stiffness, x", 0.0});
+    a->Visit("kxy", &kxy, {"N/m", Rule::kAny, "cross-coupled stiffness: f_x = -kxy y", 0.0});
+    a->Visit("kyx", &kyx, {"N/m", Rule::kAny, "cross-coupled stiffness: f_y = -kyx x", 0.0});
+    a->Visit("kyy", &kyy, {"N/m", Rule::kAny, "direct stiffness, y", 0.0});
+    a->Visit("cxx", &cxx, {"N s/m", Rule::kAny, "direct damping, x", 0.0});
+    a->Visit("cxy", &cxy, {"N s/m", Rule::kAny, "cross-coupled damping: f_x = -cxy y'", 0.0});
+    a->Visit("cyx", &cyx, {"N s/m", Rule::kAny, "cross-coupled damping: f_y = -cyx x'", 0.0});
+    a->Visit("cyy", &cyy, {"N s/m", Rule::kAny, "direct damping, y", 0.0});
   }
 };
 struct FiniteElementRotor {
@@ -143,6 +161,7 @@ struct FiniteElementRotor {
   std::vector<ShaftSection> sections;
   std::vector<Disk> disks;
   std::vector<Bearing> bearings;
+  std::vector<Bearing> seals;  ///< the same records as bearings: annular and labyrinth seals
   int modes = 1;                       ///< n lowest bending modes kept
   std::vector<double> damping_ratio;   ///< modal zeta_i, one per kept mode
   bool gyroscopic = false;             ///< disks' and shaft's gyroscopic moments at the running speed
@@ -170,9 +189,14 @@ struct FiniteElementRotor {
     a->VisitList("disks", &disks,
                  {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}",
                   std::vector<double>{}});
-    a->VisitList("bearings", &bearings, {"", Rule::kAny, "isotropic spring and damper to ground: {location, stiffness, damping}"});
+    a->VisitList("bearings", &bearings,
+                 {"", Rule::kAny,
+                  "spring and damper to ground: {location, stiffness, damping} (isotropic) or {location, kxx, kxy, kyx, "
+                  "kyy, cxx, cxy, cyx, cyy} (unnamed = 0)"});
     a->Visit("gyroscopic", &gyroscopic,
              {"", Rule::kAny, "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0});
+    a->VisitList("seals", &seals,
+                 {"", Rule::kAny, "seals, the same records as bearings (not counted as supports)", std::vector<double>{}});
   }
 };
 

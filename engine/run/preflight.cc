@@ -32,6 +32,7 @@ PreflightReport Preflight(const study::Plan& plan) {
   contributions.push_back(preflight::ModelPlausibility());
   contributions.push_back(preflight::AnalyticCoverage());
   contributions.push_back(preflight::TransientLimits());
+  contributions.push_back(preflight::AnisotropicSupports());
   size_t cases = 0;
   for (const auto& c : contributions) cases = std::max(cases, c->Cases(plan));
   preflight::Findings findings;

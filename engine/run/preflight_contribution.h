@@ -68,5 +68,6 @@ class Contribution {
 std::unique_ptr<Contribution> ModelPlausibility();
 std::unique_ptr<Contribution> AnalyticCoverage();
 std::unique_ptr<Contribution> TransientLimits();
+std::unique_ptr<Contribution> AnisotropicSupports();
 
 }  // namespace studyrun::run::preflight

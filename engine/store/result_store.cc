@@ -335,7 +335,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   }
   if (r.modal)
     for (const auto& p : *r.modal) {
-      st.whirl_mode.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, std::string_view(p.forward ? "forward" : "backward"));
+      st.whirl_mode.Bind(1, r.case_id).Bind(2, p.speed_rpm).Bind(3, std::string_view(p.mixed ? "mixed" : p.forward ? "forward" : "backward"));
       st.whirl_mode.Bind(4, static_cast<int64_t>(p.k)).Bind(5, p.frequency_hz).Bind(6, p.damping_ratio).Run();
     }
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);

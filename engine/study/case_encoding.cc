@@ -23,6 +23,41 @@ void PutDouble(std::string& bytes, double x) {
   for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((bits >> (8 * i)) & 0xff));
 }
 
+// Tag of a list of records whose record type gained fields after its
+// release and that sets one of them (below).
+constexpr char kWiderRecordsTag = static_cast<char>(0x82);
+
+void PutValue(std::string& bytes, const model::ParameterValue& v);
+
+// A list of records whose record gained fields after its release (a
+// bearing's eight coefficients after its {location, stiffness, damping}):
+// while every record leaves the later fields at their defaults it is
+// written as the released records were, so every earlier case keeps its
+// hash; otherwise whole, behind its own tag.
+void PutRecords(std::string& bytes, const model::ParameterSpec& spec, const model::ParameterValue& v, size_t released) {
+  const auto* flat = std::get_if<std::vector<double>>(&v);
+  const size_t fields = spec.fields.size();
+  if (!flat || released >= fields) return PutValue(bytes, v);
+  std::vector<double> narrow;
+  bool later_at_default = true;
+  for (size_t i = 0; i < flat->size(); ++i) {
+    const size_t f = i % fields;
+    if (f < released)
+      narrow.push_back((*flat)[i]);
+    else if ((*flat)[i] != spec.fields[f].fallback.value_or(0))
+      later_at_default = false;
+  }
+  if (later_at_default) return PutValue(bytes, narrow);
+  bytes.push_back(kWiderRecordsTag);
+  PutValue(bytes, v);
+}
+
+// The fields each record type had when its parameter was released.
+size_t ReleasedFields(size_t parameter) {
+  static const size_t bearings = model::ParameterIndex("rotor.bearings");
+  return parameter == bearings ? 3 : static_cast<size_t>(-1);
+}
+
 void PutValue(std::string& bytes, const model::ParameterValue& v) {
   bytes.push_back(static_cast<char>(v.index()));
   if (const auto* d = std::get_if<double>(&v)) {
@@ -62,7 +97,7 @@ void EncodeCase(const model::CaseValues& c, std::string& bytes) {
         continue;
       bytes.push_back(kIndexTag);
       PutDouble(bytes, static_cast<double>(p));
-      PutValue(bytes, v);
+      PutRecords(bytes, specs[p], v, ReleasedFields(p));
       continue;
     }
     // Added to the form after 244eeee: it enters only when it differs from its

@@ -1,0 +1,39 @@
+#pragma once
+// The eight linear coefficients of a bearing or seal record (model.h,
+// Bearing), with the isotropic shorthand resolved: the force on the shaft is
+//   (f_x, f_y) = -K (x, y) - C (x', y'),  K = [kxx kxy; kyx kyy], C = [cxx cxy; cyx cyy]
+// (Friswell et al., Dynamics of Rotating Machines, 2010, Eq. 5.109).
+#include <string>
+
+#include <Eigen/Core>
+
+#include "engine/model/model.h"
+
+namespace studyrun::model {
+
+struct SupportCoefficients {
+  Eigen::Matrix2d k = Eigen::Matrix2d::Zero();  ///< [N/m]
+  Eigen::Matrix2d c = Eigen::Matrix2d::Zero();  ///< [N s/m]
+  /// Mean direct stiffness (kxx + kyy) / 2 and damping (cxx + cyy) / 2: what
+  /// the one-plane model of the rotor carries (exact for an isotropic record).
+  double MeanStiffness() const { return 0.5 * (k(0, 0) + k(1, 1)); }
+  double MeanDamping() const { return 0.5 * (c(0, 0) + c(1, 1)); }
+};
+
+/// The record's coefficients: `stiffness`/`damping` as kxx = kyy, cxx = cyy
+/// (plus the eight named ones, which a valid record leaves 0 then).
+SupportCoefficients Coefficients(const Bearing& b);
+
+/// Equal direct terms and no cross terms: the one-plane complex model
+/// (Z = x + j y) holds it exactly.
+bool IsIsotropic(const Bearing& b);
+
+/// Every bearing and seal of the rotor isotropic: the one-plane model is
+/// exact for it (the fast path); otherwise the two-plane model (two_plane.h).
+bool HasIsotropicSupports(const FiniteElementRotor& rotor);
+
+/// "" when the record names the shorthand or the eight coefficients, not
+/// both, else the rule it breaks.
+std::string CheckCoefficientForms(const Bearing& b);
+
+}  // namespace studyrun::model

@@ -1,0 +1,67 @@
+#pragma once
+// The two-plane model of a finite-element rotor (issue 21): four degrees of
+// freedom per node, the displacement and slope in the x-z plane and in the
+// y-z plane, with real matrices
+//   M q'' + (C + Omega G) q' + K q = F,
+// M, K the shaft's Nelson elements (shaft_element.h) and the rigid disks in
+// both planes, G = [0 G1; -G1 0] from the one-plane gyroscopic matrix G1
+// (the real and imaginary parts of the one-plane M Z'' + (C - j Omega G1) Z'
+// + K Z = F, Z = x + j y), and every bearing's and seal's eight coefficients
+// (bearing_coefficients.h) coupling the two planes. The one-plane complex
+// model cannot hold kxx != kyy or cross terms; this one holds any linear
+// support. For an isotropic rotor both give the same modes (the real system's
+// eigenvalues are the one-plane's and their conjugates).
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/model/fe_rotor.h"
+#include "engine/model/model.h"
+
+namespace studyrun::model {
+
+/// Degree of freedom of node i: 4i + 0 x, 4i + 1 x' (slope in x-z), 4i + 2 y,
+/// 4i + 3 y' (slope in y-z).
+inline int TwoPlaneDof(int node, int which) { return 4 * node + which; }
+
+/// The physical matrices, dense (the independent reference; the modal solve
+/// below works in the modal coordinates of the one-plane basis). `damping`
+/// holds the bearings' and seals' dampers only (no modal damping ratio).
+struct TwoPlaneMatrices {
+  FeMesh mesh;
+  Eigen::MatrixXd mass, damping, stiffness, gyroscopic;
+};
+TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor);
+
+enum class Whirl { kForward, kBackward, kMixed };
+
+struct TwoPlaneMode {
+  double frequency_hz = 0;   ///< Im s / 2 pi of the eigenvalue s (Im s > 0)
+  double damping_ratio = 0;  ///< -Re s / |s|
+  Whirl whirl = Whirl::kForward;
+};
+
+/// The rotor in the modal coordinates of its one-plane undamped modes (every
+/// mode of the mesh, fe_rotor.h SolveModalBasis: a complete basis, so the
+/// model is the physical one), each plane on the same basis. The modal
+/// damping ratio zeta_i acts on mode i in each plane, as in the one-plane
+/// model; the supports enter through their nodes' rows of the basis.
+class TwoPlaneRotor {
+ public:
+  explicit TwoPlaneRotor(const FiniteElementRotor& rotor);
+  /// The whirl modes at spin `spin_rad_s`: the `count` lowest of each
+  /// direction (forward, backward, mixed: the orbits of the nodes turn both
+  /// ways), in that order, each ascending in frequency; overdamped
+  /// (real) eigenvalues are left out.
+  std::vector<TwoPlaneMode> WhirlModes(double spin_rad_s, int count) const;
+  int modes() const { return static_cast<int>(omega_.size()); }
+
+ private:
+  Eigen::VectorXd omega_;      // natural frequencies of the basis [rad/s]
+  Eigen::VectorXd own_damping_; // 2 zeta_i omega_i
+  Eigen::MatrixXd gyroscopic_;  // Phi^T G1 Phi (zero when rotor.gyroscopic is false)
+  Eigen::MatrixXd displacement_;  // the basis at every node's displacement: nodes x modes
+  Eigen::MatrixXd stiffness_, damping_;  // 2m x 2m: the supports less the basis's mean direct stiffness, and dampers
+};
+
+}  // namespace studyrun::model
