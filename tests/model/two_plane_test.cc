@@ -75,20 +75,29 @@ TEST(TwoPlane, RossDiskFromGeometryTranscribed) {
 }
 
 TEST(TwoPlane, FriswellExample592AnisotropicBearingsAsRossPrintsThem) {
-  // ross/tests/test_examples.py, rotor_example3 (48 elements; bearings kxx =
-  // 1e6, kyy = 8e5 N/m, undamped): ROT.wn in rad/s, two decimals.
-  const FiniteElementRotor fe =
-      FriswellRotor(48, {General(0, 1e6, 0, 0, 8e5), General(1.5, 1e6, 0, 0, 8e5)});
-  ASSERT_FALSE(HasIsotropicSupports(fe));
-  const TwoPlaneRotor rotor(fe);
+  // ross/tests/test_examples.py, rotor_example3 (bearings kxx = 1e6, kyy =
+  // 8e5 N/m, undamped): ROT.wn in rad/s, two decimals. Its lists are the
+  // 6-element mesh's (Friswell's own), to every printed digit; the test there
+  // builds 48 elements and passes by its rel = 1e-3 alone (the 48-element
+  // third pair lies 3e-4 to 5e-4 lower: mesh convergence), checked too.
   const std::vector<std::pair<double, std::vector<double>>> cases = {
       {0.0, {82.65, 86.66, 254.52, 274.31, 679.49, 716.79}},
       {4000.0, {82.33, 86.86, 239.64, 287.25, 583.49, 806.89}}};
-  for (const auto& [rpm, ross] : cases) {
-    const auto ours = SortedRadS(rotor.WhirlModes(RpmToRadS(rpm), 8));
-    ASSERT_GE(ours.size(), ross.size());
-    for (size_t i = 0; i < ross.size(); ++i)
-      EXPECT_NEAR(ours[i], ross[i], 0.005 + 1e-12) << rpm << " rpm, mode " << i + 1;
+  for (int elements : {6, 48}) {
+    const FiniteElementRotor fe =
+        FriswellRotor(elements, {General(0, 1e6, 0, 0, 8e5), General(1.5, 1e6, 0, 0, 8e5)});
+    ASSERT_FALSE(HasIsotropicSupports(fe));
+    const TwoPlaneRotor rotor(fe);
+    for (const auto& [rpm, ross] : cases) {
+      const auto ours = SortedRadS(rotor.WhirlModes(RpmToRadS(rpm), 8));
+      ASSERT_GE(ours.size(), ross.size());
+      for (size_t i = 0; i < ross.size(); ++i) {
+        if (elements == 6)
+          EXPECT_NEAR(ours[i], ross[i], 0.005 + 1e-9) << rpm << " rpm, mode " << i + 1;
+        else
+          EXPECT_NEAR(ours[i] / ross[i], 1, 1e-3) << rpm << " rpm, mode " << i + 1;
+      }
+    }
   }
 }
 
