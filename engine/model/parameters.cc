@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -31,6 +32,10 @@ constexpr std::array<std::string_view, kReleasedParameters> kEncodingOrder = {
     "rotor.material.poisson_ratio", "rotor.sections", "rotor.disks", "rotor.bearings", "rotor.gyroscopic",
     // kFiniteElementParameters: the stator types (schema step 6)
     "stator.type", "stator.layers", "stator.modes"};
+
+// Records that gained fields after their release, and how many they had
+// then (frozen like the order above).
+constexpr std::pair<std::string_view, size_t> kReleasedRecordFields[] = {{"rotor.bearings", 3}};
 
 std::optional<double> RecordFallback(const Field& f) {
   if (const auto* d = std::get_if<double>(&f.fallback)) return *d;
@@ -144,6 +149,8 @@ Registry BuildRegistry() {
   for (size_t i : order) {
     ParameterSpec spec = lister.specs[i];
     if (spec.choice != kNoChoice) spec.choice = position[spec.choice];
+    for (const auto& [path, released] : kReleasedRecordFields)
+      if (spec.path == path) spec.released_fields = released;
     r.specs.push_back(std::move(spec));
   }
   for (const auto& path : lister.layout)
@@ -183,10 +190,22 @@ std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bo
   if (spec.kind != ParameterKind::kRecords || !flat) return display ? DisplayText(value) : CanonicalText(value);
   const size_t fields = spec.fields.size();
   std::string out = "[";
+  // A field added after the record's release shows only when a record sets
+  // it: every earlier case's text stays as it was.
+  std::vector<bool> shown(fields, true);
+  for (size_t f = spec.released_fields; f < fields; ++f) {
+    shown[f] = false;
+    for (size_t r = 0; r * fields < flat->size(); ++r)
+      if ((*flat)[r * fields + f] != spec.fields[f].fallback.value_or(0)) shown[f] = true;
+  }
   for (size_t r = 0; r * fields < flat->size(); ++r) {
     out += r ? ",{" : "{";
-    for (size_t f = 0; f < fields; ++f)
-      out += fmt::format(display ? "{}\"{}\":{:g}" : "{}\"{}\":{}", f ? "," : "", spec.fields[f].name, (*flat)[r * fields + f]);
+    bool first = true;
+    for (size_t f = 0; f < fields; ++f) {
+      if (!shown[f]) continue;
+      out += fmt::format(display ? "{}\"{}\":{:g}" : "{}\"{}\":{}", first ? "" : ",", spec.fields[f].name, (*flat)[r * fields + f]);
+      first = false;
+    }
     out += "}";
   }
   return out + "]";

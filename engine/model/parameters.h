@@ -53,6 +53,10 @@ struct ParameterSpec {
   std::string_view unset_text = {};  ///< what stands for an optional key's default (Field::unset_text)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
   std::vector<RecordField> fields = {};      ///< the fields of kRecords
+  /// The fields a kRecords parameter's record had when it was released (a
+  /// bearing's location, stiffness, damping): the fields after them, added
+  /// later, are left out of its text and its hash while at their defaults.
+  size_t released_fields = static_cast<size_t>(-1);
   /// The choice of kind the key belongs to (the registry index of its
   /// `rotor.type` or `stator.type`), or kNoChoice: it belongs to every kind.
   size_t choice = kNoChoice;

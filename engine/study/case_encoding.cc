@@ -52,12 +52,6 @@ void PutRecords(std::string& bytes, const model::ParameterSpec& spec, const mode
   PutValue(bytes, v);
 }
 
-// The fields each record type had when its parameter was released.
-size_t ReleasedFields(size_t parameter) {
-  static const size_t bearings = model::ParameterIndex("rotor.bearings");
-  return parameter == bearings ? 3 : static_cast<size_t>(-1);
-}
-
 void PutValue(std::string& bytes, const model::ParameterValue& v) {
   bytes.push_back(static_cast<char>(v.index()));
   if (const auto* d = std::get_if<double>(&v)) {
@@ -97,7 +91,7 @@ void EncodeCase(const model::CaseValues& c, std::string& bytes) {
         continue;
       bytes.push_back(kIndexTag);
       PutDouble(bytes, static_cast<double>(p));
-      PutRecords(bytes, specs[p], v, ReleasedFields(p));
+      PutRecords(bytes, specs[p], v, specs[p].released_fields);
       continue;
     }
     // Added to the form after 244eeee: it enters only when it differs from its
