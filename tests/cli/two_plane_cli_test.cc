@@ -1,0 +1,83 @@
+// A rotor on anisotropic, cross-coupled bearings and a seal end to end: the
+// modal analysis runs on the two-plane model and fills `modes` (with the
+// whirl of each mode's orbits), the seal has its column, a bearing's eight
+// coefficients are in its record's text, and a rub analysis on such supports
+// is refused before anything is written.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "tests/test_support.h"
+
+namespace studyrun {
+namespace {
+
+using testing::RunStudyrun;
+using testing::WriteFile;
+namespace fs = std::filesystem;
+
+class TwoPlaneCli : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = testing::TempDir("two-plane-cli"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  int64_t Count(const std::string& sql) { return testing::QueryCount(dir_ + "/s.db", sql); }
+  std::string dir_;
+};
+
+// Friswell et al. (2010), example 5.9.2 (6 elements), with cross-coupling and
+// a seal at mid-span.
+const char* kStudy = R"(study: two-plane-cli
+model:
+  rotor:
+    type: finite_element
+    material: {density: 7810, youngs_modulus: 2.11e11, shear_modulus: 8.12e10}
+    sections: [{length: 1.5, diameter: 0.05, elements: 6}]
+    disks:
+      - {location: 0.5, mass: 32.58973, polar_inertia: 0.3295636, diametral_inertia: 0.1780893}
+      - {location: 1.0, mass: 51.52526, polar_inertia: 0.8050822, diametral_inertia: 0.4235806}
+    bearings:
+      - {location: 0, kxx: 1.0e6, kyy: 8.0e5, cxx: 200, cyy: 200}
+      - {location: 1.5, kxx: 1.0e6, kxy: 2.0e5, kyx: -2.0e5, kyy: 8.0e5, cxx: 200, cyy: 200}
+    seals:
+      - {location: 0.75, kxx: 1.0e5, kxy: 3.0e4, kyx: -3.0e4, kyy: 1.0e5, cxx: 50, cyy: 50}
+    modes: 4
+    gyroscopic: true
+    contact_location: 0.5
+    radius: 0.025
+  stator: {mass: 0.5, stiffness: 1.2e5, damping: 20}
+  contact: {clearance: 0.0002, friction: 0.3}
+analyses:
+  modal: {speeds_rpm: [0, 4000, 8000], modes: 3}
+)";
+
+TEST_F(TwoPlaneCli, ModalAnalysisOfAnAnisotropicRotorFillsModes) {
+  WriteFile(dir_ + "/s.yaml", kStudy);
+  const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Count("SELECT count(*) FROM cases WHERE status = 'done'"), 1);
+  // Spinning, the lowest pair is a backward and a forward mode (elliptic
+  // orbits, one each way); the skew cross-coupling (kxy = -kyx > 0) feeds
+  // the forward whirl and damps the backward one (Friswell Sec. 5.6.2).
+  EXPECT_EQ(Count("SELECT count(*) FROM modes WHERE speed_rpm = 4000 AND k = 1 AND whirl IN ('forward', 'backward')"), 2);
+  EXPECT_EQ(Count("SELECT count(*) FROM modes WHERE speed_rpm = 4000 AND whirl = 'backward' AND k = 1 AND frequency_hz < "
+                  "(SELECT frequency_hz FROM modes WHERE speed_rpm = 4000 AND whirl = 'forward' AND k = 1)"),
+            1);
+  EXPECT_EQ(Count("SELECT count(*) FROM modes WHERE speed_rpm = 4000 AND whirl = 'backward' AND k = 1 AND damping_ratio > "
+                  "(SELECT damping_ratio FROM modes WHERE speed_rpm = 4000 AND whirl = 'forward' AND k = 1)"),
+            1);
+  EXPECT_GE(Count("SELECT count(*) FROM modes"), 3 * 2 * 3 - 3);
+  EXPECT_EQ(Count("SELECT count(*) FROM cases WHERE json_extract(rotor_bearings, '$[1].kxy') = 2.0e5 AND "
+                  "json_extract(rotor_seals, '$[0].kxy') = 3.0e4"),
+            1);
+}
+
+TEST_F(TwoPlaneCli, ARubAnalysisOnAnisotropicSupportsIsRefusedAndWritesNothing) {
+  WriteFile(dir_ + "/s.yaml", std::string(kStudy) + "  analytic: {max_frequency_hz: 100}\n");
+  const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:10:5: model.rotor.bearings: entry 1 is anisotropic"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ + "/s.db"));
+}
+
+}  // namespace
+}  // namespace studyrun
