@@ -1,15 +1,52 @@
 #include "engine/model/bearing_coefficients.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "engine/model/pchip.h"
+
 namespace studyrun::model {
 
-SupportCoefficients Coefficients(const Bearing& b) {
+namespace {
+// stiffness, damping, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy.
+SupportCoefficients FromValues(const std::array<double, 10>& v) {
   SupportCoefficients s;
-  s.k << b.stiffness + b.kxx, b.kxy, b.kyx, b.stiffness + b.kyy;
-  s.c << b.damping + b.cxx, b.cxy, b.cyx, b.damping + b.cyy;
+  s.k << v[0] + v[2], v[3], v[4], v[0] + v[5];
+  s.c << v[1] + v[6], v[7], v[8], v[1] + v[9];
   return s;
+}
+}  // namespace
+
+SupportCoefficients Coefficients(const Bearing& b) {
+  return FromValues({b.stiffness, b.damping, b.kxx, b.kxy, b.kyx, b.kyy, b.cxx, b.cxy, b.cyx, b.cyy});
+}
+
+std::string CheckTableCovers(const Bearing& b, double rpm) {
+  if (!b.table || b.table->hold) return {};
+  const auto& x = b.table->speeds_rpm;
+  if (rpm >= x.front() && rpm <= x.back()) return {};
+  return fmt::format("its table covers {:g} to {:g} rpm, not {:g} rpm: extend speeds_rpm or set extrapolate: hold",
+                     x.front(), x.back(), rpm);
+}
+
+SupportCoefficients CoefficientsAt(const Bearing& b, double rpm) {
+  if (!b.table) return Coefficients(b);
+  if (auto rule = CheckTableCovers(b, rpm); !rule.empty()) throw std::invalid_argument(rule);
+  const Bearing::Table& t = *b.table;
+  std::array<double, 10> v{};
+  std::vector<double> column(t.values.size());
+  for (size_t c = 0; c < v.size(); ++c) {
+    for (size_t r = 0; r < t.values.size(); ++r) column[r] = t.values[r][c];
+    v[c] = PchipAt(t.speeds_rpm, column, PchipSlopes(t.speeds_rpm, column), rpm);
+  }
+  return FromValues(v);
 }
 
 bool IsIsotropic(const Bearing& b) {
+  if (b.table) return false;
   const SupportCoefficients s = Coefficients(b);
   return s.k(0, 0) == s.k(1, 1) && s.c(0, 0) == s.c(1, 1) && s.k(0, 1) == 0 && s.k(1, 0) == 0 && s.c(0, 1) == 0 &&
          s.c(1, 0) == 0;
@@ -24,9 +61,18 @@ bool HasIsotropicSupports(const FiniteElementRotor& rotor) {
 }
 
 std::string CheckCoefficientForms(const Bearing& b) {
-  const bool shorthand = b.stiffness != 0 || b.damping != 0;
-  const bool general = b.kxx != 0 || b.kxy != 0 || b.kyx != 0 || b.kyy != 0 || b.cxx != 0 || b.cxy != 0 || b.cyx != 0 ||
-                       b.cyy != 0;
+  auto forms = [](const std::array<double, 10>& v) {
+    return std::pair{v[0] != 0 || v[1] != 0, std::any_of(v.begin() + 2, v.end(), [](double x) { return x != 0; })};
+  };
+  bool shorthand = false, general = false;
+  const auto rows = b.table ? b.table->values
+                            : std::vector<std::array<double, 10>>{
+                                  {b.stiffness, b.damping, b.kxx, b.kxy, b.kyx, b.kyy, b.cxx, b.cxy, b.cyx, b.cyy}};
+  for (const auto& row : rows) {
+    const auto [s, g] = forms(row);
+    shorthand = shorthand || s;
+    general = general || g;
+  }
   if (shorthand && general)
     return "names both the isotropic shorthand (stiffness, damping) and the eight coefficients (kxx ... cyy): give one "
            "form";

@@ -21,11 +21,23 @@ struct SupportCoefficients {
 };
 
 /// The record's coefficients: `stiffness`/`damping` as kxx = kyy, cxx = cyy
-/// (plus the eight named ones, which a valid record leaves 0 then).
+/// (plus the eight named ones, which a valid record leaves 0 then); for a
+/// table, its first row's.
 SupportCoefficients Coefficients(const Bearing& b);
 
-/// Equal direct terms and no cross terms: the one-plane complex model
-/// (Z = x + j y) holds it exactly.
+/// The coefficients at running speed `speed_rpm`: a table's PCHIP
+/// interpolant (pchip.h) of each coefficient, its end rows' values outside
+/// its speeds when it holds, else std::invalid_argument; a record of
+/// constants is Coefficients(b).
+SupportCoefficients CoefficientsAt(const Bearing& b, double speed_rpm);
+
+/// "" when speed_rpm lies in the record's table (or it holds, or has none),
+/// else the rule it breaks.
+std::string CheckTableCovers(const Bearing& b, double speed_rpm);
+
+/// Equal direct terms and no cross terms, and constant (a table against
+/// speed is the two-plane model's, whatever its rows): the one-plane complex
+/// model (Z = x + j y) holds it exactly.
 bool IsIsotropic(const Bearing& b);
 
 /// Every bearing and seal of the rotor isotropic: the one-plane model is

@@ -377,6 +377,32 @@ void PerMode(std::vector<double>& zeta, int modes) {
   if (zeta.size() == 1 && modes > 1) zeta.assign(static_cast<size_t>(modes), zeta.front());
 }
 
+// A tabulated bearing or seal comes as R records, one per row (model.h,
+// Bearing): folded into the first, which keeps the first row's values.
+void FoldTables(std::vector<Bearing>& list) {
+  std::vector<Bearing> out;
+  for (size_t i = 0; i < list.size();) {
+    Bearing b = list[i];
+    const auto rows = static_cast<size_t>(b.table_rows);
+    if (rows == 0 || i + rows > list.size()) {
+      out.push_back(b);
+      ++i;
+      continue;
+    }
+    Bearing::Table t;
+    t.hold = b.hold != 0;
+    for (size_t r = i; r < i + rows; ++r) {
+      const Bearing& row = list[r];
+      t.speeds_rpm.push_back(row.speed_rpm);
+      t.values.push_back({row.stiffness, row.damping, row.kxx, row.kxy, row.kyx, row.kyy, row.cxx, row.cxy, row.cyx, row.cyy});
+    }
+    b.table = std::move(t);
+    out.push_back(std::move(b));
+    i += rows;
+  }
+  list = std::move(out);
+}
+
 // The values derived from others (an absent imbalance location is the
 // contact's; G from the Poisson ratio), and the other kinds' fields cleared
 // (they hold only defaults: a model carries its own kind's values).
@@ -394,6 +420,8 @@ void Finish(Model& m) {
     if (std::isnan(fe.imbalance_location)) fe.imbalance_location = fe.contact_location;
     if (std::isnan(fe.shear_modulus)) fe.shear_modulus = fe.youngs_modulus / (2 * (1 + (std::isnan(fe.poisson_ratio) ? 0.0 : fe.poisson_ratio)));
     if (std::isnan(fe.poisson_ratio)) fe.poisson_ratio = 0;
+    FoldTables(fe.bearings);
+    FoldTables(fe.seals);
   } else {
     r.fe = {};
   }

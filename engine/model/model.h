@@ -137,6 +137,18 @@ struct Bearing {
   double damping = 0;    ///< [N s/m] isotropic shorthand
   double kxx = 0, kxy = 0, kyx = 0, kyy = 0;  ///< [N/m]
   double cxx = 0, cxy = 0, cyx = 0, cyy = 0;  ///< [N s/m]
+  /// A table against running speed (`speeds_rpm` and a list per coefficient
+  /// in the study file) is held as rows, one record each: table_rows (R, on
+  /// each of R consecutive records; 0 = constants), speed_rpm (the row's
+  /// speed) and hold (1 = extrapolate: hold). The builder folds the rows into
+  /// the first record's `table` (bearing_coefficients.h reads it).
+  double table_rows = 0, speed_rpm = 0, hold = 0;
+  struct Table {
+    std::vector<double> speeds_rpm;                ///< strictly increasing, >= 2 rows
+    std::vector<std::array<double, 10>> values;    ///< stiffness, damping, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy per row
+    bool hold = false;                             ///< outside the speeds: the end row's values, else refused
+  };
+  std::optional<Table> table;  ///< set by the builder, never read from a study
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
@@ -150,6 +162,10 @@ struct Bearing {
     a->Visit("cxy", &cxy, {"N s/m", Rule::kAny, "cross-coupled damping: f_x = -cxy y'", 0.0});
     a->Visit("cyx", &cyx, {"N s/m", Rule::kAny, "cross-coupled damping: f_y = -cyx x'", 0.0});
     a->Visit("cyy", &cyy, {"N s/m", Rule::kAny, "direct damping, y", 0.0});
+    a->Visit("table_rows", &table_rows,
+             {"", Rule::kNonNegative, "written by the reader from speeds_rpm: rows of this record's table (0: constants)", 0.0});
+    a->Visit("speed_rpm", &speed_rpm, {"rpm", Rule::kNonNegative, "written by the reader: this table row's speed", 0.0});
+    a->Visit("hold", &hold, {"", Rule::kNonNegative, "written by the reader: 1 = extrapolate: hold", 0.0});
   }
 };
 struct FiniteElementRotor {

@@ -57,7 +57,11 @@ std::string ReadmeParameterTable() {
     const std::string applies = AppliesText(spec);
     out += fmt::format("| `model.{}` | {} | {} | {} | {} | {} |\n", spec.path, UnitText(spec.unit), DefaultText(spec),
                        ToString(spec.rule), applies, spec.doc);
+    for (const auto& t : TableKeys(spec))
+      out += fmt::format("| `model.{}[].{}` | {} | {} |  | {} | {} |\n", spec.path, t.name, UnitText(t.unit),
+                         t.name == "extrapolate" ? "refuse" : "none", applies, t.doc);
     for (const auto& f : spec.fields)  // a list of records: a row per field
+      if (!IsReaderWrittenField(spec, f.name))
       out += fmt::format("| `model.{}[].{}` | {} | {} | {} | {} | {} |\n", spec.path, f.name, UnitText(f.unit),
                          f.fallback ? fmt::format("{:g}", *f.fallback) : "required", ToString(f.rule), applies, f.doc);
   }

@@ -225,6 +225,19 @@ std::string UnitSuffix(std::string_view unit) {
   return out;
 }
 
+bool IsReaderWrittenField(const ParameterSpec& spec, std::string_view field) {
+  return spec.FieldIndex("table_rows") >= 0 && (field == "table_rows" || field == "speed_rpm" || field == "hold");
+}
+
+std::vector<TableKey> TableKeys(const ParameterSpec& spec) {
+  if (spec.FieldIndex("table_rows") < 0) return {};
+  return {{"speeds_rpm", "rpm",
+           "a table against running speed: its speeds, strictly increasing; each coefficient then a number or a list of "
+           "one value per speed (PCHIP between them)"},
+          {"extrapolate", "",
+           "outside the table's speeds: refuse (default) or hold (the end rows' values)"}};
+}
+
 int ParameterSpec::FieldIndex(std::string_view name) const {
   for (size_t f = 0; f < fields.size(); ++f)
     if (fields[f].name == name) return static_cast<int>(f);

@@ -70,6 +70,17 @@ struct ParameterSpec {
   bool BelongsTo(size_t word) const { return choice == kNoChoice || ((kinds >> word) & 1u) != 0; }
 };
 
+/// A record field that the study reader writes from a table (a bearing's or
+/// seal's table_rows, speed_rpm, hold: model.h, Bearing), not a key of the
+/// study file.
+bool IsReaderWrittenField(const ParameterSpec& spec, std::string_view field);
+/// A tabular record's study-file keys that are not fields: speeds_rpm (the
+/// table's speeds) and extrapolate (hold or refuse); none for other records.
+struct TableKey {
+  std::string_view name, unit, doc;
+};
+std::vector<TableKey> TableKeys(const ParameterSpec& spec);
+
 /// Index of `word` among a kWord parameter's words, or its size when none.
 size_t KindIndex(const ParameterSpec& choice, std::string_view word);
 

@@ -23,7 +23,7 @@ FiniteElementRotor WithoutSupports(FiniteElementRotor rotor) {
 
 }  // namespace
 
-TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor) {
+TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor, std::optional<double> speed_rpm) {
   const FeMatrices one = Assemble(WithoutSupports(rotor));
   TwoPlaneMatrices out;
   out.mesh = one.mesh;
@@ -43,7 +43,7 @@ TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor) {
     }
   for (const auto* list : {&rotor.bearings, &rotor.seals})
     for (const auto& b : *list) {
-      const SupportCoefficients s = Coefficients(b);
+      const SupportCoefficients s = speed_rpm ? CoefficientsAt(b, *speed_rpm) : Coefficients(b);
       const int node = out.mesh.NodeAt(b.location);
       const int d[2] = {TwoPlaneDof(node, 0), TwoPlaneDof(node, 2)};
       for (int i = 0; i < 2; ++i)
@@ -75,19 +75,29 @@ TwoPlaneRotor::TwoPlaneRotor(const FiniteElementRotor& rotor) {
   for (Eigen::Index i = 0; i < nodes; ++i) displacement_.row(i) = phi.row(2 * i);
   // Each support's force acts at its node's displacement: in the modal
   // coordinates of plane a on plane b it is coefficient_ab phi_u phi_u^T. The
-  // basis already holds the mean direct stiffness (kxx + kyy) / 2.
+  // basis already holds the mean direct stiffness (kxx + kyy) / 2 (of a
+  // table's first row). Constant supports are summed once; a table's share
+  // is added at each speed.
   stiffness_ = damping_ = Eigen::MatrixXd::Zero(2 * m, 2 * m);
   for (const auto* list : {&rotor.bearings, &rotor.seals})
     for (const auto& b : *list) {
-      const SupportCoefficients s = Coefficients(b);
-      const Eigen::VectorXd u = displacement_.row(basis.fe.mesh.NodeAt(b.location)).transpose();
-      const Eigen::MatrixXd outer = u * u.transpose();
-      const double mean = s.MeanStiffness();
-      for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j) {
-          stiffness_.block(i * m, j * m, m, m) += (s.k(i, j) - (i == j ? mean : 0.0)) * outer;
-          damping_.block(i * m, j * m, m, m) += s.c(i, j) * outer;
-        }
+      Support support{b, displacement_.row(basis.fe.mesh.NodeAt(b.location)).transpose(),
+                      Coefficients(b).MeanStiffness()};
+      if (b.table)
+        tabulated_.push_back(std::move(support));
+      else
+        Add(support, Coefficients(b), stiffness_, damping_);
+    }
+}
+
+void TwoPlaneRotor::Add(const Support& s, const SupportCoefficients& c, Eigen::MatrixXd& stiffness,
+                        Eigen::MatrixXd& damping) const {
+  const Eigen::Index m = omega_.size();
+  const Eigen::MatrixXd outer = s.shape * s.shape.transpose();
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      stiffness.block(i * m, j * m, m, m) += (c.k(i, j) - (i == j ? s.basis_stiffness : 0.0)) * outer;
+      damping.block(i * m, j * m, m, m) += c.c(i, j) * outer;
     }
 }
 
@@ -98,11 +108,13 @@ std::vector<TwoPlaneMode> TwoPlaneRotor::WhirlModes(double spin, int count) cons
   //   x' = [0 W; -(Lambda2 + dK) W^-1, -(D + Omega G)] x,  Lambda2 W^-1 = W.
   Eigen::VectorXd w(n);
   w << omega_, omega_;
+  Eigen::MatrixXd stiffness = stiffness_, damping = damping_;
+  for (const auto& s : tabulated_) Add(s, CoefficientsAt(s.record, spin * 60 / kTwoPi), stiffness, damping);
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
   a.topRightCorner(n, n) = w.asDiagonal();
-  a.bottomLeftCorner(n, n) = -(stiffness_ * w.cwiseInverse().asDiagonal());
+  a.bottomLeftCorner(n, n) = -(stiffness * w.cwiseInverse().asDiagonal());
   a.bottomLeftCorner(n, n).diagonal() -= w;
-  Eigen::MatrixXd d = -damping_;
+  Eigen::MatrixXd d = -damping;
   d.diagonal().head(m) -= own_damping_;
   d.diagonal().tail(m) -= own_damping_;
   d.topRightCorner(m, m) -= spin * gyroscopic_;

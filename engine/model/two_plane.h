@@ -11,10 +11,12 @@
 // model cannot hold kxx != kyy or cross terms; this one holds any linear
 // support. For an isotropic rotor both give the same modes (the real system's
 // eigenvalues are the one-plane's and their conjugates).
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/model/bearing_coefficients.h"
 #include "engine/model/fe_rotor.h"
 #include "engine/model/model.h"
 
@@ -26,12 +28,13 @@ inline int TwoPlaneDof(int node, int which) { return 4 * node + which; }
 
 /// The physical matrices, dense (the independent reference; the modal solve
 /// below works in the modal coordinates of the one-plane basis). `damping`
-/// holds the bearings' and seals' dampers only (no modal damping ratio).
+/// holds the bearings' and seals' dampers only (no modal damping ratio);
+/// tabulated supports at `speed_rpm` (unset: their first row).
 struct TwoPlaneMatrices {
   FeMesh mesh;
   Eigen::MatrixXd mass, damping, stiffness, gyroscopic;
 };
-TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor);
+TwoPlaneMatrices AssembleTwoPlane(const FiniteElementRotor& rotor, std::optional<double> speed_rpm = std::nullopt);
 
 enum class Whirl { kForward, kBackward, kMixed };
 
@@ -49,7 +52,9 @@ struct TwoPlaneMode {
 class TwoPlaneRotor {
  public:
   explicit TwoPlaneRotor(const FiniteElementRotor& rotor);
-  /// The whirl modes at spin `spin_rad_s`: the `count` lowest of each
+  /// The whirl modes at spin `spin_rad_s` (a tabulated support at that
+  /// speed: bearing_coefficients.h CoefficientsAt, which throws outside its
+  /// table unless it holds): the `count` lowest of each
   /// direction (forward, backward, mixed: the orbits of the nodes turn both
   /// ways), in that order, each ascending in frequency; overdamped
   /// (real) eigenvalues are left out.
@@ -57,11 +62,19 @@ class TwoPlaneRotor {
   int modes() const { return static_cast<int>(omega_.size()); }
 
  private:
+  struct Support {
+    Bearing record;
+    Eigen::VectorXd shape;   // the basis at the support's node's displacement
+    double basis_stiffness;  // the mean direct stiffness the basis holds
+  };
+  void Add(const Support& s, const SupportCoefficients& c, Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const;
+
+  std::vector<Support> tabulated_;  // supports tabulated against speed
   Eigen::VectorXd omega_;      // natural frequencies of the basis [rad/s]
   Eigen::VectorXd own_damping_; // 2 zeta_i omega_i
   Eigen::MatrixXd gyroscopic_;  // Phi^T G1 Phi (zero when rotor.gyroscopic is false)
   Eigen::MatrixXd displacement_;  // the basis at every node's displacement: nodes x modes
-  Eigen::MatrixXd stiffness_, damping_;  // 2m x 2m: the supports less the basis's mean direct stiffness, and dampers
+  Eigen::MatrixXd stiffness_, damping_;  // 2m x 2m: the constant supports less the basis's mean direct stiffness, and dampers
 };
 
 }  // namespace studyrun::model

@@ -4,6 +4,8 @@
 // analyses (analytic, transient) read the one-plane modal rotor, which holds
 // only each support's mean direct terms: rather than answer for another
 // machine, such a study with a rub analysis is refused at the support's key.
+// A support tabulated against speed must cover the modal analysis's speeds
+// (or hold its end rows: extrapolate: hold).
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -19,7 +21,7 @@ class Supports final : public Contribution {
  public:
   size_t Cases(const study::Plan& plan) const override {
     const study::Study& s = plan.study();
-    return s.analytic || s.transient ? std::min<size_t>(plan.size(), 2000) : 0;
+    return s.analytic || s.transient || s.modal ? std::min<size_t>(plan.size(), 2000) : 0;
   }
 
   void Look(const study::Plan& plan, const CaseView& c, Findings& f) override {
@@ -28,15 +30,25 @@ class Supports final : public Contribution {
     const auto* word = std::get_if<std::string>(&c.values()[type]);
     if (!word || *word != model::ToString(model::RotorType::kFiniteElement)) return;
     const model::FiniteElementRotor& fe = c.built().rotor.fe;
+    const study::Study& s = plan.study();
     for (const auto& [list, parameter] : {std::pair{&fe.bearings, bearings}, std::pair{&fe.seals, seals}})
       for (size_t i = 0; i < list->size(); ++i) {
-        if (model::IsIsotropic((*list)[i])) continue;
+        const model::Bearing& b = (*list)[i];
         const std::string key = "model." + model::ModelParameters()[parameter].path;
-        f.Refuse({plan.study().file, plan.MarkOf(parameter), key,
-                  fmt::format("entry {} is anisotropic or cross-coupled (kxx != kyy, cxx != cyy or a cross term): "
+        if (s.modal)
+          for (double rpm : s.modal->speeds_rpm)
+            if (auto rule = model::CheckTableCovers(b, rpm); !rule.empty()) {
+              f.Refuse({s.file, plan.MarkOf(parameter), key,
+                        fmt::format("entry {}: {} (analyses.modal.speeds_rpm)", i + 1, rule)},
+                       key + "table");
+              break;
+            }
+        if (model::IsIsotropic(b) || !(s.analytic || s.transient)) continue;
+        f.Refuse({s.file, plan.MarkOf(parameter), key,
+                  fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
                               "only analyses.modal reads the two-plane model that holds it; analyses.analytic and "
-                              "analyses.transient read the one-plane model and need isotropic supports",
-                              i + 1)},
+                              "analyses.transient read the one-plane model and need constant isotropic supports",
+                              i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled")},
                  key);
         return;
       }

@@ -264,14 +264,27 @@ class Reader {
       Error(node, key, fmt::format("must be a list of maps ({{{}}}), got {}", FieldNames(spec), TypeName(node)));
       return std::nullopt;
     }
+    // Bearing and seal records may tabulate their coefficients against
+    // running speed (model.h, Bearing): `speeds_rpm` and a list per
+    // coefficient, written as one record per row.
+    const bool tabular = spec.FieldIndex("table_rows") >= 0;
+    auto internal = [&](std::string_view name) { return model::IsReaderWrittenField(spec, name); };
     std::vector<std::string> names;
-    for (const auto& f : spec.fields) names.emplace_back(f.name);
+    for (const auto& f : spec.fields)
+      if (!internal(f.name)) names.emplace_back(f.name);
+    if (tabular) names.insert(names.end(), {"speeds_rpm", "extrapolate", "frequencies_hz"});
     std::vector<double> flat;
     bool ok = true;
     for (size_t r = 0; r < node.size(); ++r) {
       const YAML::Node record = node[r];
       const std::string where = fmt::format("{}[{}]", key, r);
       std::vector<std::optional<double>> fields(spec.fields.size());
+      std::vector<std::optional<std::vector<double>>> lists(spec.fields.size());
+      std::vector<YAML::Node> list_nodes(spec.fields.size());
+      std::optional<std::vector<double>> speeds;
+      YAML::Node extrapolate;
+      bool extrapolate_given = false, speeds_given = false;  // speeds_rpm written (valid or not)
+      double hold = 0;
       for (size_t f = 0; f < spec.fields.size(); ++f) fields[f] = spec.fields[f].fallback;
       const size_t errors = diagnostics_.size();
       if (!record.IsMap()) {
@@ -280,8 +293,55 @@ class Reader {
         continue;
       }
       ForEachEntry(record, where, names, [&](const std::string& name, const YAML::Node&, const YAML::Node& v) {
-        const auto f = static_cast<size_t>(spec.FieldIndex(name));
         const std::string field_key = where + "." + name;
+        if (name == "frequencies_hz") {
+          Error(v, field_key,
+                "a table against whirl frequency is not supported yet: tabulate against speeds_rpm (the coefficients at "
+                "each running speed)");
+          return;
+        }
+        if (name == "extrapolate") {
+          extrapolate = v;
+          extrapolate_given = true;
+          if (!v.IsScalar() || (v.Scalar() != "hold" && v.Scalar() != "refuse"))
+            Error(v, field_key, "must be hold (the end rows' values outside the table) or refuse (the default)");
+          else
+            hold = v.Scalar() == "hold" ? 1 : 0;
+          return;
+        }
+        if (name == "speeds_rpm") {
+          speeds_given = true;
+          if (!v.IsSequence() || v.size() < 2) {
+            Error(v, field_key, "must be a list of two or more running speeds [rpm]");
+            return;
+          }
+          std::vector<double> xs;
+          for (size_t i = 0; i < v.size(); ++i) {
+            const auto x = Number(v[i], fmt::format("{}[{}]", field_key, i));
+            if (!x) return;
+            if (*x < 0) return Error(v[i], fmt::format("{}[{}]", field_key, i), fmt::format("must be >= 0, got {:g}", *x));
+            if (!xs.empty() && !(*x > xs.back()))
+              return Error(v[i], field_key,
+                           fmt::format("must increase strictly: {:g} rpm follows {:g} rpm", *x, xs.back()));
+            xs.push_back(*x);
+          }
+          speeds = xs;
+          return;
+        }
+        const auto f = static_cast<size_t>(spec.FieldIndex(name));
+        if (tabular && name != "location" && v.IsSequence()) {  // a coefficient's column of a table
+          std::vector<double> column;
+          for (size_t i = 0; i < v.size(); ++i) {
+            const std::string element = fmt::format("{}[{}]", field_key, i);
+            const auto x = Number(v[i], element);
+            if (!x) return;
+            if (auto rule = model::CheckField(spec.fields[f], *x); !rule.empty()) return Error(v[i], element, rule);
+            column.push_back(*x);
+          }
+          lists[f] = column;
+          list_nodes[f] = v;
+          return;
+        }
         if (auto x = Number(v, field_key)) {
           if (auto rule = model::CheckField(spec.fields[f], *x); !rule.empty())
             Error(v, field_key, rule);
@@ -291,11 +351,32 @@ class Reader {
       });
       for (size_t f = 0; f < spec.fields.size(); ++f)
         if (!fields[f] && diagnostics_.size() == errors) Error(record, where + "." + std::string(spec.fields[f].name), "is required");
+      size_t rows = 1;
+      if (speeds) {
+        rows = speeds->size();
+        for (size_t f = 0; f < spec.fields.size(); ++f)
+          if (lists[f] && lists[f]->size() != rows)
+            Error(list_nodes[f], where + "." + std::string(spec.fields[f].name),
+                  fmt::format("has {} values, speeds_rpm has {}: one per speed", lists[f]->size(), rows));
+      } else if (!speeds_given) {
+        for (size_t f = 0; f < spec.fields.size(); ++f)
+          if (lists[f])
+            Error(list_nodes[f], where + "." + std::string(spec.fields[f].name),
+                  "a list of values needs speeds_rpm (a table against running speed), or give one number");
+        if (extrapolate_given) Error(extrapolate, where + ".extrapolate", "applies to a table (speeds_rpm)");
+      }
       if (diagnostics_.size() > errors) {
         ok = false;
         continue;
       }
-      for (const auto& x : fields) flat.push_back(*x);
+      for (size_t row = 0; row < rows; ++row)
+        for (size_t f = 0; f < spec.fields.size(); ++f) {
+          double x = lists[f] ? (*lists[f])[row] : *fields[f];
+          if (speeds && spec.fields[f].name == "table_rows") x = static_cast<double>(rows);
+          if (speeds && spec.fields[f].name == "speed_rpm") x = (*speeds)[row];
+          if (speeds && spec.fields[f].name == "hold") x = hold;
+          flat.push_back(x);
+        }
     }
     if (!ok) return std::nullopt;
     return ParameterValue(flat);
@@ -520,7 +601,15 @@ void CheckRecordAxes(Reader& r, const Study& s) {
       const auto* flat = std::get_if<std::vector<double>>(&s.base[axis.parameter]);
       const size_t fields = ModelParameters()[axis.parameter].fields.size();
       const size_t records = flat ? flat->size() / fields : 0;
-      if (static_cast<size_t>(axis.element) >= records * fields)
+      const int rows = ModelParameters()[axis.parameter].FieldIndex("table_rows");
+      bool has_table = false;
+      for (size_t i = 0; flat && rows >= 0 && i < records; ++i) has_table = has_table || (*flat)[i * fields + static_cast<size_t>(rows)] > 0;
+      if (has_table)
+        r.Error(axis.mark, "model." + axis.path,
+                fmt::format("model.{} holds a table against speed: its entries are not swept one by one (give a study "
+                            "per table, or the coefficients as constants)",
+                            ModelParameters()[axis.parameter].path));
+      else if (static_cast<size_t>(axis.element) >= records * fields)
         r.Error(axis.mark, "model." + axis.path,
                 fmt::format("model.{} lists {} entr{}: index {} does not exist (indices start at 0)",
                             ModelParameters()[axis.parameter].path, records, records == 1 ? "y" : "ies",

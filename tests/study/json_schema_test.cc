@@ -80,9 +80,11 @@ TEST_F(StudySchema, RecordParametersListTheSameFields) {
     for (const auto& f : items["properties"]) fields.insert(f.first.Scalar());
     for (const auto& f : items["required"]) required.insert(f.Scalar());
     for (const auto& f : spec.fields) {
+      if (model::IsReaderWrittenField(spec, f.name)) continue;  // written from a table, not a key of the file
       expected.insert(std::string(f.name));
       if (!f.fallback) expected_required.insert(std::string(f.name));
     }
+    for (const auto& t : model::TableKeys(spec)) expected.insert(std::string(t.name));
     EXPECT_EQ(fields, expected) << spec.path;
     EXPECT_EQ(required, expected_required) << spec.path;
   }

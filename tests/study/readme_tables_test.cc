@@ -52,7 +52,13 @@ TEST(ReadmeTables, GeneratedTableHasARowPerModelParameterAndField) {
     ASSERT_NE(at, std::string::npos) << "the table lacks the row of model." << spec.path;
     const std::string line = readme.substr(at, readme.find('\n', at) - at);
     EXPECT_NE(line.find(end), std::string::npos) << "row\n" << line << "\nshould end\n" << end;
+    for (const auto& t : model::TableKeys(spec))  // a table's keys: a row each
+      EXPECT_NE(readme.find(fmt::format("| `model.{}[].{}` |", spec.path, t.name)), std::string::npos) << t.name;
     for (const auto& f : spec.fields) {  // a list of records: a row per field
+      if (model::IsReaderWrittenField(spec, f.name)) {
+        EXPECT_EQ(readme.find(fmt::format("| `model.{}[].{}` |", spec.path, f.name)), std::string::npos) << f.name;
+        continue;
+      }
       const std::string row = fmt::format("| `model.{}[].{}` | {} | {} | {} | {} | {} |", spec.path, f.name,
                                           f.unit.empty() ? "-" : std::string(f.unit),
                                           f.fallback ? fmt::format("{:g}", *f.fallback) : "required",
