@@ -79,5 +79,29 @@ TEST_F(TwoPlaneCli, ARubAnalysisOnAnisotropicSupportsIsRefusedAndWritesNothing) 
   EXPECT_FALSE(fs::exists(dir_ + "/s.db"));
 }
 
+TEST_F(TwoPlaneCli, BearingTablesAgainstSpeedAreInterpolatedAtEachModalSpeed) {
+  // The second bearing as a table whose 4000 rpm row is the constants above:
+  // at 4000 rpm the modes are the constant study's; at 8000 rpm (held beyond
+  // the table's 6000) they are the 6000 rpm row's, stiffer than at 4000.
+  std::string study = kStudy;
+  const std::string constant = "- {location: 1.5, kxx: 1.0e6, kxy: 2.0e5, kyx: -2.0e5, kyy: 8.0e5, cxx: 200, cyy: 200}";
+  const std::string table =
+      "- {location: 1.5, speeds_rpm: [0, 4000, 6000], kxx: [0.8e6, 1.0e6, 1.6e6], kxy: [1.0e5, 2.0e5, 3.0e5], kyx: "
+      "[-1.0e5, -2.0e5, -3.0e5], kyy: [0.6e6, 8.0e5, 1.4e6], cxx: 200, cyy: 200, extrapolate: hold}";
+  study.replace(study.find(constant), constant.size(), table);
+  WriteFile(dir_ + "/s.yaml", kStudy);
+  ASSERT_EQ(RunStudyrun("run s.yaml --db c.db", dir_).exit_code, 0);
+  WriteFile(dir_ + "/s.yaml", study);
+  const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string modes = "SELECT frequency_hz FROM modes WHERE speed_rpm = 4000 AND whirl = 'forward' AND k = 2";
+  EXPECT_NEAR(testing::QueryReal(dir_ + "/s.db", modes) / testing::QueryReal(dir_ + "/c.db", modes), 1, 1e-9);
+  EXPECT_GT(testing::QueryReal(dir_ + "/s.db", "SELECT frequency_hz FROM modes WHERE speed_rpm = 8000 AND whirl = 'forward' AND k = 2"),
+            testing::QueryReal(dir_ + "/c.db", "SELECT frequency_hz FROM modes WHERE speed_rpm = 8000 AND whirl = 'forward' AND k = 2"));
+  // The table is stored as its rows (one record each, with its speed).
+  EXPECT_EQ(Count("SELECT json_array_length(rotor_bearings) FROM cases"), 4);
+  EXPECT_EQ(Count("SELECT json_extract(rotor_bearings, '$[3].speed_rpm') FROM cases"), 6000);
+}
+
 }  // namespace
 }  // namespace studyrun
