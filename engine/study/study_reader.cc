@@ -564,10 +564,11 @@ void ReadRecordAxis(Reader& r, const std::string& key, const YAML::Node& key_nod
     return;
   }
   const ParameterSpec& spec = ModelParameters()[*index];
-  const int field = spec.FieldIndex(m[3].str());
+  const int field = model::IsReaderWrittenField(spec, m[3].str()) ? -1 : spec.FieldIndex(m[3].str());
   if (field < 0) {
     std::vector<std::string> names;
-    for (const auto& f : spec.fields) names.emplace_back(f.name);
+    for (const auto& f : spec.fields)
+      if (!model::IsReaderWrittenField(spec, f.name)) names.emplace_back(f.name);
     const std::string near = NearestWord(m[3].str(), names);
     r.Error(key_node, key,
             fmt::format("model.{} has no field '{}' ({})", spec.path, m[3].str(),
