@@ -61,7 +61,7 @@ studyrun_module(common
   SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
-  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/pchip.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/pchip.cc model/disk_geometry.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
           model/parameter_docs.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic

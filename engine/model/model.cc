@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "engine/model/bearing_coefficients.h"
+#include "engine/model/disk_geometry.h"
 #include "engine/model/fe_rotor.h"
 
 namespace studyrun::model {
@@ -187,6 +188,14 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   for (size_t b = 0; b < fe.bearings.size(); ++b)
     if (auto rule = CheckCoefficientForms(fe.bearings[b]); !rule.empty())
       issues.push_back({I().rotor_bearings, fmt::format("entry {}: {}", b + 1, rule)});
+  // The disks as written (the built model has their geometry's inertias).
+  const auto disk_rows = Records(v, I().rotor_disks);
+  for (size_t d = 0; d < disk_rows.size(); ++d) {
+    const auto& row = disk_rows[d];
+    const Disk written{row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7]};
+    if (auto rule = CheckDiskForms(written); !rule.empty())
+      issues.push_back({I().rotor_disks, fmt::format("entry {}: {}", d + 1, rule)});
+  }
   for (size_t b = 0; b < fe.seals.size(); ++b)
     if (auto rule = CheckCoefficientForms(fe.seals[b]); !rule.empty())
       issues.push_back({I().rotor_seals, fmt::format("entry {}: {}", b + 1, rule)});
@@ -421,6 +430,7 @@ void Finish(Model& m) {
     if (std::isnan(fe.shear_modulus)) fe.shear_modulus = fe.youngs_modulus / (2 * (1 + (std::isnan(fe.poisson_ratio) ? 0.0 : fe.poisson_ratio)));
     if (std::isnan(fe.poisson_ratio)) fe.poisson_ratio = 0;
     FoldTables(fe.bearings);
+    for (auto& d : fe.disks) d = WithInertiasFromGeometry(d, fe.density);
     FoldTables(fe.seals);
   } else {
     r.fe = {};

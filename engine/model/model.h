@@ -109,18 +109,33 @@ struct ShaftSection {
     a->Visit("elements", &elements, {"", Rule::kPositive, "equal shaft elements in the segment", 1.0});
   }
 };
+/// A rigid disk lumped at a node: its mass and inertias, or its geometry
+/// (width, outer and inner diameter, and a density, the shaft's unless
+/// given), from which disk_geometry.h derives them; a mass alone is a point
+/// mass. Geometry fields came after the first four: a record that leaves them
+/// 0 hashes as before.
 struct Disk {
   double location = 0;           ///< z [m] on the shaft
   double mass = 0;               ///< [kg]
   double polar_inertia = 0;      ///< I_p [kg m^2]
   double diametral_inertia = 0;  ///< I_d [kg m^2]
+  double width = 0, outer_diameter = 0, inner_diameter = 0;  ///< [m]
+  double density = 0;            ///< [kg/m^3], 0 = the shaft's
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
-    a->Visit("mass", &mass, {"kg", Rule::kNonNegative, "disk mass"});
+    a->Visit("mass", &mass, {"kg", Rule::kNonNegative, "disk mass (or its geometry below)", 0.0});
     a->Visit("polar_inertia", &polar_inertia, {"kg m^2", Rule::kNonNegative, "polar moment of inertia I_p", 0.0});
     a->Visit("diametral_inertia", &diametral_inertia,
              {"kg m^2", Rule::kNonNegative, "diametral moment of inertia I_d", 0.0});
+    a->Visit("width", &width,
+             {"m", Rule::kNonNegative,
+              "axial width w: with outer_diameter, m = rho pi w (do^2 - di^2) / 4, I_p = m (do^2 + di^2) / 8, "
+              "I_d = I_p / 2 + m w^2 / 12",
+              0.0});
+    a->Visit("outer_diameter", &outer_diameter, {"m", Rule::kNonNegative, "outer diameter do (geometry)", 0.0});
+    a->Visit("inner_diameter", &inner_diameter, {"m", Rule::kNonNegative, "bore di (geometry), < do", 0.0});
+    a->Visit("density", &density, {"kg/m^3", Rule::kNonNegative, "disk density (geometry; 0 = the shaft's)", 0.0});
   }
 };
 /// A bearing or a seal: a linear spring and damper to ground at one node,
@@ -203,7 +218,7 @@ struct FiniteElementRotor {
     a->VisitList("sections", &sections,
                  {"", Rule::kAny, "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}"});
     a->VisitList("disks", &disks,
-                 {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}",
+                 {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia} or {location, width, outer_diameter, inner_diameter, density}; a mass alone is a point mass",
                   std::vector<double>{}});
     a->VisitList("bearings", &bearings,
                  {"", Rule::kAny,

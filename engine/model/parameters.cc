@@ -35,7 +35,7 @@ constexpr std::array<std::string_view, kReleasedParameters> kEncodingOrder = {
 
 // Records that gained fields after their release, and how many they had
 // then (frozen like the order above).
-constexpr std::pair<std::string_view, size_t> kReleasedRecordFields[] = {{"rotor.bearings", 3}};
+constexpr std::pair<std::string_view, size_t> kReleasedRecordFields[] = {{"rotor.bearings", 3}, {"rotor.disks", 4}};
 
 std::optional<double> RecordFallback(const Field& f) {
   if (const auto* d = std::get_if<double>(&f.fallback)) return *d;

@@ -32,9 +32,9 @@ model:
     type: finite_element
     material: {density: 7810, youngs_modulus: 2.11e11, shear_modulus: 8.12e10}
     sections: [{length: 1.5, diameter: 0.05, elements: 6}]
-    disks:
-      - {location: 0.5, mass: 32.58973, polar_inertia: 0.3295636, diametral_inertia: 0.1780893}
-      - {location: 1.0, mass: 51.52526, polar_inertia: 0.8050822, diametral_inertia: 0.4235806}
+    disks:   # from their geometry, of the shaft's steel
+      - {location: 0.5, width: 0.07, inner_diameter: 0.05, outer_diameter: 0.28}
+      - {location: 1.0, width: 0.07, inner_diameter: 0.05, outer_diameter: 0.35}
     bearings:
       - {location: 0, kxx: 1.0e6, kyy: 8.0e5, cxx: 200, cyy: 200}
       - {location: 1.5, kxx: 1.0e6, kxy: 2.0e5, kyx: -2.0e5, kyy: 8.0e5, cxx: 200, cyy: 200}

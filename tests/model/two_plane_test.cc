@@ -13,6 +13,7 @@
 
 #include "engine/common/units.h"
 #include "engine/model/bearing_coefficients.h"
+#include "engine/model/disk_geometry.h"
 #include "engine/model/fe_rotor.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/model/two_plane.h"
@@ -72,6 +73,22 @@ std::vector<double> SortedRadS(const std::vector<TwoPlaneMode>& modes) {
 TEST(TwoPlane, RossDiskFromGeometryTranscribed) {
   // ross DiskElement.from_geometry docstring: Ip = 0.32956362089137037.
   EXPECT_NEAR(DiskFromGeometry(0, 0.07, 0.05, 0.28).polar_inertia, 0.32956362089137037, 1e-15);
+  // The engine's disks from geometry (disk_geometry.h): the same, of the
+  // shaft's density or their own.
+  Disk geometry{0.5};
+  geometry.width = 0.07;
+  geometry.inner_diameter = 0.05;
+  geometry.outer_diameter = 0.28;
+  EXPECT_TRUE(CheckDiskForms(geometry).empty());
+  const Disk built = WithInertiasFromGeometry(geometry, kRho), reference = DiskFromGeometry(0.5, 0.07, 0.05, 0.28);
+  EXPECT_DOUBLE_EQ(built.mass, reference.mass);
+  EXPECT_DOUBLE_EQ(built.polar_inertia, 0.32956362089137037);
+  EXPECT_DOUBLE_EQ(built.diametral_inertia, reference.diametral_inertia);
+  geometry.density = 2 * kRho;
+  EXPECT_DOUBLE_EQ(WithInertiasFromGeometry(geometry, kRho).mass, 2 * reference.mass);
+  geometry.mass = 1;
+  EXPECT_NE(CheckDiskForms(geometry).find("give one form"), std::string::npos);
+  EXPECT_TRUE(CheckDiskForms(Disk{0.3, 2.5}).empty());  // a point mass: a disk of mass alone
 }
 
 TEST(TwoPlane, FriswellExample592AnisotropicBearingsAsRossPrintsThem) {
