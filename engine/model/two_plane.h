@@ -56,7 +56,7 @@ class TwoPlaneRotor {
   /// speed: bearing_coefficients.h CoefficientsAt, which throws outside its
   /// table unless it holds): the `count` lowest of each
   /// direction (forward, backward, mixed: the orbits of the nodes turn both
-  /// ways), in that order, each ascending in frequency; overdamped
+  /// ways; a mode of line orbits alone counts as forward), in that order, each ascending in frequency; overdamped
   /// (real) eigenvalues are left out.
   std::vector<TwoPlaneMode> WhirlModes(double spin_rad_s, int count) const;
   int modes() const { return static_cast<int>(omega_.size()); }
