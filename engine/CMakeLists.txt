@@ -61,7 +61,7 @@ studyrun_module(common
   SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
-  SOURCES model/band_matrix.cc model/fe_eigen.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/pchip.cc model/disk_geometry.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
           model/parameter_docs.cc
           model/rotor_stations.cc model/whirl_arnoldi.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
@@ -85,8 +85,8 @@ studyrun_module(results
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
   SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_modal.cc run/preflight_model.cc
-          run/preflight_transient.cc run/preflight_unbalance.cc run/refine.cc run/regime_words.cc run/runner.cc
-          run/touch_advice.cc
+          run/preflight_supports.cc run/preflight_transient.cc run/preflight_unbalance.cc run/refine.cc
+          run/regime_words.cc run/runner.cc run/touch_advice.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc

@@ -5,7 +5,9 @@
 #include <optional>
 
 #include "engine/common/units.h"
+#include "engine/model/bearing_coefficients.h"
 #include "engine/model/rotor_stations.h"
+#include "engine/model/two_plane.h"
 
 namespace studyrun::analytic {
 
@@ -97,11 +99,42 @@ std::optional<CriticalSpeed> Refine(const model::FullModalModel& full, int k, in
   return CriticalSpeed{k, Whirl::kForward, x, zeta};
 }
 
+// A rotor on anisotropic or cross-coupled supports: the two-plane model's
+// modes at each speed, their whirl read from the nodes' orbits (two_plane.h).
+// k counts within each whirl word, as for the one-plane model.
+ModalResult TwoPlaneModal(const ModalConfig& config, const model::FiniteElementRotor& fe, const std::atomic<bool>* stop) {
+  const model::TwoPlaneRotor rotor(fe);
+  ModalResult out;
+  for (double rpm : config.speeds_rpm) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      out.interrupted = true;
+      return out;
+    }
+    int k[3] = {0, 0, 0};
+    for (const auto& mode : rotor.WhirlModes(RpmToRadS(rpm), config.modes)) {
+      WhirlModePoint p;
+      p.speed_rpm = rpm;
+      p.whirl = mode.whirl == model::Whirl::kForward    ? Whirl::kForward
+                : mode.whirl == model::Whirl::kBackward ? Whirl::kBackward
+                                                        : Whirl::kMixed;
+      p.forward = p.whirl != Whirl::kBackward;
+      p.k = ++k[static_cast<int>(p.whirl)];
+      p.frequency_hz = mode.frequency_hz;
+      p.damping_ratio = mode.damping_ratio;
+      p.log_decrement = kTwoPi * mode.damping_ratio / std::sqrt(1 - mode.damping_ratio * mode.damping_ratio);
+      out.modes.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 double LogDecrement(double zeta) { return kTwoPi * zeta / std::sqrt(1 - zeta * zeta); }
 
 ModalResult EvaluateModal(const ModalConfig& given, const model::Model& m, const std::atomic<bool>* stop) {
+  if (const auto* fe = m.rotor.As<model::FiniteElementRotor>(); fe && !model::HasIsotropicSupports(*fe))
+    return TwoPlaneModal(given, *fe, stop);
   const model::FullModalModel full = model::MakeFullModalModel(m.rotor, given.modes);
   // Once the iteration has had to hand a speed to the dense solve (too many
   // modes asked for it to pay), the dense solve takes the case's other speeds

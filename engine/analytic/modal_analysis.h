@@ -64,6 +64,9 @@ struct ModalResult {
 double LogDecrement(double damping_ratio);
 
 /// The modal analysis of one case; `stop` (Ctrl-C) is read before each speed.
+/// A finite-element rotor on anisotropic or cross-coupled bearings or seals is
+/// solved on the two-plane model (two_plane.h: its modes and their whirl; no
+/// shapes or critical speeds yet), every other rotor on its one-plane model.
 ModalResult EvaluateModal(const ModalConfig& config, const model::Model& model,
                           const std::atomic<bool>* stop = nullptr);
 

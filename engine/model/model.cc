@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/model/bearing_coefficients.h"
+#include "engine/model/disk_geometry.h"
 #include "engine/model/fe_rotor.h"
 
 namespace studyrun::model {
@@ -117,6 +119,7 @@ struct Index {
   size_t rotor_sections = ParameterIndex("rotor.sections");
   size_t rotor_disks = ParameterIndex("rotor.disks");
   size_t rotor_bearings = ParameterIndex("rotor.bearings");
+  size_t rotor_seals = ParameterIndex("rotor.seals");
 };
 const Index& I() {
   static const Index index;
@@ -173,6 +176,21 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   };
   for (size_t d = 0; d < fe.disks.size(); ++d) check_location(I().rotor_disks, "entry", d + 1, fe.disks[d].location);
   for (size_t b = 0; b < fe.bearings.size(); ++b) check_location(I().rotor_bearings, "entry", b + 1, fe.bearings[b].location);
+  for (size_t b = 0; b < fe.seals.size(); ++b) check_location(I().rotor_seals, "entry", b + 1, fe.seals[b].location);
+  for (size_t b = 0; b < fe.bearings.size(); ++b)
+    if (auto rule = CheckCoefficientForms(fe.bearings[b]); !rule.empty())
+      issues.push_back({I().rotor_bearings, fmt::format("entry {}: {}", b + 1, rule)});
+  // The disks as written (the built model has their geometry's inertias).
+  const auto disk_rows = Records(v, I().rotor_disks);
+  for (size_t d = 0; d < disk_rows.size(); ++d) {
+    const auto& row = disk_rows[d];
+    const Disk written{row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7]};
+    if (auto rule = CheckDiskForms(written); !rule.empty())
+      issues.push_back({I().rotor_disks, fmt::format("entry {}: {}", d + 1, rule)});
+  }
+  for (size_t b = 0; b < fe.seals.size(); ++b)
+    if (auto rule = CheckCoefficientForms(fe.seals[b]); !rule.empty())
+      issues.push_back({I().rotor_seals, fmt::format("entry {}: {}", b + 1, rule)});
   if (!on_shaft(fe.contact_location))
     issues.push_back({I().rotor_contact_location,
                       fmt::format("must lie on the shaft, 0 <= b <= {:g} m, got {:g}", length, fe.contact_location)});
@@ -346,6 +364,32 @@ void PerMode(std::vector<double>& zeta, int modes) {
   if (zeta.size() == 1 && modes > 1) zeta.assign(static_cast<size_t>(modes), zeta.front());
 }
 
+// A tabulated bearing or seal comes as R records, one per row (model.h,
+// Bearing): folded into the first, which keeps the first row's values.
+void FoldTables(std::vector<Bearing>& list) {
+  std::vector<Bearing> out;
+  for (size_t i = 0; i < list.size();) {
+    Bearing b = list[i];
+    const auto rows = static_cast<size_t>(b.table_rows);
+    if (rows == 0 || i + rows > list.size()) {
+      out.push_back(b);
+      ++i;
+      continue;
+    }
+    Bearing::Table t;
+    t.hold = b.hold != 0;
+    for (size_t r = i; r < i + rows; ++r) {
+      const Bearing& row = list[r];
+      t.speeds_rpm.push_back(row.speed_rpm);
+      t.values.push_back({row.stiffness, row.damping, row.kxx, row.kxy, row.kyx, row.kyy, row.cxx, row.cxy, row.cyx, row.cyy});
+    }
+    b.table = std::move(t);
+    out.push_back(std::move(b));
+    i += rows;
+  }
+  list = std::move(out);
+}
+
 // The values derived from others (an absent imbalance location is the
 // contact's; G from the Poisson ratio).
 void Finish(Model& m) {
@@ -359,6 +403,9 @@ void Finish(Model& m) {
     if (std::isnan(fe->shear_modulus))
       fe->shear_modulus = fe->youngs_modulus / (2 * (1 + (std::isnan(fe->poisson_ratio) ? 0.0 : fe->poisson_ratio)));
     if (std::isnan(fe->poisson_ratio)) fe->poisson_ratio = 0;
+    FoldTables(fe->bearings);
+    for (auto& d : fe->disks) d = WithInertiasFromGeometry(d, fe->density);
+    FoldTables(fe->seals);
   }
 }
 

@@ -116,29 +116,78 @@ struct ShaftSection {
     a->Visit("elements", &elements, {"", Rule::kPositive, "equal shaft elements in the segment", 1.0});
   }
 };
+/// A rigid disk lumped at a node: its mass and inertias, or its geometry
+/// (width, outer and inner diameter, and a density, the shaft's unless
+/// given), from which disk_geometry.h derives them; a mass alone is a point
+/// mass. Geometry fields came after the first four: a record that leaves them
+/// 0 hashes as before.
 struct Disk {
   double location = 0;           ///< z [m] on the shaft
   double mass = 0;               ///< [kg]
   double polar_inertia = 0;      ///< I_p [kg m^2]
   double diametral_inertia = 0;  ///< I_d [kg m^2]
+  double width = 0, outer_diameter = 0, inner_diameter = 0;  ///< [m]
+  double density = 0;            ///< [kg/m^3], 0 = the shaft's
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
-    a->Visit("mass", &mass, {"kg", Rule::kNonNegative, "disk mass"});
+    a->Visit("mass", &mass, {"kg", Rule::kNonNegative, "disk mass (or its geometry below)", 0.0});
     a->Visit("polar_inertia", &polar_inertia, {"kg m^2", Rule::kNonNegative, "polar moment of inertia I_p", 0.0});
     a->Visit("diametral_inertia", &diametral_inertia,
              {"kg m^2", Rule::kNonNegative, "diametral moment of inertia I_d", 0.0});
+    a->Visit("width", &width,
+             {"m", Rule::kNonNegative,
+              "axial width w: with outer_diameter, m = rho pi w (do^2 - di^2) / 4, I_p = m (do^2 + di^2) / 8, "
+              "I_d = I_p / 2 + m w^2 / 12",
+              0.0});
+    a->Visit("outer_diameter", &outer_diameter, {"m", Rule::kNonNegative, "outer diameter do (geometry)", 0.0});
+    a->Visit("inner_diameter", &inner_diameter, {"m", Rule::kNonNegative, "bore di (geometry), < do", 0.0});
+    a->Visit("density", &density, {"kg/m^3", Rule::kNonNegative, "disk density (geometry; 0 = the shaft's)", 0.0});
   }
 };
+/// A bearing or a seal: a linear spring and damper to ground at one node,
+/// the force on the shaft f = -K (x, y) - C (x', y') with the eight
+/// coefficients K = [kxx kxy; kyx kyy], C = [cxx cxy; cyx cyy] (Friswell et
+/// al. 2010, Eq. 5.109). `stiffness`/`damping` are the isotropic shorthand of
+/// the first release (kxx = kyy, cxx = cyy, no cross terms); a record names
+/// the shorthand or the eight, not both (bearing_coefficients.h resolves
+/// them). Fields added after the shorthand are 0 when unnamed, and a record
+/// that leaves them all at 0 hashes as before (case_encoding.cc).
 struct Bearing {
   double location = 0;   ///< z [m] on the shaft
-  double stiffness = 0;  ///< [N/m]
-  double damping = 0;    ///< [N s/m]
+  double stiffness = 0;  ///< [N/m] isotropic shorthand
+  double damping = 0;    ///< [N s/m] isotropic shorthand
+  double kxx = 0, kxy = 0, kyx = 0, kyy = 0;  ///< [N/m]
+  double cxx = 0, cxy = 0, cyx = 0, cyy = 0;  ///< [N s/m]
+  /// A table against running speed (`speeds_rpm` and a list per coefficient
+  /// in the study file) is held as rows, one record each: table_rows (R, on
+  /// each of R consecutive records; 0 = constants), speed_rpm (the row's
+  /// speed) and hold (1 = extrapolate: hold). The builder folds the rows into
+  /// the first record's `table` (bearing_coefficients.h reads it).
+  double table_rows = 0, speed_rpm = 0, hold = 0;
+  struct Table {
+    std::vector<double> speeds_rpm;                ///< strictly increasing, >= 2 rows
+    std::vector<std::array<double, 10>> values;    ///< stiffness, damping, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy per row
+    bool hold = false;                             ///< outside the speeds: the end row's values, else refused
+  };
+  std::optional<Table> table;  ///< set by the builder, never read from a study
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
-    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "bearing stiffness"});
-    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "bearing damping", 0.0});
+    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "isotropic shorthand: kxx = kyy = stiffness", 0.0});
+    a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "isotropic shorthand: cxx = cyy = damping", 0.0});
+    a->Visit("kxx", &kxx, {"N/m", Rule::kAny, "direct stiffness, x", 0.0});
+    a->Visit("kxy", &kxy, {"N/m", Rule::kAny, "cross-coupled stiffness: f_x = -kxy y", 0.0});
+    a->Visit("kyx", &kyx, {"N/m", Rule::kAny, "cross-coupled stiffness: f_y = -kyx x", 0.0});
+    a->Visit("kyy", &kyy, {"N/m", Rule::kAny, "direct stiffness, y", 0.0});
+    a->Visit("cxx", &cxx, {"N s/m", Rule::kAny, "direct damping, x", 0.0});
+    a->Visit("cxy", &cxy, {"N s/m", Rule::kAny, "cross-coupled damping: f_x = -cxy y'", 0.0});
+    a->Visit("cyx", &cyx, {"N s/m", Rule::kAny, "cross-coupled damping: f_y = -cyx x'", 0.0});
+    a->Visit("cyy", &cyy, {"N s/m", Rule::kAny, "direct damping, y", 0.0});
+    a->Visit("table_rows", &table_rows,
+             {"", Rule::kNonNegative, "written by the reader from speeds_rpm: rows of this record's table (0: constants)", 0.0});
+    a->Visit("speed_rpm", &speed_rpm, {"rpm", Rule::kNonNegative, "written by the reader: this table row's speed", 0.0});
+    a->Visit("hold", &hold, {"", Rule::kNonNegative, "written by the reader: 1 = extrapolate: hold", 0.0});
   }
 };
 struct FiniteElementRotor {
@@ -151,6 +200,7 @@ struct FiniteElementRotor {
   std::vector<ShaftSection> sections;
   std::vector<Disk> disks;
   std::vector<Bearing> bearings;
+  std::vector<Bearing> seals;  ///< the same records as bearings: annular and labyrinth seals
   int modes = 1;                       ///< n lowest bending modes kept
   std::vector<double> damping_ratio;   ///< modal zeta_i, one per kept mode
   bool gyroscopic = false;             ///< disks' and shaft's gyroscopic moments at the running speed
@@ -176,11 +226,16 @@ struct FiniteElementRotor {
     a->VisitList("sections", &sections,
                  {"", Rule::kAny, "shaft segments from z = 0, in order: {length, diameter, inner_diameter, elements}"});
     a->VisitList("disks", &disks,
-                 {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia}",
+                 {"", Rule::kAny, "rigid disks lumped at a node: {location, mass, polar_inertia, diametral_inertia} or {location, width, outer_diameter, inner_diameter, density}; a mass alone is a point mass",
                   std::vector<double>{}});
-    a->VisitList("bearings", &bearings, {"", Rule::kAny, "isotropic spring and damper to ground: {location, stiffness, damping}"});
+    a->VisitList("bearings", &bearings,
+                 {"", Rule::kAny,
+                  "spring and damper to ground: {location, stiffness, damping} (isotropic) or {location, kxx, kxy, kyx, "
+                  "kyy, cxx, cxy, cyx, cyy} (unnamed = 0)"});
     a->Visit("gyroscopic", &gyroscopic,
              {"", Rule::kAny, "true: the disks' and shaft's gyroscopic moments at the running speed", 0.0});
+    a->VisitList("seals", &seals,
+                 {"", Rule::kAny, "seals, the same records as bearings (not counted as supports)", std::vector<double>{}});
   }
 };
 

@@ -57,7 +57,11 @@ std::string ReadmeParameterTable() {
     const std::string applies = AppliesText(spec);
     out += fmt::format("| `model.{}` | {} | {} | {} | {} | {} |\n", spec.path, UnitText(spec.unit), DefaultText(spec),
                        ToString(spec.rule), applies, spec.doc);
+    for (const auto& t : TableKeys(spec))
+      out += fmt::format("| `model.{}[].{}` | {} | {} |  | {} | {} |\n", spec.path, t.name, UnitText(t.unit),
+                         t.name == "extrapolate" ? "refuse" : "none", applies, t.doc);
     for (const auto& f : spec.fields)  // a list of records: a row per field
+      if (!IsReaderWrittenField(spec, f.name))
       out += fmt::format("| `model.{}[].{}` | {} | {} | {} | {} | {} |\n", spec.path, f.name, UnitText(f.unit),
                          f.fallback ? fmt::format("{:g}", *f.fallback) : "required", ToString(f.rule), applies, f.doc);
   }
@@ -158,12 +162,35 @@ std::string ParameterSchema(const ParameterSpec& spec, int indent) {
       JsonObject record(o.inner());
       JsonObject fields(record.inner());
       std::vector<std::string> required;
+      // A tabular record (a bearing, a seal) may give each coefficient as a
+      // list of one value per speed of its table (speeds_rpm).
+      const std::vector<TableKey> table = TableKeys(spec);
       for (const auto& f : spec.fields) {
+        if (IsReaderWrittenField(spec, f.name)) continue;  // the reader's rows of a table
         JsonObject field(fields.inner());
         field.Add("description", JsonString(Described(f.doc, f.unit, "all")));
-        AddNumber(field, f.integer, f.rule);
+        if (table.empty() || f.name == "location") {
+          AddNumber(field, f.integer, f.rule);
+        } else {
+          const int item = field.inner() + 2;
+          JsonObject list(item);
+          list.Add("type", JsonString("array")).Add("items", NumberSchema(f.integer, f.rule, list.inner()));
+          list.Add("minItems", "2");
+          field.Add("oneOf", JsonList({NumberSchema(f.integer, f.rule, item), list.Text()}, field.inner()));
+        }
         fields.Add(f.name, field.Text());
         if (!f.fallback) required.push_back(JsonString(f.name));
+      }
+      for (const auto& key : table) {
+        JsonObject field(fields.inner());
+        field.Add("description", JsonString(Described(key.doc, key.unit, "all")));
+        if (key.name == "extrapolate") {
+          field.Add("type", JsonString("string")).Add("enum", JsonList({JsonString("refuse"), JsonString("hold")}, field.inner()));
+        } else {
+          field.Add("type", JsonString("array")).Add("items", NumberSchema(false, Rule::kNonNegative, field.inner()));
+          field.Add("minItems", "2");
+        }
+        fields.Add(key.name, field.Text());
       }
       record.Add("type", JsonString("object")).Add("additionalProperties", "false");
       if (!required.empty()) record.Add("required", JsonList(required, record.inner()));

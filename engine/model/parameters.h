@@ -53,6 +53,10 @@ struct ParameterSpec {
   std::string_view unset_text = {};  ///< what stands for an optional key's default (Field::unset_text)
   std::vector<std::string_view> words = {};  ///< allowed words for kWord
   std::vector<RecordField> fields = {};      ///< the fields of kRecords
+  /// The fields a kRecords parameter's record had when it was released (a
+  /// bearing's location, stiffness, damping): the fields after them, added
+  /// later, are left out of its text and its hash while at their defaults.
+  size_t released_fields = static_cast<size_t>(-1);
   /// The choice of kind the key belongs to (the registry index of its
   /// `rotor.type` or `stator.type`), or kNoChoice: it belongs to every kind.
   size_t choice = kNoChoice;
@@ -65,6 +69,17 @@ struct ParameterSpec {
   /// the choice's words; see KindIndex).
   bool BelongsTo(size_t word) const { return choice == kNoChoice || ((kinds >> word) & 1u) != 0; }
 };
+
+/// A record field that the study reader writes from a table (a bearing's or
+/// seal's table_rows, speed_rpm, hold: model.h, Bearing), not a key of the
+/// study file.
+bool IsReaderWrittenField(const ParameterSpec& spec, std::string_view field);
+/// A tabular record's study-file keys that are not fields: speeds_rpm (the
+/// table's speeds) and extrapolate (hold or refuse); none for other records.
+struct TableKey {
+  std::string_view name, unit, doc;
+};
+std::vector<TableKey> TableKeys(const ParameterSpec& spec);
 
 /// Index of `word` among a kWord parameter's words, or its size when none.
 size_t KindIndex(const ParameterSpec& choice, std::string_view word);

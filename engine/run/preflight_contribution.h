@@ -70,5 +70,6 @@ std::unique_ptr<Contribution> AnalyticCoverage();
 std::unique_ptr<Contribution> TransientLimits();
 std::unique_ptr<Contribution> ModalCost();
 std::unique_ptr<Contribution> UnbalanceLocations();
+std::unique_ptr<Contribution> AnisotropicSupports();
 
 }  // namespace studyrun::run::preflight

@@ -249,3 +249,10 @@ CREATE TABLE IF NOT EXISTS static_bearing_load_rows (
 CREATE VIEW IF NOT EXISTS all_static_bearing_loads AS SELECT case_id, bearing, z, load_n FROM static_bearing_load_rows;
 CREATE VIEW IF NOT EXISTS static_bearing_loads AS
   SELECT v.* FROM all_static_bearing_loads v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+
+-- (two-plane model: general bearings and seals) A finite-element rotor's
+-- seals (the same records as its bearings) get their `study_cases` column; a
+-- bearing's eight coefficients live in its record, in the existing
+-- rotor_bearings column. The two-plane model's modes whose nodes' orbits turn
+-- both ways are `mixed`: the modal part above already widened whirl_mode_rows.
+ALTER TABLE study_cases ADD COLUMN rotor_seals TEXT;
