@@ -33,6 +33,7 @@ const char* kFixture = STUDYRUN_SOURCE_DIR "/tests/fixtures/hashes/case-hashes.t
 // Every shipped study, by path below the source directory.
 const std::vector<std::string>& ShippedStudies() {
   static const std::vector<std::string> studies = {
+      "studies/bartha2000-rig-calibrated.yaml",
       "studies/bartha2000-rig.yaml",
       "studies/childs2007-simple-shaft-rundown.yaml",
       "studies/childs2007-simple-shaft-transient.yaml",

@@ -3,6 +3,7 @@
 // each against the paper where the README says they agree, and each
 // transient against the study's own analytic answer.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -66,6 +67,40 @@ TEST_F(RigStudy, BarthaReproducesItsTable1Rows) {
                                          "WHERE c.rotor_polar_inertia > 0 AND t.i = 1");
   EXPECT_GT(free_whip, 400);
   EXPECT_LT(free_whip, seven);
+}
+
+// studies/bartha2000-rig-calibrated.yaml: the shaft's diameter and the disk's
+// mass fitted by scripts/calibrate-bartha to two of the paper's figures (the
+// seven-mode band starts at 50 Hz, the one-mode whip is 1600 Hz). The test pins
+// the fit (the shipped, rounded values reproduce both to 0.2 %) and reports
+// the out-of-sample predictions against the paper's 653 Hz and 78 rpm.
+TEST_F(RigStudy, BarthaCalibratedReproducesItsFittedFiguresAndPredictsTheRest) {
+  const std::string db = Run("bartha2000-rig-calibrated");
+  const double start = QueryReal(db, "SELECT min(low_hz) FROM whirl_ranges JOIN cases USING (case_id) "
+                                     "WHERE rotor_modes = 7 AND rotor_polar_inertia = 0");
+  const double one = QueryReal(db, "SELECT whip_hz FROM cases JOIN whip USING (case_id) WHERE rotor_modes = 1");
+  EXPECT_NEAR(start, 50, 0.002 * 50);   // fitted
+  EXPECT_NEAR(one, 1600, 0.002 * 1600);  // fitted
+  const double seven = QueryReal(db, "SELECT whip_hz FROM cases JOIN whip USING (case_id) WHERE rotor_modes = 7 "
+                                     "AND rotor_polar_inertia = 0");
+  const double onset = QueryReal(db, "SELECT onset_rpm FROM cases JOIN whip USING (case_id) WHERE rotor_modes = 7 "
+                                     "AND rotor_polar_inertia = 0");
+  RecordProperty("predicted_whip_7_modes_hz", fmt::format("{:.2f}", seven));
+  RecordProperty("predicted_onset_rpm", fmt::format("{:.2f}", onset));
+  std::printf("Bartha calibrated: band start %.2f Hz, whip n=1 %.2f Hz (fitted); predicted whip n=7 %.2f Hz "
+              "(paper 653), onset %.2f rpm (paper 78)\n", start, one, seven, onset);
+  // Out of sample, the fitted rotor whips lower than the assumption-only one
+  // (609.8 Hz) and far below the paper's 653 Hz: the paper's three figures do
+  // not fit a uniform steel shaft with a mid-span disk (README, Table 1).
+  EXPECT_NEAR(seven, 418.3, 0.01 * 418.3);
+  EXPECT_LT(seven, 0.75 * 653);
+  // The onset follows the whip: Omega = omega_whip C_r / r (r/C_r = 500), in rpm.
+  EXPECT_NEAR(onset, seven / 500 * 60, 1e-6 * onset);
+  // Started on the whip orbit, the very stiff contact at constant speed whips
+  // at the analytic frequency (1 %) at both speeds.
+  EXPECT_EQ(QueryReal(db, "SELECT count(*) FROM whirl_whip_map WHERE rotor_modes = 7 AND rotor_polar_inertia = 0 "
+                          "AND observed_regime = 'backward_whip' AND abs(-dominant_hz - whip_hz) < 0.01 * whip_hz"),
+            2);
 }
 
 }  // namespace
