@@ -78,6 +78,8 @@ TEST_F(SimpleShaftAttractors, At3000RpmTheAnalyticStartWhipsAndTheDefaultStartRo
   const double normal = Real("s.db", "SELECT mean_normal_force_n" + fallback);
   EXPECT_NEAR(normal, 1.78e6, 0.02 * 1.78e6);
   EXPECT_NEAR(rolling, 50.0 * 0.0889 / (0.04445 + normal / 1.0e9), 5e-4 * rolling);
+  // Both stay where the linear contact law means something (penetration 15 % and 5 % of C_r).
+  EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE contact_law_valid = 1"), 2);
   // The analytic model expects whip at this speed for both: the default start's
   // run is the other attractor, and the map keeps it beside the whip.
   EXPECT_EQ(Count("s.db", "SELECT count(*) FROM whirl_whip_map WHERE expected_regime = 'backward_whip'"), 2);
