@@ -16,6 +16,9 @@ add_test(NAME plots COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/t
 set_tests_properties(plots PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 600)
 add_test(NAME data COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plots/test_data.py -v)
 set_tests_properties(data PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 300)
+# scripts/calibrate-bartha reproduces studies/bartha2000-rig-calibrated.yaml (about 45 analytic runs, 3 s).
+add_test(NAME calibrate_bartha COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration/test_calibrate_bartha.py -v)
+set_tests_properties(calibrate_bartha PROPERTIES ENVIRONMENT "STUDYRUN_BINARY=$<TARGET_FILE:studyrun>" TIMEOUT 300)
 
 # studyrun report in headless Chromium, the page loaded from its file with the
 # network off (about 40 s); exit 77 = skipped: Chromium cannot start here.
