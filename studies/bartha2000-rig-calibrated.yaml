@@ -56,7 +56,7 @@ analyses:
   transient:
     speeds_rpm: [900, 2400]     # two of Table 1's speeds, far above the whip onset (~50 rpm); the
                                 # one-mode case rolls at 7-50 kHz, costly at 8200 rpm and no result
-    duration_s: 0.05            # 30 whip periods; a free rotor has slowed below the onset by then
+    duration_s: 0.05            # 21 whip periods at 418 Hz; a free rotor has slowed below the onset by then
     settle_fraction: 0.5
     track_windows: 50           # 1 ms windows: the whip frequency while the free rotor decelerates
     initial:                    # on the analytic whip orbit: from the kicked start of the
