@@ -100,6 +100,20 @@ constexpr std::string_view WordOf(const std::variant<Kinds...>& kind) {
   return KindWords<std::variant<Kinds...>>::kList[kind.index()];
 }
 
+/// A holder of a choice of kind (its member `kind`, a std::variant) gives
+/// As<Kind>(): the kind's fields, or nullptr when it holds another kind.
+template <class Holder>
+struct KindAccess {
+  template <class Kind>
+  const Kind* As() const {
+    return std::get_if<Kind>(&static_cast<const Holder*>(this)->kind);
+  }
+  template <class Kind>
+  Kind* As() {
+    return std::get_if<Kind>(&static_cast<Holder*>(this)->kind);
+  }
+};
+
 /// ForEachKind<Variant>(f): f(std::integral_constant<size_t, i>, Kind_i*) for
 /// each alternative in index order, on a default value of it: how an archive
 /// walks the fields of every kind of a choice.

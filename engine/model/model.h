@@ -242,21 +242,12 @@ struct FiniteElementRotor {
 /// The rotor's kind: each alternative is one model with its own fields.
 using RotorKind = std::variant<JeffcottRotor, UniformBeamRotor, FiniteElementRotor>;
 
-struct Rotor {
+struct Rotor : KindAccess<Rotor> {
   RotorKind kind;
   double radius = 0;         ///< r [m] at the rub, > 0
   double imbalance = 0;      ///< m*a [kg m], >= 0
   double polar_inertia = 0;  ///< [kg m^2], 0 = imposed speed
   double drive_torque = 0;   ///< [N m]
-  /// The kind's fields, or nullptr when the rotor is of another kind.
-  template <class Kind>
-  const Kind* As() const {
-    return std::get_if<Kind>(&kind);
-  }
-  template <class Kind>
-  Kind* As() {
-    return std::get_if<Kind>(&kind);
-  }
   template <class Archive>
   void Serialize(Archive* a) {
     a->VisitKind("type", &kind,
@@ -379,19 +370,11 @@ struct SealStator {
 /// The stator's type: each alternative is one model with its own fields.
 using StatorKind = std::variant<PointMassStator, RotorOnlyStator, NestedStator, ModalStator, SealStator>;
 
-struct Stator {
+struct Stator : KindAccess<Stator> {
   StatorKind kind;
   Stator() = default;
   template <class Kind, class = std::enable_if_t<std::is_constructible_v<StatorKind, Kind>>>
   Stator(Kind k) : kind(std::move(k)) {}  // NOLINT: a stator is any of its kinds
-  template <class Kind>
-  const Kind* As() const {
-    return std::get_if<Kind>(&kind);
-  }
-  template <class Kind>
-  Kind* As() {
-    return std::get_if<Kind>(&kind);
-  }
   template <class Archive>
   void Serialize(Archive* a) {
     a->VisitKind("type", &kind,

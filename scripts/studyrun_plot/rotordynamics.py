@@ -1,7 +1,7 @@
 """bode, polar and mode-shape: the unbalance response and the mode shapes of
 issue 21's analyses (the `unbalance_response`, `critical_speeds` and
 `mode_shapes` views). Amplitudes are 0-peak, as stored."""
-from .common import MissingData, case_label, case_row, default_output, pyplot, save, study_name
+from .common import MissingData, case_label, case_row, output_path, pyplot, save, study_name
 
 
 def _response(con, c):
@@ -55,7 +55,7 @@ def bode(con, args):
     bottom.set_xlabel("running speed [rpm]")
     top.legend(fontsize=8)
     top.set_title(f"{study_name(con)}: unbalance response (Bode), {case_label(con, case)}")
-    save(fig, args.output or default_output(con, "bode", [c]))
+    save(fig, output_path(con, args, "bode", [c]))
 
 
 def polar(con, args):
@@ -82,7 +82,7 @@ def polar(con, args):
     ax.set_ylabel("leading by 90°, 0-peak [µm]")
     ax.legend(fontsize=8)
     ax.set_title(f"{study_name(con)}: unbalance response (polar), {case_label(con, case)}")
-    save(fig, args.output or default_output(con, "polar", [c]))
+    save(fig, output_path(con, args, "polar", [c]))
 
 
 def mode_shape(con, args):
@@ -119,4 +119,4 @@ def mode_shape(con, args):
     ax.set_ylabel("x deflection, normalised [-]")
     ax.legend(fontsize=7)
     ax.set_title(f"{study_name(con)}: mode shapes at {speed:g} rpm, {case_label(con, case)}")
-    save(fig, args.output or default_output(con, "mode-shape", [c]))
+    save(fig, output_path(con, args, "mode-shape", [c]))
