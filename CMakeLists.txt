@@ -26,7 +26,9 @@ find_package(OpenMP REQUIRED)
 find_package(Boost 1.70 REQUIRED)
 find_package(Threads REQUIRED)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# A record built as {location, stiffness, damping} leaves its later fields
+# (a bearing's eight coefficients, its table) at their defaults on purpose.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-missing-field-initializers)
 # GCC 12 reports a false -Wmaybe-uninitialized inside std::variant copies
 # (GCC bug 105562 and kin); every other warning stays on.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

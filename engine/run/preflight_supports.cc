@@ -21,7 +21,7 @@ class Supports final : public Contribution {
  public:
   size_t Cases(const study::Plan& plan) const override {
     const study::Study& s = plan.study();
-    return s.analytic || s.transient || s.modal ? std::min<size_t>(plan.size(), 2000) : 0;
+    return s.analytic || s.transient || s.modal || s.unbalance || s.statics ? std::min<size_t>(plan.size(), 2000) : 0;
   }
 
   void Look(const study::Plan& plan, const CaseView& c, Findings& f) override {
@@ -42,15 +42,30 @@ class Supports final : public Contribution {
                        key + "table");
               break;
             }
-        if (model::IsIsotropic(b) || !(s.analytic || s.transient)) continue;
+        if (model::IsIsotropic(b)) continue;
+        // The analyses that read the one-plane model (each support's mean
+        // direct terms): they would answer for another machine.
+        std::string one_plane;
+        for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
+                                       std::pair{s.unbalance.has_value(), "unbalance"}, std::pair{s.statics.has_value(), "static"}})
+          if (on) one_plane += (one_plane.empty() ? "analyses." : ", analyses.") + std::string(name);
+        if (one_plane.empty()) continue;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
                   fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
-                              "only analyses.modal reads the two-plane model that holds it; analyses.analytic and "
-                              "analyses.transient read the one-plane model and need constant isotropic supports",
-                              i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled")},
+                              "only analyses.modal reads the two-plane model that holds it; {} read{} the one-plane "
+                              "model and need{} constant isotropic supports",
+                              i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled", one_plane,
+                              one_plane.find(',') == std::string::npos ? "s" : "", one_plane.find(',') == std::string::npos ? "s" : "")},
                  key);
         return;
       }
+    // The two-plane model's modal analysis gives modes and their whirl, not
+    // yet their shapes: say so rather than leave mode_shapes empty.
+    if (s.modal && s.modal->shapes && !model::HasIsotropicSupports(fe))
+      f.Refuse({s.file, s.SettingMark("analyses.modal.shapes"), "analyses.modal.shapes",
+                "the mode shapes of a rotor on anisotropic, cross-coupled or tabulated supports (the two-plane model) "
+                "are not computed yet: leave shapes out (its modes, damping and whirl are)"},
+               "shapes");
   }
 };
 
