@@ -94,7 +94,7 @@ def campbell(db, labels):
     return s
 
 
-POSITION = ("z_m", "location_m", "position_m", "axial_position_m", "node_z_m")
+POSITION = ("z", "z_m", "location_m", "position_m", "axial_position_m", "node_z_m")
 
 
 def mode_shapes(db, labels):
@@ -107,6 +107,8 @@ def mode_shapes(db, labels):
     keys = [c for c in ("case_id", "speed_rpm", "whirl", "k", "mode") if c in cols]
     values = [c for c in cols if c not in keys and c != position and c not in ("i", "node")
               and frame[c].dtype.kind in "fi"]
+    # The amplitudes where the view has them (mode_shapes: x and y amplitude, and their phases).
+    values = [c for c in values if c.endswith("_amplitude")] or values
     s = Section("mode-shapes", "Mode shapes", "Each mode's shape along the rotor (the `mode_shapes` view).")
     if position is None or not values:
         s.table("table-mode-shapes", frame)

@@ -48,6 +48,31 @@ FIGURES = {"fig-analytic-map", "fig-friction-curves", "fig-campbell-1", "fig-cam
 BROWSER_SKIPPED = []
 
 
+# A finite-element rotor with every analysis of issue 21: modes with shapes, unbalance response, static deflection.
+MODAL_STUDY = """study: report-modal
+model:
+  rotor:
+    type: finite_element
+    material: {density: 7810, youngs_modulus: 2.11e11, shear_modulus: 8.12e10}
+    sections: [{length: 0.56, diameter: 0.01, elements: 8}]
+    disks: [{location: 0.24, mass: 0.8, polar_inertia: 6.52e-4, diametral_inertia: 3.53e-4}]
+    bearings: [{location: 0.0, stiffness: 2.0e6, damping: 40}, {location: 0.56, stiffness: 2.0e6, damping: 40}]
+    modes: 4
+    gyroscopic: true
+    contact_location: 0.366
+    radius: 0.005
+  stator: {mass: 0.5, stiffness: 1.2e5, damping: 20}
+  contact: {clearance: 0.000376, friction: 0.3}
+analyses:
+  modal: {speeds_rpm: [0, 1000, 2000, 3000], modes: 4, shapes: true}
+  unbalance:
+    speeds_rpm: {range: [200, 3000, 200]}
+    unbalances: [{location: 0.24, magnitude: 1.0e-5}]
+    probes: [{location: 0.24}, {location: 0.24, angle_deg: 90}]
+  static: {gravity: true}
+"""
+
+
 def run(*args, cwd):
     return subprocess.run([STUDYRUN, *args], cwd=cwd, capture_output=True, text=True)
 
@@ -124,6 +149,9 @@ class Page(unittest.TestCase):
         shutil.copy(os.path.join(self.dir, "s.db"), copy)
         con = sqlite3.connect(copy)
         con.executescript("""
+          DROP VIEW IF EXISTS mode_shapes;
+          DROP VIEW IF EXISTS unbalance_response;
+          DROP VIEW IF EXISTS critical_speeds;
           CREATE VIEW mode_shapes AS SELECT m.case_id, m.speed_rpm, m.whirl, m.k, z.z_m, z.z_m * m.k AS displacement
             FROM modes m, (SELECT 0.0 AS z_m UNION ALL SELECT 3.01 UNION ALL SELECT 6.02) z WHERE m.speed_rpm = 0;
           CREATE VIEW unbalance_response AS SELECT case_id, speed_rpm, 1e-4 * speed_rpm AS amplitude_m FROM transient;
@@ -142,6 +170,18 @@ class Page(unittest.TestCase):
         self.assertIn('<div class="figure" id="fig-unbalance-response">', page)
         self.assertIn('id="table-view-critical_speeds"', page)
         self.assertIn("<th>whip_margin</th>", page)  # a column a later release adds to a known view is shown
+
+    def test_a_modal_unbalance_and_static_study_gets_its_figures(self):
+        # The real views of issue 21 (mode_shapes with z and x/y amplitudes, unbalance_response, critical_speeds).
+        path = os.path.join(self.dir, "modal.yaml")
+        with open(path, "w") as f:
+            f.write(MODAL_STUDY)
+        run("run", path, "--db", os.path.join(self.dir, "modal.db"), "--quiet", cwd=self.dir)
+        page = render(os.path.join(self.dir, "modal.db"))
+        for fid in ("fig-campbell-1", "fig-mode-shapes", "fig-unbalance-response"):
+            self.assertIn(f'<div class="figure" id="{fid}">', page)
+        self.assertIn("x_amplitude", page)
+        self.assertIn("Critical speeds (forward crossings of 1×): 1656 rpm (mode 1)", page)
 
     def test_databases_of_every_earlier_release(self):
         releases = os.path.join(ROOT, "tests", "fixtures", "releases")
