@@ -26,6 +26,12 @@ Eigen::RowVectorXd ShapeOrRefuse(const model::FullModalModel& full, std::optiona
 
 }  // namespace
 
+namespace {
+// Reciprocal condition of the dynamic stiffness below which a speed is taken
+// as an undamped resonance (a light damping ratio zeta gives about 2 zeta).
+constexpr double kSingular = 1e-12;
+}  // namespace
+
 UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Model& m) {
   const model::FullModalModel full = model::MakeFullModalModel(m.rotor, 1);
   const auto n = static_cast<Eigen::Index>(full.modal.modes.size());
@@ -53,7 +59,15 @@ UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Mo
       const double wn = full.modal.modes[static_cast<size_t>(r)].natural_frequency;
       a(r, r) += wn * wn - w * w;
     }
-    const Eigen::VectorXcd h = a.partialPivLu().solve(force * (w * w));
+    // (Lambda - W^2 I + jW (D - jW G)) H = F W^2: singular at an undamped
+    // resonance, where the steady response is unbounded; said, not stored as a number.
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu = a.partialPivLu();
+    const Eigen::VectorXcd h = lu.solve(force * (w * w));
+    if (!(lu.rcond() > kSingular) || !h.allFinite())
+      throw std::runtime_error(fmt::format(
+          "analyses.unbalance: at {:g} rpm the steady response is unbounded or not a number (an undamped resonance, "
+          "or a speed or unbalance out of range): add damping to the rotor or its bearings, or leave that speed out",
+          rpm));
     for (size_t p = 0; p < probes.size(); ++p) {
       const Complex z = probes[p].cast<Complex>() * h;
       const PlanePhasors phasors = FromComplexPlane(z, true);

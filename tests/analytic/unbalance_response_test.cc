@@ -8,6 +8,7 @@
 #include <complex>
 
 #include <Eigen/LU>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/analytic/unbalance_response.h"
@@ -46,6 +47,25 @@ TEST(UnbalanceResponse, UndampedJeffcottIsTheClosedFormAwayFromResonance) {
   // The support (its spring) carries k |Z|.
   ASSERT_EQ(r.bearing_loads.size(), 6u);
   EXPECT_NEAR(r.bearing_loads[0].major_n, k * r.response[0].amplitude_m, 1e-9 * k * r.response[0].amplitude_m);
+}
+
+TEST(UnbalanceResponse, AnUndampedResonanceIsSaidNotStoredAsANumber) {
+  // Exactly at sqrt(k/m) with no damping the steady response is unbounded:
+  // the case fails with the speed named, instead of a 1e11 m amplitude.
+  const double m = 1, k = 1e4;
+  const double critical = RadSToRpm(std::sqrt(k / m));
+  try {
+    EvaluateUnbalance(JeffcottConfig({100, critical}, 1e-4), examples::Jeffcott(m, k, 0));
+    FAIL() << "an undamped resonance gave a number";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(fmt::format("at {:g} rpm the steady response is unbounded", critical)),
+              std::string::npos) << e.what();
+  }
+  // A light damping (zeta = 1e-4) is a finite peak, m a w / c.
+  const double c = 2 * 1e-4 * std::sqrt(k * m);
+  const auto r = EvaluateUnbalance(JeffcottConfig({critical}, 1e-4), examples::Jeffcott(m, k, c));
+  ASSERT_EQ(r.response.size(), 1u);
+  EXPECT_NEAR(r.response[0].amplitude_m, 1e-4 * std::sqrt(k / m) / c, 1e-6 * 1e-4 * std::sqrt(k / m) / c);
 }
 
 TEST(UnbalanceResponse, DampedJeffcottAtResonanceAndItsPeak) {
