@@ -3,6 +3,8 @@
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include <Eigen/LU>
 #include <fmt/format.h>
@@ -24,6 +26,22 @@ Eigen::RowVectorXd ShapeOrRefuse(const model::FullModalModel& full, std::optiona
   }
 }
 
+// Where a beam's or finite-element rotor's unbalance and probe sit when the
+// study does not say: the rotor's own imbalance location (rotor.imbalance_location,
+// itself the contact's by default) and its contact location. A Jeffcott rotor
+// is one point: none.
+std::optional<double> RotorsOwnLocation(const model::Rotor& r, bool probe) {
+  return std::visit(
+      [&](const auto& kind) -> std::optional<double> {
+        using Kind = std::decay_t<decltype(kind)>;
+        if constexpr (std::is_same_v<Kind, model::JeffcottRotor>)
+          return std::nullopt;
+        else
+          return probe ? kind.contact_location : kind.imbalance_location;
+      },
+      r.kind);
+}
+
 }  // namespace
 
 namespace {
@@ -40,12 +58,12 @@ UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Mo
   Eigen::VectorXcd force = Eigen::VectorXcd::Zero(n);
   for (size_t u = 0; u < config.unbalances.size(); ++u) {
     const auto& mass = config.unbalances[u];
-    const Eigen::RowVectorXd s = ShapeOrRefuse(full, mass.location, fmt::format("analyses.unbalance.unbalances[{}].location", u));
+    const Eigen::RowVectorXd s = ShapeOrRefuse(full, mass.location ? mass.location : RotorsOwnLocation(m.rotor, false), fmt::format("analyses.unbalance.unbalances[{}].location", u));
     force += s.transpose().cast<Complex>() * (mass.magnitude * std::polar(1.0, mass.phase_deg * kPi / 180));
   }
   std::vector<Eigen::RowVectorXd> probes;
   for (size_t p = 0; p < config.probes.size(); ++p)
-    probes.push_back(ShapeOrRefuse(full, config.probes[p].location, fmt::format("analyses.unbalance.probes[{}].location", p)));
+    probes.push_back(ShapeOrRefuse(full, config.probes[p].location ? config.probes[p].location : RotorsOwnLocation(m.rotor, true), fmt::format("analyses.unbalance.probes[{}].location", p)));
   UnbalanceResult out;
   Eigen::MatrixXcd a(n, n);
   for (double rpm : config.speeds_rpm) {

@@ -1,6 +1,8 @@
 // The unbalance response's part of the pre-flight: every unbalance and probe
 // of analyses.unbalance sits on each case's rotor (0 <= location <= its
 // length), and a Jeffcott rotor, one point, takes them without a location.
+// Without one, a beam's or finite-element rotor's unbalance sits at its
+// rotor.imbalance_location and a probe at its contact.
 // Refused with the record's own file:line:col, before anything is written.
 #include <fmt/format.h>
 
@@ -37,10 +39,7 @@ class Locations final : public Contribution {
         f.Refuse({s.file, s.SettingMark(here + ".location"), here + ".location",
                   "a Jeffcott rotor is one point: give no location"},
                  here + "jeffcott");
-      else if (!jeffcott && !z)
-        f.Refuse({s.file, s.SettingMark(here), here + ".location", "is required (where on the rotor, m from z = 0)"},
-                 here + "missing");
-      else if (!jeffcott && *z > length * (1 + 1e-9))
+      else if (!jeffcott && z && *z > length * (1 + 1e-9))
         f.Refuse({s.file, s.SettingMark(here + ".location"), here + ".location",
                   fmt::format("{:g} m is off the rotor of case {} (0 to {:g} m)", *z, c.index() + 1, length)},
                  here + "off");

@@ -17,6 +17,7 @@
 #include "engine/model/model.h"
 #include "engine/model/rotor_stations.h"
 #include "tests/analytic/rotor_examples.h"
+#include "tests/test_support.h"
 
 namespace studyrun::analytic {
 namespace {
@@ -47,6 +48,23 @@ TEST(UnbalanceResponse, UndampedJeffcottIsTheClosedFormAwayFromResonance) {
   // The support (its spring) carries k |Z|.
   ASSERT_EQ(r.bearing_loads.size(), 6u);
   EXPECT_NEAR(r.bearing_loads[0].major_n, k * r.response[0].amplitude_m, 1e-9 * k * r.response[0].amplitude_m);
+}
+
+TEST(UnbalanceResponse, WithoutALocationABeamsUnbalanceSitsAtItsImbalanceLocationAndAProbeAtItsContact) {
+  auto m = testing::SimpleShaft(7, 6.02);
+  std::get<model::UniformBeamRotor>(m.rotor.kind).imbalance_location = 3.01;
+  UnbalanceConfig without = JeffcottConfig({100, 200}, 1e-4), with = without;
+  with.unbalances[0].location = 3.01;
+  with.probes[0].location = 6.02;
+  const auto a = EvaluateUnbalance(without, m), b = EvaluateUnbalance(with, m);
+  ASSERT_EQ(a.response.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.response[i].amplitude_m, b.response[i].amplitude_m);
+    EXPECT_EQ(a.response[i].phase_deg, b.response[i].phase_deg);
+  }
+  // Below the first critical speed (148.6 rpm) in phase with the unbalance, above it opposite.
+  EXPECT_NEAR(a.response[0].phase_deg, 0, 5);
+  EXPECT_NEAR(std::abs(a.response[1].phase_deg), 180, 5);
 }
 
 TEST(UnbalanceResponse, AnUndampedResonanceIsSaidNotStoredAsANumber) {

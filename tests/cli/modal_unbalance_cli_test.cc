@@ -121,7 +121,8 @@ TEST_F(ModalUnbalanceCli, BadUnbalanceInputIsRefusedWithItsPlaceAndNothingIsWrit
   ExpectRefused(dir_, replaced("    probes: [{angle_deg: 0}]\n", ""), "analyses.unbalance.probes: is required");
   ExpectRefused(dir_, replaced("[{magnitude: 2.0e-4}]", "[]"), "analyses.unbalance.unbalances: must be a non-empty list");
   ExpectRefused(dir_, replaced("[1000, ", "[-5, "), "analyses.unbalance.speeds_rpm: speeds must be > 0");
-  // A finite-element rotor: a location is required and must be on the rotor.
+  // A finite-element rotor: a location must be on the rotor (without one, an
+  // unbalance sits at rotor.imbalance_location and a probe at the contact).
   std::string fe = std::string(R"(study: fe-unbalance
 model:
   rotor:
@@ -142,7 +143,6 @@ analyses:
     probes: [{angle_deg: 0}]
 )");
   ExpectRefused(dir_, fe, "bad.yaml:17:29: analyses.unbalance.unbalances[0].location: 0.61 m is off the rotor of case 1 (0 to 0.56 m)");
-  ExpectRefused(dir_, fe, "analyses.unbalance.probes[0].location: is required");
 }
 
 }  // namespace
