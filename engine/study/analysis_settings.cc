@@ -132,7 +132,7 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "an angle on the shaft from x at t = 0 (phase_deg defaults to 0)",
        "[{location: 0.3, magnitude: 1.0e-4, phase_deg: 90}]", &U::unbalances},
       {"analyses.unbalance.probes", K::kProbes, nullptr, "", 0, "m, deg", "required",
-       "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor) and along which direction, "
+       "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor; left out: the contact location) and along which direction, "
        "from x towards y (angle_deg defaults to 0)",
        "[{location: 0.3, angle_deg: 90}]", &U::probes},
       {"analyses.static.gravity", K::kBoolean, nullptr, "", 0, "-", "false",
