@@ -128,12 +128,12 @@ const std::vector<AnalysisSetting>& AnalysisSettings() {
        "running speeds of the steady unbalance response (`unbalance_response`, `bearing_loads` views)", "[1000, 2000]",
        &U::speeds_rpm},
       {"analyses.unbalance.unbalances", K::kUnbalances, nullptr, "", 0, "m, kg m, deg", "required",
-       "`[{location, magnitude, phase_deg}]`: unbalances m e at a location on the rotor (none on a Jeffcott rotor), at "
-       "an angle on the shaft from x at t = 0 (phase_deg defaults to 0)",
+       "`[{location, magnitude, phase_deg}]`: unbalances m e at a location on the rotor (none on a Jeffcott rotor; "
+       "left out: the rotor's `imbalance_location`), at an angle on the shaft from x at t = 0 (phase_deg defaults to 0)",
        "[{location: 0.3, magnitude: 1.0e-4, phase_deg: 90}]", &U::unbalances},
       {"analyses.unbalance.probes", K::kProbes, nullptr, "", 0, "m, deg", "required",
-       "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor; left out: the contact location) and along which direction, "
-       "from x towards y (angle_deg defaults to 0)",
+       "`[{location, angle_deg}]`: where the response is read (none on a Jeffcott rotor; left out: the "
+       "contact location) and along which direction, from x towards y (angle_deg defaults to 0)",
        "[{location: 0.3, angle_deg: 90}]", &U::probes},
       {"analyses.static.gravity", K::kBoolean, nullptr, "", 0, "-", "false",
        "`true`: the static deflection and bearing loads under the rotor's weight, gravity along -y "
