@@ -53,6 +53,13 @@ inline const Field kStatorMass{"kg", Rule::kNonNegative,
                                "stator mass m_s (point_mass: 0 = Black's massless stator, Eq. 13: it deflects under "
                                "normal and friction force; seal: the ring's mass, > 0)"};
 inline const Field kStatorDamping{"N s/m", Rule::kNonNegative, "stator damping c_s", 0.0};
+/// A mass on a spring and damper to ground: the point-mass and seal stators' fields.
+template <class Archive>
+void VisitMassOnMount(Archive* a, double* mass, double* stiffness, double* damping) {
+  a->Visit("mass", mass, kStatorMass);
+  a->Visit("stiffness", stiffness, kStatorStiffness);
+  a->Visit("damping", damping, kStatorDamping);
+}
 }  // namespace fields
 
 /// A stator type's own rule that its fields' rules cannot say: the key
@@ -304,9 +311,7 @@ struct PointMassStator {
   double damping = 0;    ///< c_s [N s/m], >= 0
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("mass", &mass, fields::kStatorMass);
-    a->Visit("stiffness", &stiffness, fields::kStatorStiffness);
-    a->Visit("damping", &damping, fields::kStatorDamping);
+    fields::VisitMassOnMount(a, &mass, &stiffness, &damping);
   }
   KindIssues Check() const { return {}; }
 };
@@ -360,9 +365,7 @@ struct SealStator {
   double damping = 0;    ///< mount damping c_s [N s/m], >= 0
   template <class Archive>
   void Serialize(Archive* a) {
-    a->Visit("mass", &mass, fields::kStatorMass);
-    a->Visit("stiffness", &stiffness, fields::kStatorStiffness);
-    a->Visit("damping", &damping, fields::kStatorDamping);
+    fields::VisitMassOnMount(a, &mass, &stiffness, &damping);
   }
   KindIssues Check() const;
 };

@@ -7,6 +7,7 @@ import plotly.graph_objects as go
 from .analytic import db_title, layout
 from .cases import fmt
 from .html import Section
+from studyrun_plot.campbell import critical_speeds as crossings  # 1x crossings, linear between samples
 
 MAX_CASES = 6
 
@@ -16,18 +17,6 @@ def log_decrement(zeta):
     if zeta is None or zeta >= 1:
         return None
     return 2 * math.pi * zeta / math.sqrt(1 - zeta * zeta)
-
-
-def crossings(speeds, freqs):
-    """Running speeds [rpm] where a branch crosses 1x, f = rpm / 60 (linear between samples)."""
-    out = []
-    for (s0, f0), (s1, f1) in zip(zip(speeds, freqs), zip(speeds[1:], freqs[1:])):
-        g0, g1 = f0 - s0 / 60, f1 - s1 / 60
-        if g0 == 0:
-            out.append(s0)
-        elif g0 * g1 < 0:
-            out.append(s0 + (s1 - s0) * g0 / (g0 - g1))
-    return out
 
 
 def campbell(db, labels):
