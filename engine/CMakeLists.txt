@@ -85,7 +85,7 @@ studyrun_module(results
   PUBLIC studyrun::analytic studyrun::transient PRIVATE fmt::fmt)
 studyrun_module(run
   SOURCES run/evaluate_case.cc run/preflight.cc run/preflight_analytic.cc run/preflight_modal.cc run/preflight_model.cc
-          run/preflight_supports.cc run/preflight_transient.cc run/preflight_unbalance.cc run/refine.cc
+          run/preflight_contacts.cc run/preflight_supports.cc run/preflight_transient.cc run/preflight_unbalance.cc run/refine.cc
           run/regime_words.cc run/runner.cc run/touch_advice.cc
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store

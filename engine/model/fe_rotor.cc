@@ -40,6 +40,7 @@ FeMesh BuildMesh(const FiniteElementRotor& rotor) {
   mesh.length = z;
   const double tolerance = 1e-9 * mesh.length;
   std::vector<double> extra = {rotor.contact_location, rotor.imbalance_location};
+  extra.insert(extra.end(), rotor.more_contact_locations.begin(), rotor.more_contact_locations.end());
   for (const auto& d : rotor.disks) extra.push_back(d.location);
   for (const auto& b : rotor.bearings) extra.push_back(b.location);
   for (const auto& b : rotor.seals) extra.push_back(b.location);
@@ -199,6 +200,11 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   for (int i = 0; i < static_cast<int>(basis.lambda.size()); ++i) {
     const size_t zeta_index = std::min(static_cast<size_t>(i), rotor.damping_ratio.size() - 1);
     out.modes.push_back({std::sqrt(basis.lambda(i)), phi(b, i), phi(u, i), rotor.damping_ratio[zeta_index]});
+  }
+  for (double z : rotor.more_contact_locations) {
+    const int c = 2 * fe.mesh.NodeAt(z);
+    auto& shapes = out.more_contact_shapes.emplace_back();
+    for (int i = 0; i < static_cast<int>(basis.lambda.size()); ++i) shapes.push_back(phi(c, i));
   }
   out.damping_coupling = Project(fe.damping, phi);
   if (rotor.gyroscopic) out.gyroscopic = Project(fe.gyroscopic, phi);

@@ -34,6 +34,10 @@ ModalRotor BeamModes(const UniformBeamRotor& b, int count) {
     out.modes.push_back({wave_speed * k * k, amplitude * std::sin(k * b.contact_location),
                          amplitude * std::sin(k * b.imbalance_location), b.damping_ratio[zeta]});
   }
+  for (double z : b.more_contact_locations) {
+    auto& shapes = out.more_contact_shapes.emplace_back();
+    for (int i = 1; i <= count; ++i) shapes.push_back(amplitude * std::sin(i * kPi / b.length * z));
+  }
   return out;
 }
 }  // namespace
@@ -53,6 +57,13 @@ ModalRotor Modes(const FiniteElementRotor& fe, int full) {
   return ReduceFiniteElementRotor(fe, /*all_modes=*/full > 0);
 }
 }  // namespace
+
+ModalRotor AtContact(const ModalRotor& rotor, size_t c) {
+  ModalRotor out = rotor;
+  for (size_t i = 0; i < out.modes.size(); ++i) out.modes[i].shape_at_contact = rotor.ShapeAt(c, i);
+  out.more_contact_shapes.clear();
+  return out;
+}
 
 ModalRotor MakeModalRotor(const Rotor& rotor) {
   return std::visit([](const auto& kind) { return Modes(kind, 0); }, rotor.kind);

@@ -26,6 +26,16 @@ struct ModalRotor {
   ///   eta'' + (diag(2 zeta omega_n) + C_m - j omega G_m) eta' + diag(omega_n^2) eta = Phi(b) F.
   std::vector<double> damping_coupling;
   std::vector<double> gyroscopic;
+  /// The shapes at the contacts after the first (Model::more_contacts):
+  /// more_contact_shapes[c][i] = Phi_i at contact c + 2 [1/sqrt(kg)]; empty
+  /// with one contact.
+  std::vector<std::vector<double>> more_contact_shapes;
+  /// The number of contacts the shapes are given at (1 + more_contact_shapes).
+  size_t contacts() const { return 1 + more_contact_shapes.size(); }
+  /// Phi_i at contact c (0 = the first, Mode::shape_at_contact).
+  double ShapeAt(size_t c, size_t i) const {
+    return c == 0 ? modes[i].shape_at_contact : more_contact_shapes[c - 1][i];
+  }
   /// The modes are independent (no coupling matrix): the sum of Eq. (27) holds.
   bool Uncoupled() const { return damping_coupling.empty() && gyroscopic.empty(); }
   /// Entry (i, j) of the full modal damping matrix diag(2 zeta omega_n) + C_m.
@@ -35,6 +45,10 @@ struct ModalRotor {
     return gyroscopic.empty() ? 0.0 : gyroscopic[i * modes.size() + j];
   }
 };
+
+/// The same rotor seen from contact c alone: shape_at_contact is Phi_i at
+/// contact c, and no other contact (a single-contact analysis of contact c).
+ModalRotor AtContact(const ModalRotor& rotor, size_t c);
 
 /// Jeffcott: one mode, omega_n = sqrt(k/m), Phi = 1/sqrt(m), zeta = c / (2 sqrt(k m)).
 /// Uniform pinned-pinned beam, Eq. (20): Phi_i(z) = sqrt(2/(rho A L)) sin(i pi z/L),

@@ -203,6 +203,37 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   if (auto rule = CheckModeCount(fe, mesh); !rule.empty()) issues.push_back({I().rotor_modes, rule});
 }
 
+// The rules of the contacts after the first that their fields' rules
+// cannot say: a Jeffcott rotor has one point to touch; a contact lies on the
+// rotor; its stator's type's own rules; two contacts do not share a place.
+void CheckMoreContacts(const Model& m, size_t key, std::vector<ParameterIssue>& issues) {
+  if (m.more_contacts.empty()) return;
+  if (m.rotor.As<JeffcottRotor>()) {
+    issues.push_back({key, "a Jeffcott rotor is one point: it has one contact (model.contacts lists one entry)"});
+    return;
+  }
+  double length = 0, first = 0;
+  if (const auto* beam = m.rotor.As<UniformBeamRotor>()) length = beam->length, first = beam->contact_location;
+  if (const auto* fe = m.rotor.As<FiniteElementRotor>()) length = fe->Length(), first = fe->contact_location;
+  std::vector<double> places = {first};
+  for (size_t c = 0; c < m.more_contacts.size(); ++c) {
+    const ContactRecord& r = m.more_contacts[c];
+    const std::string entry = fmt::format("contacts[{}]", c + 1);
+    const bool beam = m.rotor.As<UniformBeamRotor>() != nullptr;
+    if (beam ? !(r.location > 0 && r.location < length) : !(r.location >= 0 && r.location <= length * (1 + 1e-9)))
+      issues.push_back({key, fmt::format("{}.location: must lie on the rotor, {} b {} {:g} m, got {:g}", entry,
+                                         beam ? "0 <" : "0 <=", beam ? "<" : "<=", length, r.location)});
+    for (double p : places)
+      if (std::abs(p - r.location) <= 1e-9 * length)
+        issues.push_back({key, fmt::format("{}.location: another contact sits at {:g} m already (one contact per place)",
+                                           entry, r.location)});
+    places.push_back(r.location);
+    const Stator stator = SiteOf(r).stator;
+    for (const auto& issue : std::visit([](const auto& kind) { return kind.Check(); }, stator.kind))
+      issues.push_back({key, fmt::format("{}.stator.{}: {}", entry, issue.key, issue.message)});
+  }
+}
+
 // The stator type's own rules (its Check), reported on its keys.
 void CheckStator(const Stator& s, std::vector<ParameterIssue>& issues) {
   for (const auto& issue : std::visit([](const auto& kind) { return kind.Check(); }, s.kind))
@@ -258,6 +289,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   }
   if (fe) CheckFiniteElementRotor(values, issues);
   CheckStator(typed.stator, issues);
+  CheckMoreContacts(typed, ParameterIndex("more_contacts"), issues);
   if (beam || fe) {
     const double modes = Real(values, I().rotor_modes);
     const auto& zeta = values[I().rotor_damping_ratio];
@@ -345,6 +377,8 @@ class SetReader {
     const double* end;
     void Visit(std::string_view, double* x, const Field&) { *x = *at++; }
     void Visit(std::string_view, int* x, const Field&) { *x = static_cast<int>(*at++); }
+    template <size_t N>
+    void VisitWordIndex(std::string_view, double* x, const std::array<std::string_view, N>&, const Field&) { *x = *at++; }
   };
   template <class E>
   static E FromWord(const std::string& word) {
@@ -391,8 +425,13 @@ void FoldTables(std::vector<Bearing>& list) {
 }
 
 // The values derived from others (an absent imbalance location is the
-// contact's; G from the Poisson ratio).
+// contact's; G from the Poisson ratio; the places of the contacts after the
+// first, for the rotor's shapes there).
 void Finish(Model& m) {
+  std::vector<double> more;
+  for (const auto& c : m.more_contacts) more.push_back(c.location);
+  if (auto* beam = m.rotor.As<UniformBeamRotor>()) beam->more_contact_locations = more;
+  if (auto* fe = m.rotor.As<FiniteElementRotor>()) fe->more_contact_locations = more;
   if (auto* beam = m.rotor.As<UniformBeamRotor>()) {
     PerMode(beam->damping_ratio, beam->modes);
     if (std::isnan(beam->imbalance_location)) beam->imbalance_location = beam->contact_location;
@@ -410,6 +449,44 @@ void Finish(Model& m) {
 }
 
 }  // namespace
+
+ContactSite SiteOf(const ContactRecord& r) {
+  ContactSite site;
+  site.location = r.location;
+  site.radius = r.radius;
+  site.contact.clearance = r.clearance;
+  site.contact.friction = r.friction;
+  site.contact.law = static_cast<ContactLaw>(static_cast<int>(r.law));
+  site.contact.stiffness = r.stiffness;
+  site.contact.damping = r.damping;
+  site.contact.exponent = r.exponent;
+  site.contact.friction_direction = static_cast<FrictionDirection>(static_cast<int>(r.friction_direction));
+  site.contact.slip_velocity = r.slip_velocity;
+  switch (static_cast<LumpedStatorType>(static_cast<int>(r.stator_type))) {
+    case LumpedStatorType::kPointMass:
+      site.stator = PointMassStator{r.stator_mass, r.stator_stiffness, r.stator_damping};
+      break;
+    case LumpedStatorType::kRotorOnly:
+      site.stator = RotorOnlyStator{r.stator_stiffness};
+      break;
+    case LumpedStatorType::kSeal:
+      site.stator = SealStator{r.stator_mass, r.stator_stiffness, r.stator_damping};
+      break;
+  }
+  return site;
+}
+
+std::vector<ContactSite> ContactSites(const Model& m) {
+  ContactSite first;
+  if (const auto* beam = m.rotor.As<UniformBeamRotor>()) first.location = beam->contact_location;
+  if (const auto* fe = m.rotor.As<FiniteElementRotor>()) first.location = fe->contact_location;
+  first.radius = m.rotor.radius;
+  first.contact = m.contact;
+  first.stator = m.stator;
+  std::vector<ContactSite> sites = {first};
+  for (const auto& r : m.more_contacts) sites.push_back(SiteOf(r));
+  return sites;
+}
 
 Model BuildValidModel(const ParameterSet& values) {
   Model m;

@@ -94,6 +94,10 @@ struct UniformBeamRotor {
   std::vector<double> damping_ratio;  ///< zeta_i, one per mode, each in [0, 1)
   double contact_location = 0;  ///< b [m], 0 < b < L
   double imbalance_location = 0;  ///< [m], 0 < z < L
+  /// The locations of the contacts after the first (Model::more_contacts),
+  /// set by the builder, never read from a study: the modal rotor gives its
+  /// shapes there too (ModalRotor::more_contact_shapes).
+  std::vector<double> more_contact_locations;
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("length", &length, {"m", Rule::kPositive, "beam length L"});
@@ -213,6 +217,8 @@ struct FiniteElementRotor {
   bool gyroscopic = false;             ///< disks' and shaft's gyroscopic moments at the running speed
   double contact_location = 0;         ///< b [m]
   double imbalance_location = 0;       ///< [m]
+  /// As UniformBeamRotor's: set by the builder; the mesh has a node at each.
+  std::vector<double> more_contact_locations;
   double Length() const;
   template <class Archive>
   void Serialize(Archive* a) {
@@ -423,17 +429,88 @@ struct Contact {
   }
 };
 
+/// The stator types a contact after the first may have: the lumped ones
+/// (a record holds no list of layers or modes).
+enum class LumpedStatorType { kPointMass, kRotorOnly, kSeal };
+template <>
+struct Words<LumpedStatorType> {
+  static constexpr std::array<std::string_view, 3> kList = {"point_mass", "rotor_only", "seal"};
+};
+
+/// A contact after the first: the second and later entries of a study's
+/// `model.contacts` list (contract section "Several contacts"). The first
+/// entry is the one-contact shorthand (rotor.contact_location, rotor.radius,
+/// contact.*, stator.*), so that `contacts: [one]` is that case bit for bit.
+/// A record of numbers: its words (law, friction_direction, stator type)
+/// are held as their index in their word list (RecordField::words), and its
+/// stator's fields are flat, `stator.mass` as stator_mass.
+struct ContactRecord {
+  double location = 0;         ///< b [m] on the rotor
+  double radius = 0;           ///< r [m] of the rotor there
+  double clearance = 0;        ///< C_r [m]
+  double friction = 0;         ///< mu
+  double law = 0;              ///< Words<ContactLaw> index
+  double stiffness = 1e9;      ///< k_L or k_NL
+  double damping = 0;          ///< c_L or c_NL
+  double exponent = 1.5;       ///< Hunt-Crossley m
+  double friction_direction = 0;  ///< Words<FrictionDirection> index
+  double slip_velocity = 5e-3;    ///< [m/s]
+  double stator_type = 0;         ///< Words<LumpedStatorType> index
+  double stator_mass = 0, stator_stiffness = 0, stator_damping = 0;
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Visit("location", &location, {"m", Rule::kNonNegative, "contact location b on the rotor"});
+    a->Visit("radius", &radius, {"m", Rule::kPositive, "rotor radius r at this contact"});
+    a->Visit("clearance", &clearance, {"m", Rule::kPositive, "radial clearance C_r"});
+    a->Visit("friction", &friction, {"", Rule::kNonNegative, "Coulomb friction factor mu"});
+    a->VisitWordIndex("law", &law, Words<ContactLaw>::kList,
+                      {"", Rule::kNonNegative, "normal-force law: linear or hunt_crossley", 0.0});
+    a->Visit("stiffness", &stiffness,
+             {"N/m or N/m^m", Rule::kPositive, "contact stiffness k_L (linear) or k_NL (hunt_crossley)", 1.0e9});
+    a->Visit("damping", &damping,
+             {"N s/m or N s/m^(m+1)", Rule::kNonNegative, "contact damping c_L or c_NL", 0.0});
+    a->Visit("exponent", &exponent, {"", Rule::kPositive, "Hunt-Crossley exponent m", 1.5});
+    a->VisitWordIndex("friction_direction", &friction_direction, Words<FrictionDirection>::kList,
+                      {"", Rule::kNonNegative, "slip (f = mu N sgn V_t) or fixed (Black's f = mu N)", 0.0});
+    a->Visit("slip_velocity", &slip_velocity, {"m/s", Rule::kPositive, "regularisation of sgn(V_t)", 5.0e-3});
+    a->VisitWordIndex("stator_type", &stator_type, Words<LumpedStatorType>::kList,
+                      {"", Rule::kNonNegative, "stator.type: point_mass, rotor_only or seal", 0.0});
+    a->Visit("stator_mass", &stator_mass, {"kg", Rule::kNonNegative, "stator.mass m_s", 0.0});
+    a->Visit("stator_stiffness", &stator_stiffness, {"N/m", Rule::kPositive, "stator.stiffness k_s"});
+    a->Visit("stator_damping", &stator_damping, {"N s/m", Rule::kNonNegative, "stator.damping c_s", 0.0});
+  }
+};
+
 struct Model {
   Rotor rotor;
   Stator stator;
   Contact contact;
+  std::vector<ContactRecord> more_contacts;  ///< contacts 2, 3, ... (empty: one contact)
   template <class Archive>
   void Serialize(Archive* a) {
     a->VisitStruct("rotor", &rotor);
     a->VisitStruct("stator", &stator);
     a->VisitStruct("contact", &contact);
+    a->VisitList("more_contacts", &more_contacts,
+                 {"", Rule::kAny,
+                  "written by the reader from model.contacts: the contacts after the first (the first is the "
+                  "shorthand rotor.contact_location, rotor.radius, contact, stator)",
+                  std::vector<double>{}});
   }
 };
+
+/// One contact of a model, typed: where it is, the rotor's radius there, its
+/// contact law and its stator. Contact 1 is the shorthand's.
+struct ContactSite {
+  double location = 0;  ///< b [m] (a Jeffcott rotor: 0, its one point)
+  double radius = 0;    ///< r [m]
+  Contact contact;
+  Stator stator;
+};
+/// Every contact of a model, the first (the shorthand) first.
+std::vector<ContactSite> ContactSites(const Model& model);
+/// The typed contact of one record.
+ContactSite SiteOf(const ContactRecord& record);
 
 /// One violated rule of one parameter (index into ModelParameters()).
 struct ParameterIssue {

@@ -46,6 +46,26 @@ std::vector<size_t> FormOrder() {
   return order;
 }
 
+// model.contacts, whose later entries are the records of more_contacts
+// (model.h, ContactRecord): a row per key as a study file writes it.
+std::string ContactRows(const ParameterSpec& spec) {
+  std::string out =
+      "| `model.contacts` | - | none |  | all | several contacts: a list of {location, radius, clearance, friction, law, "
+      "stiffness, damping, exponent, friction_direction, slip_velocity, stator}; the first entry is the one-contact "
+      "shorthand (model.rotor.contact_location, model.rotor.radius, model.contact, model.stator: any stator type), each "
+      "later one has the keys below and a point_mass, rotor_only or seal stator |\n";
+  for (const auto& f : spec.fields) {
+    const std::string name(f.name);
+    const std::string key = name.rfind("stator_", 0) == 0 ? "stator." + name.substr(7) : name;
+    const std::string fallback = !f.fallback ? "required"
+                                 : f.words.empty() ? fmt::format("{:g}", *f.fallback)
+                                                   : std::string(f.words[static_cast<size_t>(*f.fallback)]);
+    out += fmt::format("| `model.contacts[].{}` | {} | {} | {} | uniform_beam, finite_element | {} |\n", key, UnitText(f.unit),
+                       fallback, f.words.empty() ? ToString(f.rule) : "", f.doc);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ReadmeParameterTable() {
@@ -55,6 +75,10 @@ std::string ReadmeParameterTable() {
   for (size_t p : FormOrder()) {
     const ParameterSpec& spec = ModelParameters()[p];
     const std::string applies = AppliesText(spec);
+    if (spec.path == "more_contacts") {
+      out += ContactRows(spec);
+      continue;
+    }
     out += fmt::format("| `model.{}` | {} | {} | {} | {} | {} |\n", spec.path, UnitText(spec.unit), DefaultText(spec),
                        ToString(spec.rule), applies, spec.doc);
     for (const auto& t : TableKeys(spec))
@@ -202,6 +226,36 @@ std::string ParameterSchema(const ParameterSpec& spec, int indent) {
   return o.Text();
 }
 
+std::string GroupSchema(const std::string& prefix, int indent);
+
+// model.contacts: a list of contacts, each with the contact section's keys,
+// its location and radius, and a stator (the stator section's schema; a
+// contact after the first takes a lumped one, which the reader checks).
+std::string ContactsSchema(const ParameterSpec& more, int indent) {
+  JsonObject o(indent);
+  o.Add("description", JsonString("several contacts: the first entry is the one-contact shorthand (rotor.contact_location, "
+                                  "rotor.radius, contact, stator); a later one takes a point_mass, rotor_only or seal stator"));
+  JsonObject item(o.inner());
+  JsonObject properties(item.inner());
+  for (const char* name : {"location", "radius"}) {
+    const RecordField& f = more.fields[static_cast<size_t>(more.FieldIndex(name))];
+    JsonObject field(properties.inner());
+    field.Add("description", JsonString(Described(f.doc, f.unit, "all")));
+    AddNumber(field, false, f.rule);
+    properties.Add(name, field.Text());
+  }
+  for (size_t p : FormOrder()) {
+    const ParameterSpec& spec = ModelParameters()[p];
+    if (spec.path.rfind("contact.", 0) == 0) properties.Add(spec.path.substr(8), ParameterSchema(spec, properties.inner()));
+  }
+  properties.Add("stator", GroupSchema("stator.", properties.inner()));
+  item.Add("type", JsonString("object")).Add("additionalProperties", "false");
+  item.Add("required", JsonList({JsonString("radius"), JsonString("clearance"), JsonString("friction")}, item.inner()));
+  item.Add("properties", properties.Text());
+  o.Add("type", JsonString("array")).Add("minItems", "1").Add("items", item.Text());
+  return o.Text();
+}
+
 // The keys below `prefix` (e.g. "rotor."), in form order: a key's own schema,
 // a group's (rotor.material) object of its keys.
 std::string GroupSchema(const std::string& prefix, int indent) {
@@ -215,6 +269,10 @@ std::string GroupSchema(const std::string& prefix, int indent) {
     const std::string name = rest.substr(0, rest.find('.'));
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
     seen.push_back(name);
+    if (name == "more_contacts") {
+      properties.Add("contacts", ContactsSchema(spec, properties.inner()));
+      continue;
+    }
     properties.Add(name, rest.find('.') == std::string::npos ? ParameterSchema(spec, properties.inner())
                                                              : GroupSchema(prefix + name + ".", properties.inner()));
   }

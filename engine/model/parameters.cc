@@ -52,6 +52,11 @@ class RecordLister {
   void Visit(std::string_view name, int*, const Field& f) {
     fields.push_back({name, f.rule, true, f.unit, f.doc, RecordFallback(f)});
   }
+  template <size_t N>
+  void VisitWordIndex(std::string_view name, double*, const std::array<std::string_view, N>& words, const Field& f) {
+    Rule rule = Rule::Between(0, true, static_cast<double>(N) - 1, true);
+    fields.push_back({name, rule, true, f.unit, f.doc, RecordFallback(f), {words.begin(), words.end()}});
+  }
 };
 
 template <class E>
@@ -205,7 +210,12 @@ std::string ValueText(const ParameterSpec& spec, const ParameterValue& value, bo
     bool first = true;
     for (size_t f = 0; f < fields; ++f) {
       if (!shown[f]) continue;
-      out += fmt::format(display ? "{}\"{}\":{:g}" : "{}\"{}\":{}", first ? "" : ",", spec.fields[f].name, (*flat)[r * fields + f]);
+      const double x = (*flat)[r * fields + f];
+      const auto& words = spec.fields[f].words;
+      if (!words.empty() && x >= 0 && x < static_cast<double>(words.size()))
+        out += fmt::format("{}\"{}\":\"{}\"", first ? "" : ",", spec.fields[f].name, words[static_cast<size_t>(x)]);
+      else
+        out += fmt::format(display ? "{}\"{}\":{:g}" : "{}\"{}\":{}", first ? "" : ",", spec.fields[f].name, x);
       first = false;
     }
     out += "}";

@@ -35,6 +35,9 @@ struct RecordField {
   std::string_view unit;
   std::string_view doc;
   std::optional<double> fallback;  ///< default when absent; nullopt = required
+  /// A word field (a contact record's law): the words, held as their index
+  /// (the study file and the `cases` text show the word). Empty: a number.
+  std::vector<std::string_view> words = {};
 };
 
 /// Not a member of any choice of kind (ParameterSpec::choice).

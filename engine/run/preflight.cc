@@ -35,6 +35,7 @@ PreflightReport Preflight(const study::Plan& plan) {
   contributions.push_back(preflight::ModalCost());
   contributions.push_back(preflight::UnbalanceLocations());
   contributions.push_back(preflight::AnisotropicSupports());
+  contributions.push_back(preflight::OneContactAnalyses());
   size_t cases = 0;
   for (const auto& c : contributions) cases = std::max(cases, c->Cases(plan));
   preflight::Findings findings;

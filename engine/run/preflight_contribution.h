@@ -71,5 +71,7 @@ std::unique_ptr<Contribution> TransientLimits();
 std::unique_ptr<Contribution> ModalCost();
 std::unique_ptr<Contribution> UnbalanceLocations();
 std::unique_ptr<Contribution> AnisotropicSupports();
+/// Refuses the analyses that read one contact for a model with several.
+std::unique_ptr<Contribution> OneContactAnalyses();
 
 }  // namespace studyrun::run::preflight

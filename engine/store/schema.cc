@@ -49,8 +49,16 @@ std::string CasesViewSql(const std::vector<RecordAxisColumn>& record_axes, const
 }
 
 std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
-  static const std::regex form(R"(([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");
+  // A later contact's field (contacts[1].clearance, contacts[2].stator.mass):
+  // record k - 1 of more_contacts, its stator's fields flat (model.h, ContactRecord).
+  static const std::regex contact(R"(contacts\[([0-9]+)\]\.([a-z_]+)(\.([a-z_]+))?)");
   std::smatch m;
+  if (std::regex_match(path, m, contact) && std::stoi(m[1].str()) > 0) {
+    const std::string field = m[4].matched ? m[2].str() + "_" + m[4].str() : m[2].str();
+    return RecordAxisColumn{model::ColumnName(path), "model." + path, "more_contacts",
+                            fmt::format("$[{}].{}", std::stoi(m[1].str()) - 1, field)};
+  }
+  static const std::regex form(R"(([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");
   if (!std::regex_match(path, m, form)) return std::nullopt;
   return RecordAxisColumn{model::ColumnName(path), "model." + path, model::ColumnName(m[1].str()),
                           fmt::format("$[{}].{}", m[2].str(), m[3].str())};

@@ -449,31 +449,176 @@ std::vector<std::string> ModelKeysBelow(const std::string& prefix) {
 }
 
 // Reads the map at `prefix` below `model` (a section or a group in it).
-void ReadModelMap(Reader& r, const YAML::Node& node, const std::string& prefix, Study& s) {
-  r.ForEachEntry(node, "model." + prefix.substr(0, prefix.size() - 1), ModelKeysBelow(prefix),
+// `shown` is how its keys are named in messages ("model." + prefix, or
+// "model.contacts[0].stator." for the first contact's stator).
+void ReadModelMap(Reader& r, const YAML::Node& node, const std::string& prefix, Study& s, std::string shown = "") {
+  if (shown.empty()) shown = "model." + prefix;
+  r.ForEachEntry(node, shown.substr(0, shown.size() - 1), ModelKeysBelow(prefix),
                  [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
                    const std::string path = prefix + key;
                    const auto index = model::FindParameter(path);
                    if (!index) {  // a group such as rotor.material
                      s.group_marks[path] = MarkOf(k);
-                     ReadModelMap(r, v, path + ".", s);
+                     ReadModelMap(r, v, path + ".", s, shown + key + ".");
                      return;
                    }
-                   if (auto x = r.ParameterScalar(ModelParameters()[*index], v, "model." + path)) {
+                   if (auto x = r.ParameterScalar(ModelParameters()[*index], v, shown + key)) {
                      s.base[*index] = *x;
                      s.base_marks[*index] = MarkOf(k);
                    }
                  });
 }
 
+// The keys of one entry of model.contacts (its stator is a map below `stator`).
+const std::vector<std::string>& ContactKeys() {
+  static const std::vector<std::string> keys = {"location", "radius", "clearance", "friction", "law", "stiffness",
+                                                "damping", "exponent", "friction_direction", "slip_velocity", "stator"};
+  return keys;
+}
+
+// The first entry of model.contacts: the one-contact shorthand's keys
+// (rotor.contact_location, rotor.radius, contact.*, stator.*), so that
+// `contacts: [one]` is the shorthand's case bit for bit.
+void ReadFirstContact(Reader& r, const YAML::Node& entry, Study& s) {
+  const std::string where = "model.contacts[0]";
+  r.ForEachEntry(entry, where, ContactKeys(), [&](const std::string& key, const YAML::Node& k, const YAML::Node& v) {
+    if (key == "stator") {
+      s.section_marks[2] = MarkOf(k);
+      ReadModelMap(r, v, "stator.", s, where + ".stator.");
+      return;
+    }
+    const std::string path = key == "location" ? "rotor.contact_location" : key == "radius" ? "rotor.radius" : "contact." + key;
+    const size_t index = model::ParameterIndex(path);
+    if (auto x = r.ParameterScalar(ModelParameters()[index], v, where + "." + key)) {
+      s.base[index] = *x;
+      s.base_marks[index] = MarkOf(k);
+    }
+  });
+}
+
+// A later entry of model.contacts: one record of model.more_contacts
+// (model.h, ContactRecord), its words as their index, its stator flat.
+std::optional<std::vector<double>> ReadMoreContact(Reader& r, const YAML::Node& entry, const std::string& where) {
+  const ParameterSpec& spec = ModelParameters()[model::ParameterIndex("more_contacts")];
+  std::vector<std::optional<double>> fields(spec.fields.size());
+  for (size_t f = 0; f < spec.fields.size(); ++f) fields[f] = spec.fields[f].fallback;
+  bool ok = true;
+  auto put = [&](const std::string& name, const YAML::Node& v, const std::string& key) {
+    const auto f = static_cast<size_t>(spec.FieldIndex(name));
+    const auto& words = spec.fields[f].words;
+    if (!words.empty()) {
+      const std::string word = v.IsScalar() ? v.Scalar() : "";
+      const auto it = std::find(words.begin(), words.end(), word);
+      if (it == words.end()) {
+        ok = false;
+        return r.Error(v, key, fmt::format("must be one of {}, got {}", fmt::join(words, ", "), word.empty() ? "a non-word" : "'" + word + "'"));
+      }
+      fields[f] = static_cast<double>(it - words.begin());
+      return;
+    }
+    if (auto x = r.Number(v, key)) {
+      if (auto rule = model::CheckField(spec.fields[f], *x); !rule.empty()) {
+        ok = false;
+        r.Error(v, key, rule);
+      } else {
+        fields[f] = *x;
+      }
+    } else {
+      ok = false;
+    }
+  };
+  if (!entry.IsMap()) {
+    r.Error(entry, where, "must be a map of the contact's keys ({location, radius, clearance, friction, stator, ...})");
+    return std::nullopt;
+  }
+  r.ForEachEntry(entry, where, ContactKeys(), [&](const std::string& key, const YAML::Node&, const YAML::Node& v) {
+    if (key != "stator") return put(key, v, where + "." + key);
+    const std::vector<std::string> stator_keys = {"type", "mass", "stiffness", "damping"};
+    std::string type = "point_mass";
+    if (v.IsMap() && v["type"] && v["type"].IsScalar()) type = v["type"].Scalar();
+    if (type == "modal" || type == "nested") {
+      ok = false;
+      return r.Error(v["type"], where + ".stator.type",
+                     "a contact after the first takes a lumped stator (point_mass, rotor_only or seal): a " + type +
+                         " stator sits at the first contact, model.contacts[0]");
+    }
+    r.ForEachEntry(v, where + ".stator", stator_keys, [&](const std::string& k, const YAML::Node&, const YAML::Node& x) {
+      if (type == "rotor_only" && k != "type" && k != "stiffness") {
+        ok = false;
+        return r.Error(x, where + ".stator." + k, "applies to stator type point_mass, seal, not rotor_only");
+      }
+      put(k == "type" ? "stator_type" : "stator_" + k, x, where + ".stator." + k);
+    });
+  });
+  for (size_t f = 0; f < spec.fields.size(); ++f)
+    if (!fields[f] && ok) {
+      ok = false;
+      const std::string name(spec.fields[f].name);
+      r.Error(entry, where + "." + (name.rfind("stator_", 0) == 0 ? "stator." + name.substr(7) : name), "is required");
+    }
+  if (!ok) return std::nullopt;
+  std::vector<double> flat;
+  for (const auto& x : fields) flat.push_back(*x);
+  return flat;
+}
+
+// model.contacts: several contacts (contract section "Several contacts").
+void ReadContacts(Reader& r, const YAML::Node& key_node, const YAML::Node& list, Study& s) {
+  if (!list.IsSequence() || list.size() == 0) {
+    r.Error(list, "model.contacts", "must be a non-empty list of contacts ({location, radius, clearance, friction, stator: {...}})");
+    return;
+  }
+  s.section_marks[2] = s.section_marks[3] = MarkOf(list[0]);
+  if (!list[0].IsMap()) {
+    r.Error(list[0], "model.contacts[0]", "must be a map of the contact's keys ({location, radius, clearance, friction, stator, ...})");
+    return;
+  }
+  ReadFirstContact(r, list[0], s);
+  if (list.size() == 1) return;
+  std::vector<double> flat;
+  bool ok = true;
+  for (size_t c = 1; c < list.size(); ++c) {
+    auto record = ReadMoreContact(r, list[c], fmt::format("model.contacts[{}]", c));
+    ok = ok && record.has_value();
+    if (record) flat.insert(flat.end(), record->begin(), record->end());
+  }
+  if (!ok) return;
+  const size_t index = model::ParameterIndex("more_contacts");
+  s.base[index] = flat;
+  s.base_marks[index] = MarkOf(key_node);
+}
+
 void ReadModel(Reader& r, const YAML::Node& node, Study& s) {
   s.section_marks[0] = MarkOf(node);
-  const std::vector<std::string> sections = {"rotor", "stator", "contact"};
+  const std::vector<std::string> sections = {"rotor", "stator", "contact", "contacts"};
+  std::optional<SourceMark> shorthand, contacts;
   r.ForEachEntry(node, "model", sections, [&](const std::string& section, const YAML::Node& key_node, const YAML::Node& value) {
+    if (section == "contacts") {
+      contacts = MarkOf(key_node);
+      ReadContacts(r, key_node, value, s);
+      return;
+    }
     const size_t which = static_cast<size_t>(std::find(sections.begin(), sections.end(), section) - sections.begin());
-    s.section_marks[which + 1] = MarkOf(key_node);
+    if (section != "rotor") shorthand = MarkOf(key_node);
+    if (!(contacts && section != "rotor")) s.section_marks[which + 1] = MarkOf(key_node);
     ReadModelMap(r, value, section + ".", s);
   });
+  if (!contacts) return;
+  // model.contacts names every contact: the shorthand's places say it twice.
+  if (shorthand)
+    r.Error(*shorthand, "model",
+            "give the contacts either as model.contacts or as model.contact with model.stator (the one-contact "
+            "shorthand), not both");
+  // The first contact's place and radius belong to model.contacts[0].
+  const YAML::Node rotor = node["rotor"];
+  if (!rotor || !rotor.IsMap()) return;
+  for (const auto& entry : rotor) {
+    const std::string key = entry.first.Scalar();
+    if (key == "contact_location" || key == "radius")
+      r.Error(entry.first, "model.rotor." + key,
+              fmt::format("with model.contacts, each contact gives its own {} (model.contacts[0].{})",
+                          key == "radius" ? "radius" : "location", key == "radius" ? "radius" : "location"));
+  }
 }
 
 // The keys directly below `prefix` (e.g. "analyses.transient.") among the
@@ -672,6 +817,10 @@ void CheckRecordAxes(Reader& r, const Study& s) {
                 fmt::format("model.{} holds a table against speed: its entries are not swept one by one (give a study "
                             "per table, or the coefficients as constants)",
                             ModelParameters()[axis.parameter].path));
+      else if (static_cast<size_t>(axis.element) >= records * fields && ModelParameters()[axis.parameter].path == "more_contacts")
+        r.Error(axis.mark, "model." + axis.path,
+                fmt::format("model.contacts lists {} entr{}: index {} does not exist (indices start at 0)", records + 1,
+                            records == 0 ? "y" : "ies", static_cast<size_t>(axis.element) / fields + 1));
       else if (static_cast<size_t>(axis.element) >= records * fields)
         r.Error(axis.mark, "model." + axis.path,
                 fmt::format("model.{} lists {} entr{}: index {} does not exist (indices start at 0)",
@@ -761,8 +910,48 @@ void CompleteSettingAxes(Reader& r, Study& s) {
 }
 
 // One sweep axis: a list form of values of the parameter's kind.
+// A field of one contact as an axis (model.contacts[k].clearance): the
+// first contact's fields are the shorthand's keys, a later one's a field of
+// its model.more_contacts record; "" when `key` names no contact field.
+std::string ContactAxisPath(const std::string& key, std::string* field_error) {
+  static const std::regex form(R"(model\.contacts\[([0-9]+)\]\.([a-z_]+)(\.([a-z_]+))?)");
+  std::smatch m;
+  if (!std::regex_match(key, m, form)) return {};
+  const std::string field = m[2].str(), sub = m[4].str();
+  const bool stator = field == "stator";
+  const auto& keys = ContactKeys();
+  if (std::find(keys.begin(), keys.end(), field) == keys.end() || stator == sub.empty()) {
+    *field_error = fmt::format("a contact's fields are {} (its stator's: stator.mass, stator.stiffness, ...)",
+                               fmt::format("{}", fmt::join(keys, ", ")));
+    return {};
+  }
+  if (m[1].str().size() > 6) {
+    *field_error = "index " + m[1].str() + " does not exist";
+    return {};
+  }
+  const int k = std::stoi(m[1].str());
+  if (k == 0) {
+    if (stator) return "model.stator." + sub;
+    if (field == "location") return "model.rotor.contact_location";
+    if (field == "radius") return "model.rotor.radius";
+    return "model.contact." + field;
+  }
+  return fmt::format("model.more_contacts[{}].{}", k - 1, stator ? "stator_" + sub : field);
+}
+
 void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, Study& s,
               std::vector<SweepAxis>& axes) {
+  if (key.rfind("model.contacts[", 0) == 0) {
+    std::string why;
+    const std::string path = ContactAxisPath(key, &why);
+    if (path.empty()) return r.Error(key_node, key, why.empty() ? "not a field of a contact (e.g. model.contacts[1].clearance)" : why);
+    const size_t before = axes.size();
+    ReadAxis(r, path, key_node, node, s, axes);
+    // A later contact's axis is named as written (its column contacts_1_clearance);
+    // the first's is its shorthand key's.
+    if (axes.size() > before && path.rfind("model.more_contacts", 0) == 0) axes.back().path = key.substr(6);
+    return;
+  }
   if (key.find('[') != std::string::npos) {
     ReadRecordAxis(r, key, key_node, node, axes);
     return;

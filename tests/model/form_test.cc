@@ -54,6 +54,10 @@ class Writer {
     std::vector<double> numbers;
     void Visit(std::string_view, double* x, const Field&) { numbers.push_back(*x); }
     void Visit(std::string_view, int* x, const Field&) { numbers.push_back(*x); }
+    template <size_t N>
+    void VisitWordIndex(std::string_view, double* x, const std::array<std::string_view, N>&, const Field&) {
+      numbers.push_back(*x);
+    }
   };
 
  private:

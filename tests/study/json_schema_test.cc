@@ -83,8 +83,35 @@ TEST_F(StudySchema, ListsEveryModelParameterOfTheRegistryAndNoOther) {
   std::set<std::string> in_schema;
   Leaves(schema_["properties"]["model"]["properties"], "", in_schema);
   std::set<std::string> in_registry;
-  for (const auto& spec : model::ModelParameters()) in_registry.insert(std::string(spec.path));
+  // The contacts after the first are written as model.contacts (its entry 0
+  // is the shorthand's keys): the schema names the key of the file.
+  for (const auto& spec : model::ModelParameters())
+    in_registry.insert(spec.path == "more_contacts" ? std::string("contacts") : std::string(spec.path));
   EXPECT_EQ(in_schema, in_registry);
+}
+
+// model.contacts: each entry has a contact's keys, its place and radius, and
+// the stator section's schema.
+TEST_F(StudySchema, ContactsListTheContactKeysAndAStator) {
+  const auto items = SchemaNode(schema_, "contacts")["items"];
+  std::set<std::string> fields, expected = {"location", "radius", "stator"};
+  for (const auto& f : items["properties"]) fields.insert(f.first.Scalar());
+  for (const auto& spec : model::ModelParameters())
+    if (spec.path.rfind("contact.", 0) == 0) expected.insert(spec.path.substr(8));
+  EXPECT_EQ(fields, expected);
+  std::set<std::string> stator_keys, stator_expected;
+  for (const auto& f : items["properties"]["stator"]["properties"]) stator_keys.insert(f.first.Scalar());
+  for (const auto& f : schema_["properties"]["model"]["properties"]["stator"]["properties"]) stator_expected.insert(f.first.Scalar());
+  EXPECT_EQ(stator_keys, stator_expected);
+  // Every field of a later contact's record is a key of an entry (stator_x: stator.x).
+  const auto& more = model::ModelParameters()[model::ParameterIndex("more_contacts")];
+  for (const auto& f : more.fields) {
+    const std::string name(f.name);
+    if (name.rfind("stator_", 0) == 0)
+      EXPECT_TRUE(stator_keys.count(name.substr(7))) << name;
+    else
+      EXPECT_TRUE(fields.count(name)) << name;
+  }
 }
 
 TEST_F(StudySchema, WordParametersListTheSameWords) {
@@ -101,7 +128,7 @@ TEST_F(StudySchema, WordParametersListTheSameWords) {
 
 TEST_F(StudySchema, RecordParametersListTheSameFields) {
   for (const auto& spec : model::ModelParameters()) {
-    if (spec.kind != model::ParameterKind::kRecords) continue;
+    if (spec.kind != model::ParameterKind::kRecords || spec.path == "more_contacts") continue;  // (test above)
     std::set<std::string> fields, expected, required, expected_required;
     const auto items = SchemaNode(schema_, spec.path)["items"];
     for (const auto& f : items["properties"]) fields.insert(f.first.Scalar());

@@ -44,6 +44,17 @@ TEST(ReadmeTables, ModelParameterTableIsTheGeneratedOne) {
 TEST(ReadmeTables, GeneratedTableHasARowPerModelParameterAndField) {
   const std::string readme = model::ReadmeParameterTable();
   for (const auto& spec : model::ModelParameters()) {
+    if (spec.path == "more_contacts") {  // written as model.contacts: a row per key of an entry
+      EXPECT_NE(readme.find("| `model.contacts` |"), std::string::npos);
+      for (const auto& f : spec.fields) {
+        const std::string name(f.name);
+        const std::string key = name.rfind("stator_", 0) == 0 ? "stator." + name.substr(7) : name;
+        EXPECT_NE(readme.find(fmt::format("| `model.contacts[].{}` | {} |", key, f.unit.empty() ? "-" : std::string(f.unit))),
+                  std::string::npos)
+            << key;
+      }
+      continue;
+    }
     const std::string rule = model::ToString(spec.rule);
     const std::string applies = model::AppliesText(spec);
     const std::string start = "| `model." + std::string(spec.path) + "` | " + (spec.unit.empty() ? "-" : std::string(spec.unit)) + " | ";
