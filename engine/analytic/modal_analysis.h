@@ -43,9 +43,10 @@ struct ModeShapePoint {
   double x_amplitude = 0, x_phase_deg = 0, y_amplitude = 0, y_phase_deg = 0;
 };
 
-/// Where a forward mode's damped frequency equals the running speed.
+/// Where a mode's damped frequency equals the running speed: a forward mode's
+/// (and, on the two-plane model, a backward or mixed one's).
 struct CriticalSpeed {
-  int k = 1;                 ///< the forward mode's rank
+  int k = 1;                 ///< the mode's rank within its whirl word
   Whirl whirl = Whirl::kForward;
   double speed_rpm = 0;
   double damping_ratio = 0;  ///< of that mode at that speed
@@ -64,9 +65,10 @@ struct ModalResult {
 double LogDecrement(double damping_ratio);
 
 /// The modal analysis of one case; `stop` (Ctrl-C) is read before each speed.
-/// A finite-element rotor on anisotropic or cross-coupled bearings or seals is
-/// solved on the two-plane model (two_plane.h: its modes and their whirl; no
-/// shapes or critical speeds yet), every other rotor on its one-plane model.
+/// A finite-element rotor on anisotropic or cross-coupled bearings or seals,
+/// or on pedestals, is solved on the two-plane model (two_plane.h: its modes,
+/// their whirl and shapes, and the crossings of 1x by forward, backward and
+/// mixed modes), every other rotor on its one-plane model (forward crossings).
 ModalResult EvaluateModal(const ModalConfig& config, const model::Model& model,
                           const std::atomic<bool>* stop = nullptr);
 

@@ -11,7 +11,9 @@
 
 #include "engine/analytic/orbit.h"
 #include "engine/common/units.h"
+#include "engine/model/bearing_coefficients.h"
 #include "engine/model/rotor_stations.h"
+#include "engine/model/two_plane.h"
 
 namespace studyrun::analytic {
 
@@ -48,6 +50,42 @@ namespace {
 // Reciprocal condition of the dynamic stiffness below which a speed is taken
 // as an undamped resonance (a light damping ratio zeta gives about 2 zeta).
 constexpr double kSingular = 1e-12;
+
+// A finite-element rotor on anisotropic, cross-coupled or tabulated supports,
+// or on pedestals: the two-plane model (two_plane.h) on the same modal basis,
+// each plane its own coordinates. The unbalance's force rotates with the
+// shaft, F = U w^2 (cos(w t + phi), sin(w t + phi)): phasors X = U w^2 e^{j phi},
+// Y = -j X. The response's orbits are ellipses.
+UnbalanceResult TwoPlaneUnbalance(const UnbalanceConfig& config, const model::Model& m,
+                                  const std::vector<Eigen::RowVectorXd>& probes, const Eigen::VectorXcd& force) {
+  const auto& fe = *m.rotor.As<model::FiniteElementRotor>();
+  const model::TwoPlaneRotor rotor(fe);
+  const Eigen::Index n = force.size();
+  const Complex j(0, 1);
+  UnbalanceResult out;
+  Eigen::VectorXcd planes(2 * n);
+  for (double rpm : config.speeds_rpm) {
+    const double w = RpmToRadS(rpm);
+    planes << force * (w * w), -j * force * (w * w);
+    const Eigen::VectorXcd q = rotor.SynchronousResponse(w, planes);
+    for (size_t p = 0; p < probes.size(); ++p) {
+      const Eigen::RowVectorXcd row = probes[p].cast<Complex>();
+      const PlanePhasors phasors{(row * q.head(n)).value(), (row * q.segment(n, n)).value()};
+      const Complex reading = ProbeReading(phasors, config.probes[p].angle_deg);
+      const Orbit orbit = OrbitOf(phasors);
+      out.response.push_back({rpm, static_cast<int>(p + 1), std::abs(reading), PhaseDeg(reading), orbit.major, orbit.minor});
+    }
+    for (size_t b = 0; b < fe.bearings.size(); ++b) {
+      const auto [fx, fy] = rotor.BearingLoad(q, b, w);
+      const PlanePhasors phasors{fx, fy};
+      const Orbit orbit = OrbitOf(phasors);
+      out.bearing_loads.push_back({rpm, static_cast<int>(b + 1), fe.bearings[b].location, orbit.major, orbit.minor,
+                                   std::abs(fx), PhaseDeg(fx), std::abs(fy), PhaseDeg(fy)});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Model& m) {
@@ -64,6 +102,8 @@ UnbalanceResult EvaluateUnbalance(const UnbalanceConfig& config, const model::Mo
   std::vector<Eigen::RowVectorXd> probes;
   for (size_t p = 0; p < config.probes.size(); ++p)
     probes.push_back(ShapeOrRefuse(full, config.probes[p].location ? config.probes[p].location : RotorsOwnLocation(m.rotor, true), fmt::format("analyses.unbalance.probes[{}].location", p)));
+  if (const auto* fe = m.rotor.As<model::FiniteElementRotor>(); fe && (config.two_plane || !model::HasIsotropicSupports(*fe)))
+    return TwoPlaneUnbalance(config, m, probes, force);
   UnbalanceResult out;
   Eigen::MatrixXcd a(n, n);
   for (double rpm : config.speeds_rpm) {

@@ -8,6 +8,9 @@
 // probe along angle theta the reading is Re(P e^{j Omega t}), P = Z e^{-j theta}:
 // amplitudes 0-peak; phases in degrees, negative = lagging the unbalance's
 // angular reference on the shaft. Bearing loads: (k + j Omega c) Z at each bearing.
+// A finite-element rotor on anisotropic, cross-coupled or tabulated supports,
+// or on pedestals, is solved on the two-plane model (two_plane.h): x and y
+// each on the same modal basis, orbits elliptical.
 #include <optional>
 #include <vector>
 
@@ -30,6 +33,9 @@ struct UnbalanceConfig {
   std::vector<double> speeds_rpm;
   std::vector<UnbalanceMass> unbalances;
   std::vector<UnbalanceProbe> probes;
+  /// Not a study key: a finite-element rotor on isotropic supports through
+  /// the two-plane model too (the tests' check that both models agree).
+  bool two_plane = false;
 };
 
 struct UnbalancePoint {

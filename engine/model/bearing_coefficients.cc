@@ -54,7 +54,7 @@ bool IsIsotropic(const Bearing& b) {
 
 bool HasIsotropicSupports(const FiniteElementRotor& rotor) {
   for (const auto& b : rotor.bearings)
-    if (!IsIsotropic(b)) return false;
+    if (!IsIsotropic(b) || b.HasPedestal()) return false;  // a pedestal's degrees of freedom: the two-plane model's
   for (const auto& s : rotor.seals)
     if (!IsIsotropic(s)) return false;
   return true;

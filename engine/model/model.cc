@@ -180,6 +180,20 @@ void CheckFiniteElementRotor(const ParameterSet& v, std::vector<ParameterIssue>&
   for (size_t b = 0; b < fe.bearings.size(); ++b)
     if (auto rule = CheckCoefficientForms(fe.bearings[b]); !rule.empty())
       issues.push_back({I().rotor_bearings, fmt::format("entry {}: {}", b + 1, rule)});
+  // A pedestal is a mass on its own spring to ground: both > 0 (a massless
+  // one is a spring in series, which the bearing's coefficients can hold).
+  for (size_t b = 0; b < fe.bearings.size(); ++b) {
+    const Bearing& p = fe.bearings[b];
+    if (p.HasPedestal() && !(p.pedestal_mass > 0 && p.pedestal_stiffness > 0))
+      issues.push_back({I().rotor_bearings,
+                        fmt::format("entry {}: a pedestal needs pedestal_mass > 0 and pedestal_stiffness > 0, got {:g} kg "
+                                    "and {:g} N/m (a massless pedestal is a spring in series: fold it into the bearing's "
+                                    "coefficients)",
+                                    b + 1, p.pedestal_mass, p.pedestal_stiffness)});
+  }
+  for (size_t b = 0; b < fe.seals.size(); ++b)
+    if (fe.seals[b].HasPedestal())
+      issues.push_back({I().rotor_seals, fmt::format("entry {}: a seal sits in the casing: it takes no pedestal", b + 1)});
   // The disks as written (the built model has their geometry's inertias).
   const auto disk_rows = Records(v, I().rotor_disks);
   for (size_t d = 0; d < disk_rows.size(); ++d) {

@@ -176,6 +176,12 @@ struct Bearing {
   /// speed) and hold (1 = extrapolate: hold). The builder folds the rows into
   /// the first record's `table` (bearing_coefficients.h reads it).
   double table_rows = 0, speed_rpm = 0, hold = 0;
+  /// A pedestal under the bearing (mass 0: none): the bearing joins the shaft
+  /// to a mass m_p held to ground by its own spring k_p and damper c_p, in
+  /// series (the casing's compliance), the same in x and y. The two-plane
+  /// model holds it (its two degrees of freedom); a seal takes none.
+  double pedestal_mass = 0, pedestal_stiffness = 0, pedestal_damping = 0;
+  bool HasPedestal() const { return pedestal_mass > 0 || pedestal_stiffness > 0 || pedestal_damping > 0; }
   struct Table {
     std::vector<double> speeds_rpm;                ///< strictly increasing, >= 2 rows
     std::vector<std::array<double, 10>> values;    ///< stiffness, damping, kxx, kxy, kyx, kyy, cxx, cxy, cyx, cyy per row
@@ -199,6 +205,11 @@ struct Bearing {
              {"", Rule::kNonNegative, "written by the reader from speeds_rpm: rows of this record's table (0: constants)", 0.0});
     a->Visit("speed_rpm", &speed_rpm, {"rpm", Rule::kNonNegative, "written by the reader: this table row's speed", 0.0});
     a->Visit("hold", &hold, {"", Rule::kNonNegative, "written by the reader: 1 = extrapolate: hold", 0.0});
+    a->Visit("pedestal_mass", &pedestal_mass,
+             {"kg", Rule::kNonNegative, "pedestal mass m_p under the bearing (0 = none; with pedestal_stiffness > 0)", 0.0});
+    a->Visit("pedestal_stiffness", &pedestal_stiffness,
+             {"N/m", Rule::kNonNegative, "pedestal spring to ground k_p, in series with the bearing", 0.0});
+    a->Visit("pedestal_damping", &pedestal_damping, {"N s/m", Rule::kNonNegative, "pedestal damper to ground c_p", 0.0});
   }
 };
 struct FiniteElementRotor {

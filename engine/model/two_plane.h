@@ -41,7 +41,11 @@ enum class Whirl { kForward, kBackward, kMixed };
 struct TwoPlaneMode {
   double frequency_hz = 0;   ///< Im s / 2 pi of the eigenvalue s (Im s > 0)
   double damping_ratio = 0;  ///< -Re s / |s|
+  double log_decrement = 0;  ///< -2 pi Re s / Im s
   Whirl whirl = Whirl::kForward;
+  /// With vectors asked for: every node's displacement phasors against
+  /// e^{j Im(s) t}, x(t) = Re(X e^{j w t}), y(t) = Re(Y e^{j w t}) (unscaled).
+  Eigen::VectorXcd x, y;
 };
 
 /// The rotor in the modal coordinates of its one-plane undamped modes (every
@@ -58,23 +62,48 @@ class TwoPlaneRotor {
   /// direction (forward, backward, mixed: the orbits of the nodes turn both
   /// ways; a mode of line orbits alone counts as forward), in that order, each ascending in frequency; overdamped
   /// (real) eigenvalues are left out.
-  std::vector<TwoPlaneMode> WhirlModes(double spin_rad_s, int count) const;
+  std::vector<TwoPlaneMode> WhirlModes(double spin_rad_s, int count, bool vectors = false) const;
   int modes() const { return static_cast<int>(omega_.size()); }
+  /// Degrees of freedom: 2 modes() modal coordinates (x plane, then y), then
+  /// x and y of each pedestal (Bearing::pedestal_mass), in bearing order.
+  int dofs() const { return static_cast<int>(mass_.size()); }
+
+  /// The steady response q to a force F e^{j w t} at w = spin (synchronous:
+  /// the unbalance), F given in the modal coordinates of each plane
+  /// (2 modes(); the pedestals carry none): solves
+  ///   (K(w) - w^2 M + j w (C(w) + w G)) q = F;
+  /// returns the full q (dofs()). Throws std::runtime_error where that is
+  /// singular (an undamped resonance), with the speed.
+  Eigen::VectorXcd SynchronousResponse(double spin_rad_s, const Eigen::VectorXcd& modal_force) const;
+  /// The x and y displacement phasors at node `node` of a response q.
+  std::pair<std::complex<double>, std::complex<double>> NodeOf(const Eigen::VectorXcd& q, int node) const;
+  /// The force a bearing passes to ground, or to its pedestal, at spin w of a
+  /// response q: (K + j w C)(u_shaft - u_pedestal) (x, y phasors).
+  std::pair<std::complex<double>, std::complex<double>> BearingLoad(const Eigen::VectorXcd& q, size_t bearing,
+                                                                    double spin_rad_s) const;
 
  private:
   struct Support {
     Bearing record;
     Eigen::VectorXd shape;   // the basis at the support's node's displacement
     double basis_stiffness;  // the mean direct stiffness the basis holds
+    int pedestal = -1;       // index of its pedestal's x dof in the state (its y: + 1), or -1
   };
+  /// Adds a support's coefficients c (its pedestal's coupling included) to
+  /// the stiffness and damping matrices (dofs() square).
   void Add(const Support& s, const SupportCoefficients& c, Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const;
+  /// The stiffness and damping at spin w: the constant part and each table's share.
+  void AtSpeed(double spin_rad_s, Eigen::MatrixXd& stiffness, Eigen::MatrixXd& damping) const;
 
+  std::vector<Support> bearings_;   // every bearing in order (BearingLoad)
   std::vector<Support> tabulated_;  // supports tabulated against speed
   Eigen::VectorXd omega_;      // natural frequencies of the basis [rad/s]
   Eigen::VectorXd own_damping_; // 2 zeta_i omega_i
   Eigen::MatrixXd gyroscopic_;  // Phi^T G1 Phi (zero when rotor.gyroscopic is false)
   Eigen::MatrixXd displacement_;  // the basis at every node's displacement: nodes x modes
-  Eigen::MatrixXd stiffness_, damping_;  // 2m x 2m: the constant supports less the basis's mean direct stiffness, and dampers
+  Eigen::MatrixXd stiffness_, damping_;  // dofs() square: the constant supports less the basis's mean direct stiffness, and dampers
+  Eigen::VectorXd mass_;       // the diagonal mass: 1 for a modal coordinate, m_p for a pedestal's
+  Eigen::VectorXd base_;       // the diagonal stiffness the basis holds: omega_i^2 (modal), 0 (pedestal)
 };
 
 }  // namespace studyrun::model

@@ -1,6 +1,7 @@
 // The supports' part of the pre-flight: a finite-element rotor on anisotropic
-// or cross-coupled bearings or seals is described by the two-plane model
-// (engine/model/two_plane.h), which the modal analysis reads. The rub
+// or cross-coupled bearings or seals, or on pedestals, is described by the
+// two-plane model (engine/model/two_plane.h), which the modal analysis and the
+// unbalance response read. The rub
 // analyses (analytic, transient) read the one-plane modal rotor, which holds
 // only each support's mean direct terms: rather than answer for another
 // machine, such a study with a rub analysis is refused at the support's key.
@@ -30,6 +31,7 @@ class Supports final : public Contribution {
     if (!built) return;
     const model::FiniteElementRotor& fe = *built;
     const study::Study& s = plan.study();
+    RefusePedestals(plan, fe, bearings, f);
     for (const auto& [list, parameter] : {std::pair{&fe.bearings, bearings}, std::pair{&fe.seals, seals}})
       for (size_t i = 0; i < list->size(); ++i) {
         const model::Bearing& b = (*list)[i];
@@ -47,25 +49,39 @@ class Supports final : public Contribution {
         // direct terms): they would answer for another machine.
         std::string one_plane;
         for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
-                                       std::pair{s.unbalance.has_value(), "unbalance"}, std::pair{s.statics.has_value(), "static"}})
+                                       std::pair{s.statics.has_value(), "static"}})
           if (on) one_plane += (one_plane.empty() ? "analyses." : ", analyses.") + std::string(name);
         if (one_plane.empty()) continue;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
                   fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
-                              "only analyses.modal reads the two-plane model that holds it; {} read{} the one-plane "
-                              "model and need{} constant isotropic supports",
+                              "analyses.modal and analyses.unbalance read the two-plane model that holds it; {} read{} "
+                              "the one-plane model and need{} constant isotropic supports",
                               i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled", one_plane,
                               one_plane.find(',') == std::string::npos ? "s" : "", one_plane.find(',') == std::string::npos ? "s" : "")},
                  key);
         return;
       }
-    // The two-plane model's modal analysis gives modes and their whirl, not
-    // yet their shapes: say so rather than leave mode_shapes empty.
-    if (s.modal && s.modal->shapes && !model::HasIsotropicSupports(fe))
-      f.Refuse({s.file, s.SettingMark("analyses.modal.shapes"), "analyses.modal.shapes",
-                "the mode shapes of a rotor on anisotropic, cross-coupled or tabulated supports (the two-plane model) "
-                "are not computed yet: leave shapes out (its modes, damping and whirl are)"},
-               "shapes");
+  }
+
+  // A bearing on a pedestal: its two degrees of freedom are the two-plane
+  // model's, which the rub analyses and the static deflection do not read.
+  static void RefusePedestals(const study::Plan& plan, const model::FiniteElementRotor& fe, size_t parameter, Findings& f) {
+    const study::Study& s = plan.study();
+    for (size_t i = 0; i < fe.bearings.size(); ++i) {
+      if (!fe.bearings[i].HasPedestal()) continue;
+      std::string readers;
+      for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
+                                     std::pair{s.statics.has_value(), "static"}})
+        if (on) readers += (readers.empty() ? "analyses." : ", analyses.") + std::string(name);
+      if (readers.empty()) return;
+      const std::string key = "model." + model::ModelParameters()[parameter].path;
+      f.Refuse({s.file, plan.MarkOf(parameter), key,
+                fmt::format("entry {} sits on a pedestal: analyses.modal and analyses.unbalance hold it (the two-plane "
+                            "model); {} do{} not yet",
+                            i + 1, readers, readers.find(',') == std::string::npos ? "es" : "")},
+               key + "pedestal");
+      return;
+    }
   }
 };
 

@@ -329,7 +329,7 @@ class Reader {
           return;
         }
         const auto f = static_cast<size_t>(spec.FieldIndex(name));
-        if (tabular && name != "location" && v.IsSequence()) {  // a coefficient's column of a table
+        if (tabular && name != "location" && name.rfind("pedestal_", 0) != 0 && v.IsSequence()) {  // a coefficient's column of a table
           std::vector<double> column;
           for (size_t i = 0; i < v.size(); ++i) {
             const std::string element = fmt::format("{}[{}]", field_key, i);

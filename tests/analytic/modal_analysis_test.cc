@@ -3,6 +3,7 @@
 // ratio of successive peaks of an independently integrated free decay),
 // critical speeds against the Jeffcott closed form, and mode shapes against
 // a pinned-pinned beam's sin(k pi z / L).
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -196,6 +197,84 @@ TEST(ModalAnalysis, FiniteElementShapesAreNormalisedAndOptIn) {
     EXPECT_NEAR(largest, 1.0, 1e-12);
     EXPECT_DOUBLE_EQ(r.shapes[mode * nodes].z, 0.0);
     EXPECT_NEAR(r.shapes[mode * nodes + nodes - 1].z, 0.56, 1e-12);
+  }
+}
+
+// The two-plane model (anisotropic bearings): undamped and without gyroscopic
+// moments, each mode moves in x alone or in y alone at a natural frequency of
+// the rotor on isotropic kxx or kyy supports (the one-plane model): those are
+// its critical speeds, each crossing found between the grid's speeds; its
+// shapes are line orbits, normalised to 1.
+TEST(ModalAnalysis, TwoPlaneCriticalSpeedsAndShapesOfUncoupledPlanes) {
+  model::Model m = examples::TwoDiskRotor(20, 0, 0, false);
+  model::Model in_x = m, in_y = m;
+  in_x.rotor.As<model::FiniteElementRotor>()->bearings = {{0.0, 2e6, 0}, {0.56, 2e6, 0}};
+  in_y.rotor.As<model::FiniteElementRotor>()->bearings = {{0.0, 5e5, 0}, {0.56, 5e5, 0}};
+  auto& fe = *m.rotor.As<model::FiniteElementRotor>();
+  fe.bearings = {{0.0}, {0.56}};
+  for (auto& b : fe.bearings) b.kxx = 2e6, b.kyy = 5e5;
+  std::vector<double> expected_rpm;
+  for (const auto* r : {&in_x, &in_y})
+    for (const auto& mode : model::MakeFullModalModel(r->rotor, 2).modal.modes)
+      expected_rpm.push_back(mode.natural_frequency * 60 / kTwoPi);
+  std::sort(expected_rpm.begin(), expected_rpm.end());
+  ModalConfig config;
+  config.speeds_rpm = {0, 1500, 3000, 4500, 6000, 7500, 9000};
+  config.modes = 2;
+  const auto r = EvaluateModal(config, m);
+  std::vector<double> got;
+  for (const auto& c : r.critical_speeds) {
+    EXPECT_EQ(c.whirl, Whirl::kForward);  // line orbits count as forward
+    EXPECT_NEAR(c.damping_ratio, 0, 1e-9);
+    got.push_back(c.speed_rpm);
+  }
+  std::sort(got.begin(), got.end());
+  ASSERT_EQ(got.size(), 2u) << "k = 1 and 2 below 9000 rpm";
+  EXPECT_LT(expected_rpm[1], 9000);
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(got[i] / expected_rpm[i], 1, 1e-9) << i;
+  config.speeds_rpm = {3000};
+  config.shapes = true;
+  const auto shaped = EvaluateModal(config, m);
+  const size_t nodes = model::MakeFullModalModel(m.rotor, 2).station_z.size();
+  ASSERT_EQ(shaped.shapes.size(), shaped.modes.size() * nodes);
+  for (size_t mode = 0; mode < shaped.modes.size(); ++mode) {
+    double largest = 0, x = 0, y = 0;
+    for (size_t i = 0; i < nodes; ++i) {
+      const auto& p = shaped.shapes[mode * nodes + i];
+      largest = std::max({largest, p.x_amplitude, p.y_amplitude});
+      x = std::max(x, p.x_amplitude);
+      y = std::max(y, p.y_amplitude);
+    }
+    EXPECT_NEAR(largest, 1.0, 1e-12);
+    EXPECT_LT(std::min(x, y), 1e-9) << "mode " << mode << ": a line orbit";
+  }
+}
+
+// A gyroscopic rotor on anisotropic bearings: a backward mode falls with
+// speed and can cross 1x only if it reaches it; the forward crossings are
+// where the forward mode's frequency equals the speed, checked on the grid's
+// modes themselves (the refined speed's gap closes).
+TEST(ModalAnalysis, TwoPlaneCrossingsCloseTheirGap) {
+  model::Model m = examples::TwoDiskRotor(20, 40, 0.01, true);
+  auto& fe = *m.rotor.As<model::FiniteElementRotor>();
+  fe.bearings = {{0.0}, {0.56}};
+  for (auto& b : fe.bearings) b.kxx = 2e6, b.kyy = 8e5, b.cxx = b.cyy = 40;
+  ModalConfig config;
+  for (double rpm = 0; rpm <= 12000; rpm += 1000) config.speeds_rpm.push_back(rpm);
+  config.modes = 3;
+  const auto r = EvaluateModal(config, m);
+  ASSERT_FALSE(r.critical_speeds.empty());
+  for (const auto& c : r.critical_speeds) {
+    ModalConfig at = config;
+    at.speeds_rpm = {c.speed_rpm};
+    const auto there = EvaluateModal(at, m);
+    bool found = false;
+    for (const auto& p : there.modes)
+      if (p.whirl == c.whirl && p.k == c.k) {
+        EXPECT_NEAR(p.frequency_hz, c.speed_rpm / 60, 1e-6 * c.speed_rpm / 60) << c.k;
+        found = true;
+      }
+    EXPECT_TRUE(found);
   }
 }
 

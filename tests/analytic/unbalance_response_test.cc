@@ -193,6 +193,59 @@ TEST(UnbalanceResponse, FiniteElementRotorWithDampedBearingsAndGyroscopicsIsTheP
   ExpectPhysical(examples::TwoDiskRotor(28, 40, 0, true), "damped, gyroscopic");
 }
 
+// The two-plane model on an isotropic rotor is the one-plane model: every
+// probe's amplitude, phase and orbit, and every bearing load, to 1e-9.
+TEST(UnbalanceResponse, TheTwoPlaneModelOnAnIsotropicRotorIsTheOnePlaneOne) {
+  const model::Model m = examples::TwoDiskRotor(20, 40, 0.01, true);
+  UnbalanceConfig c;
+  c.speeds_rpm = {700, 2500, 7300, 11000};
+  c.unbalances = {{0.24, 1e-5, 0}, {0.3013, 4e-6, 120}};
+  c.probes = {{0.24, 0}, {0.3013, 30}, {0.4567, 90}};
+  const auto one = EvaluateUnbalance(c, m);
+  c.two_plane = true;
+  const auto two = EvaluateUnbalance(c, m);
+  ASSERT_EQ(one.response.size(), two.response.size());
+  for (size_t i = 0; i < one.response.size(); ++i) {
+    EXPECT_NEAR(two.response[i].amplitude_m / one.response[i].amplitude_m, 1, 1e-9) << i;
+    EXPECT_NEAR(two.response[i].phase_deg, one.response[i].phase_deg, 1e-7) << i;
+    EXPECT_NEAR(two.response[i].major_m / one.response[i].major_m, 1, 1e-9) << i;
+    EXPECT_NEAR(two.response[i].minor_m / one.response[i].major_m, one.response[i].minor_m / one.response[i].major_m, 1e-9) << i;
+  }
+  ASSERT_EQ(one.bearing_loads.size(), two.bearing_loads.size());
+  for (size_t i = 0; i < one.bearing_loads.size(); ++i) {
+    EXPECT_NEAR(two.bearing_loads[i].major_n / one.bearing_loads[i].major_n, 1, 1e-9) << i;
+    EXPECT_NEAR(two.bearing_loads[i].x_phase_deg, one.bearing_loads[i].x_phase_deg, 1e-7) << i;
+    EXPECT_NEAR(two.bearing_loads[i].y_amplitude_n / one.bearing_loads[i].y_amplitude_n, 1, 1e-9) << i;
+  }
+}
+
+// On bearings stiffer in x than in y the orbit is an ellipse whose axes are
+// the responses of the rotor on isotropic kxx and on kyy supports (no
+// gyroscopic moments, no damping: the planes do not couple), and a probe along
+// x reads the first, along y the second.
+TEST(UnbalanceResponse, AnisotropicBearingsGiveTheEllipseOfTheirTwoDirections) {
+  model::Model m = examples::TwoDiskRotor(20, 0, 0, false);
+  auto& fe = *m.rotor.As<model::FiniteElementRotor>();
+  model::Model in_x = m, in_y = m;
+  in_x.rotor.As<model::FiniteElementRotor>()->bearings = {{0.0, 2e6, 0}, {0.56, 2e6, 0}};
+  in_y.rotor.As<model::FiniteElementRotor>()->bearings = {{0.0, 5e5, 0}, {0.56, 5e5, 0}};
+  fe.bearings = {{0.0}, {0.56}};
+  for (auto& b : fe.bearings) b.kxx = 2e6, b.kyy = 5e5;
+  UnbalanceConfig c;
+  c.speeds_rpm = {900, 4100};
+  c.unbalances = {{0.24, 1e-5, 0}};
+  c.probes = {{0.3013, 0}, {0.3013, 90}};
+  const auto r = EvaluateUnbalance(c, m), x = EvaluateUnbalance(c, in_x), y = EvaluateUnbalance(c, in_y);
+  for (size_t s = 0; s < 2; ++s) {
+    EXPECT_NEAR(r.response[2 * s].amplitude_m / x.response[2 * s].amplitude_m, 1, 1e-9) << s;
+    EXPECT_NEAR(r.response[2 * s + 1].amplitude_m / y.response[2 * s + 1].amplitude_m, 1, 1e-9) << s;
+    EXPECT_NEAR(r.response[2 * s].major_m,
+                std::max(x.response[2 * s].amplitude_m, y.response[2 * s + 1].amplitude_m), 1e-9 * r.response[2 * s].major_m);
+    EXPECT_NEAR(r.response[2 * s].minor_m,
+                std::min(x.response[2 * s].amplitude_m, y.response[2 * s + 1].amplitude_m), 1e-9 * r.response[2 * s].major_m);
+  }
+}
+
 TEST(UnbalanceResponse, ALocationOffTheRotorOrOnAJeffcottIsRefused) {
   UnbalanceConfig c;
   c.speeds_rpm = {1000};

@@ -143,13 +143,14 @@ TEST(ModelForm, AChoiceIsItsWordsAndAKeyBelongsToTheKindsThatVisitIt) {
   EXPECT_EQ(AppliesText(ModelParameters()[ParameterIndex("rotor.radius")]), "all");
   // A record list's fields are its record type's Serialize.
   const ParameterSpec& bearings = ModelParameters()[ParameterIndex("rotor.bearings")];
-  ASSERT_EQ(bearings.fields.size(), 14u);
+  ASSERT_EQ(bearings.fields.size(), 17u);
   EXPECT_EQ(bearings.fields[2].name, "damping");
   EXPECT_EQ(bearings.fields[2].fallback, 0.0);
   EXPECT_EQ(bearings.fields[10].name, "cyy");
   EXPECT_EQ(bearings.released_fields, 3u);  // the eight coefficients came later
   EXPECT_EQ(bearings.fields[11].name, "table_rows");  // a table's rows (written by the reader from speeds_rpm)
-  EXPECT_EQ(ModelParameters()[ParameterIndex("rotor.seals")].fields.size(), 14u);
+  EXPECT_EQ(bearings.fields[14].name, "pedestal_mass");  // a pedestal under the bearing (later still)
+  EXPECT_EQ(ModelParameters()[ParameterIndex("rotor.seals")].fields.size(), 17u);
 }
 
 TEST(ModelForm, TheReleasedParametersKeepTheirEncodingOrder) {

@@ -261,5 +261,104 @@ TEST(TwoPlane, ShorthandAndEightCoefficientsAreOneBearing) {
   EXPECT_NE(CheckCoefficientForms(general).find("give one form"), std::string::npos);
 }
 
+
+// A bearing on a pedestal: a mass on its own spring and damper to ground in
+// series with the bearing. The physical matrices hold the pedestal's x and y
+// as two more degrees of freedom; the modal model must give their eigenvalues.
+Bearing OnPedestal(Bearing b, double mass, double stiffness, double damping) {
+  b.pedestal_mass = mass;
+  b.pedestal_stiffness = stiffness;
+  b.pedestal_damping = damping;
+  return b;
+}
+
+TEST(TwoPlane, PedestalRotorMatchesADenseSolveOfItsPhysicalMatrices) {
+  const FiniteElementRotor fe = FriswellRotor(6, {OnPedestal(General(0, 1e6, 0, 0, 8e5, 300, 500), 20, 5e6, 400),
+                                                  OnPedestal(General(1.5, 1.2e6, 2e5, 0, 1.2e6, 200, 200), 35, 2e7, 0)});
+  ASSERT_FALSE(HasIsotropicSupports(fe));
+  const TwoPlaneRotor rotor(fe);
+  const TwoPlaneMatrices physical = AssembleTwoPlane(fe);
+  ASSERT_EQ(rotor.dofs(), 2 * rotor.modes() + 4);
+  for (double rpm : {0.0, 4000.0}) {
+    const auto reference = DenseEigenvalues(physical, RpmToRadS(rpm));
+    auto modes = rotor.WhirlModes(RpmToRadS(rpm), 100);
+    std::sort(modes.begin(), modes.end(), [](const auto& x, const auto& y) { return x.frequency_hz < y.frequency_hz; });
+    ASSERT_EQ(modes.size(), reference.size()) << rpm;
+    for (size_t i = 0; i < 10; ++i) {
+      EXPECT_NEAR(modes[i].frequency_hz / (reference[i].imag() / kTwoPi), 1, 1e-9) << rpm << " rpm, mode " << i;
+      EXPECT_NEAR(modes[i].damping_ratio, -reference[i].real() / std::abs(reference[i]), 1e-9) << rpm << " rpm, mode " << i;
+    }
+  }
+}
+
+TEST(TwoPlane, AStiffPedestalIsTheGroundedBearing) {
+  const Bearing left = General(0, 1e6, 0, 0, 8e5, 300, 500), right = General(1.5, 1.2e6, 0, 0, 9e5, 200, 200);
+  const TwoPlaneRotor grounded(FriswellRotor(6, {left, right}));
+  const TwoPlaneRotor stiff(FriswellRotor(6, {OnPedestal(left, 10, 1e13, 0), OnPedestal(right, 10, 1e13, 0)}));
+  const auto a = grounded.WhirlModes(RpmToRadS(3000), 4), b = stiff.WhirlModes(RpmToRadS(3000), 4);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(b[i].frequency_hz / a[i].frequency_hz, 1, 1e-6) << i;  // k_b / k_p = 1e-7
+    EXPECT_EQ(a[i].whirl, b[i].whirl) << i;
+  }
+}
+
+// The unbalance's steady response on the physical matrices: the rotating
+// force U w^2 (cos w t, sin w t) at one node, phasors (1, -j) U w^2.
+TEST(TwoPlane, SynchronousResponseMatchesADenseSolveOfItsPhysicalMatrices) {
+  FiniteElementRotor fe = FriswellRotor(6, {OnPedestal(General(0, 1e6, 5e5, -1e5, 8e5, 300, 500), 20, 5e6, 400),
+                                            General(1.5, 1.2e6, 5e5, 0, 9e5, 200, 200)});
+  const TwoPlaneRotor rotor(fe);
+  const TwoPlaneMatrices physical = AssembleTwoPlane(fe);
+  const FeMesh mesh = BuildMesh(fe);
+  const int disk = mesh.NodeAt(1.0), probe = mesh.NodeAt(0.5);
+  const ModalBasis basis = SolveModalBasis(fe, /*all_modes=*/true);
+  const std::complex<double> j(0, 1);
+  const double u = 1e-4;
+  for (double rpm : {1500.0, 7000.0}) {
+    const double w = RpmToRadS(rpm);
+    const Eigen::Index n = physical.mass.rows();
+    Eigen::MatrixXcd a = physical.stiffness.cast<std::complex<double>>() - w * w * physical.mass.cast<std::complex<double>>() +
+                         j * w * (physical.damping + w * physical.gyroscopic).cast<std::complex<double>>();
+    Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
+    f(TwoPlaneDof(disk, 0)) = u * w * w;
+    f(TwoPlaneDof(disk, 2)) = -j * u * w * w;
+    const Eigen::VectorXcd dense = a.partialPivLu().solve(f);
+    const Eigen::Index m = rotor.modes();
+    Eigen::VectorXcd modal(2 * m);
+    modal << basis.shapes.row(2 * disk).transpose().cast<std::complex<double>>() * (u * w * w),
+        basis.shapes.row(2 * disk).transpose().cast<std::complex<double>>() * (-j * u * w * w);
+    const auto [x, y] = rotor.NodeOf(rotor.SynchronousResponse(w, modal), probe);
+    EXPECT_NEAR(std::abs(x - dense(TwoPlaneDof(probe, 0))) / std::abs(dense(TwoPlaneDof(probe, 0))), 0, 1e-8) << rpm;
+    EXPECT_NEAR(std::abs(y - dense(TwoPlaneDof(probe, 2))) / std::abs(dense(TwoPlaneDof(probe, 2))), 0, 1e-8) << rpm;
+  }
+}
+
+// Undamped, without gyroscopic moments, on bearings stiffer in x than in y:
+// every mode moves in x alone or in y alone, at the frequencies of the rotor
+// on isotropic supports of kxx and of kyy (the one-plane model, independent).
+TEST(TwoPlane, UncoupledPlanesAreTheOnePlaneRotorsOfEachDirectStiffness) {
+  FiniteElementRotor fe = FriswellRotor(8, {General(0, 2e6, 0, 0, 5e5), General(1.5, 2e6, 0, 0, 5e5)});
+  fe.gyroscopic = false;
+  FiniteElementRotor in_x = fe, in_y = fe;
+  in_x.bearings = {{0, 2e6, 0}, {1.5, 2e6, 0}};
+  in_y.bearings = {{0, 5e5, 0}, {1.5, 5e5, 0}};
+  std::vector<double> expected;
+  for (const auto* r : {&in_x, &in_y})
+    for (const auto& m : ReduceFiniteElementRotor(*r, true).modes) expected.push_back(m.natural_frequency);
+  std::sort(expected.begin(), expected.end());
+  const TwoPlaneRotor rotor(fe);
+  const auto modes = rotor.WhirlModes(0, 6, /*vectors=*/true);
+  std::vector<double> got;
+  for (const auto& m : modes) {
+    got.push_back(kTwoPi * m.frequency_hz);
+    // A line orbit: all of the motion in x or all in y.
+    const double x = m.x.cwiseAbs().maxCoeff(), y = m.y.cwiseAbs().maxCoeff();
+    EXPECT_LT(std::min(x, y), 1e-9 * std::max(x, y)) << m.frequency_hz;
+  }
+  std::sort(got.begin(), got.end());
+  for (size_t i = 0; i < 6; ++i) EXPECT_NEAR(got[i] / expected[i], 1, 1e-9) << i;
+}
+
 }  // namespace
 }  // namespace studyrun::model

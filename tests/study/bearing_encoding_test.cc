@@ -23,13 +23,14 @@ std::string Bytes(const std::vector<double>& flat) {
 }
 
 // One record of the current form: location, stiffness, damping, kxx, kxy,
-// kyx, kyy, cxx, cxy, cyx, cyy, table_rows, speed_rpm, hold.
+// kyx, kyy, cxx, cxy, cyx, cyy, table_rows, speed_rpm, hold, pedestal_mass,
+// pedestal_stiffness, pedestal_damping.
 std::vector<double> Record(double z, double k, double c, double kxy = 0) {
-  return {z, k, c, 0, kxy, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  return {z, k, c, 0, kxy, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 }
 
 TEST(BearingEncoding, ShorthandRecordsEncodeAsTheReleasedThreeFields) {
-  ASSERT_EQ(model::ModelParameters()[model::ParameterIndex("rotor.bearings")].fields.size(), 14u);
+  ASSERT_EQ(model::ModelParameters()[model::ParameterIndex("rotor.bearings")].fields.size(), 17u);
   std::vector<double> wide = Record(0, 2e6, 40), narrow = {0, 2e6, 40, 0.56, 2e6, 0};
   const auto second = Record(0.56, 2e6, 0);
   wide.insert(wide.end(), second.begin(), second.end());
@@ -49,6 +50,9 @@ TEST(BearingEncoding, ACrossTermOrATableRowChangesTheBytes) {
   std::vector<double> row = Record(0, 2e6, 40);
   row[12] = 3000;  // a speed_rpm alone (a table's row) is a later field too
   EXPECT_NE(Bytes(row), plain);
+  std::vector<double> pedestal = Record(0, 2e6, 40);
+  pedestal[14] = 20;  // a pedestal's mass: a later field too
+  EXPECT_NE(Bytes(pedestal), plain);
 }
 
 }  // namespace
