@@ -1,11 +1,13 @@
 // model.contacts (contract section "Several contacts"): the first entry is
 // the one-contact shorthand bit for bit; later entries are records with their
 // own place, law and stator, swept by index; bad entries are refused at the key.
+#include <algorithm>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "engine/model/modal_rotor.h"
+#include "engine/model/rotor_stations.h"
 #include "engine/model/model.h"
 #include "engine/study/diagnostics.h"
 #include "engine/study/plan.h"
@@ -92,6 +94,31 @@ TEST(Contacts, AFieldOfALaterContactIsASweepAxis) {
   EXPECT_DOUBLE_EQ(m.more_contacts[0].stator_stiffness, 4.0e5);
   EXPECT_DOUBLE_EQ(m.contact.friction, 0.4);
   EXPECT_EQ(plan.swept()[0]->path, "contacts[1].clearance");
+}
+
+// A finite-element rotor's mesh has a node at every contact, and the modal
+// rotor's shape there is the mode's displacement at that node (the full
+// model's ShapeAt, which reads the mesh's own interpolation, exact at a node).
+TEST(Contacts, AFiniteElementRotorHasItsShapesAtEveryContact) {
+  model::Model m;
+  model::FiniteElementRotor fe;
+  fe.density = 7810;
+  fe.youngs_modulus = 2.11e11;
+  fe.shear_modulus = 8.12e10;
+  fe.sections = {{0.56, 0.01, 0, 7}};
+  fe.disks = {{0.24, 0.8, 6.52e-4, 3.53e-4}};
+  fe.bearings = {{0.0, 2.0e6, 40}, {0.56, 2.0e6, 40}};
+  fe.modes = 4;
+  fe.damping_ratio = {0.01};
+  fe.contact_location = fe.imbalance_location = 0.366;
+  fe.more_contact_locations = {0.1234};  // between the section's nodes (0.08 apart)
+  m.rotor.kind = fe;
+  const model::ModalRotor rotor = model::MakeModalRotor(m.rotor);
+  ASSERT_EQ(rotor.contacts(), 2u);
+  const model::FullModalModel full = model::MakeFullModalModel(m.rotor, 4);
+  const Eigen::RowVectorXd at = full.ShapeAt(0.1234);
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR(rotor.ShapeAt(1, i), at(static_cast<Eigen::Index>(i)), 1e-12 * at.cwiseAbs().maxCoeff()) << i;
+  EXPECT_NE(std::find(full.nodes.begin(), full.nodes.end(), 0.1234), full.nodes.end());
 }
 
 std::string Refusal(const std::string& text) {
