@@ -1,6 +1,8 @@
 """campbell: whirl frequencies of the modal analysis against running speed,
 per whirl direction, with the 1x line and the critical speeds where a branch
-crosses it (linear interpolation between the computed speeds)."""
+crosses it: the engine's refined crossings (the critical_speeds view), or,
+in a database without that view, linear interpolation between the computed
+speeds."""
 import math
 
 from .common import MissingData, case_label, case_row, output_path, pyplot, save, study_name
@@ -16,6 +18,15 @@ def critical_speeds(speeds, freqs):
         elif g0 * g1 < 0:
             out.append(s0 + (s1 - s0) * g0 / (g0 - g1))
     return out
+
+
+def stored_crossings(con, case_id):
+    """(speed_rpm, k, whirl) of the critical_speeds view, or None in a database without it."""
+    try:
+        return con.execute("SELECT speed_rpm, k, whirl FROM critical_speeds WHERE case_id = ? ORDER BY speed_rpm",
+                           (case_id,)).fetchall()
+    except Exception:
+        return None
 
 
 def log_decrement(zeta):
@@ -54,9 +65,11 @@ def plot(con, args):
         is_forward = whirl == "forward"
         # Forward wide and solid underneath, backward dashed on top: where the branches coincide (no gyroscopic
         # splitting) both stay visible; before, the forward line of mode 1 hid the backward one.
-        ax.plot(speeds, freqs, color="#d73027" if is_forward else "#4575b4", ls="-" if is_forward else (0, (5, 3)),
-                lw=3.0 if is_forward else 1.3, zorder=2 if is_forward else 3, gid=f"branch-{whirl}-{k}",
-                label=f"{whirl} whirl" if k == 1 else None)
+        # Mixed (the two-plane model: nodes turning both ways) in its own colour.
+        color = "#d73027" if is_forward else "#1a9850" if whirl == "mixed" else "#4575b4"
+        style = "-" if is_forward else (0, (1, 2)) if whirl == "mixed" else (0, (5, 3))
+        ax.plot(speeds, freqs, color=color, ls=style, lw=3.0 if is_forward else 1.3, zorder=2 if is_forward else 3,
+                gid=f"branch-{whirl}-{k}", label=f"{whirl} whirl" if k == 1 else None)
         xs += speeds
         ys += freqs
         ds += decs
@@ -71,15 +84,32 @@ def plot(con, args):
         ax.plot([s], [s / 60], "o", color="k", ms=6, zorder=5)
     for s, k in backward:
         ax.plot([s], [s / 60], "o", mfc="white", mec="k", ms=6, zorder=5)
+    stored_points = stored_crossings(con, c) or []
+    for s, k, w in stored_points:  # the refined crossings, over the interpolated ones
+        ax.plot([s], [s / 60], "o", color="k", ms=6, zorder=5)
+    # The engine's refined crossings where the database has them. The two-plane
+    # model (anisotropic supports) stores backward and mixed crossings too:
+    # there the unbalance excites them. The one-plane model stores forward ones
+    # only; its backward crossings (interpolated) are not excited.
+    stored = stored_crossings(con, c)
+    excited = []
+    if stored is not None:
+        forward = [(s, k) for s, k, w in stored if w == "forward"]
+        excited = [(s, k, w) for s, k, w in stored if w != "forward"]
+        if excited:
+            backward = []
     forward.sort()
     backward.sort()
     listing = "\n".join(f"{s:.0f} rpm (forward {k})" for s, k in forward) or "none in range"
+    listing += "".join(f"\n{s:.0f} rpm ({w} {k}, anisotropic supports)" for s, k, w in excited)
     note = ("\nbackward crossings (not excited by unbalance\non isotropic supports):\n"
             + "\n".join(f"{s:.0f} rpm (backward {k})" for s, k in backward)) if backward else ""
     ax.text(0.02, 0.98, "critical speeds (unbalance):\n" + listing + note, transform=ax.transAxes, va="top", fontsize=7,
             bbox=dict(facecolor="white", alpha=0.85, lw=0.5), zorder=6)
     for s, k in forward:
         print(f"critical speed {s:.1f} rpm: forward mode {k}")
+    for s, k, w in excited:
+        print(f"critical speed {s:.1f} rpm: {w} mode {k} (anisotropic supports: excited by unbalance)")
     for s, k in backward:
         print(f"backward crossing {s:.1f} rpm: backward mode {k} (not excited by unbalance on isotropic supports)")
     ax.set_xlim(0, top_speed)
