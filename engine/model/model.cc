@@ -317,7 +317,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
 Model BuildModel(const ParameterSet& values) {
   if (auto issues = ValidateParameters(values); !issues.empty()) {
     const auto& spec = ModelParameters()[issues.front().parameter];
-    throw std::invalid_argument(fmt::format("model.{}: {}", spec.path, issues.front().message));
+    throw std::invalid_argument(fmt::format("{}: {}", StudyKey(spec), issues.front().message));
   }
   return BuildValidModel(values);
 }

@@ -282,6 +282,10 @@ size_t ParameterIndex(std::string_view path) {
   throw std::logic_error("no model parameter " + std::string(path));
 }
 
+std::string StudyKey(const ParameterSpec& spec) {
+  return spec.path == "more_contacts" ? "model.contacts" : "model." + spec.path;
+}
+
 std::string ColumnName(const ParameterSpec& spec) { return ColumnName(spec.path); }
 
 std::string ColumnName(std::string_view path) {

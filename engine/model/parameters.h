@@ -121,6 +121,10 @@ std::optional<size_t> FindParameter(std::string_view path);
 /// (a programming error, not an input error).
 size_t ParameterIndex(std::string_view path);
 
+/// The key a study file writes for a parameter: "model." + its path, but
+/// "model.contacts" for more_contacts (written from that list).
+std::string StudyKey(const ParameterSpec& spec);
+
 /// SQL column name of a parameter: path with '.' replaced by '_'
 /// (rotor.material.density -> rotor_material_density).
 std::string ColumnName(const ParameterSpec& spec);

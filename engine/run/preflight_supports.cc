@@ -44,18 +44,26 @@ class Supports final : public Contribution {
                        key + "table");
               break;
             }
+        if (s.statics && b.table) {
+          f.Refuse({s.file, plan.MarkOf(parameter), key,
+                    fmt::format("entry {} is tabulated against running speed: analyses.static needs its coefficients at "
+                                "rest, which the table does not give (give constant coefficients in a study of the "
+                                "static deflection)",
+                                i + 1)},
+                   key + "static");
+          return;
+        }
         if (model::IsIsotropic(b)) continue;
         // The analyses that read the one-plane model (each support's mean
         // direct terms): they would answer for another machine.
         std::string one_plane;
-        for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
-                                       std::pair{s.statics.has_value(), "static"}})
+        for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
           if (on) one_plane += (one_plane.empty() ? "analyses." : ", analyses.") + std::string(name);
         if (one_plane.empty()) continue;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
                   fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
-                              "analyses.modal and analyses.unbalance read the two-plane model that holds it; {} read{} "
-                              "the one-plane model and need{} constant isotropic supports",
+                              "analyses.modal, analyses.unbalance and analyses.static read the two-plane model that "
+                              "holds it; {} read{} the one-plane model and need{} constant isotropic supports",
                               i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled", one_plane,
                               one_plane.find(',') == std::string::npos ? "s" : "", one_plane.find(',') == std::string::npos ? "s" : "")},
                  key);
@@ -70,14 +78,13 @@ class Supports final : public Contribution {
     for (size_t i = 0; i < fe.bearings.size(); ++i) {
       if (!fe.bearings[i].HasPedestal()) continue;
       std::string readers;
-      for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
-                                     std::pair{s.statics.has_value(), "static"}})
+      for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
         if (on) readers += (readers.empty() ? "analyses." : ", analyses.") + std::string(name);
       if (readers.empty()) return;
       const std::string key = "model." + model::ModelParameters()[parameter].path;
       f.Refuse({s.file, plan.MarkOf(parameter), key,
-                fmt::format("entry {} sits on a pedestal: analyses.modal and analyses.unbalance hold it (the two-plane "
-                            "model); {} do{} not yet",
+                fmt::format("entry {} sits on a pedestal: analyses.modal, analyses.unbalance and analyses.static hold "
+                            "it (the two-plane model); {} do{} not yet",
                             i + 1, readers, readers.find(',') == std::string::npos ? "es" : "")},
                key + "pedestal");
       return;

@@ -264,7 +264,7 @@ void Plan::Validate() {
   for (size_t i = 0; i < size_ && diagnostics.size() < kMaxReportedCaseIssues; ++i) {
     const model::CaseValues values = RawCase(i);
     for (const auto& issue : CaseIssues(values.model)) {
-      const std::string key = "model." + std::string(model::ModelParameters()[issue.parameter].path);
+      const std::string key = model::StudyKey(model::ModelParameters()[issue.parameter]);
       if (!seen.insert(key + issue.message).second) continue;
       diagnostics.push_back({study_.file, MarkOf(issue.parameter), key, issue.message + CaseContext(i, values)});
     }

@@ -962,7 +962,8 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
   }
   if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
     std::vector<std::string> paths;
-    for (const auto& spec : ModelParameters()) paths.push_back("model." + std::string(spec.path));
+    for (const auto& spec : ModelParameters())
+      if (spec.path != "more_contacts") paths.push_back("model." + std::string(spec.path));
     const std::string near = NearestWord(key, paths);
     r.Error(key_node, key,
             fmt::format("not a model parameter{}", near.empty() ? " (an axis is a key path such as model.rotor.modes)"

@@ -77,3 +77,33 @@ TEST(StaticDeflection, JeffcottSagsByItsWeightOverItsStiffness) {
 
 }  // namespace
 }  // namespace studyrun::analytic
+
+namespace studyrun::analytic {
+namespace {
+
+// The two-plane model (anisotropic bearings, pedestals): gravity along -y
+// meets kyy alone where there are no cross terms, so the sag is the rotor's
+// on isotropic kyy bearings; a pedestal adds its spring in series, and the
+// loads of a two-bearing rotor (statically determinate) do not change.
+TEST(StaticDeflection, TwoPlaneSagIsTheOnePlaneSagOfKyyAndAPedestalAddsItsSpring) {
+  model::Model iso = examples::TwoDiskRotor(20);
+  model::Model aniso = iso, pedestal = iso;
+  for (auto& b : aniso.rotor.As<model::FiniteElementRotor>()->bearings) b = {b.location, 0, 0, 9e6, 0, 0, 2e6};
+  const auto one = EvaluateStatic({true}, iso), two = EvaluateStatic({true}, aniso);
+  ASSERT_EQ(one.deflection.size(), two.deflection.size());
+  for (size_t i = 0; i < one.deflection.size(); ++i)
+    EXPECT_NEAR(two.deflection[i].deflection_m, one.deflection[i].deflection_m, 1e-9 * std::abs(one.deflection[i].deflection_m)) << i;
+  for (size_t b = 0; b < 2; ++b) EXPECT_NEAR(two.bearing_loads[b].load_n, one.bearing_loads[b].load_n, 1e-9 * one.bearing_loads[b].load_n);
+  auto& fe = *pedestal.rotor.As<model::FiniteElementRotor>();
+  fe.bearings[0].pedestal_mass = 3;
+  fe.bearings[0].pedestal_stiffness = 4e6;
+  const auto p = EvaluateStatic({true}, pedestal);
+  ASSERT_EQ(p.bearing_loads.size(), 2u);
+  for (size_t b = 0; b < 2; ++b) EXPECT_NEAR(p.bearing_loads[b].load_n, one.bearing_loads[b].load_n, 1e-9 * one.bearing_loads[b].load_n);
+  // At the bearing: the shaft sits on 2e6 N/m on top of the pedestal's 4e6 N/m, which also carries its own 3 kg.
+  const double load = one.bearing_loads[0].load_n;
+  EXPECT_NEAR(p.deflection[0].deflection_m, -(load / 2e6 + (load + 3 * kStandardGravity) / 4e6), 1e-9 * load / 2e6);
+}
+
+}  // namespace
+}  // namespace studyrun::analytic
