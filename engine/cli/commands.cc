@@ -350,8 +350,24 @@ void PrintNaturalFrequencies(const study::Study& s, const study::Plan& plan) {
     if (s.analytic && f > sweep_hz) ++above;
   }
   const size_t modes = first.natural_frequencies_hz.size();
-  std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", modes,
-                           modes == 1 ? "" : "s", fmt::join(hz, ", "));
+  if (first.two_plane)
+    std::cout << fmt::format("natural frequencies of case 1 (two-plane model: anisotropic, tabulated or pedestal supports; "
+                             "the {} lowest, at rest): {} Hz\n",
+                             modes, fmt::join(hz, ", "));
+  else
+    std::cout << fmt::format("natural frequencies of case 1 ({} mode{} kept, at rest): {} Hz\n", modes,
+                             modes == 1 ? "" : "s", fmt::join(hz, ", "));
+  // What each case runs besides the rub analyses (the first line says those).
+  std::vector<std::string> analyses;
+  if (s.modal)
+    analyses.push_back(fmt::format("modal ({} speed{}, {} modes per whirl direction{})", s.modal->speeds_rpm.size(),
+                                   s.modal->speeds_rpm.size() == 1 ? "" : "s", s.modal->modes, s.modal->shapes ? ", shapes" : ""));
+  if (s.unbalance)
+    analyses.push_back(fmt::format("unbalance ({} speed{} x {} probe{})", s.unbalance->speeds_rpm.size(),
+                                   s.unbalance->speeds_rpm.size() == 1 ? "" : "s", s.unbalance->probes.size(),
+                                   s.unbalance->probes.size() == 1 ? "" : "s"));
+  if (s.statics && s.statics->gravity) analyses.push_back("static (gravity)");
+  if (!analyses.empty()) std::cout << fmt::format("each case also runs: {}\n", fmt::join(analyses, ", "));
   if (s.analytic && !(s.analytic->max_frequency_hz > 0))
     std::cout << fmt::format("analytic sweep of case 1 to {:.4g} Hz (derived: analyses.analytic.max_frequency_hz not given)\n",
                              sweep_hz);

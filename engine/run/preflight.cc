@@ -4,6 +4,8 @@
 
 #include "engine/analytic/analysis.h"
 #include "engine/common/units.h"
+#include "engine/model/bearing_coefficients.h"
+#include "engine/model/two_plane.h"
 #include "engine/run/preflight_contribution.h"
 
 namespace studyrun::run {
@@ -59,6 +61,15 @@ FirstCase DescribeFirstCase(const study::Plan& plan) {
   const model::CaseValues values = plan.Case(0);
   const preflight::CaseView view(plan, 0, values);
   for (const auto& mode : view.rotor().modes) out.natural_frequencies_hz.push_back(mode.natural_frequency / kTwoPi);
+  if (const auto* fe = view.built().rotor.As<model::FiniteElementRotor>(); fe && !model::HasIsotropicSupports(*fe)) {
+    // The one-plane modes hold each support's mean direct stiffness only.
+    out.two_plane = true;
+    std::vector<double> hz;
+    for (const auto& mode : model::TwoPlaneRotor(*fe).WhirlModes(0, fe->modes)) hz.push_back(mode.frequency_hz);
+    std::sort(hz.begin(), hz.end());
+    if (hz.size() > out.natural_frequencies_hz.size()) hz.resize(out.natural_frequencies_hz.size());
+    out.natural_frequencies_hz = hz;
+  }
   const auto& analytic = plan.study().analytic;
   if (analytic) {
     out.sweep_derived = !(analytic->max_frequency_hz > 0);

@@ -17,6 +17,11 @@ namespace studyrun::run {
 /// at once whether the analytic sweep covers its modes.
 struct FirstCase {
   std::vector<double> natural_frequencies_hz;  ///< the modes the analyses keep
+  /// The rotor's supports are anisotropic, cross-coupled, tabulated or on
+  /// pedestals: natural_frequencies_hz are then the two-plane model's at rest
+  /// (the lowest as many as the one-plane model keeps), what the modal
+  /// analysis and the unbalance response read.
+  bool two_plane = false;
   double sweep_hz = 0;                         ///< the analytic sweep's end (0: no analytic analysis)
   bool sweep_derived = false;                  ///< derived from the model (max_frequency_hz not given)
 };

@@ -39,5 +39,20 @@ TEST(CompressorStudy, GivesTheReadmeReading) {
   std::filesystem::remove_all(dir);
 }
 
+// plan says what the machine is before anything runs: the two-plane model's
+// frequencies at rest (not the one-plane mean-stiffness ones) and the modal
+// and response analyses each case runs.
+TEST(CompressorStudy, PlanShowsTheTwoPlaneFrequenciesAndTheAnalyses) {
+  const std::string dir = testing::TempDir("compressor-plan");
+  const auto r = testing::RunStudyrun(fmt::format("plan '{}/studies/compressor.yaml'", STUDYRUN_SOURCE_DIR), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("two-plane model"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("116.4, 122, 234.9"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("each case also runs: modal (31 speeds, 6 modes per whirl direction, shapes), unbalance (291 speeds x 4 probes)"),
+            std::string::npos)
+      << r.output;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace studyrun
