@@ -191,12 +191,16 @@ struct Bearing {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "axial position z"});
-    a->Visit("stiffness", &stiffness, {"N/m", Rule::kNonNegative, "isotropic shorthand: kxx = kyy = stiffness", 0.0});
+    // Stiffnesses beyond 1e20 N/m are rigid many times over, and would swamp
+    // the shaft's entries of the stiffness matrix in double precision.
+    constexpr Rule kStiffness = Rule::Between(-1e20, true, 1e20, true);
+    constexpr Rule kDirectStiffness = Rule::Between(0, true, 1e20, true);
+    a->Visit("stiffness", &stiffness, {"N/m", kDirectStiffness, "isotropic shorthand: kxx = kyy = stiffness", 0.0});
     a->Visit("damping", &damping, {"N s/m", Rule::kNonNegative, "isotropic shorthand: cxx = cyy = damping", 0.0});
-    a->Visit("kxx", &kxx, {"N/m", Rule::kAny, "direct stiffness, x", 0.0});
-    a->Visit("kxy", &kxy, {"N/m", Rule::kAny, "cross-coupled stiffness: f_x = -kxy y", 0.0});
-    a->Visit("kyx", &kyx, {"N/m", Rule::kAny, "cross-coupled stiffness: f_y = -kyx x", 0.0});
-    a->Visit("kyy", &kyy, {"N/m", Rule::kAny, "direct stiffness, y", 0.0});
+    a->Visit("kxx", &kxx, {"N/m", kStiffness, "direct stiffness, x", 0.0});
+    a->Visit("kxy", &kxy, {"N/m", kStiffness, "cross-coupled stiffness: f_x = -kxy y", 0.0});
+    a->Visit("kyx", &kyx, {"N/m", kStiffness, "cross-coupled stiffness: f_y = -kyx x", 0.0});
+    a->Visit("kyy", &kyy, {"N/m", kStiffness, "direct stiffness, y", 0.0});
     a->Visit("cxx", &cxx, {"N s/m", Rule::kAny, "direct damping, x", 0.0});
     a->Visit("cxy", &cxy, {"N s/m", Rule::kAny, "cross-coupled damping: f_x = -cxy y'", 0.0});
     a->Visit("cyx", &cyx, {"N s/m", Rule::kAny, "cross-coupled damping: f_y = -cyx x'", 0.0});
