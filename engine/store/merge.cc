@@ -99,7 +99,12 @@ struct TableCopy {
   std::string name;
   std::vector<std::string> columns;
   bool by_case = false;  ///< has a case_id: the kept copies' rows, ids mapped through temp.merge_ids
+  std::vector<std::string> list_columns;  ///< references to rotor_mode_lists: mapped through temp.merge_lists
 };
+
+// The shared lists of rotor modes (schema step 8): each source numbers its
+// lists its own way, so they are matched by content (their hash), not copied.
+constexpr const char* kModeLists = "rotor_mode_lists";
 
 // Every table of the schema (the fresh output's sqlite_master), but `runs`
 // and `plan_ranges` (their own steps) and the registries (tables the new
@@ -111,10 +116,13 @@ std::vector<TableCopy> CarriedTables(Database& db) {
   while (s.Step()) names.push_back(s.Text(0));
   std::vector<TableCopy> out;
   for (const auto& name : names) {
-    if (name == "runs" || name == "plan_ranges") continue;
+    if (name == "runs" || name == "plan_ranges" || name == kModeLists) continue;
     if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM main.\"{}\")", name)) != 0) continue;  // a registry: rebuilt
     TableCopy t{name, Columns(db, "main", name)};
     for (const auto& c : t.columns) t.by_case = t.by_case || c == "case_id";
+    Statement keys(db, fmt::format("SELECT \"from\" FROM pragma_foreign_key_list('{}') WHERE \"table\" = '{}'", name,
+                                   kModeLists));
+    while (keys.Step()) t.list_columns.push_back(keys.Text(0));
     out.push_back(std::move(t));
   }
   return out;
@@ -129,6 +137,10 @@ std::string CopySql(const TableCopy& t, size_t source) {
     into += (into.empty() ? "" : ", ") + c;
     std::string value = "t." + c;
     if (c == "case_id") value = "i.new_id";
+    if (std::find(t.list_columns.begin(), t.list_columns.end(), c) != t.list_columns.end()) {
+      value = "l_" + c + ".new_id";
+      from += fmt::format(" JOIN temp.merge_lists l_{0} ON l_{0}.old_id = t.{0}", c);
+    }
     if (IsRunId(c)) {
       value = "r_" + c + ".new_id";
       from += fmt::format(" LEFT JOIN temp.merge_runs r_{0} ON r_{0}.old_id = t.{0}", c);
@@ -137,6 +149,23 @@ std::string CopySql(const TableCopy& t, size_t source) {
   }
   if (t.by_case) from += fmt::format(" JOIN temp.merge_ids i ON i.source = {} AND i.old_id = t.case_id", source);
   return fmt::format("INSERT {}INTO main.\"{}\" ({}) SELECT {}{}", t.by_case ? "" : "OR IGNORE ", t.name, into, select, from);
+}
+
+// The source's lists of rotor modes the output lacks, and temp.merge_lists:
+// each source list's id in the output. Lists are equal when their hashes are;
+// two texts under one hash (never seen: 64 bits of SHA-256) are refused.
+void CopyModeLists(Database& db) {
+  db.Exec("DROP TABLE IF EXISTS temp.merge_lists");
+  db.Exec("CREATE TEMP TABLE merge_lists (old_id INTEGER PRIMARY KEY, new_id INTEGER NOT NULL)");
+  Statement clash(db, fmt::format("SELECT s.hash FROM src.{0} s JOIN main.{0} m ON m.hash = s.hash WHERE m.list <> s.list",
+                                  kModeLists));
+  if (clash.Step())
+    throw StoreError(fmt::format("{}: {}: two lists of rotor modes share the hash {}", db.path(), kModeLists, clash.Int(0)));
+  db.Exec(fmt::format("INSERT OR IGNORE INTO main.{0} (hash, list) SELECT hash, list FROM src.{0} ORDER BY list_id",
+                      kModeLists));
+  db.Exec(fmt::format("INSERT INTO temp.merge_lists SELECT s.list_id, m.list_id FROM src.{0} s JOIN main.{0} m"
+                      " ON m.hash = s.hash",
+                      kModeLists));
 }
 
 // Views a run defines beyond the schema (the regime_boundaries of a
@@ -329,6 +358,7 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
     db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM temp.out_runs m WHERE {})"
                         " FROM temp.src_runs r",
                         same_run));
+    CopyModeLists(db);
     for (const auto& table : tables) {
       // An empty table costs a probe per kept case otherwise (the join runs from the id map).
       if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM src.\"{}\")", table.name)) == 0) continue;

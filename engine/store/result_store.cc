@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "engine/store/modal_rows.h"
+#include "engine/store/rotor_mode_rows.h"
 #include "engine/store/schema.h"
 #include "engine/common/sha256.h"
 #include "engine/common/version.h"
@@ -123,10 +124,8 @@ struct ResultStore::Statements {
         clear_transient(db, "DELETE FROM transient_runs WHERE case_id = ?"),
         clear_series(db, "DELETE FROM series_points WHERE case_id = ?"),
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
-        clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whip_speeds(db, "DELETE FROM whip_speed_points WHERE case_id = ?"),
         whip_speed(db, "INSERT INTO whip_speed_points (case_id, speed_rpm, whip_hz) VALUES (?,?,?)"),
-        rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
         track(db,
               "INSERT INTO track_points (case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction,"
@@ -149,7 +148,8 @@ struct ResultStore::Statements {
                   " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                   " WHERE c.study = ? AND c.hash = ?"),
         insert_case(db, InsertCaseSql()),
-        modal_rows(db) {}
+        modal_rows(db),
+        rotor_modes(db) {}
 
   static std::string InsertCaseSql() {
     std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
@@ -161,9 +161,10 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whip_speeds, whip_speed, rotor_modes, case_setting;
+  Statement clear_whip_speeds, whip_speed, case_setting;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
   ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
+  RotorModeWriter rotor_modes;  // the modes the analyses used, each distinct list once
 };
 
 ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
@@ -321,9 +322,10 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before) {
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whip_speeds})
+                             &st.clear_track, &st.clear_whip_speeds})
       clear->Bind(1, r.case_id).Run();
     st.modal_rows.Clear(r.case_id);
+    st.rotor_modes.Clear(r.case_id);
   }
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -360,16 +362,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.sync.Run();
     }
   }
-  if (!r.rotor_modes.empty()) {
-    // Shortest round-trip text of each double: JSON numbers that read back exactly.
-    thread_local std::string json;
-    json = "[";
-    for (const auto& m : r.rotor_modes)
-      fmt::format_to(std::back_inserter(json), "{}[{},{},{}]", json.size() > 1 ? "," : "", m.frequency_hz, m.damping_ratio,
-                     m.shape_at_contact);
-    json += "]";
-    st.rotor_modes.Bind(1, r.case_id).Bind(2, std::string_view(json)).Run();
-  }
+  st.rotor_modes.Write(r.case_id, r.rotor_modes);
   st.modal_rows.Write(r);
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
@@ -520,6 +513,7 @@ void ResultStore::ResetStatements() {
                        &st.whip_speed})
     s->Reset();
   st.modal_rows.Reset();
+  st.rotor_modes.Reset();
 }
 
 void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) {

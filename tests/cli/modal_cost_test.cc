@@ -55,7 +55,7 @@ TEST(ModalCost, StatusSaysItWhileCasesOfALargeModalStudyArePending) {
   const std::string big = Study(45, "{range: [0, 12000, 20]}");
   testing::WriteFile(dir + "/big.yaml", big);
   ASSERT_EQ(testing::RunShell("sqlite3 s.db \"UPDATE runs SET study_text = CAST(readfile('big.yaml') AS TEXT); "
-                              "DELETE FROM whirl_mode_rows; DELETE FROM rotor_mode_sets; DELETE FROM case_results\"", dir)
+                              "DELETE FROM whirl_mode_rows; DELETE FROM rotor_mode_sets; DELETE FROM case_rotor_modes; DELETE FROM case_results\"", dir)
                 .exit_code, 0);
   r = testing::RunStudyrun("status s.db", dir);
   EXPECT_NE(r.output.find("pending 1"), std::string::npos) << r.output;
