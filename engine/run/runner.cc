@@ -50,7 +50,13 @@ size_t RowCount(const CaseResult& r) {
 class Writer {
  public:
   Writer(results::ResultSink& db, int64_t run_id, const RunOptions& options, size_t total)
-      : db_(db), run_id_(run_id), options_(options), total_(total), last_commit_(Clock::now()) {}
+      : db_(db), run_id_(run_id), options_(options), total_(total), last_commit_(Clock::now()) {
+    // The buffer and the batch swap at every commit: room for a batch and the
+    // results that arrive while it is written, so neither grows by copying.
+    const size_t room = std::min(options.buffer_capacity, 2 * options.batch_size);
+    buffer_.reserve(room);
+    batch_.reserve(room);
+  }
 
   void Add(std::vector<CaseResult>& chunk) {
     bool due, full;

@@ -255,6 +255,9 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
   db.Exec("PRAGMA synchronous = OFF");
   db.Exec("DROP INDEX study_cases_by_hash");
   db.Exec("PRAGMA temp.cache_size = -65536");
+  // The sorts (the id map's windows, the hash index at the end) may use a
+  // second core: the merge is one process, and those sorts are most of it.
+  db.Exec("PRAGMA threads = 2");
   const std::vector<TableCopy> tables = CarriedTables(db);
   // A source registers each plan in plan order, so a plan index that does
   // not grow (in case-id order) starts another plan: a refinement round, whose

@@ -25,6 +25,9 @@ namespace studyrun::store {
 
 namespace {
 
+// Schema step 2's index, as it defines it.
+constexpr const char* kHashIndexSql = "CREATE UNIQUE INDEX IF NOT EXISTS study_cases_by_hash ON study_cases (study, hash)";
+
 std::string UtcNow() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -186,6 +189,7 @@ ResultStore::ResultStore(const std::string& path, const std::string& study, bool
     db_->PrepareForWriting();
     EnsureSchema(*db_);
     WriteRegistries(*db_);
+    db_->Exec(kHashIndexSql);  // a run killed while it was deferred left none
     statements_ = std::make_unique<Statements>(*db_);
   } catch (...) {
     statements_.reset();
@@ -196,6 +200,13 @@ ResultStore::ResultStore(const std::string& path, const std::string& study, bool
 }
 
 ResultStore::~ResultStore() {
+  if (hash_index_deferred_) {
+    try {
+      RestoreHashIndex();
+    } catch (const StoreError&) {
+      // Built at the next open of the database instead.
+    }
+  }
   statements_.reset();
   db_.reset();  // SQLite closes (and drops its locks) before the flock goes
   close(lock_fd_);
@@ -235,7 +246,14 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     Statement count(*db_, "SELECT count(*) FROM study_cases WHERE study = ?");
     count.Bind(1, std::string_view(study));
     study_rows_ = count.Step() ? count.Int(0) : 0;
+    count.Reset();  // a statement under way locks the schema
     study_checked_ = true;
+    // A study new to the database registers without a look-up: its hash
+    // index waits for the end of the run. Any other needs it for its look-ups.
+    if (study_rows_ == 0)
+      DeferHashIndex();
+    else
+      RestoreHashIndex();
   }
   // The study's stored rows, read in case-id order one slice at a time: for a
   // study registered by this same plan (the usual resume) they come in plan
@@ -516,7 +534,25 @@ void ResultStore::ResetStatements() {
   st.rotor_modes.Reset();
 }
 
+// The (study, hash) index orders the cases by a random key: each slice a run
+// registers lands all over it, so every slice rewrote most of its pages (and
+// the log held them again), about a tenth of a fresh 100k-case study's
+// writing. A study new to the database looks nothing up while it registers,
+// so the index is dropped for that run and built at its end in one sort; the
+// plan's cases are distinct (the study reader refuses a value given twice),
+// so building it cannot fail on this run's rows.
+void ResultStore::DeferHashIndex() {
+  db_->Exec("DROP INDEX IF EXISTS study_cases_by_hash");
+  hash_index_deferred_ = true;
+}
+
+void ResultStore::RestoreHashIndex() {
+  db_->Exec(kHashIndexSql);
+  hash_index_deferred_ = false;
+}
+
 void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) {
+  if (hash_index_deferred_) RestoreHashIndex();
   Statement s(*db_, "UPDATE runs SET finished_at = ?, cases_run = ?, cases_failed = ?, interrupted = ? WHERE run_id = ?");
   s.Bind(1, std::string_view(UtcNow())).Bind(2, static_cast<int64_t>(cases_run)).Bind(3, static_cast<int64_t>(cases_failed));
   s.Bind(4, interrupted ? 1 : 0).Bind(5, run_id).Run();

@@ -81,6 +81,8 @@ class ResultStore final : public results::RefinementSink {
   void WriteTransientRun(int64_t case_id, const transient::TransientRunResult& t);
   void WriteFailure(const results::CaseResult& r, int64_t run_id);
   void ResetStatements();
+  void DeferHashIndex();
+  void RestoreHashIndex();
 
   int lock_fd_ = -1;  // flock on the database file; closed after the connection
   std::unique_ptr<Database> db_;
@@ -90,6 +92,7 @@ class ResultStore final : public results::RefinementSink {
   bool study_checked_ = false;
   int64_t study_rows_ = 0, matched_ = 0, scanned_case_id_ = 0;
   bool retry_failed_ = false;
+  bool hash_index_deferred_ = false;  // dropped for this run's registration, built by FinishRun
   std::string study_hash_;  // of the running study's text: the plan its cases join
   std::vector<std::string> setting_columns_;  // swept settings' columns, in the order of their values
   size_t final_failures_ = 0;
