@@ -219,5 +219,25 @@ TEST_F(RotorModeStorage, AStatorAndFrictionSweepStoresOneRotorInARunAndInMergedS
   EXPECT_EQ(Views(whole), Views(dir_ + "/merged.db"));
 }
 
+TEST_F(RotorModeStorage, MergeRefusesTwoListsUnderOneHashAndWritesNothing) {
+  using studyrun::testing::RunShell;
+  using studyrun::testing::RunStudyrun;
+  studyrun::testing::WriteFile(dir_ + "/s.yaml", "study: clash\n" + studyrun::testing::SimpleShaftModelYaml() +
+                                                     "analyses:\n  analytic:\n    max_frequency_hz: 50\nsweep:\n  grid:\n"
+                                                     "    model.contact.friction: [0.2, 0.3]\n");
+  for (const char* k : {"1", "2"})
+    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --shard ") + k + "/2 --quiet", dir_).exit_code, 0);
+  // Shard 2's frequency list altered under its hash (what a collision would look like).
+  ASSERT_EQ(RunShell("sqlite3 clash-shard-2-of-2.db \"UPDATE rotor_mode_lists SET list = '[1,2,3]' WHERE list_id ="
+                     " (SELECT frequency_list FROM case_rotor_modes)\"",
+                     dir_)
+                .exit_code,
+            0);
+  const auto r = RunStudyrun("merge merged.db clash-shard-1-of-2.db clash-shard-2-of-2.db", dir_);
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("two lists of rotor modes share the hash"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/merged.db"));
+}
+
 }  // namespace
 }  // namespace studyrun::store
