@@ -536,11 +536,12 @@ void ResultStore::ResetStatements() {
 
 // The (study, hash) index orders the cases by a random key: each slice a run
 // registers lands all over it, so every slice rewrote most of its pages (and
-// the log held them again), about a tenth of a fresh 100k-case study's
-// writing. A study new to the database looks nothing up while it registers,
+// the log held them again). A study new to the database looks nothing up while it registers,
 // so the index is dropped for that run and built at its end in one sort; the
 // plan's cases are distinct (the study reader refuses a value given twice),
-// so building it cannot fail on this run's rows.
+// so building it cannot fail on this run's rows. Measured on the 100k study
+// (--jobs 1, CPU): the index kept costs 8 % of the run, built once at the end
+// 5 %; the sorted build also packs it (61 bytes per case against 67).
 void ResultStore::DeferHashIndex() {
   db_->Exec("DROP INDEX IF EXISTS study_cases_by_hash");
   hash_index_deferred_ = true;
