@@ -99,7 +99,12 @@ struct TableCopy {
   std::string name;
   std::vector<std::string> columns;
   bool by_case = false;  ///< has a case_id: the kept copies' rows, ids mapped through temp.merge_ids
+  std::vector<std::string> list_columns;  ///< references to rotor_mode_lists: mapped through temp.merge_lists
 };
+
+// The shared lists of rotor modes (schema step 8): each source numbers its
+// lists its own way, so they are matched by content (their hash), not copied.
+constexpr const char* kModeLists = "rotor_mode_lists";
 
 // Every table of the schema (the fresh output's sqlite_master), but `runs`
 // and `plan_ranges` (their own steps) and the registries (tables the new
@@ -111,10 +116,13 @@ std::vector<TableCopy> CarriedTables(Database& db) {
   while (s.Step()) names.push_back(s.Text(0));
   std::vector<TableCopy> out;
   for (const auto& name : names) {
-    if (name == "runs" || name == "plan_ranges") continue;
+    if (name == "runs" || name == "plan_ranges" || name == kModeLists) continue;
     if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM main.\"{}\")", name)) != 0) continue;  // a registry: rebuilt
     TableCopy t{name, Columns(db, "main", name)};
     for (const auto& c : t.columns) t.by_case = t.by_case || c == "case_id";
+    Statement keys(db, fmt::format("SELECT \"from\" FROM pragma_foreign_key_list('{}') WHERE \"table\" = '{}'", name,
+                                   kModeLists));
+    while (keys.Step()) t.list_columns.push_back(keys.Text(0));
     out.push_back(std::move(t));
   }
   return out;
@@ -129,6 +137,10 @@ std::string CopySql(const TableCopy& t, size_t source) {
     into += (into.empty() ? "" : ", ") + c;
     std::string value = "t." + c;
     if (c == "case_id") value = "i.new_id";
+    if (std::find(t.list_columns.begin(), t.list_columns.end(), c) != t.list_columns.end()) {
+      value = "l_" + c + ".new_id";
+      from += fmt::format(" JOIN temp.merge_lists l_{0} ON l_{0}.old_id = t.{0}", c);
+    }
     if (IsRunId(c)) {
       value = "r_" + c + ".new_id";
       from += fmt::format(" LEFT JOIN temp.merge_runs r_{0} ON r_{0}.old_id = t.{0}", c);
@@ -137,6 +149,23 @@ std::string CopySql(const TableCopy& t, size_t source) {
   }
   if (t.by_case) from += fmt::format(" JOIN temp.merge_ids i ON i.source = {} AND i.old_id = t.case_id", source);
   return fmt::format("INSERT {}INTO main.\"{}\" ({}) SELECT {}{}", t.by_case ? "" : "OR IGNORE ", t.name, into, select, from);
+}
+
+// The source's lists of rotor modes the output lacks, and temp.merge_lists:
+// each source list's id in the output. Lists are equal when their hashes are;
+// two texts under one hash (never seen: 64 bits of SHA-256) are refused.
+void CopyModeLists(Database& db) {
+  db.Exec("DROP TABLE IF EXISTS temp.merge_lists");
+  db.Exec("CREATE TEMP TABLE merge_lists (old_id INTEGER PRIMARY KEY, new_id INTEGER NOT NULL)");
+  Statement clash(db, fmt::format("SELECT s.hash FROM src.{0} s JOIN main.{0} m ON m.hash = s.hash WHERE m.list <> s.list",
+                                  kModeLists));
+  if (clash.Step())
+    throw StoreError(fmt::format("{}: {}: two lists of rotor modes share the hash {}", db.path(), kModeLists, clash.Int(0)));
+  db.Exec(fmt::format("INSERT OR IGNORE INTO main.{0} (hash, list) SELECT hash, list FROM src.{0} ORDER BY list_id",
+                      kModeLists));
+  db.Exec(fmt::format("INSERT INTO temp.merge_lists SELECT s.list_id, m.list_id FROM src.{0} s JOIN main.{0} m"
+                      " ON m.hash = s.hash",
+                      kModeLists));
 }
 
 // Views a run defines beyond the schema (the regime_boundaries of a
@@ -226,6 +255,9 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
   db.Exec("PRAGMA synchronous = OFF");
   db.Exec("DROP INDEX study_cases_by_hash");
   db.Exec("PRAGMA temp.cache_size = -65536");
+  // The sorts (the id map's windows, the hash index at the end) may use a
+  // second core: the merge is one process, and those sorts are most of it.
+  db.Exec("PRAGMA threads = 2");
   const std::vector<TableCopy> tables = CarriedTables(db);
   // A source registers each plan in plan order, so a plan index that does
   // not grow (in case-id order) starts another plan: a refinement round, whose
@@ -241,49 +273,71 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
     db.Exec("DETACH src");
   }
   const bool refined = std::find(rounds.begin(), rounds.end(), true) != rounds.end();
-  // Pass 1: every stored copy of every case, appended (the choice is one sort
-  // below), with its position in registration order: the plan it came with
-  // (counted in the high bits), then its plan index.
-  db.Exec("CREATE TEMP TABLE merge_cases (hash TEXT, position INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
   const std::string rank = "CASE o.status WHEN 'done' THEN 0 WHEN 'failed' THEN 1 ELSE 2 END";
-  for (size_t source = 0; source < sources.size(); ++source) {
-    AttachAsSrc(db, sources[source]);
-    Transaction txn(db);
-    if (!rounds[source])
-      db.Exec(fmt::format("INSERT INTO temp.merge_cases SELECT {0}, (1 << 32) + c.plan_index, {1}, c.case_id, {2}"
-                          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
-                          refined ? "c.hash" : "NULL", source, rank));
-    else
-      db.Exec(fmt::format(
-          "INSERT INTO temp.merge_cases SELECT g.hash, g.position, {}, g.case_id, {} FROM"
-          " (SELECT case_id, hash, (sum(restart) OVER (ORDER BY case_id) << 32) + plan_index AS position FROM"
-          "  (SELECT case_id, hash, plan_index,"
-          "   CASE WHEN plan_index > lag(plan_index) OVER (ORDER BY case_id) THEN 0 ELSE 1 END AS restart"
-          "   FROM src.study_cases)) g LEFT JOIN src.case_results o ON o.case_id = g.case_id",
-          source, rank));
-    txn.Commit();
-    db.Exec("DETACH src");
-  }
   // One copy of each case is kept: done before failed before pending, the
-  // first source on a tie. Case ids follow the earliest position of any copy;
-  // the map is keyed by (source, old id), filled in key order.
+  // first source on a tie. Case ids follow the earliest position of any copy
+  // in registration order: the plan it came with (counted in the high bits),
+  // then its plan index. The id map is keyed by (source, old id).
   db.Exec("CREATE TEMP TABLE merge_ids (source INTEGER, old_id INTEGER, new_id INTEGER, PRIMARY KEY (source, old_id))"
           " WITHOUT ROWID");
-  if (!refined)
-    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY position) FROM"
-            " (SELECT position, source, old_id, row_number() OVER (PARTITION BY position ORDER BY rank, source) AS copy"
-            "  FROM temp.merge_cases) WHERE copy = 1 ORDER BY source, old_id");
-  else
+  size_t in_output = 0;  // cases OUT held already (it is source 0)
+  if (!refined) {
+    // Pass 1, one plan: the position is the plan index, so the best copy of
+    // each is kept as the sources come (a later source replaces a copy only
+    // when strictly better), in a table keyed by its position; the new ids
+    // are then its rows in key order, without a sort (measured on 1M cases
+    // from 8 shards: 1.4 s of CPU against 2.3 for appending every copy and
+    // choosing with window functions).
+    db.Exec("CREATE TEMP TABLE merge_best (position INTEGER PRIMARY KEY, source INTEGER, old_id INTEGER, rank INTEGER)");
+    for (size_t source = 0; source < sources.size(); ++source) {
+      AttachAsSrc(db, sources[source]);
+      Transaction txn(db);
+      db.Exec(fmt::format("INSERT INTO temp.merge_best SELECT (1 << 32) + c.plan_index, {0}, c.case_id, {1}"
+                          " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id WHERE true"
+                          " ON CONFLICT (position) DO UPDATE SET source = excluded.source, old_id = excluded.old_id,"
+                          " rank = excluded.rank WHERE excluded.rank < rank",
+                          source, rank));
+      txn.Commit();
+      db.Exec("DETACH src");
+      if (source == 0 && output_is_source) in_output = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_best"));
+    }
+    db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY position) FROM temp.merge_best"
+            " ORDER BY source, old_id");
+    db.Exec("DROP TABLE temp.merge_best");
+  } else {
+    // Pass 1, several plans: every stored copy of every case, appended (the
+    // choice is one sort below), with its position and its hash (the same
+    // case may come with several plans).
+    db.Exec("CREATE TEMP TABLE merge_cases (hash TEXT, position INTEGER, source INTEGER, old_id INTEGER, rank INTEGER)");
+    for (size_t source = 0; source < sources.size(); ++source) {
+      AttachAsSrc(db, sources[source]);
+      Transaction txn(db);
+      if (!rounds[source])
+        db.Exec(fmt::format("INSERT INTO temp.merge_cases SELECT c.hash, (1 << 32) + c.plan_index, {0}, c.case_id, {1}"
+                            " FROM src.study_cases c LEFT JOIN src.case_results o ON o.case_id = c.case_id",
+                            source, rank));
+      else
+        db.Exec(fmt::format(
+            "INSERT INTO temp.merge_cases SELECT g.hash, g.position, {}, g.case_id, {} FROM"
+            " (SELECT case_id, hash, (sum(restart) OVER (ORDER BY case_id) << 32) + plan_index AS position FROM"
+            "  (SELECT case_id, hash, plan_index,"
+            "   CASE WHEN plan_index > lag(plan_index) OVER (ORDER BY case_id) THEN 0 ELSE 1 END AS restart"
+            "   FROM src.study_cases)) g LEFT JOIN src.case_results o ON o.case_id = g.case_id",
+            source, rank));
+      txn.Commit();
+      db.Exec("DETACH src");
+    }
     db.Exec("INSERT INTO temp.merge_ids SELECT source, old_id, row_number() OVER (ORDER BY first, hash) FROM"
             " (SELECT hash, source, old_id, row_number() OVER w AS copy,"
             "   min(position) OVER (w ROWS BETWEEN UNBOUNDED PRECEDING AND UNBOUNDED FOLLOWING) AS first"
             "  FROM temp.merge_cases WINDOW w AS (PARTITION BY hash ORDER BY rank, source))"
             " WHERE copy = 1 ORDER BY source, old_id");
+    if (output_is_source)
+      in_output = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_cases WHERE source = 0"));
+    db.Exec("DROP TABLE temp.merge_cases");
+  }
   summary.cases = static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_ids"));
-  summary.added =
-      summary.cases -
-      (output_is_source ? static_cast<size_t>(db.QueryInt("SELECT count(*) FROM temp.merge_cases WHERE source = 0")) : 0);
-  db.Exec("DROP TABLE temp.merge_cases");
+  summary.added = summary.cases - in_output;
 
   const auto run_columns = Columns(db, "main", "runs");
   std::string run_list, run_values, run_updates;
@@ -329,6 +383,7 @@ MergeSummary BuildAndInstall(const std::string& output, const std::string& temp,
     db.Exec(fmt::format("INSERT INTO temp.merge_runs SELECT r.run_id, (SELECT m.run_id FROM temp.out_runs m WHERE {})"
                         " FROM temp.src_runs r",
                         same_run));
+    CopyModeLists(db);
     for (const auto& table : tables) {
       // An empty table costs a probe per kept case otherwise (the join runs from the id map).
       if (db.QueryInt(fmt::format("SELECT EXISTS (SELECT 1 FROM src.\"{}\")", table.name)) == 0) continue;

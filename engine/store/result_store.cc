@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "engine/store/modal_rows.h"
+#include "engine/store/rotor_mode_rows.h"
 #include "engine/store/schema.h"
 #include "engine/common/sha256.h"
 #include "engine/common/version.h"
@@ -23,6 +24,9 @@
 namespace studyrun::store {
 
 namespace {
+
+// Schema step 2's index, as it defines it.
+constexpr const char* kHashIndexSql = "CREATE UNIQUE INDEX IF NOT EXISTS study_cases_by_hash ON study_cases (study, hash)";
 
 std::string UtcNow() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -123,10 +127,8 @@ struct ResultStore::Statements {
         clear_transient(db, "DELETE FROM transient_runs WHERE case_id = ?"),
         clear_series(db, "DELETE FROM series_points WHERE case_id = ?"),
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
-        clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whip_speeds(db, "DELETE FROM whip_speed_points WHERE case_id = ?"),
         whip_speed(db, "INSERT INTO whip_speed_points (case_id, speed_rpm, whip_hz) VALUES (?,?,?)"),
-        rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
         track(db,
               "INSERT INTO track_points (case_id, speed_rpm, i, t_s, running_speed_rpm, precession_hz, contact_fraction,"
@@ -149,7 +151,8 @@ struct ResultStore::Statements {
                   " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                   " WHERE c.study = ? AND c.hash = ?"),
         insert_case(db, InsertCaseSql()),
-        modal_rows(db) {}
+        modal_rows(db),
+        rotor_modes(db) {}
 
   static std::string InsertCaseSql() {
     std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
@@ -161,9 +164,10 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whip_speeds, whip_speed, rotor_modes, case_setting;
+  Statement clear_whip_speeds, whip_speed, case_setting;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
   ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
+  RotorModeWriter rotor_modes;  // the modes the analyses used, each distinct list once
 };
 
 ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
@@ -185,6 +189,7 @@ ResultStore::ResultStore(const std::string& path, const std::string& study, bool
     db_->PrepareForWriting();
     EnsureSchema(*db_);
     WriteRegistries(*db_);
+    db_->Exec(kHashIndexSql);  // a run killed while it was deferred left none
     statements_ = std::make_unique<Statements>(*db_);
   } catch (...) {
     statements_.reset();
@@ -195,6 +200,13 @@ ResultStore::ResultStore(const std::string& path, const std::string& study, bool
 }
 
 ResultStore::~ResultStore() {
+  if (hash_index_deferred_) {
+    try {
+      RestoreHashIndex();
+    } catch (const StoreError&) {
+      // Built at the next open of the database instead.
+    }
+  }
   statements_.reset();
   db_.reset();  // SQLite closes (and drops its locks) before the flock goes
   close(lock_fd_);
@@ -234,7 +246,14 @@ void ResultStore::Register(const std::string& study, const std::vector<results::
     Statement count(*db_, "SELECT count(*) FROM study_cases WHERE study = ?");
     count.Bind(1, std::string_view(study));
     study_rows_ = count.Step() ? count.Int(0) : 0;
+    count.Reset();  // a statement under way locks the schema
     study_checked_ = true;
+    // A study new to the database registers without a look-up: its hash
+    // index waits for the end of the run. Any other needs it for its look-ups.
+    if (study_rows_ == 0)
+      DeferHashIndex();
+    else
+      RestoreHashIndex();
   }
   // The study's stored rows, read in case-id order one slice at a time: for a
   // study registered by this same plan (the usual resume) they come in plan
@@ -321,9 +340,10 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before) {
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whip_speeds})
+                             &st.clear_track, &st.clear_whip_speeds})
       clear->Bind(1, r.case_id).Run();
     st.modal_rows.Clear(r.case_id);
+    st.rotor_modes.Clear(r.case_id);
   }
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -360,16 +380,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       st.sync.Run();
     }
   }
-  if (!r.rotor_modes.empty()) {
-    // Shortest round-trip text of each double: JSON numbers that read back exactly.
-    thread_local std::string json;
-    json = "[";
-    for (const auto& m : r.rotor_modes)
-      fmt::format_to(std::back_inserter(json), "{}[{},{},{}]", json.size() > 1 ? "," : "", m.frequency_hz, m.damping_ratio,
-                     m.shape_at_contact);
-    json += "]";
-    st.rotor_modes.Bind(1, r.case_id).Bind(2, std::string_view(json)).Run();
-  }
+  st.rotor_modes.Write(r.case_id, r.rotor_modes);
   st.modal_rows.Write(r);
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
@@ -520,9 +531,29 @@ void ResultStore::ResetStatements() {
                        &st.whip_speed})
     s->Reset();
   st.modal_rows.Reset();
+  st.rotor_modes.Reset();
+}
+
+// The (study, hash) index orders the cases by a random key: each slice a run
+// registers lands all over it, so every slice rewrote most of its pages (and
+// the log held them again). A study new to the database looks nothing up while it registers,
+// so the index is dropped for that run and built at its end in one sort; the
+// plan's cases are distinct (the study reader refuses a value given twice),
+// so building it cannot fail on this run's rows. Measured on the 100k study
+// (--jobs 1, CPU): the index kept costs 8 % of the run, built once at the end
+// 5 %; the sorted build also packs it (61 bytes per case against 67).
+void ResultStore::DeferHashIndex() {
+  db_->Exec("DROP INDEX IF EXISTS study_cases_by_hash");
+  hash_index_deferred_ = true;
+}
+
+void ResultStore::RestoreHashIndex() {
+  db_->Exec(kHashIndexSql);
+  hash_index_deferred_ = false;
 }
 
 void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) {
+  if (hash_index_deferred_) RestoreHashIndex();
   Statement s(*db_, "UPDATE runs SET finished_at = ?, cases_run = ?, cases_failed = ?, interrupted = ? WHERE run_id = ?");
   s.Bind(1, std::string_view(UtcNow())).Bind(2, static_cast<int64_t>(cases_run)).Bind(3, static_cast<int64_t>(cases_failed));
   s.Bind(4, interrupted ? 1 : 0).Bind(5, run_id).Run();
