@@ -4,10 +4,13 @@
 // contact events: a step across which the contact state (delta > 0) changes is
 // cut back to end just past the crossing, located on the dense output, so
 // contact onset and separation are never stepped over blindly and every step
-// integrates one smooth force law.
+// integrates one smooth force law. With several contacts the contact state is
+// the set of contacts that touch: a change at any of them is an event, and
+// the step is cut back to end just past it.
 //
 // The system provides size(), Derivative(t, y, dy) (no throw, no allocation)
-// and InContact(y). The observer is called on every accepted step with the
+// and InContact(y) (a bool, or a set of contacts as bits: compared with ==).
+// The observer is called on every accepted step with the
 // step's dense output and returns an empty string to go on, or the reason to
 // stop (a diverging motion, say), which ends the run as failed.
 //
@@ -80,7 +83,7 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
   State k1(n), k2(n), k3(n), k4(n), k5(n), k6(n), k7(n), ytmp(n), ynew(n), err(n), probe(n);
   DenseStep dense;
   double t = t0, h = std::min(o.initial_step, t1 - t0), err_old = 1e-4;
-  bool contact = sys.InContact(y);
+  auto contact = sys.InContact(y);
   sys.Derivative(t, y, k1);
   auto stages = [&](double step) {
     ytmp = y + step * a21 * k1;
@@ -149,7 +152,7 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
       continue;
     }
     // Contact state changes inside the step: cut it back to the crossing.
-    const bool contact_new = sys.InContact(ynew);
+    const auto contact_new = sys.InContact(ynew);
     if (contact_new != contact) {
       build_dense(h);
       double lo = 0, hi = 1;

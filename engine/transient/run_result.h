@@ -33,6 +33,19 @@ struct TrackPoint {
   double mean_normal_force_n;
 };
 
+/// What one contact of a run observes over the settled window (the
+/// `transient_contacts` view; contact 1 = model.contacts[0], the shorthand's).
+/// The regime is the run's regime rule (ClassifyRegime) applied to this
+/// contact's own contact fraction, precession and slip.
+struct ContactRunResult {
+  Regime regime = Regime::kFailed;
+  double precession_hz = 0, slip_ratio = 0;  ///< NaN (stored NULL) without contact in the window
+  double contact_fraction = 0;
+  double mean_eccentricity = 0;  ///< mean |e_k| / C_r,k
+  double peak_normal_force_n = 0, mean_normal_force_n = 0;
+  double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;  ///< of e_k
+};
+
 struct TransientRunResult {
   double speed_rpm = 0;
   bool failed = false;
@@ -44,6 +57,13 @@ struct TransientRunResult {
   double peak_normal_force_n = 0, mean_normal_force_n = 0;
   double spectrum_forward_hz = 0, spectrum_backward_hz = 0, dominant_hz = 0;
   double end_speed_rpm = 0;
+  /// Every contact's own statistics, contact 1 first (a completed run; one
+  /// entry for one contact, equal to the run's). With several contacts the
+  /// run's regime is the most severe of theirs (SevereFirst, simulate.h) and
+  /// the run's statistics above are those of `deciding_contact`, the first
+  /// contact with that regime; the series and the track follow contact 1.
+  std::vector<ContactRunResult> contacts;
+  size_t deciding_contact = 0;  ///< 0-based
   /// The run in the analytic model's words (filled by run/, empty = NULL):
   /// `regime`, but a bouncing whip, backward precession at the coupled
   /// frequency with intermittent contact, is backward_whip (run/regime_words.h).

@@ -30,12 +30,15 @@ constexpr double kStepsPerPeriod = 20;
 
 double WrapAngle(double a) { return std::remainder(a, kTwoPi); }
 
-// Time-weighted statistics over the settled window, from the accepted steps.
+// Time-weighted statistics over the settled window, from the accepted steps,
+// at every contact (each its own sums, read from its own kinematics); the
+// series and the precession track follow contact 1.
 class WindowStatistics {
  public:
   WindowStatistics(const RubSystem& system, const TransientConfig& config)
-      : system_(system), start_(config.settle_fraction * config.duration_s), duration_(config.duration_s), config_(config) {
-    samples_.reserve(kSpectrumSamples);
+      : system_(system), start_(config.settle_fraction * config.duration_s), duration_(config.duration_s), config_(config),
+        contacts_(static_cast<size_t>(system.contacts())), previous_(contacts_), now_(contacts_), sums_(contacts_) {
+    for (auto& sums : sums_) sums.samples.reserve(kSpectrumSamples);
     sample_dt_ = (duration_ - start_) / kSpectrumSamples;
     if (config.SeriesPoints() > 0) series_dt_ = duration_ / config.SeriesPoints();
   }
@@ -44,51 +47,60 @@ class WindowStatistics {
   void EnableTrack(int windows) { track_.assign(static_cast<size_t>(windows), TrackSums{}); }
 
   void Begin(const State& y0) {
-    previous_ = system_.Contact(y0);
+    for (size_t k = 0; k < contacts_; ++k) previous_[k] = system_.ContactAt(y0, static_cast<int>(k));
     previous_t_ = 0;
-    if (config_.SeriesPoints() > 0) Record(0, previous_);
+    if (config_.SeriesPoints() > 0) Record(0, previous_[0]);
   }
 
   // Called on every accepted step: accumulate over [max(t0, start), t1].
   std::string Step(const DenseStep& dense, const State& y) {
     const double t1 = dense.t0 + dense.h;
-    const ContactState now = system_.Contact(y);
-    if (!(now.distance < kDivergenceClearances * system_.clearance()) || !std::isfinite(now.distance))
-      return fmt::format("the motion diverged: |Z_r - Z_s| reached {:.3g} clearances at t = {:.4g} s",
-                         now.distance / system_.clearance(), t1);
+    for (size_t k = 0; k < contacts_; ++k) {
+      const ContactState& now = now_[k] = system_.ContactAt(y, static_cast<int>(k));
+      const double clearance = system_.clearance(static_cast<int>(k));
+      if (!(now.distance < kDivergenceClearances * clearance) || !std::isfinite(now.distance))
+        return fmt::format("the motion diverged: |Z_r - Z_s| reached {:.3g} clearances{} at t = {:.4g} s",
+                           now.distance / clearance, contacts_ > 1 ? fmt::format(" at contact {}", k + 1) : "", t1);
+    }
     if (!track_.empty()) {
+      const ContactState &now = now_[0], &previous = previous_[0];
       auto& w = track_[std::min(track_.size() - 1, static_cast<size_t>(t1 / duration_ * static_cast<double>(track_.size())))];
       const double dt = t1 - previous_t_;
       w.time += dt;
-      w.angle += WrapAngle(std::arg(now.relative) - std::arg(previous_.relative));
-      w.speed += dt * 0.5 * (previous_.speed + now.speed);
-      w.normal_force += dt * 0.5 * (previous_.normal_force + now.normal_force);
-      if (previous_.penetration > 0) w.contact += dt;
+      w.angle += WrapAngle(std::arg(now.relative) - std::arg(previous.relative));
+      w.speed += dt * 0.5 * (previous.speed + now.speed);
+      w.normal_force += dt * 0.5 * (previous.normal_force + now.normal_force);
+      if (previous.penetration > 0) w.contact += dt;
     }
     const double a = std::max(previous_t_, start_);
     if (t1 > a) {
       const double w = t1 - a;
       window_ += w;
-      if (previous_.penetration > 0) contact_time_ += w;  // a step holds one contact state
-      eccentricity_ += w * 0.5 * (previous_.distance + now.distance);
-      normal_force_ += w * 0.5 * (previous_.normal_force + now.normal_force);
-      slip_ += w * 0.5 * (Slip(previous_) + Slip(now));
-      if (previous_t_ >= start_) {
-        angle_ += WrapAngle(std::arg(now.relative) - std::arg(previous_.relative));
-      } else {  // the step that crosses the window start: the part inside it
-        State y_start;
-        dense.Eval((start_ - dense.t0) / dense.h, y_start);
-        angle_ += WrapAngle(std::arg(now.relative) - std::arg(system_.Contact(y_start).relative));
+      State y_start;  // the step that crosses the window start: its angles from there
+      if (previous_t_ < start_) dense.Eval((start_ - dense.t0) / dense.h, y_start);
+      for (size_t k = 0; k < contacts_; ++k) {
+        const ContactState &previous = previous_[k], &now = now_[k];
+        ContactSums& c = sums_[k];
+        const int kk = static_cast<int>(k);
+        if (previous.penetration > 0) c.contact_time += w;  // a step holds one contact state
+        c.eccentricity += w * 0.5 * (previous.distance + now.distance);
+        c.normal_force += w * 0.5 * (previous.normal_force + now.normal_force);
+        c.slip += w * 0.5 * (Slip(previous, kk) + Slip(now, kk));
+        if (previous_t_ >= start_)
+          c.angle += WrapAngle(std::arg(now.relative) - std::arg(previous.relative));
+        else  // the part inside the window
+          c.angle += WrapAngle(std::arg(now.relative) - std::arg(system_.ContactAt(y_start, kk).relative));
+        c.peak_normal_force = std::max(c.peak_normal_force, now.normal_force);
       }
-      peak_normal_force_ = std::max(peak_normal_force_, now.normal_force);
     }
     // Uniform samples for the spectrum and the stored series (dense output).
     State ys;
-    while (samples_.size() < kSpectrumSamples) {
-      const double ts = start_ + (static_cast<double>(samples_.size()) + 0.5) * sample_dt_;
+    while (samples_ < kSpectrumSamples) {
+      const double ts = start_ + (static_cast<double>(samples_) + 0.5) * sample_dt_;
       if (ts > t1) break;
       dense.Eval((ts - dense.t0) / dense.h, ys);
-      samples_.push_back(system_.Contact(ys).relative);
+      for (size_t k = 0; k < contacts_; ++k) sums_[k].samples.push_back(system_.ContactAt(ys, static_cast<int>(k)).relative);
+      ++samples_;
     }
     while (series_dt_ > 0 && series_.size() < static_cast<size_t>(config_.SeriesPoints())) {
       const double ts = static_cast<double>(series_.size()) * series_dt_;
@@ -96,31 +108,48 @@ class WindowStatistics {
       dense.Eval((ts - dense.t0) / dense.h, ys);
       Record(ts, system_.Contact(ys));
     }
-    previous_ = now;
+    previous_.swap(now_);
     previous_t_ = t1;
-    end_speed_ = now.speed;
+    end_speed_ = previous_[0].speed;
     return {};
   }
 
   void Finish(TransientRunResult& r) const {
     const double window = std::max(window_, 1e-300);
-    r.contact_fraction = contact_time_ / window;
-    r.mean_eccentricity = eccentricity_ / window / system_.clearance();
-    r.mean_normal_force_n = normal_force_ / window;
-    r.peak_normal_force_n = peak_normal_force_;
-    r.slip_ratio = slip_ / window;
-    r.precession_hz = angle_ / (kTwoPi * window);
-    const auto peaks = FindFullSpectrumPeaks(samples_, 1.0 / sample_dt_);
-    r.spectrum_forward_hz = peaks.forward_hz;
-    r.spectrum_backward_hz = peaks.backward_hz;
-    r.dominant_hz = peaks.dominant_hz();
-    r.end_speed_rpm = end_speed_ / kRpmToRadS;
-    r.regime = contact_time_ > 0 ? ClassifyRegime(r.contact_fraction, r.precession_hz, r.slip_ratio) : Regime::kNoContact;
-    if (r.regime == Regime::kNoContact) {
-      // Without contact in the window the mean precession and slip are those
-      // of a decaying free vibration, which read like whirl: not defined (NULL).
-      r.precession_hz = r.slip_ratio = std::numeric_limits<double>::quiet_NaN();
+    for (size_t k = 0; k < contacts_; ++k) {
+      const ContactSums& s = sums_[k];
+      ContactRunResult c;
+      c.contact_fraction = s.contact_time / window;
+      c.mean_eccentricity = s.eccentricity / window / system_.clearance(static_cast<int>(k));
+      c.mean_normal_force_n = s.normal_force / window;
+      c.peak_normal_force_n = s.peak_normal_force;
+      c.slip_ratio = s.slip / window;
+      c.precession_hz = s.angle / (kTwoPi * window);
+      const auto peaks = FindFullSpectrumPeaks(s.samples, 1.0 / sample_dt_);
+      c.spectrum_forward_hz = peaks.forward_hz;
+      c.spectrum_backward_hz = peaks.backward_hz;
+      c.dominant_hz = peaks.dominant_hz();
+      c.regime = s.contact_time > 0 ? ClassifyRegime(c.contact_fraction, c.precession_hz, c.slip_ratio) : Regime::kNoContact;
+      if (c.regime == Regime::kNoContact) {
+        // Without contact in the window the mean precession and slip are those
+        // of a decaying free vibration, which read like whirl: not defined (NULL).
+        c.precession_hz = c.slip_ratio = std::numeric_limits<double>::quiet_NaN();
+      }
+      r.contacts.push_back(c);
     }
+    r.deciding_contact = contacts_ == 1 ? 0 : DecidingContact(r.contacts);
+    const ContactRunResult& c = r.contacts[r.deciding_contact];
+    r.regime = c.regime;
+    r.contact_fraction = c.contact_fraction;
+    r.mean_eccentricity = c.mean_eccentricity;
+    r.mean_normal_force_n = c.mean_normal_force_n;
+    r.peak_normal_force_n = c.peak_normal_force_n;
+    r.slip_ratio = c.slip_ratio;
+    r.precession_hz = c.precession_hz;
+    r.spectrum_forward_hz = c.spectrum_forward_hz;
+    r.spectrum_backward_hz = c.spectrum_backward_hz;
+    r.dominant_hz = c.dominant_hz;
+    r.end_speed_rpm = end_speed_ / kRpmToRadS;
     r.series = series_;
     const double window_length = duration_ / static_cast<double>(std::max<size_t>(1, track_.size()));
     for (size_t i = 0; i < track_.size(); ++i) {
@@ -132,8 +161,13 @@ class WindowStatistics {
   }
 
  private:
-  double Slip(const ContactState& c) const {
-    const double surface = c.speed * system_.radius();
+  // One contact's sums over the window.
+  struct ContactSums {
+    double contact_time = 0, eccentricity = 0, normal_force = 0, slip = 0, angle = 0, peak_normal_force = 0;
+    std::vector<std::complex<double>> samples;  // e_k(t), uniform, for its full spectrum
+  };
+  double Slip(const ContactState& c, int k) const {
+    const double surface = c.speed * system_.radius(k);
     return surface != 0 ? c.slip_velocity / surface : 0;
   }
   void Record(double t, const ContactState& c) {
@@ -144,11 +178,12 @@ class WindowStatistics {
   const RubSystem& system_;
   double start_, duration_;
   const TransientConfig& config_;
-  ContactState previous_;
+  size_t contacts_;
+  std::vector<ContactState> previous_, now_;
+  std::vector<ContactSums> sums_;
   double previous_t_ = 0;
-  double window_ = 0, contact_time_ = 0, eccentricity_ = 0, normal_force_ = 0, slip_ = 0, angle_ = 0;
-  double peak_normal_force_ = 0, end_speed_ = 0;
-  std::vector<std::complex<double>> samples_;
+  double window_ = 0, end_speed_ = 0;
+  size_t samples_ = 0;
   double sample_dt_ = 0, series_dt_ = 0;
   std::vector<SeriesPoint> series_;
   struct TrackSums {
@@ -164,6 +199,10 @@ double FastestFrequencyHz(const RubModel& m, double speed_rad_s) {
   for (const auto& mode : m.rotor.modes) f = std::max(f, mode.natural_frequency / (kTwoPi));
   for (double w : model::StatorNaturalFrequencies(m.stator)) f = std::max(f, w / kTwoPi);
   f = std::max(f, speed_rad_s * m.drive.radius / m.contact.clearance / (kTwoPi));
+  for (const auto& site : m.more_contacts) {  // every contact's stator and rolling
+    for (double w : model::StatorNaturalFrequencies(site.stator)) f = std::max(f, w / kTwoPi);
+    f = std::max(f, speed_rad_s * site.radius / site.contact.clearance / (kTwoPi));
+  }
   return f;
 }
 
@@ -186,11 +225,34 @@ RunEstimate EstimateRun(const RubModel& m, const TransientConfig& config, double
   double lowest = HUGE_VAL;
   for (const auto& mode : m.rotor.modes) lowest = std::min(lowest, mode.natural_frequency / (kTwoPi));
   for (double w : model::StatorNaturalFrequencies(m.stator)) lowest = std::min(lowest, w / kTwoPi);
-  const double rolling = speed * m.drive.radius / m.contact.clearance / (kTwoPi);
+  double rolling = speed * m.drive.radius / m.contact.clearance / (kTwoPi);
+  for (const auto& site : m.more_contacts) {  // the slowest of every contact
+    for (double w : model::StatorNaturalFrequencies(site.stator)) lowest = std::min(lowest, w / kTwoPi);
+    rolling = std::min(rolling, speed * site.radius / site.contact.clearance / (kTwoPi));
+  }
   e.rolling_limits = rolling < lowest;
   e.precession_hz = std::min(rolling, lowest);
   e.window_s = config.duration_s * (1 - config.settle_fraction);
   return e;
+}
+
+size_t DecidingContact(const std::vector<ContactRunResult>& contacts) {
+  // Severity: the regimes a contact can have, least severe first.
+  auto rank = [](Regime r) {
+    switch (r) {
+      case Regime::kNoContact: return 0;
+      case Regime::kPartialRub: return 1;
+      case Regime::kForwardRub: return 2;
+      case Regime::kBackwardWhirl: return 3;
+      case Regime::kBackwardWhip: return 4;
+      case Regime::kFailed: break;
+    }
+    return -1;
+  };
+  size_t best = 0;
+  for (size_t k = 1; k < contacts.size(); ++k)
+    if (rank(contacts[k].regime) > rank(contacts[best].regime)) best = k;
+  return best;
 }
 
 Regime ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio) {

@@ -3,6 +3,7 @@
 // contract's initial state, post-processed over the settled window into the
 // observed precession, slip, contact and regime.
 #include <atomic>
+#include <vector>
 
 #include "engine/model/model.h"
 #include "engine/transient/config.h"
@@ -15,6 +16,13 @@ namespace studyrun::transient {
 /// contact forward; full contact backward with slip_ratio < 0.05 (rolling) or
 /// >= 0.05 (slipping).
 Regime ClassifyRegime(double contact_fraction, double precession_hz, double slip_ratio);
+
+/// The regime of a run with several contacts, from its contacts' regimes:
+/// the most severe of them, in the order backward_whip, backward_whirl,
+/// forward_rub, partial_rub, no_contact (a run whips when any contact whips,
+/// whirls when none whips and one whirls, ...). Returns the first contact
+/// (0-based) with that regime: the run's statistics are that contact's.
+size_t DecidingContact(const std::vector<ContactRunResult>& contacts);
 
 /// Full-contact threshold of the regime rules, and the slip ratio that
 /// separates whirl (rolling) from whip.
