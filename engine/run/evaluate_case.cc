@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <stdexcept>
 
 #include "engine/analytic/analysis.h"
 #include "engine/analytic/modal_analysis.h"
@@ -112,11 +113,17 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
         for (double speed : speeds)
           r.analytic->whip_at_speed.emplace_back(speed,
                                                  analytic::WhipAtSpeedHz(*r.analytic, *study.analytic, m, rub.rotor, speed));
-      // Only the start may fail the case: the words do without.
+      // Only the start may fail the case: the words do without. With several
+      // contacts the one-contact analytic model has no start and no words to
+      // give (preflight refuses initial.from: analytic; regime_words.h).
+      const bool several = !m.more_contacts.empty();
+      if (several && own.initial_from_analytic)
+        throw std::invalid_argument("analyses.transient.initial.from: analytic starts on one contact's analytic orbit; a "
+                                    "model with several contacts starts as default");
       std::optional<analytic::AnalyticCaseResult> a;
-      if (r.analytic && (own.initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
+      if (!several && r.analytic && (own.initial_from_analytic || r.analytic->whirl.sign_change_hz)) {
         a = *r.analytic;
-      } else {
+      } else if (!several) {
         try {
           a = analytic::EvaluateAnalytic(analytic::AnalyticConfig{}, m, rub.rotor);
         } catch (const std::exception&) {

@@ -1,10 +1,14 @@
 // The several contacts' part of the pre-flight (contract section "Several
 // contacts"): an analysis that reads one contact only must not answer for a
 // model with several. Each analysis that handles every contact drops its
-// name from kOneContactAnalyses.
+// name from the list below. The transient handles every contact; it refuses
+// what it cannot run at a later contact (TransientContactProblem), more
+// contacts than it keeps, and a start on one contact's analytic orbit.
 #include <fmt/format.h>
 
+#include "engine/run/evaluate_case.h"
 #include "engine/run/preflight_contribution.h"
+#include "engine/transient/rub_system.h"
 
 namespace studyrun::run::preflight {
 
@@ -21,14 +25,38 @@ class SeveralContacts final : public Contribution {
     static const size_t more = model::ParameterIndex("more_contacts");
     if (c.built().more_contacts.empty()) return;
     const study::Study& s = plan.study();
+    if (s.transient) Transient(plan, c, f);
     std::string one_contact;
-    for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
+    for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}})
       if (on) one_contact += (one_contact.empty() ? "analyses." : ", analyses.") + std::string(name);
     if (one_contact.empty()) return;
     f.Refuse({s.file, plan.MarkOf(more), "model.contacts",
               fmt::format("lists {} contacts: {} read{} one contact only in this build", c.built().more_contacts.size() + 1,
                           one_contact, one_contact.find(',') == std::string::npos ? "s" : "")},
              "contacts");
+  }
+
+ private:
+  static void Transient(const study::Plan& plan, const CaseView& c, Findings& f) {
+    static const size_t more = model::ParameterIndex("more_contacts");
+    const study::Study& s = plan.study();
+    const auto& sites = model::ContactSites(c.built());
+    if (sites.size() > static_cast<size_t>(transient::kMaxContacts))
+      f.Refuse({s.file, plan.MarkOf(more), "model.contacts",
+                fmt::format("lists {} contacts: analyses.transient keeps at most {}", sites.size(), transient::kMaxContacts)},
+               "transient contacts");
+    for (size_t k = 1; k < sites.size(); ++k)
+      if (const std::string problem = transient::TransientContactProblem(sites[k], true); !problem.empty())
+        f.Refuse({s.file, plan.MarkOf(more), fmt::format("model.contacts[{}].stator", k),
+                  fmt::format("analyses.transient: {}{}", problem, plan.CaseContext(c.index(), c.case_values()))},
+                 fmt::format("transient contact {}", k));
+    if (CaseTransientConfig(s, c.case_values()).initial_from_analytic)
+      f.Refuse({s.file, s.SettingMark("analyses.transient.initial.from"), "analyses.transient.initial.from",
+                fmt::format("analytic starts on one contact's analytic orbit; the model lists {} contacts, whose "
+                            "forces on a common orbit the one-contact analytic model does not give: start as default "
+                            "(initial.eccentricity, precession_hz, impact_velocity)",
+                            sites.size())},
+               "transient initial.from");
   }
 };
 

@@ -17,6 +17,7 @@ bool NearCoupled(double hz, double pinned_hz) {
 
 std::string ObservedRegime(const transient::TransientRunResult& t, std::optional<double> pinned_hz) {
   using transient::Regime;
+  if (t.contacts.size() > 1) return transient::Name(t.regime);
   if (t.regime == Regime::kPartialRub && pinned_hz && *pinned_hz > 0 && t.contact_fraction >= kBouncingWhipContactFraction &&
       t.precession_hz < 0 && t.slip_ratio >= 0.05 &&
       (NearCoupled(t.precession_hz, *pinned_hz) || (t.spectrum_backward_hz < 0 && NearCoupled(t.spectrum_backward_hz, *pinned_hz))))
@@ -26,6 +27,7 @@ std::string ObservedRegime(const transient::TransientRunResult& t, std::optional
 
 std::string ExpectedRegime(const analytic::AnalyticCaseResult& a, const model::Model& m, const analytic::Receptance& s,
                            double speed_rpm) {
+  if (!m.more_contacts.empty()) return {};
   auto inside = [&](const std::pair<double, double>& band) { return speed_rpm >= band.first && speed_rpm <= band.second; };
   if (!a.band_rpm.empty() && inside(a.band_rpm.front())) return transient::Name(transient::Regime::kBackwardWhirl);
   if (m.rotor.imbalance > 0) {

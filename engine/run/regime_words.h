@@ -21,6 +21,8 @@ constexpr double kCoupledFrequencyBand = 0.1;
 /// backward_whip (its contact_fraction says it bounces). `pinned_hz`: the
 /// analytic model's first +inf -> -inf jump of mu* (sign_change_hz), the
 /// coupled rotor-stator frequency whip lives just below; nullopt: none known.
+/// A run with several contacts (t.contacts.size() > 1): `regime`'s word (the
+/// coupled frequency with every contact pinned is not the one-contact one).
 std::string ObservedRegime(const transient::TransientRunResult& t, std::optional<double> pinned_hz);
 
 /// What the analytic model sustains at `speed_rpm` once the rotor rubs, in
@@ -38,6 +40,8 @@ std::string ObservedRegime(const transient::TransientRunResult& t, std::optional
 ///   no_contact      else: no steady rub is sustained.
 /// It does not say whether a run's start reaches the stator: no_contact
 /// observed against backward_whip expected means the start did not.
+/// A model with several contacts: "" (NULL), the one-contact answer `a`
+/// does not speak for them.
 std::string ExpectedRegime(const analytic::AnalyticCaseResult& a, const model::Model& m, const analytic::Receptance& s,
                            double speed_rpm);
 

@@ -125,6 +125,7 @@ struct ResultStore::Statements {
         clear_track(db, "DELETE FROM track_points WHERE case_id = ?"),
         clear_rotor_modes(db, "DELETE FROM rotor_mode_sets WHERE case_id = ?"),
         clear_whip_speeds(db, "DELETE FROM whip_speed_points WHERE case_id = ?"),
+        clear_contacts(db, "DELETE FROM transient_contact_runs WHERE case_id = ?"),
         whip_speed(db, "INSERT INTO whip_speed_points (case_id, speed_rpm, whip_hz) VALUES (?,?,?)"),
         rotor_modes(db, "INSERT INTO rotor_mode_sets (case_id, modes) VALUES (?,?)"),
         case_setting(db, "INSERT INTO case_settings (case_id, column_name, value) VALUES (?,?,?)"),
@@ -141,6 +142,9 @@ struct ResultStore::Statements {
                   " contact_fraction, mean_eccentricity, peak_normal_force_n, mean_normal_force_n, spectrum_forward_hz,"
                   " spectrum_backward_hz, dominant_hz, end_speed_rpm, steps, rejected_steps, wall_s, observed_regime,"
                   " expected_regime) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
+        contact(db,
+                "INSERT INTO transient_contact_runs (case_id, speed_rpm, contact, precession_hz, regime, contact_fraction,"
+                " mean_normal_force_n, peak_normal_force_n, slip_ratio, mean_eccentricity) VALUES (?,?,?,?,?,?,?,?,?,?)"),
         series(db,
                "INSERT INTO series_points (case_id, speed_rpm, i, t_s, rotor_x_m, rotor_y_m, stator_x_m, stator_y_m,"
                " normal_force_n, slip_velocity_m_per_s, running_speed_rpm) VALUES (?,?,?,?,?,?,?,?,?,?,?)"),
@@ -161,8 +165,8 @@ struct ResultStore::Statements {
   }
 
   Statement outcome, clear_bands, clear_curve, clear_sync, clear_transient, clear_series, clear_track;
-  Statement clear_rotor_modes, clear_whip_speeds, whip_speed, rotor_modes, case_setting;
-  Statement track, band, curve, sync, transient, series, find_case, insert_case;
+  Statement clear_rotor_modes, clear_whip_speeds, clear_contacts, whip_speed, rotor_modes, case_setting;
+  Statement track, band, curve, sync, transient, contact, series, find_case, insert_case;
   ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
 };
 
@@ -321,7 +325,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   Statements& st = *statements_;
   if (r.seen_before) {
     for (Statement* clear : {&st.clear_bands, &st.clear_curve, &st.clear_sync, &st.clear_transient, &st.clear_series,
-                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whip_speeds})
+                             &st.clear_track, &st.clear_rotor_modes, &st.clear_whip_speeds, &st.clear_contacts})
       clear->Bind(1, r.case_id).Run();
     st.modal_rows.Clear(r.case_id);
   }
@@ -405,6 +409,17 @@ void ResultStore::WriteTransientRun(int64_t case_id, const transient::TransientR
   BindText(transient, 19, t.observed_regime);
   BindText(transient, 20, t.expected_regime);
   transient.Run();
+  // Every contact of a completed run (transient_contacts), contact 1 first.
+  for (size_t k = 0; k < t.contacts.size() && !t.failed; ++k) {
+    const auto& c = t.contacts[k];
+    auto& row = st.contact;
+    row.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, static_cast<int64_t>(k + 1));
+    BindOptional(row, 4, std::isnan(c.precession_hz) ? std::nullopt : std::optional(c.precession_hz));
+    row.Bind(5, std::string_view(transient::Name(c.regime))).Bind(6, c.contact_fraction);
+    row.Bind(7, c.mean_normal_force_n).Bind(8, c.peak_normal_force_n);
+    BindOptional(row, 9, std::isnan(c.slip_ratio) ? std::nullopt : std::optional(c.slip_ratio));
+    row.Bind(10, c.mean_eccentricity).Run();
+  }
   int i = 0;
   for (const auto& p : t.series) {
     st.series.Bind(1, case_id).Bind(2, t.speed_rpm).Bind(3, ++i).Bind(4, p.t_s).Bind(5, p.rotor_x).Bind(6, p.rotor_y);

@@ -5,9 +5,22 @@
 // al.'s Eq. 17: the stator does not move) the stator spring k_s acts in
 // series with the contact: the force balance k_s x = N(delta - x) is solved
 // at each call.
+#include <cmath>
+
 #include "engine/model/model.h"
 
 namespace studyrun::transient {
+
+/// tanh(x), the regularised sgn of the slip law, without the library call
+/// where it saturates: for |x| >= 22 tanh(x) rounds to +-1 exactly (1 -
+/// tanh(22) = 1.6e-19, far below half an ulp of 1), which is what glibc's
+/// tanh returns there too (the same bits), and sliding contacts sit there
+/// (V_t / v_s of a whip is in the hundreds). Called at every right-hand side.
+inline double SlipSign(double x) {
+  if (x >= 22) return 1.0;
+  if (x <= -22) return -1.0;
+  return std::tanh(x);
+}
 
 class ContactLaw {
  public:

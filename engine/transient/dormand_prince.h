@@ -152,7 +152,7 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
       continue;
     }
     // Contact state changes inside the step: cut it back to the crossing.
-    const auto contact_new = sys.InContact(ynew);
+    auto contact_new = sys.InContact(ynew);
     if (contact_new != contact) {
       build_dense(h);
       double lo = 0, hi = 1;
@@ -166,6 +166,7 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
         if (cut < h) {
           stages(cut);  // smaller than an accepted step: its error is smaller
           h = cut;
+          contact_new = sys.InContact(ynew);
         }
       }
       ++out.events;
@@ -174,7 +175,7 @@ IntegrationOutcome IntegrateDormandPrince(const System& sys, State y, double t0,
     t += h;
     y = ynew;
     k1 = k7;  // first-same-as-last
-    contact = sys.InContact(y);
+    contact = contact_new;  // of y (ynew, or the cut step's end)
     ++out.steps;
     if (std::string stop = observer(dense, y); !stop.empty()) {
       out.ok = false;

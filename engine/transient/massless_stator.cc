@@ -105,7 +105,7 @@ void RubSystem::SolveMasslessStator(const Site& site, ContactState& s, Complex v
       double lo = (-mu_n - ks * y) / cs, hi = (mu_n - ks * y) / cs;
       b = std::clamp(b, lo, hi);
       for (int i = 0; i < 100; ++i) {
-        const double t = std::tanh((tangential - b) / vs);
+        const double t = SlipSign((tangential - b) / vs);
         const double g = cs * b + ks * y - mu_n * t;
         (g > 0 ? hi : lo) = b;
         double next = b - g / (cs + mu_n * (1 - t * t) / vs);

@@ -144,7 +144,11 @@ ContactState RubSystem::ContactAt(const State& y, int k) const {
   const model::Contact& contact = site.contact;
   ContactState s;
   const int n = modes_;
-  const Complex zr = AtContact(site, y, 0), vr = AtContact(site, y, 2 * n);
+  Complex zr = 0, vr = 0;  // AtContact(site, y, 0) and (.., 2 n) in one pass
+  for (int i = 0; i < n; ++i) {
+    zr += site.phi[i] * Complex(y[2 * i], y[2 * i + 1]);
+    vr += site.phi[i] * Complex(y[2 * n + 2 * i], y[2 * n + 2 * i + 1]);
+  }
   s.rotor = zr;
   s.speed = y[phi_ + 1];
   if (stator.massless()) {
@@ -166,7 +170,7 @@ ContactState RubSystem::ContactAt(const State& y, int k) const {
   s.slip_velocity = s.speed * site.radius + local.imag();
   s.normal_force = site.law.NormalForce(s.penetration, s.penetration_rate);
   const double direction = contact.friction_direction == model::FrictionDirection::kSlip
-                               ? std::tanh(s.slip_velocity / contact.slip_velocity)
+                               ? SlipSign(s.slip_velocity / contact.slip_velocity)
                                : 1.0;
   s.friction_force = contact.friction * s.normal_force * direction;
   s.force_on_rotor = -Complex(s.normal_force, s.friction_force) * u;
