@@ -6,7 +6,7 @@
 // damped bearings and gyroscopics (studies/two-disk-rotor.yaml's) rubbing at
 // 0.366 m alone, and there and at 0.15 m, 1 s at 3000 rpm. Reports time per
 // run and per integrator step (the two runs' dynamics differ: so may their
-// step counts).
+// step counts). And the shaft with its second contact out of reach.
 //   build/bin/studyrun_bench --benchmark_filter=Contacts --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
@@ -19,14 +19,14 @@
 
 namespace {
 
-studyrun::model::Model Shaft(bool two) {
+studyrun::model::Model Shaft(bool two, double clearance_ratio = 1) {
   auto m = studyrun::model::PaperSimpleShaft(7, 3.01);
   m.contact.stiffness = 1e9;
   if (two) {  // contact 2 at 3L/4: the first's contact law and point-mass stator
     studyrun::model::ContactRecord r;
     r.location = 9.03;
     r.radius = m.rotor.radius;
-    r.clearance = m.contact.clearance;
+    r.clearance = m.contact.clearance * clearance_ratio;
     r.friction = m.contact.friction;
     r.stiffness = m.contact.stiffness;
     const auto& s = std::get<studyrun::model::PointMassStator>(m.stator.kind);
@@ -72,12 +72,12 @@ void Run(benchmark::State& state, const studyrun::model::Model& m, const studyru
                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void RunShaft(benchmark::State& state, bool two) {
+void RunShaft(benchmark::State& state, bool two, double clearance_ratio = 1) {
   studyrun::transient::TransientConfig config;
   config.duration_s = 10;
   config.initial_eccentricity = 1.0005;
   config.initial_precession_hz = -5;
-  Run(state, Shaft(two), config, 360);
+  Run(state, Shaft(two, clearance_ratio), config, 360);
 }
 
 void RunTwoDisk(benchmark::State& state, bool two) {
@@ -91,10 +91,13 @@ void RunTwoDisk(benchmark::State& state, bool two) {
 
 void BM_ContactsOneAtQuarterSpan(benchmark::State& state) { RunShaft(state, false); }
 void BM_ContactsTwoAtQuarterSpans(benchmark::State& state) { RunShaft(state, true); }
+// A seal that is never reached (clearance 20 C_r at 3L/4) costs its distance only.
+void BM_ContactsTwoTheSecondOutOfReach(benchmark::State& state) { RunShaft(state, true, 20); }
 void BM_ContactsOneOnTwoDiskFe12Modes(benchmark::State& state) { RunTwoDisk(state, false); }
 void BM_ContactsTwoOnTwoDiskFe12Modes(benchmark::State& state) { RunTwoDisk(state, true); }
 BENCHMARK(BM_ContactsOneAtQuarterSpan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactsTwoAtQuarterSpans)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactsTwoTheSecondOutOfReach)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactsOneOnTwoDiskFe12Modes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactsTwoOnTwoDiskFe12Modes)->Unit(benchmark::kMillisecond);
 

@@ -138,7 +138,7 @@ State RubSystem::OrbitState(const OrbitStart& orbit) const {
   return y;
 }
 
-ContactState RubSystem::ContactAt(const State& y, int k) const {
+ContactState RubSystem::ContactAt(const State& y, int k, bool forces_only) const {
   const Site& site = sites_[static_cast<size_t>(k)];
   const StatorDynamics& stator = site.stator;
   const model::Contact& contact = site.contact;
@@ -163,6 +163,9 @@ ContactState RubSystem::ContactAt(const State& y, int k) const {
   s.relative = zr - s.stator;
   s.distance = std::abs(s.relative);
   s.penetration = s.distance - contact.clearance;
+  // The right-hand side of several contacts needs no more of a contact that
+  // does not touch: no force (N(delta <= 0) = 0), its stator moves freely.
+  if (forces_only && !(s.penetration > 0)) return s;
   const Complex rate = vr - s.stator_velocity;
   const Complex u = s.distance > 0 ? s.relative / s.distance : Complex(1, 0);
   const Complex local = rate * std::conj(u);  // e' e^{-j gamma}
@@ -258,7 +261,7 @@ void RubSystem::DerivativeOfSeveral(const State& y, State& dy) const {
   double friction_torque = 0;
   for (size_t k = 0; k < sites_.size(); ++k) {
     const Site& site = sites_[k];
-    const ContactState c = ContactAt(y, static_cast<int>(k));
+    const ContactState c = ContactAt(y, static_cast<int>(k), /*forces_only=*/true);
     const Complex fr = c.force_on_rotor;
     for (int i = 0; i < n; ++i) {
       q_re[i] = (k == 0 ? 0.0 : q_re[i]) + site.phi[i] * fr.real();

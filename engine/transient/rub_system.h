@@ -129,8 +129,9 @@ class RubSystem {
 
   /// Contact 1's kinematics and forces (ContactAt(y, 0)).
   ContactState Contact(const State& y) const { return ContactAt(y, 0); }
-  /// Contact k's (0 = contact 1).
-  ContactState ContactAt(const State& y, int k) const;
+  /// Contact k's (0 = contact 1). `forces_only`: a contact that does not
+  /// touch stops at its distance (force 0; slip and rates left unset).
+  ContactState ContactAt(const State& y, int k, bool forces_only = false) const;
   /// delta_k > 0 of every contact, as a set (positions only: the integrator
   /// asks it several times a step); one contact: 0 or 1.
   ContactSet InContact(const State& y) const;
