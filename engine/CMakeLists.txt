@@ -67,7 +67,8 @@ studyrun_module(model
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
-          analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc
+          analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc analytic/receptance_matrix.cc
+          analytic/contact_families.cc
           analytic/orbit.cc analytic/unbalance_response.cc analytic/static_deflection.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient

@@ -51,7 +51,8 @@ double GridPoint(long k) {
 // Sample frequencies in (0, max_w], ascending: the anchored geometric grid and,
 // around each resonance, offsets growing geometrically from a fraction of its
 // peak half-width. Built as sorted runs and merged (cheaper than a sort).
-void SampleFrequencies(const Receptance& s, double max_w, std::vector<double>& w, std::vector<double>& scratch) {
+template <class Response>
+void SampleFrequencies(const Response& s, double max_w, std::vector<double>& w, std::vector<double>& scratch) {
   const auto resonances = s.Resonances();
   double lowest = HUGE_VAL;
   for (const auto& r : resonances) lowest = std::min(lowest, r.frequency);
@@ -116,6 +117,61 @@ std::pair<double, double> Minimum(F f, double a, double b, int bits = kRootBits 
 // The any-band threshold's minimum: f is flat there, so 2^-12 in frequency
 // is ~1e-7 in mu* and takes half the evaluations of the first band's.
 constexpr int kAnyBandMinimumBits = 12;
+
+// What the analysis reads of a response: a Receptance (one contact, its
+// inline and vectorised sweep) or any BackwardResponse (whirl_bands.h).
+Complex PoleFreeOf(const Receptance& s, double x) { return s.BackwardPoleFree(x); }
+Complex PoleFreeOf(const BackwardResponse& s, double x) { return s.PoleFree(x); }
+double PoleWeightOf(const Receptance& s, double x) { return s.PoleWeight(x); }
+double PoleWeightOf(const BackwardResponse&, double) { return 1; }
+void PoleFreeOf(const Receptance& s, const double* x, size_t n, double* re, double* im) { s.BackwardPoleFree(x, n, re, im); }
+void PoleFreeOf(const BackwardResponse& s, const double* x, size_t n, double* re, double* im) {
+  for (size_t i = 0; i < n; ++i) {
+    const Complex v = s.PoleFree(x[i]);
+    re[i] = v.real();
+    im[i] = v.imag();
+  }
+}
+
+// The parts of (w.front(), max_w] where f <= 0, from its samples fs on w:
+// sign changes between samples, plus pairs hidden between samples around a
+// local extremum of f (a narrow band, or a narrow gap in a band), each root
+// refined with TOMS 748. An interval still open at max_w is clipped there.
+template <class F>
+std::vector<WhirlBand> NonPositiveIntervals(F gf, const std::vector<double>& w, const std::vector<double>& g,
+                                            double max_frequency_hz) {
+  const size_t n = w.size();
+  std::vector<double> roots;
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if ((g[i] <= 0) != (g[i + 1] <= 0)) roots.push_back(Root(gf, w[i], w[i + 1], g[i], g[i + 1]));
+    if (i == 0 || i + 1 >= n) continue;
+    const bool valley = g[i] > 0 && g[i] < g[i - 1] && g[i] <= g[i + 1];
+    const bool peak = g[i] <= 0 && g[i] > g[i - 1] && g[i] >= g[i + 1];
+    if (!valley && !peak) continue;
+    const double sign = valley ? 1.0 : -1.0;
+    const auto m = Minimum([&](double x) { return sign * gf(x); }, w[i - 1], w[i + 1]);
+    const double gm = sign * m.second;  // the extreme value of g near sample i
+    if (valley ? gm < 0 : gm > 0) {     // it crosses zero: two roots around m.first
+      roots.push_back(Root(gf, w[i - 1], m.first, g[i - 1], gm));
+      roots.push_back(Root(gf, m.first, w[i + 1], gm, g[i + 1]));
+    }
+  }
+  std::sort(roots.begin(), roots.end());
+  // Roots alternate entry / exit from the low end's side.
+  std::vector<WhirlBand> out;
+  bool inside = g.front() <= 0;
+  double entry = w.front();
+  for (double r : roots) {
+    if (!inside) {
+      entry = r;
+    } else if (r > entry) {
+      out.push_back({entry / kTwoPi, r / kTwoPi, false});
+    }
+    inside = !inside;
+  }
+  if (inside) out.push_back({entry / kTwoPi, max_frequency_hz, true});
+  return out;
+}
 
 }  // namespace
 
@@ -226,7 +282,16 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   return AnalyzeWhirl(s, mu, max_frequency_hz, normal);
 }
 
-WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal) {
+namespace {
+
+// The analysis of Eq. (12) over one response. `rolling_sense`: the response
+// is not known to have Im > 0 (a BackwardResponse): a band also needs
+// Im >= 0 (friction in the backward-rolling sense, mu* >= 0), the jump an
+// upward Re crossing where Im > 0 (a +inf -> -inf jump, not -inf -> +inf),
+// and the friction thresholds (defined for Im > 0) are left out.
+template <class Response>
+WhirlAnalysis AnalyzeOver(const Response& s, double mu, double max_frequency_hz, const NormalCompliance& normal,
+                          bool rolling_sense) {
   WhirlAnalysis out;
   // Without damping Im S = 0, so mu* = 0 wherever Re S < 0: Eq. (12) asks 0 < mu*.
   if (!s.IsDamped()) return out;
@@ -240,63 +305,54 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
   im.resize(n);
   // W S (Receptance::BackwardPoleFree): finite at undamped resonances, with
   // the signs of S, so g = Im + mu Re keeps its roots and loses its poles.
-  s.BackwardPoleFree(w.data(), n, re.data(), im.data());
+  PoleFreeOf(s, w.data(), n, re.data(), im.data());
   for (size_t i = 0; i < n; ++i) g[i] = im[i] + mu * re[i];
   auto gf = [&](double x) {
-    const Complex v = s.BackwardPoleFree(x);
+    const Complex v = PoleFreeOf(s, x);
     return v.imag() + mu * v.real();
   };
-  auto ref = [&](double x) { return s.BackwardPoleFree(x).real(); };
+  auto ref = [&](double x) { return PoleFreeOf(s, x).real(); };
 
-  // Roots of g: sign changes between samples, plus pairs hidden between samples
-  // around a local extremum of g (a narrow band, or a narrow gap in a band).
-  std::vector<double> roots;
-  for (size_t i = 0; i + 1 < n; ++i) {
-    if ((g[i] <= 0) != (g[i + 1] <= 0)) roots.push_back(Root(gf, w[i], w[i + 1], g[i], g[i + 1]));
-    if (i == 0 || i + 1 >= n) continue;
-    const bool valley = g[i] > 0 && g[i] < g[i - 1] && g[i] <= g[i + 1];
-    const bool peak = g[i] <= 0 && g[i] > g[i - 1] && g[i] >= g[i + 1];
-    if (!valley && !peak) continue;
-    const double sign = valley ? 1.0 : -1.0;
-    const auto m = Minimum([&](double x) { return sign * gf(x); }, w[i - 1], w[i + 1]);
-    const double gm = sign * m.second;  // the extreme value of g near sample i
-    if (valley ? gm < 0 : gm > 0) {     // it crosses zero: two roots around m.first
-      roots.push_back(Root(gf, w[i - 1], m.first, g[i - 1], gm));
-      roots.push_back(Root(gf, m.first, w[i + 1], gm, g[i + 1]));
-    }
+  // g > 0 at the low end (static compliance, Re S > 0) for one contact's S.
+  out.bands = NonPositiveIntervals(gf, w, g, max_frequency_hz);
+  if (rolling_sense) {  // and Im >= 0: -Im <= 0
+    thread_local std::vector<double> minus_im;
+    minus_im.resize(n);
+    for (size_t i = 0; i < n; ++i) minus_im[i] = -im[i];
+    out.bands = IntersectBands(out.bands, NonPositiveIntervals([&](double x) { return -PoleFreeOf(s, x).imag(); }, w, minus_im,
+                                                          max_frequency_hz));
   }
-  std::sort(roots.begin(), roots.end());
-
-  // g > 0 at the low end (static compliance, Re S > 0), so roots alternate
-  // entry / exit; a band still open at max_frequency is clipped there.
-  bool inside = g.front() <= 0;
-  double entry = w.front();
-  for (double r : roots) {
-    if (!inside) {
-      entry = r;
-    } else if (r > entry) {
-      out.bands.push_back({entry / kTwoPi, r / kTwoPi, false});
-    }
-    inside = !inside;
-  }
-  if (inside) out.bands.push_back({entry / kTwoPi, max_frequency_hz, true});
 
   // The normal compliance's amplitude limit, h = |S|^2 + springs Re S > 0,
   // in the pole-free form W^2 h = |W S|^2 + springs W Re(W S) (same sign).
   // A Hunt-Crossley law of exponent < 1 moves the limit by its fold slope.
   const double springs = normal.LinearSprings() + normal.FoldSlope();
   auto hf = [&](double x) {
-    const Complex v = s.BackwardPoleFree(x);
-    return std::norm(v) + springs * s.PoleWeight(x) * v.real();
+    const Complex v = PoleFreeOf(s, x);
+    return std::norm(v) + springs * PoleWeightOf(s, x) * v.real();
   };
   thread_local std::vector<double> h;
   std::optional<double> divergence_hz;
   if (springs > 0) {
     h.resize(n);
-    for (size_t i = 0; i < n; ++i) h[i] = std::norm(Complex(re[i], im[i])) + springs * s.PoleWeight(w[i]) * re[i];
+    for (size_t i = 0; i < n; ++i) h[i] = std::norm(Complex(re[i], im[i])) + springs * PoleWeightOf(s, w[i]) * re[i];
     out.bands = WhereAmplitudeExists(out.bands, w, h, hf, max_w, divergence_hz);
   }
   auto orbit_exists = [&](size_t i) { return springs <= 0 || h[i] > 0; };
+
+  if (rolling_sense) {
+    // The first upward crossing of Re = 0 with Im > 0 on both sides: mu*
+    // jumps from +inf to -inf there (with Im < 0 it would jump the other way).
+    for (size_t i = 0; i + 1 < n; ++i)
+      if (re[i] < 0 && re[i + 1] >= 0 && im[i] > 0 && im[i + 1] > 0) {
+        out.sign_change_hz = Root(ref, w[i], w[i + 1], re[i], re[i + 1]) / kTwoPi;
+        break;
+      }
+    if (out.sign_change_hz)
+      for (const auto& band : out.bands)
+        if (!band.clipped && band.high_hz <= *out.sign_change_hz) out.whip_hz = band.high_hz;
+    return out;
+  }
 
   // First region where Re S < 0: its upward zero crossing is the first
   // +inf -> -inf jump of mu*, and its lowest mu* is the friction threshold.
@@ -315,7 +371,7 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
     if (orbit_exists(best)) {
     const auto m = Minimum(
         [&](double x) {
-          const Complex v = s.BackwardPoleFree(x);
+          const Complex v = PoleFreeOf(s, x);
           return v.real() < 0 && (springs <= 0 || hf(x) > 0) ? -v.imag() / v.real() : HUGE_VAL;
         },
         a, b);
@@ -341,7 +397,7 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
       } else {
         const auto m = Minimum(
             [&](double x) {
-              const Complex v = s.BackwardPoleFree(x);
+              const Complex v = PoleFreeOf(s, x);
               return v.real() < 0 && (springs <= 0 || hf(x) > 0) ? -v.imag() / v.real() : HUGE_VAL;
             },
             w[best > 0 ? best - 1 : 0], w[std::min(best + 1, n - 1)], kAnyBandMinimumBits);
@@ -361,6 +417,26 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
       if (!band.clipped && band.high_hz <= *out.sign_change_hz) out.whip_hz = band.high_hz;
   }
   return out;
+}
+
+}  // namespace
+
+WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz, const NormalCompliance& normal) {
+  return AnalyzeOver(s, mu, max_frequency_hz, normal, false);
+}
+
+std::vector<WhirlBand> IntersectBands(const std::vector<WhirlBand>& a, const std::vector<WhirlBand>& b) {
+  std::vector<WhirlBand> out;
+  for (size_t i = 0, j = 0; i < a.size() && j < b.size();) {
+    const double lo = std::max(a[i].low_hz, b[j].low_hz), hi = std::min(a[i].high_hz, b[j].high_hz);
+    if (lo < hi) out.push_back({lo, hi, a[i].clipped && b[j].clipped, false});
+    (a[i].high_hz < b[j].high_hz ? i : j)++;
+  }
+  return out;
+}
+
+WhirlAnalysis AnalyzeBackwardResponse(const BackwardResponse& x, double mu, double max_frequency_hz) {
+  return AnalyzeOver(x, mu, max_frequency_hz, NormalCompliance{}, true);
 }
 
 }  // namespace studyrun::analytic

@@ -92,6 +92,35 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
 /// (a rotor-only stator's 1 / k_s).
 WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_hz);
 
+/// A backward response other than one contact's Receptance, seen from one
+/// contact: contact_families.h's effective receptance S_k^eff of a contact in
+/// a family of simultaneous rolling. Its imaginary part may be negative (the
+/// other contacts can feed energy into this one).
+class BackwardResponse {
+ public:
+  virtual ~BackwardResponse() = default;
+  /// A positive multiple of the response at a backward precession Omega
+  /// [rad/s], finite everywhere (so it has the response's signs and mu*).
+  virtual Complex PoleFree(double omega) const = 0;
+  /// Frequencies [rad/s] near which it varies fast (Receptance::Resonances).
+  virtual std::vector<Receptance::Resonance> Resonances() const = 0;
+  /// Some damping acts (else mu* = 0 wherever Re < 0: Eq. (12) asks 0 < mu*).
+  virtual bool IsDamped() const = 0;
+};
+
+/// AnalyzeWhirl's bands and whip for such a response X on a rigid contact
+/// (no normal compliance), with the friction in the backward-rolling sense:
+/// a band is where Re X < 0 and 0 <= mu* = -Im X / Re X <= mu (that is,
+/// Im X >= 0 and Im X + mu Re X <= 0); sign_change_hz is the first upward
+/// crossing of Re X = 0 with Im X > 0 (mu* jumps from +inf to -inf), and
+/// whip_hz the upper edge of the last band ending below it. The friction
+/// thresholds are not computed. The same sampling and TOMS 748 refinement.
+WhirlAnalysis AnalyzeBackwardResponse(const BackwardResponse& x, double mu, double max_frequency_hz);
+
+/// The common part of two ascending lists of disjoint bands (no diverging
+/// edge); a part is clipped where both continue past the sweep's end.
+std::vector<WhirlBand> IntersectBands(const std::vector<WhirlBand>& a, const std::vector<WhirlBand>& b);
+
 /// Required friction factor mu*(Omega) = -Im S / Re S at a backward precession
 /// frequency [Hz] (infinite where Re S = 0).
 double RequiredFriction(const Receptance& s, double frequency_hz);

@@ -1,0 +1,170 @@
+#include "engine/analytic/contact_families.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include "engine/analytic/receptance_matrix.h"
+#include "engine/common/units.h"
+
+namespace studyrun::analytic {
+
+namespace {
+
+// Contact k's effective receptance in a family, in a pole-free form:
+//   P_k = e_k det(M) conj((adj M e)_k),  M = W S (ReceptanceMatrix::BackwardPoleFree).
+// Since F = S^{-1} e = adj(S) e / det S and M = W S,
+//   P_k = W^(2n-1) |(adj S e)_k|^2 S_k^eff,
+// a positive multiple of S_k^eff wherever it is finite: the same signs and
+// mu*, and finite where a contact's force vanishes (S_k^eff -> infinity,
+// P_k crosses 0) or the rotor has an undamped mode (M finite). adj M e is
+// Cramer's rule, (adj M e)_k = det(M with column k replaced by e): no
+// division, so no pole of its own.
+class FamilyResponse final : public BackwardResponse {
+ public:
+  FamilyResponse(const ReceptanceMatrix& s, const std::vector<double>& e, size_t k) : s_(s), e_(e), k_(k) {}
+
+  Complex PoleFree(double omega) const override {
+    const Eigen::MatrixXcd m = s_.BackwardPoleFree(omega);
+    const auto n = m.rows();
+    const auto k = static_cast<Eigen::Index>(k_);
+    Complex det, g;
+    if (n == 2) {  // the usual case, in closed form
+      det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+      g = k == 0 ? m(1, 1) * e_[0] - m(0, 1) * e_[1] : m(0, 0) * e_[1] - m(1, 0) * e_[0];
+    } else {
+      det = m.fullPivLu().determinant();  // full pivoting: a singular M gives 0, not NaN
+      Eigen::MatrixXcd replaced = m;
+      for (Eigen::Index r = 0; r < n; ++r) replaced(r, k) = e_[static_cast<size_t>(r)];
+      g = replaced.fullPivLu().determinant();
+    }
+    return e_[k_] * det * std::conj(g);
+  }
+  std::vector<Receptance::Resonance> Resonances() const override { return s_.Resonances(); }
+  bool IsDamped() const override { return s_.IsDamped(); }
+
+ private:
+  const ReceptanceMatrix& s_;
+  const std::vector<double>& e_;
+  size_t k_;
+};
+
+double RadiusToClearance(const model::ContactSite& c) { return c.radius / c.contact.clearance; }
+
+// A simultaneous family: each contact's bands and jump (AnalyzeBackwardResponse),
+// the bands where all roll, the first jump of any contact.
+ContactFamily Simultaneous(const std::string& name, const ReceptanceMatrix& s, const std::vector<model::ContactSite>& sites,
+                           double max_frequency_hz) {
+  ContactFamily out;
+  out.name = name;
+  out.max_frequency_hz = max_frequency_hz;
+  const std::vector<double> signs = FamilySigns(name, sites.size());
+  std::vector<double> e(sites.size());
+  for (size_t k = 0; k < sites.size(); ++k) e[k] = signs[k] * sites[k].contact.clearance;
+  for (size_t k = 0; k < sites.size(); ++k) {
+    const WhirlAnalysis w = AnalyzeBackwardResponse(FamilyResponse(s, e, k), sites[k].contact.friction, max_frequency_hz);
+    out.bands = k == 0 ? w.bands : IntersectBands(out.bands, w.bands);
+    if (w.sign_change_hz && (!out.sign_change_hz || *w.sign_change_hz < *out.sign_change_hz))
+      out.sign_change_hz = w.sign_change_hz;
+  }
+  if (out.sign_change_hz)
+    for (const auto& band : out.bands)
+      if (!band.clipped && band.high_hz <= *out.sign_change_hz) out.whip_hz = band.high_hz;
+  // Rolling without slip, omega r_k = Omega C_k: the same omega at every
+  // contact (equal r / C_r), contact 1's ratio.
+  const double c = sites.front().contact.clearance, r = sites.front().radius;
+  for (const auto& band : out.bands)
+    out.band_rpm.emplace_back(RollingSpeedRpm(band.low_hz, c, r), RollingSpeedRpm(band.high_hz, c, r));
+  if (out.whip_hz) out.onset_rpm = RollingSpeedRpm(*out.whip_hz, c, r);
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> FamilySigns(const std::string& family, size_t contacts) {
+  std::vector<double> s(contacts, 1.0);
+  if (family == "anti_phase")
+    for (size_t k = 1; k < contacts; k += 2) s[k] = -1.0;
+  else if (family != "in_phase")
+    throw std::invalid_argument("FamilySigns: in_phase or anti_phase, not " + family);
+  return s;
+}
+
+std::vector<Complex> EffectiveReceptances(const ReceptanceMatrix& s, const std::vector<double>& e, double omega) {
+  const Eigen::MatrixXcd m = s.Backward(omega);
+  Eigen::VectorXcd ev(static_cast<Eigen::Index>(e.size()));
+  for (size_t k = 0; k < e.size(); ++k) ev(static_cast<Eigen::Index>(k)) = e[k];
+  const Eigen::VectorXcd f = m.fullPivLu().solve(ev);
+  std::vector<Complex> out;
+  for (size_t k = 0; k < e.size(); ++k) out.push_back(e[k] / f(static_cast<Eigen::Index>(k)));
+  return out;
+}
+
+model::Model ModelAtContact(const model::Model& m, size_t c) {
+  const std::vector<model::ContactSite> sites = model::ContactSites(m);
+  const model::ContactSite& site = sites.at(c);
+  model::Model out = m;
+  out.more_contacts.clear();
+  out.stator = site.stator;
+  out.contact = site.contact;
+  out.rotor.radius = site.radius;
+  if (auto* beam = out.rotor.As<model::UniformBeamRotor>()) {
+    beam->contact_location = site.location;
+    beam->more_contact_locations.clear();
+  }
+  if (auto* fe = out.rotor.As<model::FiniteElementRotor>()) {
+    fe->contact_location = site.location;
+    fe->more_contact_locations.clear();
+  }
+  return out;
+}
+
+AnalyticCaseResult EvaluateSingleContact(const AnalyticConfig& config, const model::Model& m, const model::ModalRotor& rotor,
+                                         size_t c) {
+  return EvaluateAnalytic(config, ModelAtContact(m, c), model::AtContact(rotor, c));
+}
+
+ContactFamilies EvaluateContactFamilies(const AnalyticConfig& config, const model::Model& m, const model::ModalRotor& rotor) {
+  const std::vector<model::ContactSite> sites = model::ContactSites(m);
+  if (sites.size() != rotor.contacts())
+    throw std::invalid_argument(fmt::format("EvaluateContactFamilies: {} contacts, the rotor's shapes at {}", sites.size(),
+                                            rotor.contacts()));
+  ContactFamilies out;
+  out.contacts = sites.size();
+  const double ratio = RadiusToClearance(sites.front());
+  for (const auto& site : sites) out.ratio_spread = std::max(out.ratio_spread, std::abs(RadiusToClearance(site) / ratio - 1));
+  out.simultaneous = out.ratio_spread <= kRatioTolerance;
+  if (!out.simultaneous) out.reason = kUnequalRatio;
+  // The sweep's end: the study's, else the highest of the contacts' own
+  // (each 1.25 x its highest mode, stator and pinned frequency).
+  double derived = 0;
+  std::vector<model::Stator> stators;
+  for (size_t c = 0; c < sites.size(); ++c) {
+    stators.push_back(sites[c].stator);
+    derived = std::max(derived, DerivedMaxFrequencyHz(model::AtContact(rotor, c), sites[c].stator));
+  }
+  const double max_hz = config.max_frequency_hz > 0 ? config.max_frequency_hz : derived;
+  if (out.simultaneous) {
+    // One spin per unit precession for every contact: kappa = C_k / r_k.
+    const ReceptanceMatrix s(rotor, stators, 1 / ratio);
+    for (const char* name : {"in_phase", "anti_phase"}) out.families.push_back(Simultaneous(name, s, sites, max_hz));
+  }
+  for (size_t c = 1; c < sites.size(); ++c) {
+    const AnalyticCaseResult a = EvaluateSingleContact(config, m, rotor, c);
+    ContactFamily f;
+    f.name = fmt::format("single_{}", c + 1);
+    f.max_frequency_hz = a.max_frequency_hz;
+    f.bands = a.whirl.bands;
+    f.band_rpm = a.band_rpm;
+    f.whip_hz = a.whirl.whip_hz;
+    f.onset_rpm = a.onset_rpm;
+    f.sign_change_hz = a.whirl.sign_change_hz;
+    out.families.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace studyrun::analytic
