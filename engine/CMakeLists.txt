@@ -91,7 +91,7 @@ studyrun_module(run
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
-          store/modal_rows.cc
+          store/modal_rows.cc store/contact_rows.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The engine as one library for other projects: find_package(studyrun) and

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/contact_families.h"
 #include "engine/analytic/modal_analysis.h"
 #include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
@@ -32,6 +33,9 @@ struct CaseResult {
   std::string error;
   double elapsed_s = 0;
   std::optional<analytic::AnalyticCaseResult> analytic;
+  /// analyses.analytic of a model with several contacts: the rolling families
+  /// and the later contacts' single analyses (analytic is contact 1's).
+  std::optional<analytic::ContactFamilies> contact_families;
   std::vector<transient::TransientRunResult> transient;
   std::vector<RotorModeRow> rotor_modes;                 ///< every case that built its model
   std::optional<analytic::ModalResult> modal;           ///< analyses.modal

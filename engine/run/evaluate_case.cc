@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "engine/analytic/analysis.h"
+#include "engine/analytic/contact_families.h"
 #include "engine/analytic/modal_analysis.h"
 #include "engine/analytic/static_deflection.h"
 #include "engine/analytic/unbalance_response.h"
@@ -93,7 +94,9 @@ results::CaseResult EvaluateCase(const study::Study& study, const model::CaseVal
     }
     if (study.unbalance) r.unbalance = analytic::EvaluateUnbalance(*study.unbalance, m);
     if (study.statics) r.statics = analytic::EvaluateStatic(*study.statics, m);
-    if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);
+    if (study.analytic) r.analytic = analytic::EvaluateAnalytic(*study.analytic, m, modes);  // contact 1's alone
+    if (study.analytic && modes.contacts() > 1)
+      r.contact_families = analytic::EvaluateContactFamilies(*study.analytic, m, modes);
     if (study.transient) {
       const transient::RubModel rub = transient::MakeRubModel(m, std::move(modes));
       const auto& speeds = study.transient->speed_profile ? std::vector<double>{study.transient->speed_profile->from_rpm}

@@ -14,7 +14,7 @@ class SeveralContacts final : public Contribution {
  public:
   size_t Cases(const study::Plan& plan) const override {
     const study::Study& s = plan.study();
-    return s.analytic || s.transient ? std::min<size_t>(plan.size(), 2000) : 0;
+    return s.transient ? std::min<size_t>(plan.size(), 2000) : 0;  // analytic reads every contact (contact_families.h)
   }
 
   void Look(const study::Plan& plan, const CaseView& c, Findings& f) override {
@@ -22,7 +22,7 @@ class SeveralContacts final : public Contribution {
     if (c.built().more_contacts.empty()) return;
     const study::Study& s = plan.study();
     std::string one_contact;
-    for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
+    for (const auto& [on, name] : {std::pair{s.transient.has_value(), "transient"}})
       if (on) one_contact += (one_contact.empty() ? "analyses." : ", analyses.") + std::string(name);
     if (one_contact.empty()) return;
     f.Refuse({s.file, plan.MarkOf(more), "model.contacts",

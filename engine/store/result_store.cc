@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/store/contact_rows.h"
 #include "engine/store/modal_rows.h"
 #include "engine/store/schema.h"
 #include "engine/common/sha256.h"
@@ -149,7 +150,8 @@ struct ResultStore::Statements {
                   " LEFT JOIN case_results o ON o.case_id = c.case_id LEFT JOIN runs r ON r.run_id = o.run_id"
                   " WHERE c.study = ? AND c.hash = ?"),
         insert_case(db, InsertCaseSql()),
-        modal_rows(db) {}
+        modal_rows(db),
+        contact_rows(db) {}
 
   static std::string InsertCaseSql() {
     std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
@@ -164,6 +166,7 @@ struct ResultStore::Statements {
   Statement clear_rotor_modes, clear_whip_speeds, whip_speed, rotor_modes, case_setting;
   Statement track, band, curve, sync, transient, series, find_case, insert_case;
   ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
+  ContactRowWriter contact_rows;  // several contacts' families, their bands, simultaneous rolling
 };
 
 ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
@@ -324,6 +327,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
                              &st.clear_track, &st.clear_rotor_modes, &st.clear_whip_speeds})
       clear->Bind(1, r.case_id).Run();
     st.modal_rows.Clear(r.case_id);
+    st.contact_rows.Clear(r.case_id);
   }
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -371,6 +375,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
     st.rotor_modes.Bind(1, r.case_id).Bind(2, std::string_view(json)).Run();
   }
   st.modal_rows.Write(r);
+  st.contact_rows.Write(r);
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
   outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? results::kStatusFailed : results::kStatusDone));  // analytic columns bound above
@@ -465,6 +470,7 @@ void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
                            &st.clear_track, &st.clear_whip_speeds})
     clear->Bind(1, r.case_id).Run();
   st.modal_rows.Clear(r.case_id);
+  st.contact_rows.Clear(r.case_id);
   st.outcome.Bind(1, r.case_id).Bind(2, std::string_view(results::kStatusFailed)).Bind(3, std::string_view(r.error));
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
@@ -506,6 +512,7 @@ void ResultStore::Write(std::vector<results::CaseResult>& batch, int64_t run_id)
     r.error = fmt::format("case {}: its results could not be stored: {}{}", r.case_id, reason,
                           reason.find("NOT NULL") != std::string::npos ? " (a value that is not a number, NaN)" : "");
     r.analytic.reset();
+    r.contact_families.reset();
     r.transient.clear();
     WriteFailure(r, run_id);
   }
@@ -520,6 +527,7 @@ void ResultStore::ResetStatements() {
                        &st.whip_speed})
     s->Reset();
   st.modal_rows.Reset();
+  st.contact_rows.Reset();
 }
 
 void ResultStore::FinishRun(int64_t run_id, size_t cases_run, size_t cases_failed, bool interrupted) {

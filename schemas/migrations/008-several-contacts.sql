@@ -4,3 +4,66 @@
 -- (model.contacts[1], [2], ...; the first is the one-contact shorthand's
 -- columns) are one JSON list of records, as the rotor's lists are.
 ALTER TABLE study_cases ADD COLUMN more_contacts TEXT;
+
+-- (analytic, several contacts: the rolling families) --------------------------
+-- A case with several contacts gets, beside its `analytic` row (contact 1's
+-- single-contact analysis), the families of Childs & Kumar (ASME
+-- GT2011-45081): in_phase and anti_phase, every contact rolling at once
+-- (they exist only when every contact has the same r/C_r; contact_rolling
+-- says whether, and why not), and each later contact's own single-contact
+-- analysis, single_2, single_3, ... Contact 1's, single_1, is read from the
+-- case's analytic rows (whirl_bands, case_results), so that every analytic
+-- case, of one contact or several, has its single_1 rows. Self-contained:
+-- new tables and views only.
+CREATE TABLE IF NOT EXISTS contact_family_rows (
+  case_id          INTEGER NOT NULL REFERENCES study_cases(case_id),
+  family           TEXT NOT NULL,      -- in_phase, anti_phase, single_2, single_3, ...
+  max_frequency_hz REAL NOT NULL,      -- the sweep's end
+  band_count       INTEGER NOT NULL,
+  whip_hz          REAL,               -- NULL: no whip in (0, max_frequency_hz]
+  onset_rpm        REAL,
+  sign_change_hz   REAL,               -- the first +inf -> -inf jump of any contact's mu*
+  PRIMARY KEY (case_id, family)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS contact_band_rows (
+  case_id  INTEGER NOT NULL REFERENCES study_cases(case_id),
+  family   TEXT NOT NULL,
+  k        INTEGER NOT NULL,           -- 1 = the family's lowest band
+  low_hz   REAL NOT NULL,
+  high_hz  REAL NOT NULL,
+  low_rpm  REAL NOT NULL,
+  high_rpm REAL NOT NULL,
+  clipped  INTEGER NOT NULL,           -- 1: the band continues above max_frequency_hz
+  PRIMARY KEY (case_id, family, k)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS contact_rolling_rows (
+  case_id      INTEGER PRIMARY KEY REFERENCES study_cases(case_id),
+  contacts     INTEGER NOT NULL,
+  simultaneous INTEGER NOT NULL,       -- 1: every contact has the same r/C_r (within 1e-9)
+  reason       TEXT,                   -- simultaneous = 0: unequal_radius_to_clearance
+  ratio_spread REAL NOT NULL           -- max |(r/C_r)_k / (r/C_r)_1 - 1|
+);
+CREATE VIEW IF NOT EXISTS all_contact_bands AS
+  SELECT case_id, family, k, low_hz, high_hz, low_rpm, high_rpm, clipped FROM contact_band_rows
+  UNION ALL
+  SELECT case_id, 'single_1', k, low_hz, high_hz, low_rpm, high_rpm, clipped FROM whirl_bands;
+CREATE VIEW IF NOT EXISTS contact_bands AS
+  SELECT v.* FROM all_contact_bands v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+CREATE VIEW IF NOT EXISTS all_contact_whip AS
+  SELECT case_id, family, whip_hz, onset_rpm, sign_change_hz FROM contact_family_rows WHERE whip_hz IS NOT NULL
+  UNION ALL
+  SELECT case_id, 'single_1', whip_hz, onset_rpm, sign_change_hz FROM case_results WHERE whip_hz IS NOT NULL;
+CREATE VIEW IF NOT EXISTS contact_whip AS
+  SELECT v.* FROM all_contact_whip v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+CREATE VIEW IF NOT EXISTS all_contact_families AS
+  SELECT case_id, family, band_count, whip_hz, onset_rpm, sign_change_hz, max_frequency_hz FROM contact_family_rows
+  UNION ALL
+  SELECT case_id, 'single_1', band_count, whip_hz, onset_rpm, sign_change_hz, max_frequency_hz FROM case_results
+  WHERE band_count IS NOT NULL;
+CREATE VIEW IF NOT EXISTS contact_families AS
+  SELECT v.* FROM all_contact_families v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+CREATE VIEW IF NOT EXISTS all_contact_rolling AS
+  SELECT case_id, contacts, simultaneous, reason, ratio_spread FROM contact_rolling_rows;
+CREATE VIEW IF NOT EXISTS contact_rolling AS
+  SELECT v.* FROM all_contact_rolling v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+-- (end analytic, several contacts) --------------------------------------------
