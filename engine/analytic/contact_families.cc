@@ -28,7 +28,8 @@ class FamilyResponse final : public BackwardResponse {
   FamilyResponse(const ReceptanceMatrix& s, const std::vector<double>& e, size_t k) : s_(s), e_(e), k_(k) {}
 
   Complex PoleFree(double omega) const override {
-    const Eigen::MatrixXcd m = s_.BackwardPoleFree(omega);
+    thread_local Eigen::MatrixXcd m;
+    s_.BackwardPoleFree(omega, m);
     const auto n = m.rows();
     const auto k = static_cast<Eigen::Index>(k_);
     Complex det, g;

@@ -33,7 +33,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
     for (Eigen::Index i = 0; i < m; ++i) {
       const auto& mode = rotor.modes[static_cast<size_t>(i)];
       const double w = mode.natural_frequency;
-      terms_.push_back({w * w, 2.0 * mode.damping_ratio * w, phi.col(i)});
+      terms_.push_back({w * w, 2.0 * mode.damping_ratio * w, phi.col(i) * phi.col(i).transpose()});
     }
   } else {
     // Along rolling: Lambda psi = nu (I + kappa G) psi, psi^T (I + kappa G) psi = 1
@@ -57,7 +57,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
     std::vector<Eigen::Index> damped;
     for (Eigen::Index k = 0; k < m; ++k) {
       if (d.row(k).cwiseAbs().maxCoeff() <= 1e-13 * scale)
-        terms_.push_back({nu(k), 0.0, p.col(k)});
+        terms_.push_back({nu(k), 0.0, p.col(k) * p.col(k).transpose()});
       else
         damped.push_back(k);
     }
@@ -66,7 +66,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
       for (auto j : damped)
         if (i != j && std::abs(d(i, j)) > 1e-12 * std::sqrt(d(i, i) * d(j, j))) diagonal = false;
     if (diagonal) {
-      for (auto k : damped) terms_.push_back({nu(k), d(k, k), p.col(k)});
+      for (auto k : damped) terms_.push_back({nu(k), d(k, k), p.col(k) * p.col(k).transpose()});
     } else {
       const auto b = static_cast<Eigen::Index>(damped.size());
       block_ = true;
@@ -81,8 +81,11 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
       }
     }
   }
+  // A mode no contact sees is left out.
+  terms_.erase(std::remove_if(terms_.begin(), terms_.end(), [](const Term& t) { return !(t.residue.cwiseAbs().maxCoeff() > 0); }),
+               terms_.end());
   for (const auto& t : terms_)
-    if (t.two_zeta_w == 0 && t.shape.squaredNorm() > 0) poles_.push_back(t.w2);
+    if (t.two_zeta_w == 0) poles_.push_back(t.w2);
   for (const auto& s : stators_)
     for (const auto& t : s.terms())
       if (t.two_zeta_w == 0) poles_.push_back(t.w2);
@@ -101,28 +104,25 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
 }
 
 Eigen::MatrixXcd ReceptanceMatrix::Backward(double omega) const {
-  const auto n = static_cast<Eigen::Index>(contacts_);
-  const double o2 = omega * omega;
-  Eigen::MatrixXcd s = Eigen::MatrixXcd::Zero(n, n);
-  // w = -Omega: residue / (omega_i^2 - Omega^2 - j 2 zeta_i omega_i Omega).
-  for (const auto& t : terms_) s += (t.shape * t.shape.transpose()).cast<Complex>() / Complex(t.w2 - o2, -t.two_zeta_w * omega);
-  for (Eigen::Index c = 0; c < n; ++c) s(c, c) += stators_[static_cast<size_t>(c)].At(-omega);
-  if (block_) {
-    // (nu - Omega^2 - j Omega D) X = Phi, alpha = Phi^T X.
-    Eigen::MatrixXcd a = Complex(0, -omega) * block_damping_.cast<Complex>();
-    for (Eigen::Index i = 0; i < block_lambda_.size(); ++i) a(i, i) += block_lambda_(i) - o2;
-    s += block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>());
-  }
+  Eigen::MatrixXcd s;
+  Evaluate(omega, false, s);
   return s;
 }
 
 Eigen::MatrixXcd ReceptanceMatrix::BackwardPoleFree(double omega) const {
-  if (poles_.empty()) return Backward(omega);
+  Eigen::MatrixXcd s;
+  Evaluate(omega, !poles_.empty(), s);
+  return s;
+}
+
+void ReceptanceMatrix::Evaluate(double omega, bool pole_free, Eigen::MatrixXcd& s) const {
   const auto n = static_cast<Eigen::Index>(contacts_);
   const double o2 = omega * omega;
-  std::vector<double> d(poles_.size());
+  // pole_free: d_p per undamped pole and W = prod d_p^2 (Receptance::BackwardPoleFree).
+  thread_local std::vector<double> d;
+  d.assign(pole_free ? poles_.size() : 0, 0.0);
   double weight = 1;
-  for (size_t p = 0; p < poles_.size(); ++p) {
+  for (size_t p = 0; p < d.size(); ++p) {
     d[p] = (poles_[p] - o2) / (poles_[p] + o2);
     weight *= d[p] * d[p];
   }
@@ -133,37 +133,49 @@ Eigen::MatrixXcd ReceptanceMatrix::BackwardPoleFree(double omega) const {
       if (q != p) w *= d[q] * d[q];
     return w;
   };
-  Eigen::MatrixXcd s = Eigen::MatrixXcd::Zero(n, n);
+  // One term: residue / (omega_i^2 - Omega^2 - j 2 zeta_i omega_i Omega) (w = -Omega),
+  // an undamped one in the pole-free form residue d_p / (omega_p^2 + Omega^2) prod_{q != p} d_q^2.
   size_t pole = 0;
-  for (const auto& t : terms_) {
-    if (!(t.shape.squaredNorm() > 0)) continue;
-    const Eigen::MatrixXd residue = t.shape * t.shape.transpose();
-    if (t.two_zeta_w == 0) {  // residue / (omega_p^2 - Omega^2) times d_p^2
-      s += (residue * (d[pole] / (t.w2 + o2) * weight_without(pole))).cast<Complex>();
+  auto factor = [&](double w2, double two_zeta_w) -> Complex {
+    if (pole_free && two_zeta_w == 0) {
+      const double f = d[pole] / (w2 + o2) * weight_without(pole);
       ++pole;
-    } else {
-      s += residue.cast<Complex>() * (weight / Complex(t.w2 - o2, -t.two_zeta_w * omega));
+      return f;
     }
+    // weight / (a + j c) = weight (a - j c) / (a^2 + c^2): no library complex division.
+    const double a = w2 - o2, c = -two_zeta_w * omega, scale = weight / (a * a + c * c);
+    return {a * scale, -c * scale};
+  };
+  s.setZero(n, n);
+  Complex* out = s.data();
+  const Eigen::Index entries = n * n;
+  for (const auto& t : terms_) {
+    const Complex q = factor(t.w2, t.two_zeta_w);
+    const double* r = t.residue.data();
+    for (Eigen::Index i = 0; i < entries; ++i) out[i] += r[i] * q;
   }
   for (Eigen::Index c = 0; c < n; ++c) {
     const StatorReceptance& beta = stators_[static_cast<size_t>(c)];
-    Complex sum = 0;
-    for (const auto& t : beta.terms()) {
-      if (t.two_zeta_w == 0) {
-        sum += t.residue * d[pole] / (t.w2 + o2) * weight_without(pole);
-        ++pole;
+    if (!pole_free) {
+      const model::StatorDescription& lumped = beta.description();
+      if (lumped.lumped) {  // Eq. (7) at w = -Omega: 1 / (k_s - m_s Omega^2 - j c_s Omega), inline
+        const double a = lumped.stiffness - lumped.mass * o2, b = -lumped.damping * omega, q = 1 / (a * a + b * b);
+        s(c, c) += Complex(a * q, -b * q);
       } else {
-        sum += weight * (t.residue / Complex(t.w2 - o2, -t.two_zeta_w * omega));
+        s(c, c) += beta.At(-omega);
       }
+      continue;
     }
+    Complex sum = 0;
+    for (const auto& t : beta.terms()) sum += t.residue * factor(t.w2, t.two_zeta_w);
     s(c, c) += sum + weight * beta.Rest(-omega);
   }
   if (block_) {
+    // (nu - Omega^2 - j Omega D) X = Phi, alpha = Phi^T X.
     Eigen::MatrixXcd a = Complex(0, -omega) * block_damping_.cast<Complex>();
     for (Eigen::Index i = 0; i < block_lambda_.size(); ++i) a(i, i) += block_lambda_(i) - o2;
     s += weight * (block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>()));
   }
-  return s;
 }
 
 }  // namespace studyrun::analytic
