@@ -23,26 +23,53 @@ namespace {
 // P_k crosses 0) or the rotor has an undamped mode (M finite). adj M e is
 // Cramer's rule, (adj M e)_k = det(M with column k replaced by e): no
 // division, so no pole of its own.
+// Every contact's P_k at one Omega (one matrix, one determinant).
+void PoleFreeAll(const ReceptanceMatrix& s, const std::vector<double>& e, double omega, std::vector<Complex>& p) {
+  thread_local Eigen::MatrixXcd m, replaced;
+  s.BackwardPoleFree(omega, m);
+  const auto n = m.rows();
+  p.resize(static_cast<size_t>(n));
+  if (n == 2) {  // the usual case, in closed form
+    const Complex det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    p[0] = e[0] * det * std::conj(m(1, 1) * e[0] - m(0, 1) * e[1]);
+    p[1] = e[1] * det * std::conj(m(0, 0) * e[1] - m(1, 0) * e[0]);
+    return;
+  }
+  const Complex det = m.fullPivLu().determinant();  // full pivoting: a singular M gives 0, not NaN
+  for (Eigen::Index k = 0; k < n; ++k) {
+    replaced = m;
+    for (Eigen::Index r = 0; r < n; ++r) replaced(r, k) = e[static_cast<size_t>(r)];
+    p[static_cast<size_t>(k)] = e[static_cast<size_t>(k)] * det * std::conj(replaced.fullPivLu().determinant());
+  }
+}
+
+// The samples' P of every contact, computed once for the family: each
+// contact's analysis samples the same frequencies (the same resonances).
+struct SampleCache {
+  std::vector<double> omega;
+  std::vector<std::vector<Complex>> p;  // p[i][k]
+};
+
 class FamilyResponse final : public BackwardResponse {
  public:
-  FamilyResponse(const ReceptanceMatrix& s, const std::vector<double>& e, size_t k) : s_(s), e_(e), k_(k) {}
+  FamilyResponse(const ReceptanceMatrix& s, const std::vector<double>& e, size_t k, SampleCache& cache)
+      : s_(s), e_(e), k_(k), cache_(cache) {}
 
   Complex PoleFree(double omega) const override {
-    thread_local Eigen::MatrixXcd m;
-    s_.BackwardPoleFree(omega, m);
-    const auto n = m.rows();
-    const auto k = static_cast<Eigen::Index>(k_);
-    Complex det, g;
-    if (n == 2) {  // the usual case, in closed form
-      det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-      g = k == 0 ? m(1, 1) * e_[0] - m(0, 1) * e_[1] : m(0, 0) * e_[1] - m(1, 0) * e_[0];
-    } else {
-      det = m.fullPivLu().determinant();  // full pivoting: a singular M gives 0, not NaN
-      Eigen::MatrixXcd replaced = m;
-      for (Eigen::Index r = 0; r < n; ++r) replaced(r, k) = e_[static_cast<size_t>(r)];
-      g = replaced.fullPivLu().determinant();
+    thread_local std::vector<Complex> p;
+    PoleFreeAll(s_, e_, omega, p);
+    return p[k_];
+  }
+  void PoleFree(const double* omega, size_t n, double* re, double* im) const override {
+    if (!(cache_.omega.size() == n && std::equal(omega, omega + n, cache_.omega.begin()))) {
+      cache_.omega.assign(omega, omega + n);
+      cache_.p.resize(n);
+      for (size_t i = 0; i < n; ++i) PoleFreeAll(s_, e_, omega[i], cache_.p[i]);
     }
-    return e_[k_] * det * std::conj(g);
+    for (size_t i = 0; i < n; ++i) {
+      re[i] = cache_.p[i][k_].real();
+      im[i] = cache_.p[i][k_].imag();
+    }
   }
   std::vector<Receptance::Resonance> Resonances() const override { return s_.Resonances(); }
   bool IsDamped() const override { return s_.IsDamped(); }
@@ -51,6 +78,7 @@ class FamilyResponse final : public BackwardResponse {
   const ReceptanceMatrix& s_;
   const std::vector<double>& e_;
   size_t k_;
+  SampleCache& cache_;
 };
 
 double RadiusToClearance(const model::ContactSite& c) { return c.radius / c.contact.clearance; }
@@ -65,8 +93,10 @@ ContactFamily Simultaneous(const std::string& name, const ReceptanceMatrix& s, c
   const std::vector<double> signs = FamilySigns(name, sites.size());
   std::vector<double> e(sites.size());
   for (size_t k = 0; k < sites.size(); ++k) e[k] = signs[k] * sites[k].contact.clearance;
+  SampleCache cache;
   for (size_t k = 0; k < sites.size(); ++k) {
-    const WhirlAnalysis w = AnalyzeBackwardResponse(FamilyResponse(s, e, k), sites[k].contact.friction, max_frequency_hz);
+    const WhirlAnalysis w =
+        AnalyzeBackwardResponse(FamilyResponse(s, e, k, cache), sites[k].contact.friction, max_frequency_hz);
     out.bands = k == 0 ? w.bands : IntersectBands(out.bands, w.bands);
     if (w.sign_change_hz && (!out.sign_change_hz || *w.sign_change_hz < *out.sign_change_hz))
       out.sign_change_hz = w.sign_change_hz;

@@ -125,13 +125,7 @@ Complex PoleFreeOf(const BackwardResponse& s, double x) { return s.PoleFree(x); 
 double PoleWeightOf(const Receptance& s, double x) { return s.PoleWeight(x); }
 double PoleWeightOf(const BackwardResponse&, double) { return 1; }
 void PoleFreeOf(const Receptance& s, const double* x, size_t n, double* re, double* im) { s.BackwardPoleFree(x, n, re, im); }
-void PoleFreeOf(const BackwardResponse& s, const double* x, size_t n, double* re, double* im) {
-  for (size_t i = 0; i < n; ++i) {
-    const Complex v = s.PoleFree(x[i]);
-    re[i] = v.real();
-    im[i] = v.imag();
-  }
-}
+void PoleFreeOf(const BackwardResponse& s, const double* x, size_t n, double* re, double* im) { s.PoleFree(x, n, re, im); }
 
 // The parts of (w.front(), max_w] where f <= 0, from its samples fs on w:
 // sign changes between samples, plus pairs hidden between samples around a
@@ -433,6 +427,14 @@ std::vector<WhirlBand> IntersectBands(const std::vector<WhirlBand>& a, const std
     (a[i].high_hz < b[j].high_hz ? i : j)++;
   }
   return out;
+}
+
+void BackwardResponse::PoleFree(const double* omega, size_t n, double* re, double* im) const {
+  for (size_t i = 0; i < n; ++i) {
+    const Complex v = PoleFree(omega[i]);
+    re[i] = v.real();
+    im[i] = v.imag();
+  }
 }
 
 WhirlAnalysis AnalyzeBackwardResponse(const BackwardResponse& x, double mu, double max_frequency_hz) {

@@ -102,6 +102,10 @@ class BackwardResponse {
   /// A positive multiple of the response at a backward precession Omega
   /// [rad/s], finite everywhere (so it has the response's signs and mu*).
   virtual Complex PoleFree(double omega) const = 0;
+  /// The same at n frequencies at once (the samples), into re[] and im[];
+  /// equal to the one-at-a-time call, bit for bit (a response may share work
+  /// between them, or with another contact's).
+  virtual void PoleFree(const double* omega, size_t n, double* re, double* im) const;
   /// Frequencies [rad/s] near which it varies fast (Receptance::Resonances).
   virtual std::vector<Receptance::Resonance> Resonances() const = 0;
   /// Some damping acts (else mu* = 0 wherever Re < 0: Eq. (12) asks 0 < mu*).
