@@ -136,14 +136,15 @@ TEST_F(ContactFamiliesCli, OneContactListedIsTheShorthandWithItsSingleOneRows) {
   }
 }
 
-TEST_F(ContactFamiliesCli, ShardsMergeToTheSingleRunsRows) {
+TEST_F(ContactFamiliesCli, ShardsOnOneThreadMergeToTheTwoThreadRunsRows) {
   std::string text = TwoContactStudy();
   text.replace(text.find("[0.04445, 0.03]"), 15, "[0.04445, 0.03, 0.02, 0.01]");
   text += "    model.contacts[1].location: [5.0, 7.6, 9.03]\n";
   WriteFile(dir_ + "/s.yaml", text);
-  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --quiet", dir_).exit_code, 0);
+  // Two threads for the whole run, one for each shard: the rows depend on neither.
+  ASSERT_EQ(RunStudyrun("run s.yaml --db whole.db --jobs 2 --quiet", dir_).exit_code, 0);
   for (const char* k : {"2", "1", "3"})
-    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --shard ") + k + "/3 --quiet", dir_).exit_code, 0);
+    ASSERT_EQ(RunStudyrun(std::string("run s.yaml --shard ") + k + "/3 --jobs 1 --quiet", dir_).exit_code, 0);
   ASSERT_EQ(RunStudyrun("merge m.db seals-shard-3-of-3.db seals-shard-1-of-3.db seals-shard-2-of-3.db", dir_).exit_code, 0);
   const std::string whole = Views("whole.db");
   EXPECT_NE(whole.find("in_phase"), std::string::npos);
