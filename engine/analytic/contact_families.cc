@@ -86,7 +86,7 @@ double RadiusToClearance(const model::ContactSite& c) { return c.radius / c.cont
 // A simultaneous family: each contact's bands and jump (AnalyzeBackwardResponse),
 // the bands where all roll, the first jump of any contact.
 ContactFamily Simultaneous(const std::string& name, const ReceptanceMatrix& s, const std::vector<model::ContactSite>& sites,
-                           double max_frequency_hz) {
+                           double max_frequency_hz, int curve_points) {
   ContactFamily out;
   out.name = name;
   out.max_frequency_hz = max_frequency_hz;
@@ -110,6 +110,13 @@ ContactFamily Simultaneous(const std::string& name, const ReceptanceMatrix& s, c
   for (const auto& band : out.bands)
     out.band_rpm.emplace_back(RollingSpeedRpm(band.low_hz, c, r), RollingSpeedRpm(band.high_hz, c, r));
   if (out.whip_hz) out.onset_rpm = RollingSpeedRpm(*out.whip_hz, c, r);
+  // mu_k* of each contact at evenly spaced frequencies (as EvaluateAnalytic's curve).
+  for (size_t k = 0; k < sites.size(); ++k)
+    for (int i = 1; i <= curve_points; ++i) {
+      const double f = max_frequency_hz * i / curve_points;
+      const Complex v = EffectiveReceptances(s, e, HzToRadS(f))[k];
+      out.curve.push_back({k + 1, {f, v.real() != 0 ? -v.imag() / v.real() : NAN, v.real(), v.imag()}});
+    }
   return out;
 }
 
@@ -178,10 +185,18 @@ ContactFamilies EvaluateContactFamilies(const AnalyticConfig& config, const mode
     derived = std::max(derived, DerivedMaxFrequencyHz(model::AtContact(rotor, c), sites[c].stator));
   }
   const double max_hz = config.max_frequency_hz > 0 ? config.max_frequency_hz : derived;
-  if (out.simultaneous) {
-    // One spin per unit precession for every contact: kappa = C_k / r_k.
-    const ReceptanceMatrix s(rotor, stators, 1 / ratio);
-    for (const char* name : {"in_phase", "anti_phase"}) out.families.push_back(Simultaneous(name, s, sites, max_hz));
+  // Contact 1's spin per unit precession, kappa = C_1 / r_1: every contact's
+  // when they roll at once (equal r / C_r).
+  const ReceptanceMatrix s(rotor, stators, 1 / ratio);
+  if (out.simultaneous)
+    for (const char* name : {"in_phase", "anti_phase"})
+      out.families.push_back(Simultaneous(name, s, sites, max_hz, config.curve_points));
+  for (int i = 1; i <= config.curve_points; ++i) {
+    const double f = max_hz * i / config.curve_points;
+    const Eigen::MatrixXcd m = s.Backward(HzToRadS(f));
+    for (Eigen::Index k = 0; k < m.rows(); ++k)
+      for (Eigen::Index l = k; l < m.cols(); ++l)
+        out.receptance.push_back({i, f, static_cast<size_t>(k) + 1, static_cast<size_t>(l) + 1, m(k, l)});
   }
   for (size_t c = 1; c < sites.size(); ++c) {
     const AnalyticCaseResult a = EvaluateSingleContact(config, m, rotor, c);
@@ -193,6 +208,7 @@ ContactFamilies EvaluateContactFamilies(const AnalyticConfig& config, const mode
     f.whip_hz = a.whirl.whip_hz;
     f.onset_rpm = a.onset_rpm;
     f.sign_change_hz = a.whirl.sign_change_hz;
+    for (const auto& p : a.curve) f.curve.push_back({c + 1, p});
     out.families.push_back(std::move(f));
   }
   return out;

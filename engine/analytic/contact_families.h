@@ -40,6 +40,21 @@ constexpr double kRatioTolerance = 1e-9;
 /// The reason stored when no simultaneous rolling solution exists.
 inline constexpr const char* kUnequalRatio = "unequal_radius_to_clearance";
 
+/// mu_k*(Omega) of one contact in a family (analyses.analytic.curve_points):
+/// its S_k^eff (single_k: its S), as friction_curve for one contact.
+struct ContactCurvePoint {
+  size_t contact = 0;  ///< 1 = the first listed
+  FrictionCurvePoint point;
+};
+
+/// S_kl(Omega) at a curve frequency, k <= l (S is symmetric); contacts from 1.
+struct ReceptancePoint {
+  int i = 0;  ///< 1 .. curve_points
+  double frequency_hz = 0;
+  size_t k = 0, l = 0;
+  Complex s;
+};
+
 struct ContactFamily {
   std::string name;  ///< in_phase, anti_phase, single_2, single_3, ... (contacts count from 1)
   double max_frequency_hz = 0;
@@ -47,6 +62,7 @@ struct ContactFamily {
   std::vector<std::pair<double, double>> band_rpm;  ///< rolling speeds of each band's edges [rpm]
   std::optional<double> whip_hz, onset_rpm;
   std::optional<double> sign_change_hz;  ///< the first +inf -> -inf jump of any contact's mu_k*
+  std::vector<ContactCurvePoint> curve;  ///< with curve_points: each contact's, contact by contact
 };
 
 struct ContactFamilies {
@@ -58,6 +74,9 @@ struct ContactFamilies {
   /// in_phase and anti_phase (when simultaneous), then single_2 ... single_n;
   /// single_1 is the case's own analytic result (contact 1 is the shorthand's).
   std::vector<ContactFamily> families;
+  /// With curve_points: the receptance matrix at the curve frequencies up to
+  /// the simultaneous families' sweep end, at contact 1's rolling spin (C_1 / r_1).
+  std::vector<ReceptancePoint> receptance;
 };
 
 /// The family's signs s_k: in_phase all +1, anti_phase +1, -1, +1, ...

@@ -35,8 +35,10 @@ constexpr size_t kAnalyticChunk = 32;
 size_t RowCount(const CaseResult& r) {
   size_t rows = 1;
   if (r.analytic) rows += r.analytic->whirl.bands.size() + r.analytic->curve.size() + r.analytic->synchronous.size();
-  if (r.contact_families)
-    for (const auto& f : r.contact_families->families) rows += 1 + f.bands.size();
+  if (r.contact_families) {
+    rows += 1 + r.contact_families->receptance.size();
+    for (const auto& f : r.contact_families->families) rows += 1 + f.bands.size() + f.curve.size();
+  }
   for (const auto& t : r.transient) rows += 1 + t.series.size() + t.track.size();
   return rows;
 }

@@ -1,5 +1,6 @@
 #include "engine/store/contact_rows.h"
 
+#include <cmath>
 #include <string_view>
 
 namespace studyrun::store {
@@ -19,6 +20,8 @@ ContactRowWriter::ContactRowWriter(Database& db)
     : clear_families_(db, "DELETE FROM contact_family_rows WHERE case_id = ?"),
       clear_bands_(db, "DELETE FROM contact_band_rows WHERE case_id = ?"),
       clear_rolling_(db, "DELETE FROM contact_rolling_rows WHERE case_id = ?"),
+      clear_receptance_(db, "DELETE FROM contact_receptance_points WHERE case_id = ?"),
+      clear_curve_(db, "DELETE FROM contact_curve_points WHERE case_id = ?"),
       family_(db,
               "INSERT INTO contact_family_rows (case_id, family, max_frequency_hz, band_count, whip_hz, onset_rpm,"
               " sign_change_hz) VALUES (?,?,?,?,?,?,?)"),
@@ -27,14 +30,21 @@ ContactRowWriter::ContactRowWriter(Database& db)
             " VALUES (?,?,?,?,?,?,?,?)"),
       rolling_(db,
                "INSERT INTO contact_rolling_rows (case_id, contacts, simultaneous, reason, ratio_spread)"
-               " VALUES (?,?,?,?,?)") {}
+               " VALUES (?,?,?,?,?)"),
+      receptance_(db,
+                  "INSERT INTO contact_receptance_points (case_id, i, frequency_hz, k, l, re_m_per_n, im_m_per_n)"
+                  " VALUES (?,?,?,?,?,?,?)"),
+      curve_(db,
+             "INSERT INTO contact_curve_points (case_id, family, contact, i, frequency_hz, mu_required, re_s_m_per_n,"
+             " im_s_m_per_n) VALUES (?,?,?,?,?,?,?,?)") {}
 
 void ContactRowWriter::Clear(int64_t id) {
-  for (Statement* s : {&clear_families_, &clear_bands_, &clear_rolling_}) s->Bind(1, id).Run();
+  for (Statement* s : {&clear_families_, &clear_bands_, &clear_rolling_, &clear_receptance_, &clear_curve_})
+    s->Bind(1, id).Run();
 }
 
 void ContactRowWriter::Reset() {
-  for (Statement* s : {&family_, &band_, &rolling_}) s->Reset();
+  for (Statement* s : {&family_, &band_, &rolling_, &receptance_, &curve_}) s->Reset();
 }
 
 void ContactRowWriter::Write(const results::CaseResult& r) {
@@ -60,6 +70,21 @@ void ContactRowWriter::Write(const results::CaseResult& r) {
       band_.Bind(5, b.high_hz).Bind(6, f.band_rpm[k].first).Bind(7, f.band_rpm[k].second).Bind(8, b.clipped ? 1 : 0);
       band_.Run();
     }
+    // Each contact's points numbered 1.. in frequency order, as friction_curve's.
+    int i = 0;
+    size_t contact = 0;
+    for (const auto& p : f.curve) {
+      i = p.contact == contact ? i + 1 : 1;
+      contact = p.contact;
+      curve_.Bind(1, id).Bind(2, std::string_view(f.name)).Bind(3, static_cast<int64_t>(p.contact)).Bind(4, i);
+      curve_.Bind(5, p.point.frequency_hz);
+      BindOptional(curve_, 6, std::isfinite(p.point.mu_required) ? std::optional(p.point.mu_required) : std::nullopt);
+      curve_.Bind(7, p.point.re_s).Bind(8, p.point.im_s).Run();
+    }
+  }
+  for (const auto& p : c.receptance) {
+    receptance_.Bind(1, id).Bind(2, p.i).Bind(3, p.frequency_hz).Bind(4, static_cast<int64_t>(p.k));
+    receptance_.Bind(5, static_cast<int64_t>(p.l)).Bind(6, p.s.real()).Bind(7, p.s.imag()).Run();
   }
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Writes the rows of the analytic analysis of several contacts (schema step
-// 8: contact_family_rows, contact_band_rows, contact_rolling_rows behind the
-// views contact_families, contact_bands, contact_whip, contact_rolling),
+// 8: contact_family_rows, contact_band_rows, contact_rolling_rows,
+// contact_receptance_points, contact_curve_points behind the views
+// contact_families, contact_bands, contact_whip, contact_rolling,
+// contact_receptance, contact_friction_curve),
 // with statements prepared once per store.
 #include <cstdint>
 
@@ -20,8 +22,8 @@ class ContactRowWriter {
   void Reset();
 
  private:
-  Statement clear_families_, clear_bands_, clear_rolling_;
-  Statement family_, band_, rolling_;
+  Statement clear_families_, clear_bands_, clear_rolling_, clear_receptance_, clear_curve_;
+  Statement family_, band_, rolling_, receptance_, curve_;
 };
 
 }  // namespace studyrun::store

@@ -66,4 +66,40 @@ CREATE VIEW IF NOT EXISTS all_contact_rolling AS
   SELECT case_id, contacts, simultaneous, reason, ratio_spread FROM contact_rolling_rows;
 CREATE VIEW IF NOT EXISTS contact_rolling AS
   SELECT v.* FROM all_contact_rolling v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+-- With analyses.analytic.curve_points: the receptance matrix between the
+-- contacts (k <= l: it is symmetric; at contact 1's rolling spin) and each
+-- contact's mu*(Omega) in each family (in_phase, anti_phase: its effective
+-- receptance S_k^eff = e_k / F_k; single_k: its own S; single_1 is the
+-- case's friction_curve).
+CREATE TABLE IF NOT EXISTS contact_receptance_points (
+  case_id      INTEGER NOT NULL REFERENCES study_cases(case_id),
+  i            INTEGER NOT NULL,
+  frequency_hz REAL NOT NULL,          -- backward precession |Omega|
+  k            INTEGER NOT NULL,       -- contacts count from 1; k <= l
+  l            INTEGER NOT NULL,
+  re_m_per_n   REAL NOT NULL,
+  im_m_per_n   REAL NOT NULL,
+  PRIMARY KEY (case_id, i, k, l)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS contact_curve_points (
+  case_id      INTEGER NOT NULL REFERENCES study_cases(case_id),
+  family       TEXT NOT NULL,
+  contact      INTEGER NOT NULL,       -- 1 = the first listed
+  i            INTEGER NOT NULL,
+  frequency_hz REAL NOT NULL,
+  mu_required  REAL,                   -- -Im S_k^eff / Re S_k^eff (NULL where Re = 0)
+  re_s_m_per_n REAL NOT NULL,
+  im_s_m_per_n REAL NOT NULL,
+  PRIMARY KEY (case_id, family, contact, i)
+) WITHOUT ROWID;
+CREATE VIEW IF NOT EXISTS all_contact_receptance AS
+  SELECT case_id, i, frequency_hz, k, l, re_m_per_n, im_m_per_n FROM contact_receptance_points;
+CREATE VIEW IF NOT EXISTS contact_receptance AS
+  SELECT v.* FROM all_contact_receptance v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
+CREATE VIEW IF NOT EXISTS all_contact_friction_curve AS
+  SELECT case_id, family, contact, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n FROM contact_curve_points
+  UNION ALL
+  SELECT case_id, 'single_1', 1, i, frequency_hz, mu_required, re_s_m_per_n, im_s_m_per_n FROM friction_curve_points;
+CREATE VIEW IF NOT EXISTS contact_friction_curve AS
+  SELECT v.* FROM all_contact_friction_curve v WHERE EXISTS (SELECT 1 FROM current_cases k WHERE k.case_id = v.case_id);
 -- (end analytic, several contacts) --------------------------------------------

@@ -184,6 +184,39 @@ TEST(ContactFamilies, SymmetricAntiPhaseIsTheAntisymmetricReceptance) {
   EXPECT_GT(*anti->whip_hz, *Family(f, "in_phase")->whip_hz);
 }
 
+TEST(ContactFamilies, CurvesAreTheReceptanceMatrixAndEachContactsEffectiveReceptance) {
+  std::string text = TwoContacts(3.01, 12.04 - 3.01);
+  text.replace(text.find("{max_frequency_hz: 50}"), 22, "{max_frequency_hz: 50, curve_points: 5}");
+  const Case c = Build(text);
+  const ContactFamilies f = EvaluateContactFamilies(*c.study.analytic, c.model, c.rotor);
+  const auto sites = model::ContactSites(c.model);
+  const ReceptanceMatrix s(c.rotor, {sites[0].stator, sites[1].stator}, 0.5);
+  ASSERT_EQ(f.receptance.size(), 15u);  // 5 frequencies x (1,1), (1,2), (2,2)
+  for (const auto& p : f.receptance) {
+    EXPECT_DOUBLE_EQ(p.frequency_hz, 10.0 * p.i);
+    EXPECT_LE(p.k, p.l);
+    EXPECT_EQ(p.s, s.Backward(kTwoPi * p.frequency_hz)(static_cast<Eigen::Index>(p.k - 1), static_cast<Eigen::Index>(p.l - 1)));
+  }
+  // In phase, each contact's curve is the symmetric receptance's mu*.
+  const Receptance sym = Combined(c.rotor, sites[0].stator, +1, 0.5);
+  const ContactFamily* in = Family(f, "in_phase");
+  ASSERT_EQ(in->curve.size(), 10u);
+  for (const auto& p : in->curve) {
+    const Complex want = sym.Backward(kTwoPi * p.point.frequency_hz);
+    EXPECT_NEAR(p.point.mu_required, -want.imag() / want.real(), 1e-9 * std::abs(want.imag() / want.real()));
+  }
+  EXPECT_EQ(in->curve.front().contact, 1u);
+  EXPECT_EQ(in->curve.back().contact, 2u);
+  // single_2's is its own analysis' friction curve.
+  const AnalyticCaseResult two = EvaluateSingleContact(*c.study.analytic, c.model, c.rotor, 1);
+  const ContactFamily* single = Family(f, "single_2");
+  ASSERT_EQ(single->curve.size(), two.curve.size());
+  for (size_t i = 0; i < two.curve.size(); ++i) {
+    EXPECT_EQ(single->curve[i].contact, 2u);
+    EXPECT_EQ(single->curve[i].point.re_s, two.curve[i].re_s);
+  }
+}
+
 TEST(ContactFamilies, AsymmetricBandsAreWhereEveryContactRollsOnADenseScan) {
   // Two unlike contacts (the second's stator softer, its friction lower):
   // no symmetry to lean on. The reference scans Eq. (12) for every contact's

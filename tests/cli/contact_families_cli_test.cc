@@ -34,7 +34,7 @@ const std::string kContact = "radius: 0.0889, clearance: 0.04445, friction: 0.25
 std::string TwoContactStudy() {
   return "study: seals\nmodel:\n" + kRotor + "  contacts:\n    - {location: 3.01, " + kContact +
          "}\n    - {location: 7.6, " + kContact +
-         "}\nanalyses:\n  analytic: {max_frequency_hz: 50}\nsweep:\n  grid:\n    model.contacts[1].clearance: [0.04445, 0.03]\n";
+         "}\nanalyses:\n  analytic: {max_frequency_hz: 50, curve_points: 4}\nsweep:\n  grid:\n    model.contacts[1].clearance: [0.04445, 0.03]\n";
 }
 
 class ContactFamiliesCli : public ::testing::Test {
@@ -86,6 +86,14 @@ TEST_F(ContactFamiliesCli, TheViewsHoldTheFamiliesTheEngineComputes) {
             QueryCount(db, "SELECT count(*) FROM whirl_ranges"));
   EXPECT_EQ(QueryReal(db, "SELECT whip_hz FROM contact_whip WHERE case_id = 1 AND family = 'single_1'"),
             QueryReal(db, "SELECT whip_hz FROM whip WHERE case_id = 1"));
+  // The curves: the matrix (3 entries per frequency), each contact's mu* per
+  // family, single_1's the case's friction_curve.
+  EXPECT_EQ(QueryCount(db, "SELECT count(*) FROM contact_receptance WHERE case_id = 1"), 12);
+  EXPECT_EQ(QueryCount(db, "SELECT count(*) FROM contact_friction_curve WHERE case_id = 1 AND family = 'in_phase'"), 8);
+  EXPECT_EQ(QueryCount(db, "SELECT count(*) FROM contact_friction_curve c JOIN friction_curve f ON f.case_id = c.case_id"
+                           " AND f.i = c.i AND f.re_s_m_per_n = c.re_s_m_per_n WHERE c.family = 'single_1' AND c.contact = 1"),
+            QueryCount(db, "SELECT count(*) FROM friction_curve"));
+  EXPECT_EQ(QueryCount(db, "SELECT count(*) FROM contact_friction_curve WHERE family = 'single_2' AND contact = 2"), 8);
   // Which seal whips first: one query over every family.
   EXPECT_GT(QueryCount(db, "SELECT count(DISTINCT family) FROM contact_whip WHERE case_id = 1"), 2);
 }
