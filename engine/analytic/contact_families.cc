@@ -23,13 +23,25 @@ namespace {
 // P_k crosses 0) or the rotor has an undamped mode (M finite). adj M e is
 // Cramer's rule, (adj M e)_k = det(M with column k replaced by e): no
 // division, so no pole of its own.
-// Every contact's P_k at one Omega (one matrix, one determinant).
+// Every contact's P_k at one Omega. Without undamped poles M = S; with them
+// M is the bordered matrix B (ReceptanceMatrix::Bordered), e extended by
+// zeros: F is the first n entries of B^{-1} [e; 0], and
+//   P_k = e_k det(B) conj(H_k) = |det B|^2 e_k conj(F_k) = |det B|^2 |F_k|^2 S_k^eff,
+// H_k = det(B with column k replaced by [e; 0]) (Cramer's rule). P_k is a
+// positive multiple of S_k^eff, finite at every frequency, and crosses 0
+// where a contact's force vanishes (S_k^eff through infinity). B is finite
+// at S's poles, where the forces that leave an undamped mode unexcited keep
+// S_k^eff finite: no precision is lost there as it would be in W S.
 void PoleFreeAll(const ReceptanceMatrix& s, const std::vector<double>& e, double omega, std::vector<Complex>& p) {
   thread_local Eigen::MatrixXcd m, replaced;
-  s.BackwardPoleFree(omega, m);
-  const auto n = m.rows();
-  p.resize(static_cast<size_t>(n));
-  if (n == 2) {  // the usual case, in closed form
+  if (s.HasPoles())
+    s.Bordered(omega, m);
+  else
+    s.Backward(omega, m);
+  const auto n = static_cast<Eigen::Index>(e.size());
+  const auto size = m.rows();
+  p.resize(e.size());
+  if (size == 2) {  // two contacts, no undamped pole: in closed form
     const Complex det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
     p[0] = e[0] * det * std::conj(m(1, 1) * e[0] - m(0, 1) * e[1]);
     p[1] = e[1] * det * std::conj(m(0, 0) * e[1] - m(1, 0) * e[0]);
@@ -38,7 +50,7 @@ void PoleFreeAll(const ReceptanceMatrix& s, const std::vector<double>& e, double
   const Complex det = m.fullPivLu().determinant();  // full pivoting: a singular M gives 0, not NaN
   for (Eigen::Index k = 0; k < n; ++k) {
     replaced = m;
-    for (Eigen::Index r = 0; r < n; ++r) replaced(r, k) = e[static_cast<size_t>(r)];
+    for (Eigen::Index r = 0; r < size; ++r) replaced(r, k) = r < n ? e[static_cast<size_t>(r)] : 0.0;
     p[static_cast<size_t>(k)] = e[static_cast<size_t>(k)] * det * std::conj(replaced.fullPivLu().determinant());
   }
 }

@@ -33,7 +33,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
     for (Eigen::Index i = 0; i < m; ++i) {
       const auto& mode = rotor.modes[static_cast<size_t>(i)];
       const double w = mode.natural_frequency;
-      terms_.push_back({w * w, 2.0 * mode.damping_ratio * w, phi.col(i) * phi.col(i).transpose()});
+      terms_.push_back({w * w, 2.0 * mode.damping_ratio * w, phi.col(i) * phi.col(i).transpose(), phi.col(i)});
     }
   } else {
     // Along rolling: Lambda psi = nu (I + kappa G) psi, psi^T (I + kappa G) psi = 1
@@ -57,7 +57,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
     std::vector<Eigen::Index> damped;
     for (Eigen::Index k = 0; k < m; ++k) {
       if (d.row(k).cwiseAbs().maxCoeff() <= 1e-13 * scale)
-        terms_.push_back({nu(k), 0.0, p.col(k) * p.col(k).transpose()});
+        terms_.push_back({nu(k), 0.0, p.col(k) * p.col(k).transpose(), p.col(k)});
       else
         damped.push_back(k);
     }
@@ -66,7 +66,7 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
       for (auto j : damped)
         if (i != j && std::abs(d(i, j)) > 1e-12 * std::sqrt(d(i, i) * d(j, j))) diagonal = false;
     if (diagonal) {
-      for (auto k : damped) terms_.push_back({nu(k), d(k, k), p.col(k) * p.col(k).transpose()});
+      for (auto k : damped) terms_.push_back({nu(k), d(k, k), p.col(k) * p.col(k).transpose(), p.col(k)});
     } else {
       const auto b = static_cast<Eigen::Index>(damped.size());
       block_ = true;
@@ -81,8 +81,14 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
       }
     }
   }
-  // A mode no contact sees is left out.
-  terms_.erase(std::remove_if(terms_.begin(), terms_.end(), [](const Term& t) { return !(t.residue.cwiseAbs().maxCoeff() > 0); }),
+  // A mode no contact sees is left out: its shapes there are zero, or
+  // rounding of zero (a node, sin(k pi) ~ 1e-16): below 1e-12 of the largest
+  // shape it adds nothing to S that a double holds, but as an undamped pole
+  // it would put a spurious double zero into the pole-free forms.
+  double largest = 0;
+  for (const auto& t : terms_) largest = std::max(largest, t.shape.cwiseAbs().maxCoeff());
+  terms_.erase(std::remove_if(terms_.begin(), terms_.end(),
+                              [&](const Term& t) { return !(t.shape.cwiseAbs().maxCoeff() > 1e-12 * largest); }),
                terms_.end());
   for (const auto& t : terms_)
     if (t.two_zeta_w == 0) poles_.push_back(t.w2);
@@ -175,6 +181,51 @@ void ReceptanceMatrix::Evaluate(double omega, bool pole_free, Eigen::MatrixXcd& 
     Eigen::MatrixXcd a = Complex(0, -omega) * block_damping_.cast<Complex>();
     for (Eigen::Index i = 0; i < block_lambda_.size(); ++i) a(i, i) += block_lambda_(i) - o2;
     s += weight * (block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>()));
+  }
+}
+
+void ReceptanceMatrix::Bordered(double omega, Eigen::MatrixXcd& b) const {
+  const auto n = static_cast<Eigen::Index>(contacts_);
+  const auto m = static_cast<Eigen::Index>(poles_.size());
+  const double o2 = omega * omega;
+  b.setZero(n + m, n + m);
+  // One undamped term as border j: column c Phi, row c Phi^T, corner -c^2 delta.
+  Eigen::Index j = n;
+  auto border = [&](double w2, const Eigen::VectorXd& shape) {
+    const double c = 1 / std::sqrt(w2);
+    for (Eigen::Index k = 0; k < n; ++k) b(k, j) = b(j, k) = c * shape(k);
+    b(j, j) = -(w2 - o2) / w2;
+    ++j;
+  };
+  // R: the damped terms, summed as Evaluate does (w = -Omega).
+  for (const auto& t : terms_) {
+    if (t.two_zeta_w == 0) {
+      border(t.w2, t.shape);
+      continue;
+    }
+    const double a = t.w2 - o2, c = -t.two_zeta_w * omega, scale = 1 / (a * a + c * c);
+    const Complex q(a * scale, -c * scale);
+    for (Eigen::Index l = 0; l < n; ++l)
+      for (Eigen::Index k = 0; k < n; ++k) b(k, l) += t.residue(k, l) * q;
+  }
+  for (Eigen::Index c = 0; c < n; ++c) {
+    const StatorReceptance& beta = stators_[static_cast<size_t>(c)];
+    Complex sum = beta.Rest(-omega);
+    for (const auto& t : beta.terms()) {
+      if (t.two_zeta_w == 0) {
+        Eigen::VectorXd unit = Eigen::VectorXd::Zero(n);
+        unit(c) = std::sqrt(t.residue);
+        border(t.w2, unit);
+      } else {
+        sum += t.residue / Complex(t.w2 - o2, -t.two_zeta_w * omega);
+      }
+    }
+    b(c, c) += sum;
+  }
+  if (block_) {
+    Eigen::MatrixXcd a = Complex(0, -omega) * block_damping_.cast<Complex>();
+    for (Eigen::Index i = 0; i < block_lambda_.size(); ++i) a(i, i) += block_lambda_(i) - o2;
+    b.topLeftCorner(n, n) += block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>());
   }
 }
 

@@ -251,6 +251,77 @@ TEST(ContactFamilies, AsymmetricBandsAreWhereEveryContactRollsOnADenseScan) {
   EXPECT_GT(bands, 0);
 }
 
+TEST(ContactFamilies, AnUndampedRotorsPolesNeitherHideNorAddBands) {
+  // zeta = 0: the rotor's modes are true poles of S (only the stators damp).
+  // In phase on the symmetric pair S^eff jumps through infinity at the odd
+  // modes and stays finite at the even ones (the forces do not excite them);
+  // the bordered form (ReceptanceMatrix::Bordered) must give the symmetric
+  // receptance's bands, and on an asymmetric pair the dense scan's. An edge
+  // on a pole, where S^eff's phase is of the order of the distance to it,
+  // holds to 1e-7 (the determinants' rounding), every other to 1e-9; a band
+  // narrower than the scan's step may start at a pole seen by one contact
+  // only (its S^eff there jumps from -inf as one contact's does).
+  auto undamped = [](std::string text) {
+    text.replace(text.find("damping_ratio: 0.005"), 20, "damping_ratio: 0");
+    return text;
+  };
+  const Case sym = Build(undamped(TwoContacts(3.01, 12.04 - 3.01)));
+  auto at_pole = [&](double hz) {
+    for (const auto& mode : sym.rotor.modes)
+      if (std::abs(hz - mode.natural_frequency / kTwoPi) <= 1e-7 * hz) return true;
+    return false;
+  };
+  auto near = [&](double got, double want, const std::string& what) {
+    EXPECT_NEAR(got, want, (at_pole(want) ? 1e-7 : kRelative) * want) << what;
+  };
+  {
+    const ContactFamilies f = EvaluateContactFamilies(*sym.study.analytic, sym.model, sym.rotor);
+    const auto sites = model::ContactSites(sym.model);
+    for (double sign : {+1.0, -1.0}) {
+      const WhirlAnalysis expected = AnalyzeWhirl(Combined(sym.rotor, sites[0].stator, sign, 0.5), 0.25, 50);
+      const ContactFamily* fam = Family(f, sign > 0 ? "in_phase" : "anti_phase");
+      ASSERT_FALSE(expected.bands.empty());
+      ASSERT_EQ(fam->bands.size(), expected.bands.size()) << fam->name;
+      for (size_t k = 0; k < expected.bands.size(); ++k) {
+        near(fam->bands[k].low_hz, expected.bands[k].low_hz, fam->name + " low");
+        near(fam->bands[k].high_hz, expected.bands[k].high_hz, fam->name + " high");
+      }
+      ASSERT_EQ(fam->whip_hz.has_value(), expected.whip_hz.has_value());
+      if (expected.whip_hz) near(*fam->whip_hz, *expected.whip_hz, fam->name + " whip");
+    }
+  }
+  const Case c = Build(undamped(TwoContacts(3.01, 7.6)));
+  const ContactFamilies f = EvaluateContactFamilies(*c.study.analytic, c.model, c.rotor);
+  const auto sites = model::ContactSites(c.model);
+  const ReceptanceMatrix s(c.rotor, {sites[0].stator, sites[1].stator}, 0.5);
+  constexpr int kSteps = 200000;
+  constexpr double kStep = (50 - 0.05) / kSteps;
+  for (const char* name : {"in_phase", "anti_phase"}) {
+    const auto signs = FamilySigns(name, 2);
+    const std::vector<double> e = {signs[0] * 0.04445, signs[1] * 0.04445};
+    auto rolls = [&](double hz) {
+      for (const Complex& x : EffectiveReceptances(s, e, kTwoPi * hz)) {
+        const double m = -x.imag() / x.real();
+        if (!(x.real() < 0 && m >= 0 && m <= 0.25)) return false;
+      }
+      return true;
+    };
+    const auto dense = reference::DenseBands(rolls, 0.05, 50, kSteps);
+    std::vector<WhirlBand> wide;
+    for (const auto& band : Family(f, name)->bands) {
+      if (band.high_hz - band.low_hz > kStep)
+        wide.push_back(band);
+      else
+        EXPECT_TRUE(at_pole(band.low_hz)) << name << " narrow band at " << band.low_hz;
+    }
+    ASSERT_EQ(wide.size(), dense.size()) << name;
+    for (size_t k = 0; k < dense.size(); ++k) {
+      near(wide[k].low_hz, dense[k].first, std::string(name) + " low");
+      near(wide[k].high_hz, dense[k].second, std::string(name) + " high");
+    }
+  }
+}
+
 TEST(ContactFamilies, UnequalRadiusToClearanceHasNoSimultaneousRolling) {
   const Case c = Build(TwoContacts(3.01, 7.6, "radius: 0.0889, clearance: 0.03, friction: 0.25, stator: {mass: 139, stiffness: 3.361e6, damping: 216}"));
   const ContactFamilies f = EvaluateContactFamilies(*c.study.analytic, c.model, c.rotor);
