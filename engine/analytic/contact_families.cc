@@ -14,15 +14,13 @@ namespace studyrun::analytic {
 
 namespace {
 
-// Contact k's effective receptance in a family, in a pole-free form:
-//   P_k = e_k det(M) conj((adj M e)_k),  M = W S (ReceptanceMatrix::BackwardPoleFree).
-// Since F = S^{-1} e = adj(S) e / det S and M = W S,
-//   P_k = W^(2n-1) |(adj S e)_k|^2 S_k^eff,
-// a positive multiple of S_k^eff wherever it is finite: the same signs and
-// mu*, and finite where a contact's force vanishes (S_k^eff -> infinity,
-// P_k crosses 0) or the rotor has an undamped mode (M finite). adj M e is
-// Cramer's rule, (adj M e)_k = det(M with column k replaced by e): no
-// division, so no pole of its own.
+// Contact k's effective receptance in a family, S_k^eff = e_k / F_k with
+// F = S^{-1} e, in a pole-free form P_k, a positive multiple of it (the same
+// signs and mu*), finite at every frequency. By Cramer's rule F_k = H_k / det M,
+// H_k = det(M with column k replaced by e), so
+//   P_k = e_k det(M) conj(H_k) = |det M|^2 e_k conj(F_k) = |det M|^2 |F_k|^2 S_k^eff,
+// no division: P_k crosses 0 where a contact's force vanishes (S_k^eff
+// through infinity).
 // Every contact's P_k at one Omega. Without undamped poles M = S; with them
 // M is the bordered matrix B (ReceptanceMatrix::Bordered), e extended by
 // zeros: F is the first n entries of B^{-1} [e; 0], and
@@ -205,10 +203,10 @@ ContactFamilies EvaluateContactFamilies(const AnalyticConfig& config, const mode
       out.families.push_back(Simultaneous(name, s, sites, max_hz, config.curve_points));
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = max_hz * i / config.curve_points;
-    const Eigen::MatrixXcd m = s.Backward(HzToRadS(f));
-    for (Eigen::Index k = 0; k < m.rows(); ++k)
-      for (Eigen::Index l = k; l < m.cols(); ++l)
-        out.receptance.push_back({i, f, static_cast<size_t>(k) + 1, static_cast<size_t>(l) + 1, m(k, l)});
+    const Eigen::MatrixXcd at = s.Backward(HzToRadS(f));
+    for (Eigen::Index k = 0; k < at.rows(); ++k)
+      for (Eigen::Index l = k; l < at.cols(); ++l)
+        out.receptance.push_back({i, f, static_cast<size_t>(k) + 1, static_cast<size_t>(l) + 1, at(k, l)});
   }
   for (size_t c = 1; c < sites.size(); ++c) {
     const AnalyticCaseResult a = EvaluateSingleContact(config, m, rotor, c);

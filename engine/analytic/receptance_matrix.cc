@@ -111,76 +111,38 @@ ReceptanceMatrix::ReceptanceMatrix(const model::ModalRotor& rotor, const std::ve
 
 Eigen::MatrixXcd ReceptanceMatrix::Backward(double omega) const {
   Eigen::MatrixXcd s;
-  Evaluate(omega, false, s);
+  Backward(omega, s);
   return s;
 }
 
-Eigen::MatrixXcd ReceptanceMatrix::BackwardPoleFree(double omega) const {
-  Eigen::MatrixXcd s;
-  Evaluate(omega, !poles_.empty(), s);
-  return s;
-}
-
-void ReceptanceMatrix::Evaluate(double omega, bool pole_free, Eigen::MatrixXcd& s) const {
+void ReceptanceMatrix::Backward(double omega, Eigen::MatrixXcd& s) const {
   const auto n = static_cast<Eigen::Index>(contacts_);
   const double o2 = omega * omega;
-  // pole_free: d_p per undamped pole and W = prod d_p^2 (Receptance::BackwardPoleFree).
-  thread_local std::vector<double> d;
-  d.assign(pole_free ? poles_.size() : 0, 0.0);
-  double weight = 1;
-  for (size_t p = 0; p < d.size(); ++p) {
-    d[p] = (poles_[p] - o2) / (poles_[p] + o2);
-    weight *= d[p] * d[p];
-  }
-  // prod_{q != p} d_q^2, without dividing by a d_p that may be 0.
-  auto weight_without = [&](size_t p) {
-    double w = 1;
-    for (size_t q = 0; q < d.size(); ++q)
-      if (q != p) w *= d[q] * d[q];
-    return w;
-  };
-  // One term: residue / (omega_i^2 - Omega^2 - j 2 zeta_i omega_i Omega) (w = -Omega),
-  // an undamped one in the pole-free form residue d_p / (omega_p^2 + Omega^2) prod_{q != p} d_q^2.
-  size_t pole = 0;
-  auto factor = [&](double w2, double two_zeta_w) -> Complex {
-    if (pole_free && two_zeta_w == 0) {
-      const double f = d[pole] / (w2 + o2) * weight_without(pole);
-      ++pole;
-      return f;
-    }
-    // weight / (a + j c) = weight (a - j c) / (a^2 + c^2): no library complex division.
-    const double a = w2 - o2, c = -two_zeta_w * omega, scale = weight / (a * a + c * c);
-    return {a * scale, -c * scale};
-  };
   s.setZero(n, n);
   Complex* out = s.data();
   const Eigen::Index entries = n * n;
   for (const auto& t : terms_) {
-    const Complex q = factor(t.w2, t.two_zeta_w);
+    // 1 / (a + j c) = (a - j c) / (a^2 + c^2), w = -Omega (no library complex division).
+    const double a = t.w2 - o2, c = -t.two_zeta_w * omega, scale = 1 / (a * a + c * c);
+    const Complex q(a * scale, -c * scale);
     const double* r = t.residue.data();
     for (Eigen::Index i = 0; i < entries; ++i) out[i] += r[i] * q;
   }
   for (Eigen::Index c = 0; c < n; ++c) {
     const StatorReceptance& beta = stators_[static_cast<size_t>(c)];
-    if (!pole_free) {
-      const model::StatorDescription& lumped = beta.description();
-      if (lumped.lumped) {  // Eq. (7) at w = -Omega: 1 / (k_s - m_s Omega^2 - j c_s Omega), inline
-        const double a = lumped.stiffness - lumped.mass * o2, b = -lumped.damping * omega, q = 1 / (a * a + b * b);
-        s(c, c) += Complex(a * q, -b * q);
-      } else {
-        s(c, c) += beta.At(-omega);
-      }
-      continue;
+    const model::StatorDescription& lumped = beta.description();
+    if (lumped.lumped) {  // Eq. (7) at w = -Omega: 1 / (k_s - m_s Omega^2 - j c_s Omega), inline
+      const double a = lumped.stiffness - lumped.mass * o2, b = -lumped.damping * omega, q = 1 / (a * a + b * b);
+      s(c, c) += Complex(a * q, -b * q);
+    } else {
+      s(c, c) += beta.At(-omega);
     }
-    Complex sum = 0;
-    for (const auto& t : beta.terms()) sum += t.residue * factor(t.w2, t.two_zeta_w);
-    s(c, c) += sum + weight * beta.Rest(-omega);
   }
   if (block_) {
     // (nu - Omega^2 - j Omega D) X = Phi, alpha = Phi^T X.
     Eigen::MatrixXcd a = Complex(0, -omega) * block_damping_.cast<Complex>();
     for (Eigen::Index i = 0; i < block_lambda_.size(); ++i) a(i, i) += block_lambda_(i) - o2;
-    s += weight * (block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>()));
+    s += block_shapes_.transpose().cast<Complex>() * a.partialPivLu().solve(block_shapes_.cast<Complex>());
   }
 }
 

@@ -30,13 +30,7 @@ class ReceptanceMatrix {
   /// S(Omega) [m/N] for a backward precession Omega [rad/s].
   Eigen::MatrixXcd Backward(double omega) const;
   /// The same into `out` (resized; no allocation when it has the size already).
-  void Backward(double omega, Eigen::MatrixXcd& out) const { Evaluate(omega, false, out); }
-  /// W(Omega) S(Omega), finite everywhere: W = prod_p d_p^2 over the
-  /// undamped resonances p of the rotor (a mode with zeta_i = 0 seen at some
-  /// contact) and of every stator, d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2),
-  /// as Receptance::BackwardPoleFree does for one contact. W > 0 away from the poles.
-  Eigen::MatrixXcd BackwardPoleFree(double omega) const;
-  void BackwardPoleFree(double omega, Eigen::MatrixXcd& out) const { Evaluate(omega, !poles_.empty(), out); }
+  void Backward(double omega, Eigen::MatrixXcd& out) const;
   /// Undamped resonances (poles of S) there are: the bordered matrix below has them.
   bool HasPoles() const { return !poles_.empty(); }
   /// The bordered form of S, finite and well scaled at its undamped poles:
@@ -56,8 +50,6 @@ class ReceptanceMatrix {
   bool IsDamped() const { return damped_; }
 
  private:
-  // S, or W S (pole_free), into out.
-  void Evaluate(double omega, bool pole_free, Eigen::MatrixXcd& out) const;
   struct Term {
     double w2, two_zeta_w;
     Eigen::MatrixXd residue;  // Phi_i Phi_i^T over the contacts (or the rolling basis' psi_i^T Phi)

@@ -103,8 +103,6 @@ TEST(ReceptanceMatrix, BeamEntriesAreTheClosedFormSums) {
     EXPECT_LT(std::abs(m(0, 0) - (a11 + beta)), 1e-9 * std::abs(a11 + beta)) << hz;
     EXPECT_LT(std::abs(m(0, 1) - a12), 1e-9 * std::abs(a12)) << hz;
     EXPECT_EQ(m(0, 1), m(1, 0));
-    // Without undamped poles the pole-free form is S itself.
-    EXPECT_EQ(s.BackwardPoleFree(omega), m);
   }
 }
 
@@ -177,7 +175,9 @@ TEST(ContactFamilies, SymmetricAntiPhaseIsTheAntisymmetricReceptance) {
   ASSERT_FALSE(expected.bands.empty());
   ExpectSameBands(anti->bands, expected.bands);
   ASSERT_EQ(anti->whip_hz.has_value(), expected.whip_hz.has_value());
-  if (expected.whip_hz) EXPECT_NEAR(*anti->whip_hz, *expected.whip_hz, kRelative * *expected.whip_hz);
+  if (expected.whip_hz) {
+    EXPECT_NEAR(*anti->whip_hz, *expected.whip_hz, kRelative * *expected.whip_hz);
+  }
   // The anti-phase family lives on the even (antisymmetric) modes: its whip
   // lies above the in-phase one's.
   ASSERT_TRUE(Family(f, "in_phase")->whip_hz && anti->whip_hz);
@@ -287,7 +287,9 @@ TEST(ContactFamilies, AnUndampedRotorsPolesNeitherHideNorAddBands) {
         near(fam->bands[k].high_hz, expected.bands[k].high_hz, fam->name + " high");
       }
       ASSERT_EQ(fam->whip_hz.has_value(), expected.whip_hz.has_value());
-      if (expected.whip_hz) near(*fam->whip_hz, *expected.whip_hz, fam->name + " whip");
+      if (expected.whip_hz) {
+        near(*fam->whip_hz, *expected.whip_hz, fam->name + " whip");
+      }
     }
   }
   const Case c = Build(undamped(TwoContacts(3.01, 7.6)));
