@@ -148,8 +148,16 @@ void ReceptanceMatrix::Backward(double omega, Eigen::MatrixXcd& s) const {
 
 void ReceptanceMatrix::Bordered(double omega, Eigen::MatrixXcd& b) const {
   const auto n = static_cast<Eigen::Index>(contacts_);
-  const auto m = static_cast<Eigen::Index>(poles_.size());
   const double o2 = omega * omega;
+  // Only the poles near Omega are borders; a farther one, |delta_p| >=
+  // kBorderBand omega_p^2, is summed into R (residue / delta_p, at most
+  // 1 / kBorderBand times its static value: nothing is lost), which keeps B
+  // small. P_k = |det B|^2 e_k conj(F_k) (contact_families.cc) keeps its
+  // signs whatever the choice: F does not change, det B by a real factor.
+  constexpr double kBorderBand = 0.25;
+  auto near = [&](double w2) { return std::abs(w2 - o2) < kBorderBand * w2; };
+  Eigen::Index m = 0;
+  for (double p : poles_) m += near(p) ? 1 : 0;
   b.setZero(n + m, n + m);
   // One undamped term as border j: column c Phi, row c Phi^T, corner -c^2 delta.
   Eigen::Index j = n;
@@ -159,9 +167,9 @@ void ReceptanceMatrix::Bordered(double omega, Eigen::MatrixXcd& b) const {
     b(j, j) = -(w2 - o2) / w2;
     ++j;
   };
-  // R: the damped terms, summed as Evaluate does (w = -Omega).
+  // R: the damped terms and the far undamped ones (w = -Omega).
   for (const auto& t : terms_) {
-    if (t.two_zeta_w == 0) {
+    if (t.two_zeta_w == 0 && near(t.w2)) {
       border(t.w2, t.shape);
       continue;
     }
@@ -174,7 +182,7 @@ void ReceptanceMatrix::Bordered(double omega, Eigen::MatrixXcd& b) const {
     const StatorReceptance& beta = stators_[static_cast<size_t>(c)];
     Complex sum = beta.Rest(-omega);
     for (const auto& t : beta.terms()) {
-      if (t.two_zeta_w == 0) {
+      if (t.two_zeta_w == 0 && near(t.w2)) {
         Eigen::VectorXd unit = Eigen::VectorXd::Zero(n);
         unit(c) = std::sqrt(t.residue);
         border(t.w2, unit);

@@ -34,14 +34,15 @@ class ReceptanceMatrix {
   /// Undamped resonances (poles of S) there are: the bordered matrix below has them.
   bool HasPoles() const { return !poles_.empty(); }
   /// The bordered form of S, finite and well scaled at its undamped poles:
-  ///   B = [ R      Phi c ]      S = R + Phi diag(delta_p)^-1 Phi^T,
+  ///   B = [ R        Phi c      ]      S = R + Phi diag(delta_p)^-1 Phi^T,
   ///       [ c Phi^T  -c^2 delta ]
   /// R the damped part (damped rotor terms, coupled block, the stators'
   /// damped terms and rest), Phi's columns the undamped terms' shapes at the
   /// contacts (a stator's: sqrt(residue) at its contact), delta_p =
   /// omega_p^2 - Omega^2, c_p = 1 / omega_p > 0 (a scaling that changes no
   /// sign). B [F; q] = [e; 0] solves S F = e (q = delta^-1 Phi^T F), exactly
-  /// at a pole too, where S is infinite. Size contacts + poles.
+  /// at a pole too, where S is infinite. Only the poles within 25 % of
+  /// Omega^2 are borders (the others are summed into R): size contacts + those.
   void Bordered(double omega, Eigen::MatrixXcd& out) const;
   /// The frequencies [rad/s] where S varies fast, with their damping ratios:
   /// every contact's own (Receptance::Resonances of each contact alone).
