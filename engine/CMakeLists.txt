@@ -67,7 +67,8 @@ studyrun_module(model
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
   SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
-          analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc
+          analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc analytic/receptance_matrix.cc
+          analytic/contact_families.cc
           analytic/orbit.cc analytic/unbalance_response.cc analytic/static_deflection.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)
 studyrun_module(transient
@@ -90,7 +91,7 @@ studyrun_module(run
   PUBLIC studyrun::study studyrun::results PRIVATE OpenMP::OpenMP_CXX Threads::Threads fmt::fmt)
 studyrun_module(store
   SOURCES store/merge.cc store/result_reader.cc store/result_store.cc store/schema.cc store/sqlite.cc ${generated}/schema_sql.cc
-          store/modal_rows.cc store/rotor_mode_rows.cc
+          store/modal_rows.cc store/rotor_mode_rows.cc store/contact_rows.cc
   PUBLIC studyrun::results PRIVATE SQLite::SQLite3 fmt::fmt)
 
 # The engine as one library for other projects: find_package(studyrun) and

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/store/contact_rows.h"
 #include "engine/store/modal_rows.h"
 #include "engine/store/rotor_mode_rows.h"
 #include "engine/store/schema.h"
@@ -156,7 +157,8 @@ struct ResultStore::Statements {
                   " WHERE c.study = ? AND c.hash = ?"),
         insert_case(db, InsertCaseSql()),
         modal_rows(db),
-        rotor_modes(db) {}
+        rotor_modes(db),
+        contact_rows(db) {}
 
   static std::string InsertCaseSql() {
     std::string columns = "case_id, study, hash, plan_index, planned_by", marks = "?,?,?,?,?";
@@ -172,6 +174,7 @@ struct ResultStore::Statements {
   Statement track, band, curve, sync, transient, contact, series, find_case, insert_case;
   ModalRowWriter modal_rows;  // modes, shapes, critical speeds, unbalance response
   RotorModeWriter rotor_modes;  // the modes the analyses used, each distinct list once
+  ContactRowWriter contact_rows;  // several contacts' families, their bands, simultaneous rolling
 };
 
 ResultStore::ResultStore(const std::string& path) : ResultStore(path, "", true) {}
@@ -348,6 +351,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
       clear->Bind(1, r.case_id).Run();
     st.modal_rows.Clear(r.case_id);
     st.rotor_modes.Clear(r.case_id);
+    st.contact_rows.Clear(r.case_id);
   }
   auto& outcome = st.outcome;
   if (r.analytic) {
@@ -386,6 +390,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
   }
   st.rotor_modes.Write(r.case_id, r.rotor_modes);
   st.modal_rows.Write(r);
+  st.contact_rows.Write(r);
   for (const auto& t : r.transient) WriteTransientRun(r.case_id, t);
   const bool failed = r.Failed();  // the one failure rule (results::CaseResult)
   outcome.Bind(1, r.case_id).Bind(2, std::string_view(failed ? results::kStatusFailed : results::kStatusDone));  // analytic columns bound above
@@ -491,6 +496,7 @@ void ResultStore::WriteFailure(const results::CaseResult& r, int64_t run_id) {
                            &st.clear_track, &st.clear_whip_speeds})
     clear->Bind(1, r.case_id).Run();
   st.modal_rows.Clear(r.case_id);
+  st.contact_rows.Clear(r.case_id);
   st.outcome.Bind(1, r.case_id).Bind(2, std::string_view(results::kStatusFailed)).Bind(3, std::string_view(r.error));
   st.outcome.Bind(4, run_id).Bind(5, r.elapsed_s).Run();
 }
@@ -532,6 +538,7 @@ void ResultStore::Write(std::vector<results::CaseResult>& batch, int64_t run_id)
     r.error = fmt::format("case {}: its results could not be stored: {}{}", r.case_id, reason,
                           reason.find("NOT NULL") != std::string::npos ? " (a value that is not a number, NaN)" : "");
     r.analytic.reset();
+    r.contact_families.reset();
     r.transient.clear();
     WriteFailure(r, run_id);
   }
@@ -547,6 +554,7 @@ void ResultStore::ResetStatements() {
     s->Reset();
   st.modal_rows.Reset();
   st.rotor_modes.Reset();
+  st.contact_rows.Reset();
 }
 
 // The (study, hash) index orders the cases by a random key: each slice a run
