@@ -61,12 +61,12 @@ studyrun_module(common
   SOURCES common/sha256.cc ${generated}/version.cc ${generated}/git_revision.cc)
 add_dependencies(studyrun_common studyrun_git_revision)
 studyrun_module(model
-  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/pchip.cc model/disk_geometry.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
+  SOURCES model/band_matrix.cc model/bearing_coefficients.cc model/pchip.cc model/disk_geometry.cc model/fe_eigen.cc model/two_plane.cc model/fe_rotor.cc model/fe_soft_support.cc model/modal_rotor.cc model/directional_system.cc model/model.cc model/shaft_element.cc model/stator_description.cc model/whirl_modes.cc model/paper_models.cc model/parameter_value.cc model/parameters.cc
           model/parameter_docs.cc
           model/rotor_stations.cc model/whirl_arnoldi.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
-  SOURCES analytic/analysis.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
+  SOURCES analytic/analysis.cc analytic/directional_receptance.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
           analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc
           analytic/orbit.cc analytic/unbalance_response.cc analytic/static_deflection.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)

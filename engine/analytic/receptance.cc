@@ -45,7 +45,11 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
       point_mass_stator_(stator_.description().lumped),
       point_mass_{stator_.description().mass, stator_.description().stiffness, stator_.description().damping} {
   terms_.reserve(rotor.modes.size());
-  if (rotor.Uncoupled()) {
+  kappa_ = kappa;
+  if (rotor.Anisotropic()) {
+    directional_ = std::make_shared<const DirectionalReceptance>(rotor);
+    for (const auto& r : directional_->RollingResonances(kappa)) block_resonances_.push_back({r.frequency, r.damping_ratio});
+  } else if (rotor.Uncoupled()) {
     for (const auto& m : rotor.modes) {
       const double w = m.natural_frequency;
       terms_.push_back({w * w, 2.0 * m.damping_ratio * w, m.shape_at_contact * m.shape_at_contact,
@@ -133,7 +137,7 @@ double Receptance::PoleWeight(double omega) const {
 // exactly as Rotor() and Stator() do one sample at a time.
 __attribute__((target_clones("avx2", "default"))) void Receptance::BackwardPoleFree(const double* omega, size_t n,
                                                                                    double* re, double* im) const {
-  if (!poles_.empty() || coupled_block_ || !point_mass_stator_) {
+  if (!poles_.empty() || coupled_block_ || directional_ || !point_mass_stator_) {
     for (size_t i = 0; i < n; ++i) {
       const Complex v = BackwardPoleFree(omega[i]);
       re[i] = v.real();
@@ -201,10 +205,12 @@ Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
   }
   sum += weight * stator_.Rest(-omega);
   if (coupled_block_) sum += weight * CoupledBlock(omega);
+  if (directional_) sum += weight * directional_->At(-omega, kappa_ * omega).direct;
   return sum;
 }
 
 Complex Receptance::RotorCross(double w) const {
+  if (directional_) return directional_->At(w, w, /*from_imbalance=*/true).direct;
   if (coupled_) return SynchronousSolve(w, true);
   Complex sum = 0;
   for (const auto& t : terms_) sum += t.cross / Complex(t.w2 - w * w, t.two_zeta_w * w);
@@ -240,6 +246,7 @@ std::vector<Receptance::Resonance> Receptance::Resonances() const {
 
 bool Receptance::IsDamped() const {
   if (stator_.damped()) return true;
+  if (directional_) return true;  // every mode damped (DirectionalReceptance)
   if (coupled_block_ && coupled_block_->phi_b.squaredNorm() > 0) return true;
   for (const auto& t : terms_)
     if (t.zeta > 0 && t.residue > 0) return true;

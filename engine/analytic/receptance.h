@@ -12,10 +12,18 @@
 // that stay uncoupled after that (all of them when D becomes diagonal) are
 // summed as in Eq. (27), and a damped block that stays coupled is solved per
 // frequency.
+//
+// A rotor on anisotropic or cross-coupled supports (ModalRotor::Anisotropic)
+// has no circular orbit: its alpha is the backward directional receptance
+// a_b(Omega) = a_d(-Omega) of directional_receptance.h at spin kappa Omega,
+// the approximation Black's analysis then reads (exact for isotropic
+// supports), and BackwardCoupling gives the forward-backward part a_fb that
+// says how far the circular orbit is from the real one.
 #include <complex>
 #include <memory>
 #include <vector>
 
+#include "engine/analytic/directional_receptance.h"
 #include "engine/analytic/stator_receptance.h"
 #include "engine/model/modal_rotor.h"
 
@@ -47,8 +55,17 @@ class Receptance {
   /// the rotor spinning at the rolling speed kappa Omega.
   Complex Backward(double omega) const {
     const Complex s = ModalSum(-omega) + Stator(-omega);
+    if (directional_) return s + directional_->At(-omega, kappa_ * omega).direct;
     return coupled_block_ ? s + CoupledBlock(omega) : s;
   }
+  /// Anisotropic supports: the forward-backward coupling receptance a_fb at
+  /// backward precession Omega (Z = a_b F e^{-j Omega t} + a_fb conj(F)
+  /// e^{j Omega t}); 0 for isotropic ones.
+  Complex BackwardCoupling(double omega) const {
+    return directional_ ? directional_->At(-omega, kappa_ * omega).coupling : Complex(0);
+  }
+  /// The rotor's supports are anisotropic or cross-coupled (BackwardCoupling may be nonzero).
+  bool Anisotropic() const { return directional_ != nullptr; }
   /// W(Omega) S(Omega), finite everywhere: W = prod_p d_p^2 over the undamped
   /// resonances p (a rotor mode with zeta_i = 0, or an undamped stator
   /// mode), d_p = (omega_p^2 - Omega^2) / (omega_p^2 + Omega^2) in (-1, 1].
@@ -112,11 +129,17 @@ class Receptance {
   // that stays coupled along rolling (null when none does).
   std::shared_ptr<const Coupled> coupled_;
   std::shared_ptr<const Coupled> coupled_block_;
+  // Anisotropic supports: every rotor term is in here (terms_ is empty).
+  std::shared_ptr<const DirectionalReceptance> directional_;
+  double kappa_ = 0;
   std::vector<Resonance> block_resonances_;
 };
 
 // ModalSum() and Stator() are evaluated hundreds of times per case: inline.
-inline Complex Receptance::Rotor(double w) const { return coupled_ ? SynchronousSolve(w, false) : ModalSum(w); }
+inline Complex Receptance::Rotor(double w) const {
+  if (directional_) return directional_->At(w, w).direct;
+  return coupled_ ? SynchronousSolve(w, false) : ModalSum(w);
+}
 
 inline Complex Receptance::ModalSum(double w) const {
   // residue / (a + j c) = residue (a - j c) / (a^2 + c^2), summed in mode order.

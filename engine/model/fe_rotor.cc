@@ -107,6 +107,36 @@ std::vector<double> Project(const BandMatrix& a, const Eigen::MatrixXd& phi) {
   return out;
 }
 
+// The supports' anisotropic and cross-coupled part on the basis phi (kept
+// modes), modal_rotor.h: each record's k_f beyond its mean direct term and its
+// k_b, as Phi_u Phi_u^T at its node u. A table's first row (the rub analyses
+// refuse tables, preflight_supports.cc).
+void ProjectAnisotropy(const FiniteElementRotor& rotor, const FeMesh& mesh, const Eigen::MatrixXd& phi, ModalRotor& out) {
+  if (HasIsotropicSupports(rotor)) return;
+  const auto n = static_cast<size_t>(phi.cols());
+  for (auto* m : {&out.forward_stiffness, &out.forward_damping, &out.backward_stiffness, &out.backward_damping})
+    m->assign(n * n, 0.0);
+  const std::complex<double> j(0, 1);
+  for (const auto* list : {&rotor.bearings, &rotor.seals})
+    for (const auto& b : *list) {
+      const SupportCoefficients s = Coefficients(b);
+      const auto forward = [&](const Eigen::Matrix2d& k) { return j * 0.5 * (k(1, 0) - k(0, 1)); };
+      const auto backward = [&](const Eigen::Matrix2d& k) {
+        return 0.5 * (k(0, 0) - k(1, 1)) + j * 0.5 * (k(1, 0) + k(0, 1));
+      };
+      const std::complex<double> fk = forward(s.k), fc = forward(s.c), bk = backward(s.k), bc = backward(s.c);
+      const Eigen::VectorXd u = phi.row(2 * mesh.NodeAt(b.location)).transpose();
+      for (size_t r = 0; r < n; ++r)
+        for (size_t c = 0; c < n; ++c) {
+          const double p = u(static_cast<Eigen::Index>(r)) * u(static_cast<Eigen::Index>(c));
+          out.forward_stiffness[r * n + c] += fk * p;
+          out.forward_damping[r * n + c] += fc * p;
+          out.backward_stiffness[r * n + c] += bk * p;
+          out.backward_damping[r * n + c] += bc * p;
+        }
+    }
+}
+
 }  // namespace
 
 std::string CheckFinite(const FiniteElementRotor& rotor, const FeMatrices& fe) {
@@ -208,6 +238,7 @@ ModalRotor ReduceFiniteElementRotor(const FiniteElementRotor& rotor, bool all_mo
   }
   out.damping_coupling = Project(fe.damping, phi);
   if (rotor.gyroscopic) out.gyroscopic = Project(fe.gyroscopic, phi);
+  ProjectAnisotropy(rotor, fe.mesh, phi, out);
   if (shapes) *shapes = {fe, phi};
   return out;
 }

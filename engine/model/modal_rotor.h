@@ -4,6 +4,7 @@
 // a finite-element rotor) reduces to this: mass-normalised modes with natural
 // frequency omega_ni, mode-shape value Phi_i(b) at the contact (and at the
 // imbalance plane), and modal damping ratio zeta_i.
+#include <complex>
 #include <vector>
 
 #include "engine/model/model.h"
@@ -26,6 +27,18 @@ struct ModalRotor {
   ///   eta'' + (diag(2 zeta omega_n) + C_m - j omega G_m) eta' + diag(omega_n^2) eta = Phi(b) F.
   std::vector<double> damping_coupling;
   std::vector<double> gyroscopic;
+  /// Anisotropic or cross-coupled supports (issue 22; bearing_coefficients.h),
+  /// n x n row-major complex, all four empty when every support is isotropic.
+  /// With Z = x + j y a support's force -K (x, y) - C (x', y') is
+  ///   -(k_f Z + k_b conj(Z)) - (c_f Z' + c_b conj(Z')),
+  ///   k_f = (kxx + kyy)/2 + j (kyx - kxy)/2,  k_b = (kxx - kyy)/2 + j (kyx + kxy)/2
+  /// (the same for c). The basis (and damping_coupling) holds Re k_f, Re c_f;
+  /// on it the rest enters the modal equations as
+  ///   ... + F_c eta' + F_k eta + B_c conj(eta') + B_k conj(eta) = Phi(b) F,
+  /// F_k = Phi^T j Im(k_f) Phi, B_k = Phi^T k_b Phi (Phi the support node's
+  /// rows of the basis), and B_k = B_c = 0 is today's one-plane model.
+  std::vector<std::complex<double>> forward_stiffness, forward_damping;    ///< F_k, F_c
+  std::vector<std::complex<double>> backward_stiffness, backward_damping;  ///< B_k, B_c
   /// The shapes at the contacts after the first (Model::more_contacts):
   /// more_contact_shapes[c][i] = Phi_i at contact c + 2 [1/sqrt(kg)]; empty
   /// with one contact.
@@ -37,7 +50,10 @@ struct ModalRotor {
     return c == 0 ? modes[i].shape_at_contact : more_contact_shapes[c - 1][i];
   }
   /// The modes are independent (no coupling matrix): the sum of Eq. (27) holds.
-  bool Uncoupled() const { return damping_coupling.empty() && gyroscopic.empty(); }
+  bool Uncoupled() const { return damping_coupling.empty() && gyroscopic.empty() && !Anisotropic(); }
+  /// The supports couple forward and backward whirl (or carry skew cross
+  /// terms): the four matrices above are set.
+  bool Anisotropic() const { return !backward_stiffness.empty(); }
   /// Entry (i, j) of the full modal damping matrix diag(2 zeta omega_n) + C_m.
   double Damping(size_t i, size_t j) const;
   /// Entry (i, j) of G_m (0 when there is none).

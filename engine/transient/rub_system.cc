@@ -40,6 +40,13 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
         "rotor_only for Yu et al.'s model");
   damping_coupling_ = rotor.damping_coupling;
   gyroscopic_ = rotor.gyroscopic;
+  if (rotor.Anisotropic()) {
+    forward_stiffness_ = rotor.forward_stiffness;
+    forward_damping_ = rotor.forward_damping;
+    backward_stiffness_ = rotor.backward_stiffness;
+    backward_damping_ = rotor.backward_damping;
+    directional_ = std::make_shared<const model::DirectionalSystem>(rotor);
+  }
   if (speed_.free_spin && !(polar_inertia_ > 0))
     throw std::invalid_argument("a free spin needs model.rotor.polar_inertia > 0");
 }
@@ -69,7 +76,20 @@ State RubSystem::OrbitState(const OrbitStart& orbit) const {
   // (Lambda - w^2 + j w (diag(2 zeta omega_n) + C_m) + omega w G_m) eta0 = Phi_b F_r(0),
   // the modal equations (Derivative) for eta = eta0 e^{j w t} at spin omega.
   Eigen::VectorXcd coupled_eta;
-  if (!damping_coupling_.empty() || !gyroscopic_.empty()) {
+  if (directional_) {
+    // Anisotropic supports: eta = A e^{jwt} + B e^{-jwt} (directional_system.h),
+    // an elliptical orbit; at t = 0, eta = A + B and eta' = j w (A - B).
+    Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(2 * modes_);
+    for (int i = 0; i < modes_; ++i) rhs(i) = terms_[i].phi_b * f0;
+    const Eigen::VectorXcd x = directional_->At(w, speed_.start_rad_s).partialPivLu().solve(rhs);
+    for (int i = 0; i < modes_; ++i) {
+      const Complex a = x(i), b = std::conj(x(modes_ + i)), eta = a + b, rate = jw * (a - b);
+      y[2 * i] = eta.real();
+      y[2 * i + 1] = eta.imag();
+      y[2 * modes_ + 2 * i] = rate.real();
+      y[2 * modes_ + 2 * i + 1] = rate.imag();
+    }
+  } else if (!damping_coupling_.empty() || !gyroscopic_.empty()) {
     const double omega = speed_.start_rad_s;
     Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(modes_, modes_);
     Eigen::VectorXcd rhs(modes_);
@@ -85,7 +105,7 @@ State RubSystem::OrbitState(const OrbitStart& orbit) const {
     }
     coupled_eta = a.partialPivLu().solve(rhs);
   }
-  for (int i = 0; i < modes_; ++i) {
+  for (int i = 0; i < modes_ && !directional_; ++i) {
     const auto& t = terms_[i];
     const Complex eta = coupled_eta.size() > 0 ? coupled_eta(i) : t.phi_b * f0 / Complex(t.w2 - w * w, t.two_zeta_w * w);
     const Complex rate = jw * eta;
@@ -187,9 +207,26 @@ void RubSystem::Derivative(double /*t*/, const State& y, State& dy) const {
       dy[2 * n + 2 * i + 1] += -c_im + omega * g_re;
     }
   }
+  if (!backward_stiffness_.empty()) AddSupportAnisotropy(y, dy);
   stator_.Derivative(y.data() + 4 * n, -fr, c.massless_rate, dy.data() + 4 * n);
   dy[phi_] = omega;
   dy[phi_ + 1] = omega_rate;
+}
+
+void RubSystem::AddSupportAnisotropy(const State& y, State& dy) const {
+  const int n = modes_;
+  for (int i = 0; i < n; ++i) {
+    Complex sum = 0;
+    const size_t row = static_cast<size_t>(i) * static_cast<size_t>(n);
+    for (int j = 0; j < n; ++j) {
+      const Complex eta(y[2 * j], y[2 * j + 1]), rate(y[2 * n + 2 * j], y[2 * n + 2 * j + 1]);
+      const size_t k = row + static_cast<size_t>(j);
+      sum += forward_stiffness_[k] * eta + forward_damping_[k] * rate + backward_stiffness_[k] * std::conj(eta) +
+             backward_damping_[k] * std::conj(rate);
+    }
+    dy[2 * n + 2 * i] -= sum.real();
+    dy[2 * n + 2 * i + 1] -= sum.imag();
+  }
 }
 
 State RubSystem::ErrorScale(double atol) const {

@@ -3,6 +3,8 @@
 // to modes (the paper's numerical model):
 //   rotor:  eta_i'' + 2 zeta_i w_i eta_i' + w_i^2 eta_i = Phi_i(b) F_r + Phi_i(z_u) F_u,
 //           plus, for a coupled rotor (modal_rotor.h), (C_m - j omega G_m) eta' on the left,
+//           plus, on anisotropic or cross-coupled supports (ModalRotor::Anisotropic),
+//           F_k eta + F_c eta' + B_k conj(eta) + B_c conj(eta') on the left (elliptical orbits),
 //           Z_r(b) = sum_i Phi_i(b) eta_i
 //   stator: its type's equations (stator_dynamics.h), e.g. m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
 //   contact: e = Z_r - Z_s = |e| e^{j gamma}, delta = |e| - C_r,
@@ -20,10 +22,12 @@
 // State layout (no heap: a fixed-capacity Eigen vector): eta (re, im per mode),
 // eta', the stator's slots (StatorDynamics), phi, omega.
 #include <complex>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/model/directional_system.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/config.h"
 #include "engine/transient/contact_law.h"
@@ -120,6 +124,9 @@ class RubSystem {
   /// sum_i Phi_i(b) (y[offset + 2i] + j y[offset + 2i + 1]): the contact point's
   /// position (offset 0) or velocity (offset 2n) from the modal coordinates.
   Complex AtContact(const State& y, int offset) const;
+  /// The anisotropic supports' share of eta'' (issue 22): -(F_k eta + F_c eta'
+  /// + B_k conj(eta) + B_c conj(eta')) added to dy's accelerations.
+  void AddSupportAnisotropy(const State& y, State& dy) const;
 
   struct ModeTerms {
     double w2, two_zeta_w, phi_b, phi_u;
@@ -129,6 +136,10 @@ class RubSystem {
   // Velocity coupling of a coupled rotor, row-major n x n (empty otherwise):
   // the bearings' damping C_m and the gyroscopic matrix G_m.
   std::vector<double> damping_coupling_, gyroscopic_;
+  // Anisotropic or cross-coupled supports, row-major n x n (all empty for
+  // isotropic ones), and their 2n x 2n steady-state system for OrbitState.
+  std::vector<Complex> forward_stiffness_, forward_damping_, backward_stiffness_, backward_damping_;
+  std::shared_ptr<const model::DirectionalSystem> directional_;
   StatorDynamics stator_;
   int phi_ = 0;  // index of the spin angle; omega follows it
   model::Contact contact_;
