@@ -66,7 +66,7 @@ studyrun_module(model
           model/rotor_stations.cc model/whirl_arnoldi.cc
   PUBLIC studyrun::common Eigen3::Eigen PRIVATE fmt::fmt)
 studyrun_module(analytic
-  SOURCES analytic/analysis.cc analytic/directional_receptance.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
+  SOURCES analytic/analysis.cc analytic/anisotropy_coupling.cc analytic/directional_receptance.cc analytic/modal_analysis.cc analytic/receptance.cc analytic/stator_receptance.cc analytic/synchronous.cc
           analytic/whirl_bands.cc analytic/whip_diagnosis.cc analytic/whip_at_speed.cc
           analytic/orbit.cc analytic/unbalance_response.cc analytic/static_deflection.cc
   PUBLIC studyrun::model PRIVATE Boost::headers fmt::fmt)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/analytic/anisotropy_coupling.h"
 #include "engine/analytic/receptance.h"
 #include "engine/analytic/synchronous.h"
 #include "engine/common/units.h"
@@ -100,6 +101,7 @@ AnalyticCaseResult EvaluateAnalytic(const AnalyticConfig& given, const model::Mo
   out.whip_search = JudgeWhipSearch(s, m.contact.friction, config.max_frequency_hz, normal, out.whirl,
                                     WhipProbeFrequencyHz(rotor, m.stator, normal));
   out.whip_mode = IdentifyWhipMode(m, rotor, out.whirl);
+  out.anisotropy_coupling = AnisotropyCoupling(s, out.whirl, config.max_frequency_hz);
   for (int i = 1; i <= config.curve_points; ++i) {
     const double f = config.max_frequency_hz * i / config.curve_points;
     const auto v = s.Backward(HzToRadS(f));

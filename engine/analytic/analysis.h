@@ -50,6 +50,10 @@ struct AnalyticCaseResult {
   /// [rpm, Hz] (whip_at_speed.h; nullopt: no whip at that speed); filled by
   /// run/ for a study with both analyses.
   std::vector<std::pair<double, std::optional<double>>> whip_at_speed;
+  /// Anisotropic or cross-coupled supports: the largest ellipticity of the
+  /// contact gap's orbit over the bands (anisotropy_coupling.h), how far the
+  /// circular-orbit answer is to be trusted; nullopt for isotropic supports.
+  std::optional<double> anisotropy_coupling;
   /// The band speeds come from the compliant rolling orbit (contact_compliance).
   bool contact_compliance = false;
   std::vector<FrictionCurvePoint> curve;

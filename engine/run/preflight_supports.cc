@@ -1,9 +1,14 @@
 // The supports' part of the pre-flight: a finite-element rotor on anisotropic
 // or cross-coupled bearings or seals is described by the two-plane model
 // (engine/model/two_plane.h), which the modal analysis reads. The rub
-// analyses (analytic, transient) read the one-plane modal rotor, which holds
-// only each support's mean direct terms: rather than answer for another
-// machine, such a study with a rub analysis is refused at the support's key.
+// analyses (analytic, transient) read the modal rotor with the supports'
+// forward-backward coupling (modal_rotor.h, issue 22) for constant
+// coefficients; a table against speed is not projected (the rotor would hold
+// its first row at every speed), and the unbalance and static analyses read
+// the one-plane model's mean terms only: rather than answer for another
+// machine, such a study is refused at the support's key. The analytic
+// analysis on anisotropic supports needs every kept mode damped
+// (analytic/directional_receptance.h).
 // A support tabulated against speed must cover the modal analysis's speeds
 // (or hold its end rows: extrapolate: hold).
 #include <algorithm>
@@ -44,21 +49,45 @@ class Supports final : public Contribution {
             }
         if (model::IsIsotropic(b)) continue;
         // The analyses that read the one-plane model (each support's mean
-        // direct terms): they would answer for another machine.
+        // direct terms): they would answer for another machine. The rub
+        // analyses hold constant anisotropic coefficients, not a table.
         std::string one_plane;
-        for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"},
+        const bool table = b.table.has_value();
+        for (const auto& [on, name] : {std::pair{table && s.analytic.has_value(), "analytic"},
+                                       std::pair{table && s.transient.has_value(), "transient"},
                                        std::pair{s.unbalance.has_value(), "unbalance"}, std::pair{s.statics.has_value(), "static"}})
           if (on) one_plane += (one_plane.empty() ? "analyses." : ", analyses.") + std::string(name);
         if (one_plane.empty()) continue;
+        const bool one = one_plane.find(',') == std::string::npos;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
-                  fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
-                              "only analyses.modal reads the two-plane model that holds it; {} read{} the one-plane "
-                              "model and need{} constant isotropic supports",
-                              i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled", one_plane,
-                              one_plane.find(',') == std::string::npos ? "s" : "", one_plane.find(',') == std::string::npos ? "s" : "")},
+                  table ? fmt::format("entry {} is tabulated against speed: analyses.modal reads it at each speed; {} "
+                                      "read{} no table (analytic and transient take constant coefficients, anisotropic "
+                                      "or cross-coupled ones too; unbalance and static constant isotropic ones)",
+                                      i + 1, one_plane, one ? "s" : "")
+                        : fmt::format("entry {} is anisotropic or cross-coupled (kxx != kyy, cxx != cyy or a cross "
+                                      "term): analyses.modal, analytic and transient read it; {} read{} the one-plane "
+                                      "model and need{} isotropic supports",
+                                      i + 1, one_plane, one ? "s" : "", one ? "s" : "")},
                  key);
         return;
       }
+    // Black's analysis on anisotropic supports solves the directional
+    // receptance, which has real poles at an undamped mode.
+    if (s.analytic && !model::HasIsotropicSupports(fe)) {
+      static const size_t zeta = model::ParameterIndex("rotor.damping_ratio");
+      const model::ModalRotor& rotor = c.rotor();
+      for (size_t i = 0; i < rotor.modes.size(); ++i)
+        if (!(rotor.Damping(i, i) > 0)) {
+          const std::string key = "model." + model::ModelParameters()[zeta].path;
+          f.Refuse({s.file, plan.MarkOf(zeta), key,
+                    fmt::format("mode {} has no damping (damping ratio 0 and no bearing damping that moves it): "
+                                "analyses.analytic on anisotropic or cross-coupled supports needs every kept mode "
+                                "damped; give a damping ratio > 0",
+                                i + 1)},
+                   key + "anisotropic");
+          break;
+        }
+    }
     // The two-plane model's modal analysis gives modes and their whirl, not
     // yet their shapes: say so rather than leave mode_shapes empty.
     if (s.modal && s.modal->shapes && !model::HasIsotropicSupports(fe))

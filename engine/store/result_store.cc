@@ -115,8 +115,8 @@ struct ResultStore::Statements {
                 "INSERT OR REPLACE INTO case_results (case_id, status, error, run_id, elapsed_s, max_frequency_hz, band_count,"
                 " whip_hz, onset_rpm, sign_change_hz, friction_threshold, friction_threshold_hz, whip_search, whip_search_reason,"
                 " suggested_max_frequency_hz, any_band_friction_threshold, any_band_friction_threshold_hz, whip_mode_k,"
-                " whip_mode_hz, whip_mode_pinned_hz, whip_mode_share, coincidence, coincidence_reason)"
-                " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
+                " whip_mode_hz, whip_mode_pinned_hz, whip_mode_share, coincidence, coincidence_reason, anisotropy_coupling)"
+                " VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)"),
         clear_bands(db, "DELETE FROM whirl_bands WHERE case_id = ?"),
         clear_curve(db, "DELETE FROM friction_curve_points WHERE case_id = ?"),
         clear_sync(db, "DELETE FROM synchronous_points WHERE case_id = ?"),
@@ -336,6 +336,7 @@ void ResultStore::WriteCase(const results::CaseResult& r, int64_t run_id) {
     BindOptional(outcome, 11, w.friction_threshold);
     BindOptional(outcome, 12, w.friction_threshold_hz);
     BindAnswers(outcome, 13, a);
+    BindOptional(outcome, 24, a.anisotropy_coupling);  // issue 22: NULL for isotropic supports
     for (size_t k = 0; k < w.bands.size(); ++k) {
       const auto& b = w.bands[k];
       st.band.Bind(1, r.case_id).Bind(2, static_cast<int64_t>(k + 1)).Bind(3, b.low_hz).Bind(4, b.high_hz);

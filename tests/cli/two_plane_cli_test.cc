@@ -1,8 +1,9 @@
 // A rotor on anisotropic, cross-coupled bearings and a seal end to end: the
 // modal analysis runs on the two-plane model and fills `modes` (with the
 // whirl of each mode's orbits), the seal has its column, a bearing's eight
-// coefficients are in its record's text, and a rub analysis on such supports
-// is refused before anything is written.
+// coefficients are in its record's text, the analytic analysis on such
+// supports stores its anisotropy_coupling, and a rub analysis on a support
+// tabulated against speed is refused before anything is written.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -71,11 +72,25 @@ TEST_F(TwoPlaneCli, ModalAnalysisOfAnAnisotropicRotorFillsModes) {
             1);
 }
 
-TEST_F(TwoPlaneCli, ARubAnalysisOnAnisotropicSupportsIsRefusedAndWritesNothing) {
+TEST_F(TwoPlaneCli, TheAnalyticAnalysisOnAnisotropicSupportsStoresItsCoupling) {
+  // Constant anisotropic, cross-coupled supports: the directional analysis
+  // runs (issue 22) and says how far its circular orbit holds.
   WriteFile(dir_ + "/s.yaml", std::string(kStudy) + "  analytic: {max_frequency_hz: 100}\n");
   const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(Count("SELECT count(*) FROM analytic WHERE anisotropy_coupling > 0 AND anisotropy_coupling < 10"), 1);
+}
+
+TEST_F(TwoPlaneCli, ARubAnalysisOnATabulatedSupportIsRefusedAndWritesNothing) {
+  std::string study = std::string(kStudy) + "  analytic: {max_frequency_hz: 100}\n";
+  const std::string constant = "- {location: 0, kxx: 1.0e6, kyy: 8.0e5, cxx: 200, cyy: 200}";
+  study.replace(study.find(constant), constant.size(),
+                "- {location: 0, speeds_rpm: [0, 9000], kxx: [1.0e6, 1.0e6], kyy: [8.0e5, 8.0e5], cxx: 200, cyy: 200}");
+  WriteFile(dir_ + "/s.yaml", study);
+  const auto r = RunStudyrun("run s.yaml --db s.db", dir_);
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("s.yaml:10:5: model.rotor.bearings: entry 1 is anisotropic"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("s.yaml:10:5: model.rotor.bearings: entry 1 is tabulated against speed"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir_ + "/s.db"));
 }
 
