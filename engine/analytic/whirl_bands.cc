@@ -300,8 +300,17 @@ WhirlAnalysis AnalyzeWhirl(const Receptance& s, double mu, double max_frequency_
 
   // First region where Re S < 0: its upward zero crossing is the first
   // +inf -> -inf jump of mu*, and its lowest mu* is the friction threshold.
+  // On anisotropic supports a sample where the contact gap's orbit has a
+  // forward circle at least as large as its backward one (|a_fb| >= |S|,
+  // anisotropy_coupling.h) does not precess backward at all: Black's model
+  // says nothing there, and the brief Re S < 0 dip between the split x and y
+  // resonances of a mode is not the first region (nor its upward crossing
+  // the pinned frequency).
+  auto backward_orbit = [&](size_t i) {
+    return !s.Anisotropic() || std::abs(s.BackwardCoupling(w[i])) < std::abs(s.Backward(w[i]));
+  };
   size_t first = 0;
-  while (first < n && re[first] >= 0) ++first;
+  while (first < n && (re[first] >= 0 || !backward_orbit(first))) ++first;
   if (first < n) {
     size_t last = first;
     while (last + 1 < n && re[last + 1] < 0) ++last;
