@@ -107,6 +107,7 @@ TEST_F(Hardening, ADatabaseWithDuplicatedCasesIsRepairedByTheMigration) {
                                "whip_mode_hz", "whip_mode_pinned_hz", "whip_mode_share", "coincidence",
                                "coincidence_reason"})
       db.Exec(std::string("ALTER TABLE case_results DROP COLUMN ") + column);
+    db.Exec("ALTER TABLE case_results DROP COLUMN anisotropy_coupling;");  // step 8 (anisotropic supports)
     db.Exec("ALTER TABLE transient_runs DROP COLUMN observed_regime; ALTER TABLE transient_runs DROP COLUMN expected_regime;"
             "DROP TABLE whip_speed_points; ALTER TABLE sensitivity DROP COLUMN dropped_rows;");
     const auto& specs = model::ModelParameters();
