@@ -27,25 +27,36 @@ struct DirectionalPair {
 
 class DirectionalReceptance {
  public:
+  /// `kappa` is the spin per unit backward precession along rolling (C_r / r).
   /// Throws std::invalid_argument when a mode has no damping at all (the
   /// solve has real poles there, which the band search cannot cross).
-  explicit DirectionalReceptance(const model::ModalRotor& rotor);
+  DirectionalReceptance(const model::ModalRotor& rotor, double kappa);
   /// The pair at precession w [rad/s] and spin [rad/s], for a force at the
   /// contact, or (from_imbalance) at the imbalance plane (the response still
-  /// at the contact).
+  /// at the contact): one dense solve.
   DirectionalPair At(double w, double spin, bool from_imbalance = false) const;
+  /// The pair along rolling, At(-Omega, kappa Omega), for a backward
+  /// precession Omega > 0: a sum over the rolling system's eigenvalues (see
+  /// the .cc), or the dense solve where that expansion is not accurate.
+  DirectionalPair Rolling(double omega) const;
   /// The rolling system's resonances (spin = kappa Omega, backward Omega > 0):
-  /// the eigenvalues s of s^2 M2 + s C2 + K2 (the two equations above with
-  /// w = -Omega, s = -j Omega), as frequency -Im s [rad/s] > 0 and damping
-  /// ratio -Re s / |s|; empty when I - kappa G is singular.
+  /// the eigenvalues s of s^2 M2 + s C2 + K2 (At(-Omega, kappa Omega) with
+  /// s = -j Omega), as frequency -Im s [rad/s] > 0 and damping ratio
+  /// -Re s / |s|; empty when I - kappa G is singular.
   struct Resonance {
     double frequency, damping_ratio;
   };
-  std::vector<Resonance> RollingResonances(double kappa) const;
+  const std::vector<Resonance>& RollingResonances() const { return resonances_; }
 
  private:
+  void Expand();
   model::DirectionalSystem system_;
   Eigen::VectorXd phi_b_, phi_u_;
+  double kappa_ = 0;
+  // The expansion: a_b = sum_k direct_k / (s - s_k), conj(a_fb) = sum_k
+  // coupling_k / (s - s_k), s = -j Omega (empty: use the dense solve).
+  Eigen::VectorXcd poles_, direct_residues_, coupling_residues_;
+  std::vector<Resonance> resonances_;
 };
 
 }  // namespace studyrun::analytic

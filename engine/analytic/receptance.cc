@@ -47,8 +47,8 @@ Receptance::Receptance(const model::ModalRotor& rotor, const model::Stator& stat
   terms_.reserve(rotor.modes.size());
   kappa_ = kappa;
   if (rotor.Anisotropic()) {
-    directional_ = std::make_shared<const DirectionalReceptance>(rotor);
-    for (const auto& r : directional_->RollingResonances(kappa)) block_resonances_.push_back({r.frequency, r.damping_ratio});
+    directional_ = std::make_shared<const DirectionalReceptance>(rotor, kappa);
+    for (const auto& r : directional_->RollingResonances()) block_resonances_.push_back({r.frequency, r.damping_ratio});
   } else if (rotor.Uncoupled()) {
     for (const auto& m : rotor.modes) {
       const double w = m.natural_frequency;
@@ -205,7 +205,7 @@ Complex Receptance::BackwardPoleFreeWithPoles(double omega) const {
   }
   sum += weight * stator_.Rest(-omega);
   if (coupled_block_) sum += weight * CoupledBlock(omega);
-  if (directional_) sum += weight * directional_->At(-omega, kappa_ * omega).direct;
+  if (directional_) sum += weight * directional_->Rolling(omega).direct;
   return sum;
 }
 

@@ -55,14 +55,14 @@ class Receptance {
   /// the rotor spinning at the rolling speed kappa Omega.
   Complex Backward(double omega) const {
     const Complex s = ModalSum(-omega) + Stator(-omega);
-    if (directional_) return s + directional_->At(-omega, kappa_ * omega).direct;
+    if (directional_) return s + directional_->Rolling(omega).direct;
     return coupled_block_ ? s + CoupledBlock(omega) : s;
   }
   /// Anisotropic supports: the forward-backward coupling receptance a_fb at
   /// backward precession Omega (Z = a_b F e^{-j Omega t} + a_fb conj(F)
   /// e^{j Omega t}); 0 for isotropic ones.
   Complex BackwardCoupling(double omega) const {
-    return directional_ ? directional_->At(-omega, kappa_ * omega).coupling : Complex(0);
+    return directional_ ? directional_->Rolling(omega).coupling : Complex(0);
   }
   /// The rotor's supports are anisotropic or cross-coupled (BackwardCoupling may be nonzero).
   bool Anisotropic() const { return directional_ != nullptr; }

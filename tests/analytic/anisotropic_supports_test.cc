@@ -67,13 +67,16 @@ TEST(DirectionalReceptance, AMassOnUnequalSupportsIsItsClosedForm) {
   const double m = 12, kx = 3.1e6, ky = 1.9e6, c = 900;
   const double kf = (kx + ky) / 2, kb = (kx - ky) / 2;
   for (double q : {0.0, 4e5}) {
-    const DirectionalReceptance a(OneMassRotor(m, kf, kb, q, c));
+    const DirectionalReceptance a(OneMassRotor(m, kf, kb, q, c), 0);
     for (double omega : {50.0, 390.0, 455.0, 520.0, 2000.0}) {
       const C d(kf - m * omega * omega, -q - c * omega), e(kf - m * omega * omega, q - c * omega);
       const C det = d * e - kb * kb;
       const DirectionalPair p = a.At(-omega, 0);
       EXPECT_NEAR(std::abs(p.direct / (e / det) - 1.0), 0, 1e-12) << q << " " << omega;
       EXPECT_NEAR(std::abs(p.coupling / (-kb / std::conj(det)) - 1.0), 0, 1e-12) << q << " " << omega;
+      const DirectionalPair rolling = a.Rolling(omega);  // the eigenvalue expansion
+      EXPECT_NEAR(std::abs(rolling.direct / (e / det) - 1.0), 0, 1e-10) << q << " " << omega;
+      EXPECT_NEAR(std::abs(rolling.coupling / (-kb / std::conj(det)) - 1.0), 0, 1e-10) << q << " " << omega;
       if (q == 0) {
         const C by_axes = d / (C(kx - m * omega * omega, -c * omega) * C(ky - m * omega * omega, -c * omega));
         EXPECT_NEAR(std::abs(p.direct / by_axes - 1.0), 0, 1e-12);
@@ -81,7 +84,7 @@ TEST(DirectionalReceptance, AMassOnUnequalSupportsIsItsClosedForm) {
     }
   }
   // Isotropic (kb = 0): no coupling, and a_b is the one-plane 1 / d.
-  const DirectionalReceptance iso(OneMassRotor(m, kf, 0, 0, c));
+  const DirectionalReceptance iso(OneMassRotor(m, kf, 0, 0, c), 0);
   const DirectionalPair p = iso.At(-400, 0);
   EXPECT_EQ(p.coupling, C(0));
   EXPECT_NEAR(std::abs(p.direct * C(kf - m * 400 * 400, -c * 400) - 1.0), 0, 1e-13);
@@ -136,6 +139,16 @@ TEST(DirectionalReceptance, EqualsThePhysicalTwoPlaneSolveOfAFiniteElementRotor)
           << w << " " << spin;
       EXPECT_GT(std::abs(coupling), 1e-3 * std::abs(direct));  // the check sees the coupling
     }
+  // Along rolling (spin kappa Omega) the eigenvalue expansion is the dense solve.
+  fe.damping_ratio = {0.01};
+  const model::ModalRotor damped = model::ReduceFiniteElementRotor(fe);
+  const double kappa = 0.02;
+  const DirectionalReceptance d(damped, kappa);
+  for (double omega : {1.0, 9.0, 14.0, 30.0, 80.0}) {
+    const DirectionalPair sum = d.Rolling(omega), dense = d.At(-omega, kappa * omega);
+    EXPECT_NEAR(std::abs(sum.direct - dense.direct) / std::abs(dense.direct), 0, 1e-10) << omega;
+    EXPECT_NEAR(std::abs(sum.coupling - dense.coupling) / std::abs(dense.direct), 0, 1e-10) << omega;
+  }
 }
 
 TEST(AnisotropicSupports, IsotropicEightCoefficientRecordsKeepTheOnePlaneResultBitForBit) {
