@@ -41,10 +41,17 @@ RubSystem::RubSystem(const RubModel& m, const SpeedSchedule& speed)
   damping_coupling_ = rotor.damping_coupling;
   gyroscopic_ = rotor.gyroscopic;
   if (rotor.Anisotropic()) {
-    forward_stiffness_ = rotor.forward_stiffness;
-    forward_damping_ = rotor.forward_damping;
-    backward_stiffness_ = rotor.backward_stiffness;
-    backward_damping_ = rotor.backward_damping;
+    // A zero matrix (no cross terms: F_k, F_c; no damping anisotropy: B_c)
+    // is dropped, so that Derivative skips it.
+    auto kept = [](const std::vector<Complex>& v) {
+      for (const Complex& x : v)
+        if (x != Complex(0)) return v;
+      return std::vector<Complex>{};
+    };
+    forward_stiffness_ = kept(rotor.forward_stiffness);
+    forward_damping_ = kept(rotor.forward_damping);
+    backward_stiffness_ = rotor.backward_stiffness;  // set: the model is anisotropic
+    backward_damping_ = kept(rotor.backward_damping);
     directional_ = std::make_shared<const model::DirectionalSystem>(rotor);
   }
   if (speed_.free_spin && !(polar_inertia_ > 0))
@@ -221,8 +228,10 @@ void RubSystem::AddSupportAnisotropy(const State& y, State& dy) const {
     for (int j = 0; j < n; ++j) {
       const Complex eta(y[2 * j], y[2 * j + 1]), rate(y[2 * n + 2 * j], y[2 * n + 2 * j + 1]);
       const size_t k = row + static_cast<size_t>(j);
-      sum += forward_stiffness_[k] * eta + forward_damping_[k] * rate + backward_stiffness_[k] * std::conj(eta) +
-             backward_damping_[k] * std::conj(rate);
+      sum += backward_stiffness_[k] * std::conj(eta);
+      if (!forward_stiffness_.empty()) sum += forward_stiffness_[k] * eta;
+      if (!forward_damping_.empty()) sum += forward_damping_[k] * rate;
+      if (!backward_damping_.empty()) sum += backward_damping_[k] * std::conj(rate);
     }
     dy[2 * n + 2 * i] -= sum.real();
     dy[2 * n + 2 * i + 1] -= sum.imag();
