@@ -126,6 +126,14 @@ double PoleWeightOf(const Receptance& s, double x) { return s.PoleWeight(x); }
 double PoleWeightOf(const BackwardResponse&, double) { return 1; }
 void PoleFreeOf(const Receptance& s, const double* x, size_t n, double* re, double* im) { s.BackwardPoleFree(x, n, re, im); }
 void PoleFreeOf(const BackwardResponse& s, const double* x, size_t n, double* re, double* im) { s.PoleFree(x, n, re, im); }
+// On anisotropic supports a frequency where the contact gap's orbit has a
+// forward circle at least as large as its backward one (|a_fb| >= |S|,
+// anisotropy_coupling.h) does not precess backward at all (a Receptance's
+// only; a several-contact response is isotropic).
+bool BackwardOrbitOf(const Receptance& s, double w) {
+  return !s.Anisotropic() || std::abs(s.BackwardCoupling(w)) < std::abs(s.Backward(w));
+}
+bool BackwardOrbitOf(const BackwardResponse&, double) { return true; }
 
 // The parts of (w.front(), max_w] where f <= 0, from its samples fs on w:
 // sign changes between samples, plus pairs hidden between samples around a
@@ -350,8 +358,15 @@ WhirlAnalysis AnalyzeOver(const Response& s, double mu, double max_frequency_hz,
 
   // First region where Re S < 0: its upward zero crossing is the first
   // +inf -> -inf jump of mu*, and its lowest mu* is the friction threshold.
+  // On anisotropic supports a sample where the contact gap's orbit has a
+  // forward circle at least as large as its backward one (|a_fb| >= |S|,
+  // anisotropy_coupling.h) does not precess backward at all: Black's model
+  // says nothing there, and the brief Re S < 0 dip between the split x and y
+  // resonances of a mode is not the first region (nor its upward crossing
+  // the pinned frequency).
+  auto backward_orbit = [&](size_t i) { return BackwardOrbitOf(s, w[i]); };
   size_t first = 0;
-  while (first < n && re[first] >= 0) ++first;
+  while (first < n && (re[first] >= 0 || !backward_orbit(first))) ++first;
   if (first < n) {
     size_t last = first;
     while (last + 1 < n && re[last + 1] < 0) ++last;

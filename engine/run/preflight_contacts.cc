@@ -17,13 +17,23 @@ class SeveralContacts final : public Contribution {
  public:
   size_t Cases(const study::Plan& plan) const override {
     const study::Study& s = plan.study();
-    return s.transient ? std::min<size_t>(plan.size(), 2000) : 0;  // analytic reads every contact (contact_families.h)
+    return s.transient || s.analytic ? std::min<size_t>(plan.size(), 2000) : 0;
   }
 
   void Look(const study::Plan& plan, const CaseView& c, Findings& f) override {
     if (c.built().more_contacts.empty()) return;
     const study::Study& s = plan.study();
     if (s.transient) Transient(plan, c, f);
+    // The families' receptance matrix between contacts (receptance_matrix.h)
+    // is the one-plane rotor's: on anisotropic supports it would answer for
+    // another machine.
+    if (s.analytic && c.rotor().Anisotropic())
+      f.Refuse({s.file, plan.MarkOf(model::ParameterIndex("more_contacts")), "model.contacts",
+                fmt::format("lists {} contacts on anisotropic or cross-coupled supports: analyses.analytic's receptance "
+                            "matrix between contacts holds isotropic supports only (one contact on these supports, or "
+                            "analyses.transient, which holds both)",
+                            c.built().more_contacts.size() + 1)},
+               "contacts anisotropic");
   }
 
  private:

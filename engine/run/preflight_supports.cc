@@ -1,10 +1,14 @@
 // The supports' part of the pre-flight: a finite-element rotor on anisotropic
 // or cross-coupled bearings or seals, or on pedestals, is described by the
-// two-plane model (engine/model/two_plane.h), which the modal analysis and the
-// unbalance response read. The rub
-// analyses (analytic, transient) read the one-plane modal rotor, which holds
-// only each support's mean direct terms: rather than answer for another
-// machine, such a study with a rub analysis is refused at the support's key.
+// two-plane model (engine/model/two_plane.h), which the modal analysis, the
+// unbalance response and the static deflection read. The rub analyses
+// (analytic, transient) read the modal rotor with the supports'
+// forward-backward coupling (modal_rotor.h) for constant coefficients; a
+// table against speed is not projected (the rotor would hold its first row at
+// every speed), nor is a pedestal: rather than answer for another machine,
+// such a study is refused at the support's key. The analytic analysis on
+// anisotropic supports needs every kept mode damped
+// (analytic/directional_receptance.h).
 // A support tabulated against speed must cover the modal analysis's speeds
 // (or hold its end rows: extrapolate: hold).
 #include <algorithm>
@@ -53,22 +57,38 @@ class Supports final : public Contribution {
                    key + "static");
           return;
         }
-        if (model::IsIsotropic(b)) continue;
-        // The analyses that read the one-plane model (each support's mean
-        // direct terms): they would answer for another machine.
-        std::string one_plane;
+        if (model::IsIsotropic(b) || !b.table) continue;
+        // The rub analyses hold constant anisotropic coefficients, not a table.
+        std::string readers;
         for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
-          if (on) one_plane += (one_plane.empty() ? "analyses." : ", analyses.") + std::string(name);
-        if (one_plane.empty()) continue;
+          if (on) readers += (readers.empty() ? "analyses." : ", analyses.") + std::string(name);
+        if (readers.empty()) continue;
+        const bool one = readers.find(',') == std::string::npos;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
-                  fmt::format("entry {} is {} (kxx != kyy, cxx != cyy, a cross term or a table against speed): "
-                              "analyses.modal, analyses.unbalance and analyses.static read the two-plane model that "
-                              "holds it; {} read{} the one-plane model and need{} constant isotropic supports",
-                              i + 1, b.table ? "tabulated against speed" : "anisotropic or cross-coupled", one_plane,
-                              one_plane.find(',') == std::string::npos ? "s" : "", one_plane.find(',') == std::string::npos ? "s" : "")},
+                  fmt::format("entry {} is tabulated against speed: analyses.modal and analyses.unbalance read it at "
+                              "each speed; {} read{} no table (they take constant coefficients, anisotropic or "
+                              "cross-coupled ones too)",
+                              i + 1, readers, one ? "s" : "")},
                  key);
         return;
       }
+    // Black's analysis on anisotropic supports solves the directional
+    // receptance, which has real poles at an undamped mode.
+    if (s.analytic && !model::HasIsotropicSupports(fe)) {
+      static const size_t zeta = model::ParameterIndex("rotor.damping_ratio");
+      const model::ModalRotor& rotor = c.rotor();
+      for (size_t i = 0; i < rotor.modes.size(); ++i)
+        if (!(rotor.Damping(i, i) > 0)) {
+          const std::string key = "model." + model::ModelParameters()[zeta].path;
+          f.Refuse({s.file, plan.MarkOf(zeta), key,
+                    fmt::format("mode {} has no damping (damping ratio 0 and no bearing damping that moves it): "
+                                "analyses.analytic on anisotropic or cross-coupled supports needs every kept mode "
+                                "damped; give a damping ratio > 0",
+                                i + 1)},
+                   key + "anisotropic");
+          break;
+        }
+    }
   }
 
   // A bearing on a pedestal: its two degrees of freedom are the two-plane

@@ -3,6 +3,8 @@
 // to modes (the paper's numerical model):
 //   rotor:  eta_i'' + 2 zeta_i w_i eta_i' + w_i^2 eta_i = sum_k Phi_i(b_k) F_r,k + Phi_i(z_u) F_u,
 //           plus, for a coupled rotor (modal_rotor.h), (C_m - j omega G_m) eta' on the left,
+//           plus, on anisotropic or cross-coupled supports (ModalRotor::Anisotropic),
+//           F_k eta + F_c eta' + B_k conj(eta) + B_c conj(eta') on the left (elliptical orbits),
 //           Z_r(b_k) = sum_i Phi_i(b_k) eta_i at each contact k (one, or several:
 //           model.contacts, each with its own clearance, radius, law and stator)
 //   stator: its type's equations (stator_dynamics.h), e.g. m_s Z_s'' + c_s Z_s' + k_s Z_s = -F_r
@@ -26,10 +28,12 @@
 // phi, omega.
 #include <complex>
 #include <string>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/model/directional_system.h"
 #include "engine/model/modal_rotor.h"
 #include "engine/transient/config.h"
 #include "engine/transient/contact_law.h"
@@ -169,6 +173,9 @@ class RubSystem {
   void DerivativeOfSeveral(const State& y, State& dy) const;
   /// -(C_m eta')_i + j omega (G_m eta')_i added to each mode's acceleration.
   void AddCoupling(const State& y, double omega, State& dy) const;
+  /// The anisotropic supports' share of eta'' (issue 22): -(F_k eta + F_c eta'
+  /// + B_k conj(eta) + B_c conj(eta')) added to dy's accelerations.
+  void AddSupportAnisotropy(const State& y, State& dy) const;
 
   struct ModeTerms {
     double w2, two_zeta_w, phi_b, phi_u;  // phi_b: Phi_i(b_1), contact 1's
@@ -179,6 +186,10 @@ class RubSystem {
   // the bearings' damping C_m and the gyroscopic matrix G_m.
   std::vector<double> damping_coupling_, gyroscopic_;
   std::vector<Site> sites_;  // contact 1 first
+  // Anisotropic or cross-coupled supports, row-major n x n (all empty for
+  // isotropic ones), and their 2n x 2n steady-state system for OrbitState.
+  std::vector<Complex> forward_stiffness_, forward_damping_, backward_stiffness_, backward_damping_;
+  std::shared_ptr<const model::DirectionalSystem> directional_;
   int phi_ = 0;  // index of the spin angle; omega follows it
   double imbalance_ = 0;      // m a [kg m]
   double polar_inertia_ = 0;
