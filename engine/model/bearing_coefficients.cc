@@ -52,6 +52,13 @@ bool IsIsotropic(const Bearing& b) {
          s.c(1, 0) == 0;
 }
 
+bool HasIsotropicCoefficients(const FiniteElementRotor& rotor) {
+  for (const auto* list : {&rotor.bearings, &rotor.seals})
+    for (const auto& b : *list)
+      if (!IsIsotropic(b)) return false;
+  return true;
+}
+
 bool HasIsotropicSupports(const FiniteElementRotor& rotor) {
   for (const auto& b : rotor.bearings)
     if (!IsIsotropic(b) || b.HasPedestal()) return false;  // a pedestal's degrees of freedom: the two-plane model's

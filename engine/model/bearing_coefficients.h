@@ -43,6 +43,8 @@ bool IsIsotropic(const Bearing& b);
 /// Every bearing and seal of the rotor isotropic: the one-plane model is
 /// exact for it (the fast path); otherwise the two-plane model (two_plane.h).
 bool HasIsotropicSupports(const FiniteElementRotor& rotor);
+/// Every bearing's and seal's coefficients are isotropic (pedestals aside).
+bool HasIsotropicCoefficients(const FiniteElementRotor& rotor);
 
 /// "" when the record names the shorthand or the eight coefficients, not
 /// both, else the rule it breaks.

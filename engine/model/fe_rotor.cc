@@ -112,7 +112,7 @@ std::vector<double> Project(const BandMatrix& a, const Eigen::MatrixXd& phi) {
 // k_b, as Phi_u Phi_u^T at its node u. A table's first row (the rub analyses
 // refuse tables, preflight_supports.cc).
 void ProjectAnisotropy(const FiniteElementRotor& rotor, const FeMesh& mesh, const Eigen::MatrixXd& phi, ModalRotor& out) {
-  if (HasIsotropicSupports(rotor)) return;
+  if (HasIsotropicCoefficients(rotor)) return;
   const auto n = static_cast<size_t>(phi.cols());
   for (auto* m : {&out.forward_stiffness, &out.forward_damping, &out.backward_stiffness, &out.backward_damping})
     m->assign(n * n, 0.0);

@@ -74,7 +74,7 @@ class Supports final : public Contribution {
       }
     // Black's analysis on anisotropic supports solves the directional
     // receptance, which has real poles at an undamped mode.
-    if (s.analytic && !model::HasIsotropicSupports(fe)) {
+    if (s.analytic && c.rotor().Anisotropic()) {
       static const size_t zeta = model::ParameterIndex("rotor.damping_ratio");
       const model::ModalRotor& rotor = c.rotor();
       for (size_t i = 0; i < rotor.modes.size(); ++i)
