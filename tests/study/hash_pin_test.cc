@@ -44,6 +44,7 @@ const std::vector<std::string>& ShippedStudies() {
       "studies/two-disk-rotor.yaml",
       "studies/two-disk-unbalance.yaml",  // issue 21 (recorded when added)
       "studies/compressor.yaml",          // issue 21 (recorded when added)
+      "studies/compressor-seal-rub.yaml", // issue 22 (recorded when added)
       "studies/whip-onset-sensitivity.yaml",
       "studies/yu2002-rig.yaml",
       "studies/bench/analytic-100k.yaml",
