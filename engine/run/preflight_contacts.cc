@@ -5,6 +5,7 @@
 // start on one contact's analytic orbit.
 #include <fmt/format.h>
 
+#include "engine/model/bearing_coefficients.h"
 #include "engine/run/evaluate_case.h"
 #include "engine/run/preflight_contribution.h"
 #include "engine/transient/rub_system.h"
@@ -27,7 +28,8 @@ class SeveralContacts final : public Contribution {
     // The families' receptance matrix between contacts (receptance_matrix.h)
     // is the one-plane rotor's: on anisotropic supports it would answer for
     // another machine.
-    if (s.analytic && c.rotor().Anisotropic())
+    const auto* fe = c.built().rotor.As<model::FiniteElementRotor>();
+    if (s.analytic && fe && !model::HasIsotropicCoefficients(*fe))
       f.Refuse({s.file, plan.MarkOf(model::ParameterIndex("more_contacts")), "model.contacts",
                 fmt::format("lists {} contacts on anisotropic or cross-coupled supports: analyses.analytic's receptance "
                             "matrix between contacts holds isotropic supports only (one contact on these supports, or "

@@ -12,6 +12,7 @@
 // A support tabulated against speed must cover the modal analysis's speeds
 // (or hold its end rows: extrapolate: hold).
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -74,9 +75,15 @@ class Supports final : public Contribution {
       }
     // Black's analysis on anisotropic supports solves the directional
     // receptance, which has real poles at an undamped mode.
-    if (s.analytic && c.rotor().Anisotropic()) {
+    if (s.analytic && !model::HasIsotropicCoefficients(fe)) {
       static const size_t zeta = model::ParameterIndex("rotor.damping_ratio");
-      const model::ModalRotor& rotor = c.rotor();
+      const model::ModalRotor* reduced = nullptr;
+      try {
+        reduced = &c.rotor();
+      } catch (const std::invalid_argument&) {
+        return;  // the case fails when run, with this reason (plan says so)
+      }
+      const model::ModalRotor& rotor = *reduced;
       for (size_t i = 0; i < rotor.modes.size(); ++i)
         if (!(rotor.Damping(i, i) > 0)) {
           const std::string key = "model." + model::ModelParameters()[zeta].path;
