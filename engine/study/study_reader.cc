@@ -759,13 +759,16 @@ void ReadSettings(Reader& r, const YAML::Node& node, const std::string& prefix, 
 
 // One field of one record as a sweep axis: model.rotor.disks[0].mass. The
 // record's existence is checked once the whole file is read (CheckRecordAxes).
+// `shown` is the key as the study file wrote it when `key` is an internal
+// path (a later contact's model.contacts[1].law is model.more_contacts[0].law).
 void ReadRecordAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node,
-                    std::vector<SweepAxis>& axes) {
+                    std::vector<SweepAxis>& axes, const std::string& shown = {}) {
+  const std::string& written = shown.empty() ? key : shown;
   static const std::regex form(R"(model\.([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");
   std::smatch m;
   const auto index = std::regex_match(key, m, form) ? model::FindParameter(m[1].str()) : std::nullopt;
   if (!index || ModelParameters()[*index].kind != ParameterKind::kRecords) {
-    r.Error(key_node, key,
+    r.Error(key_node, written,
             "not a field of a list of records (such axes read model.rotor.sections[0].diameter, model.rotor.disks[1].mass, "
             "model.rotor.bearings[0].stiffness)");
     return;
@@ -777,23 +780,29 @@ void ReadRecordAxis(Reader& r, const std::string& key, const YAML::Node& key_nod
     for (const auto& f : spec.fields)
       if (!model::IsReaderWrittenField(spec, f.name)) names.emplace_back(f.name);
     const std::string near = NearestWord(m[3].str(), names);
-    r.Error(key_node, key,
+    r.Error(key_node, written,
             fmt::format("model.{} has no field '{}' ({})", spec.path, m[3].str(),
                         near.empty() ? "fields: " + fmt::format("{}", fmt::join(names, ", ")) : "did you mean '" + near + "'?"));
     return;
   }
   const double record = std::stod(m[2].str());
   if (record > 1e6) {
-    r.Error(key_node, key, fmt::format("index {} does not exist", m[2].str()));
+    r.Error(key_node, written, fmt::format("index {} does not exist", m[2].str()));
     return;
   }
   SweepAxis axis{*index, {}, MarkOf(key_node), static_cast<int>(record) * static_cast<int>(spec.fields.size()) + field,
                  key.substr(6), MarkOf(node)};
-  auto xs = r.NumberList(node, key);
+  if (!spec.fields[static_cast<size_t>(field)].words.empty()) {
+    r.Error(key_node, written,
+            fmt::format("a word field of a record is not a sweep axis ({}: {}): give one study per value",
+                        written.substr(written.find("].") + 2), fmt::format("{}", fmt::join(spec.fields[static_cast<size_t>(field)].words, ", "))));
+    return;
+  }
+  auto xs = r.NumberList(node, written);
   if (!xs) return;
   for (double x : *xs) {
     if (auto rule = model::CheckField(spec.fields[static_cast<size_t>(field)], x); !rule.empty()) {
-      r.Error(node, key, "sweep value " + rule);
+      r.Error(node, written, "sweep value " + rule);
       return;
     }
     axis.values.push_back(x);
@@ -946,7 +955,10 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
     const std::string path = ContactAxisPath(key, &why);
     if (path.empty()) return r.Error(key_node, key, why.empty() ? "not a field of a contact (e.g. model.contacts[1].clearance)" : why);
     const size_t before = axes.size();
-    ReadAxis(r, path, key_node, node, s, axes);
+    if (path.rfind("model.more_contacts", 0) == 0)
+      ReadRecordAxis(r, path, key_node, node, axes, key);
+    else
+      ReadAxis(r, path, key_node, node, s, axes);
     // A later contact's axis is named as written (its column contacts_1_clearance);
     // the first's is its shorthand key's.
     if (axes.size() > before && path.rfind("model.more_contacts", 0) == 0) axes.back().path = key.substr(6);
