@@ -1,6 +1,7 @@
 #include "engine/model/bearing_coefficients.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -27,7 +28,10 @@ SupportCoefficients Coefficients(const Bearing& b) {
 std::string CheckTableCovers(const Bearing& b, double rpm) {
   if (!b.table || b.table->hold) return {};
   const auto& x = b.table->speeds_rpm;
-  if (rpm >= x.front() && rpm <= x.back()) return {};
+  // A speed at a table's end may come back from rad/s a rounding below or
+  // above it (1000 rpm as 999.9999999999999): that is the end row.
+  const double slack = 1e-9 * std::max(std::abs(x.front()), std::abs(x.back()));
+  if (rpm >= x.front() - slack && rpm <= x.back() + slack) return {};
   return fmt::format("its table covers {:g} to {:g} rpm, not {:g} rpm: extend speeds_rpm or set extrapolate: hold",
                      x.front(), x.back(), rpm);
 }
@@ -36,6 +40,7 @@ SupportCoefficients CoefficientsAt(const Bearing& b, double rpm) {
   if (!b.table) return Coefficients(b);
   if (auto rule = CheckTableCovers(b, rpm); !rule.empty()) throw std::invalid_argument(rule);
   const Bearing::Table& t = *b.table;
+  if (!t.hold) rpm = std::clamp(rpm, t.speeds_rpm.front(), t.speeds_rpm.back());
   std::array<double, 10> v{};
   std::vector<double> column(t.values.size());
   for (size_t c = 0; c < v.size(); ++c) {

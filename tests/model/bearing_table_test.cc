@@ -2,6 +2,7 @@
 // interpolant (engine/model/pchip.h) against hand-worked values and its
 // shape rules, and a tabulated rotor's modes at a table speed against the
 // same rotor given that row's constants.
+#include <cmath>
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
@@ -86,6 +87,21 @@ TEST(BearingTable, RowsHoldAndRefusal) {
   EXPECT_DOUBLE_EQ(CoefficientsAt(hold, 500).k(0, 0), 0.8e6);
   EXPECT_DOUBLE_EQ(CoefficientsAt(hold, 9000).k(1, 1), 1.1e6);
   EXPECT_TRUE(CheckTableCovers(hold, 9000).empty());
+}
+
+// A table's end speed back from rad/s (the two-plane model's spin) is a
+// rounding off the end: still the end row, not a refusal (a modal speed of
+// 1000 rpm on a 1000-6000 rpm table failed its case).
+TEST(BearingTable, EndSpeedThroughRadiansPerSecondIsTheEndRow) {
+  const Bearing refuse = Tabulated(0, false);
+  const double two_pi = 6.283185307179586;
+  const double low = 1000 * two_pi / 60 * 60 / two_pi, high = 6000 * two_pi / 60 * 60 / two_pi;
+  EXPECT_TRUE(CheckTableCovers(refuse, std::nextafter(1000.0, 0.0)).empty());
+  EXPECT_TRUE(CheckTableCovers(refuse, std::nextafter(6000.0, 1e9)).empty());
+  EXPECT_DOUBLE_EQ(CoefficientsAt(refuse, low).k(0, 0), 0.8e6);
+  EXPECT_DOUBLE_EQ(CoefficientsAt(refuse, high).k(1, 1), 1.1e6);
+  EXPECT_EQ(CoefficientsAt(refuse, std::nextafter(1000.0, 0.0)).k(0, 1), 1e5);
+  EXPECT_FALSE(CheckTableCovers(refuse, 999.99).empty());
 }
 
 TEST(BearingTable, ModesAtATableSpeedAreThoseOfThatRowsConstants) {
