@@ -9,7 +9,8 @@
 // such a study is refused at the support's key. The analytic analysis on
 // anisotropic supports needs every kept mode damped
 // (analytic/directional_receptance.h).
-// A support tabulated against speed must cover the modal analysis's speeds
+// A support tabulated against speed must cover the modal analysis's and the
+// unbalance response's speeds
 // (or hold its end rows: extrapolate: hold).
 #include <algorithm>
 #include <stdexcept>
@@ -47,6 +48,14 @@ class Supports final : public Contribution {
               f.Refuse({s.file, plan.MarkOf(parameter), key,
                         fmt::format("entry {}: {} (analyses.modal.speeds_rpm)", i + 1, rule)},
                        key + "table");
+              break;
+            }
+        if (s.unbalance)
+          for (double rpm : s.unbalance->speeds_rpm)
+            if (auto rule = model::CheckTableCovers(b, rpm); !rule.empty()) {
+              f.Refuse({s.file, plan.MarkOf(parameter), key,
+                        fmt::format("entry {}: {} (analyses.unbalance.speeds_rpm)", i + 1, rule)},
+                       key + "table-unbalance");
               break;
             }
         if (s.statics && b.table) {
