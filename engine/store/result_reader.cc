@@ -78,7 +78,7 @@ int64_t ResultReader::SeveralAttractorRuns(const std::string& study) {
 
 ContactCounts ResultReader::TransientContact(const std::string& study) {
   Statement s(db_,
-              "SELECT count(*), coalesce(sum(t.regime NOT IN ('no_contact', 'failed')), 0)"
+              "SELECT coalesce(sum(t.regime IS NOT 'failed'), 0), coalesce(sum(t.regime NOT IN ('no_contact', 'failed')), 0)"
               " FROM transient t JOIN study_cases c USING (case_id) WHERE c.study = ?");
   s.Bind(1, std::string_view(study));
   ContactCounts out;

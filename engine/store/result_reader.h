@@ -18,7 +18,9 @@ namespace studyrun::store {
 
 /// Transient runs of a study and how many of them reached the stator.
 struct ContactCounts {
-  int64_t runs = 0, contact = 0;  ///< contact: regime neither no_contact nor failed
+  /// runs: those that did not fail (a diverged run is no sign that nothing
+  /// touched); contact: regime neither no_contact nor failed
+  int64_t runs = 0, contact = 0;
 };
 
 /// How a sweep.refine stands: the boundaries of the current plan, those

@@ -469,3 +469,39 @@ TEST_F(Answers, AStartThatIsNoneOfTheWordsIsRefusedWhereItIsWritten) {
 
 }  // namespace
 }  // namespace studyrun
+
+namespace studyrun {
+namespace {
+
+TEST_F(Answers, ADivergedRunIsNoSignThatNothingTouched) {
+  // Contact 2's clearance is 1e-6 m and the start puts it 4e4 clearances into
+  // its stator: the run fails (diverged), and the note that nothing reached
+  // the stator, with its advice to strike it, must not follow.
+  WriteFile(dir_ + "/dv.yaml", R"(study: dv
+model:
+  rotor:
+    type: uniform_beam
+    length: 12.04
+    diameter: 0.1778
+    density: 7833
+    youngs_modulus: 2.068e11
+    modes: 3
+    damping_ratio: 0.005
+  contacts:
+    - {location: 3.01, radius: 0.0889, clearance: 0.04445, friction: 0.25, stator: {mass: 139, stiffness: 3.361e6, damping: 216}}
+    - {location: 9.03, radius: 0.0889, clearance: 0.04445, friction: 0.25, stator: {mass: 139, stiffness: 3.361e6, damping: 216}}
+sweep:
+  grid:
+    model.contacts[1].clearance: [1e-6]
+analyses:
+  analytic: {max_frequency_hz: 20}
+  transient: {speeds_rpm: [360], duration_s: 1, settle_fraction: 0.5, initial: {eccentricity: 1.0005, precession_hz: -5}}
+)");
+  const auto r = RunStudyrun("run dv.yaml --db dv.db", dir_);
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_EQ(Count("dv.db", "SELECT count(*) FROM transient WHERE status = 'failed'"), 1);
+  EXPECT_EQ(r.output.find("reached contact"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace studyrun
