@@ -3,6 +3,10 @@
 // the transient handles every contact and refuses what it cannot run at a
 // later contact (TransientContactProblem), more contacts than it keeps, and a
 // start on one contact's analytic orbit.
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "engine/model/bearing_coefficients.h"
@@ -52,13 +56,42 @@ class SeveralContacts final : public Contribution {
         f.Refuse({s.file, plan.MarkOf(more), fmt::format("model.contacts[{}].stator", k),
                   fmt::format("analyses.transient: {}{}", problem, plan.CaseContext(c.index(), c.case_values()))},
                  fmt::format("transient contact {}", k));
-    if (CaseTransientConfig(s, c.case_values()).initial_from_analytic)
+    const transient::TransientConfig config = CaseTransientConfig(s, c.case_values());
+    if (!config.initial_from_analytic) StartInsideALaterContact(plan, c, config, sites, f);
+    if (config.initial_from_analytic)
       f.Refuse({s.file, s.SettingMark("analyses.transient.initial.from"), "analyses.transient.initial.from",
                 fmt::format("analytic starts on one contact's analytic orbit; the model lists {} contacts, whose "
                             "forces on a common orbit the one-contact analytic model does not give: start as default "
                             "(initial.eccentricity, precession_hz, impact_velocity)",
                             sites.size())},
                "transient initial.from");
+  }
+
+  // The start sets contact 1 at initial.eccentricity times its clearance;
+  // every other contact sits where the starting mode puts it. A later contact
+  // with a far smaller clearance would start deep inside its stator, and the
+  // run would fail as a divergence: refused, with what to change.
+  static void StartInsideALaterContact(const study::Plan& plan, const CaseView& c, const transient::TransientConfig& t,
+                                       const std::vector<model::ContactSite>& sites, Findings& f) {
+    const study::Study& s = plan.study();
+    std::optional<transient::RubSystem> system;
+    try {
+      system.emplace(transient::MakeRubModel(c.built(), c.rotor()), transient::SpeedSchedule{});
+    } catch (const std::invalid_argument&) {
+      return;  // the case fails when run, with this reason
+    }
+    const transient::State y =
+        system->InitialState(t.initial_eccentricity, t.initial_precession_hz, t.initial_impact_velocity.value_or(0));
+    for (size_t k = 1; k < sites.size(); ++k) {
+      const double depth = system->ContactAt(y, static_cast<int>(k)).penetration / sites[k].contact.clearance;
+      if (!(depth > 1)) continue;
+      f.Refuse({s.file, s.SettingMark("analyses.transient.initial.eccentricity"), "analyses.transient.initial.eccentricity",
+                fmt::format("the start sets contact 1 at {:g} of its clearance, which puts contact {} {:.3g} of its "
+                            "clearances into its stator (the starting mode moves it that far): give contact {} a larger "
+                            "clearance (model.contacts[{}].clearance) or start with a smaller initial.eccentricity{}",
+                            t.initial_eccentricity, k + 1, depth, k + 1, k, plan.CaseContext(c.index(), c.case_values()))},
+               fmt::format("transient start {}", k));
+    }
   }
 };
 
