@@ -44,6 +44,10 @@ inline const Field kModes{"", Rule::Between(0, false, 64, true), "number n of be
 inline const Field kDampingRatio{"", Rule::Between(0, true, 1, false),
                                  "modal damping ratio zeta_i (underdamped: < 1): one value for every mode, or a list of n",
                                  0.0};
+// A rotor's radius at a rub: (0, 100 m] (the largest hydro-generator rotors
+// are about 10 m across; 1e300 would make the rolling precession omega r / C_r
+// unbounded and a transient crawl).
+inline constexpr Rule kRadiusRule = Rule::Between(0, false, 100, true);
 inline const Field kContactLocation{"m", Rule::kPositive, "contact location b, from one end (z = 0), on the rotor"};
 inline const Field kImbalanceLocation{"m", Rule::kPositive,
                                       "axial location of the imbalance (default: the contact location)", {}, true,
@@ -282,7 +286,7 @@ struct Rotor : KindAccess<Rotor> {
                  {"", Rule::kAny,
                   "rotor model: jeffcott (point mass), uniform_beam (pinned-pinned Euler beam) or finite_element (shaft "
                   "sections, disks, bearings)"});
-    a->Visit("radius", &radius, {"m", Rule::kPositive, "rotor radius r at the rub"});
+    a->Visit("radius", &radius, {"m", fields::kRadiusRule, "rotor radius r at the rub"});
     a->Visit("imbalance", &imbalance, {"kg m", Rule::kNonNegative, "imbalance m*a (0 = balanced)", 0.0});
     a->Visit("polar_inertia", &polar_inertia,
              {"kg m^2", Rule::kNonNegative, "polar moment of inertia for a free spin (0 = speed imposed)", 0.0});
@@ -475,7 +479,7 @@ struct ContactRecord {
   template <class Archive>
   void Serialize(Archive* a) {
     a->Visit("location", &location, {"m", Rule::kNonNegative, "contact location b on the rotor"});
-    a->Visit("radius", &radius, {"m", Rule::kPositive, "rotor radius r at this contact"});
+    a->Visit("radius", &radius, {"m", fields::kRadiusRule, "rotor radius r at this contact"});
     a->Visit("clearance", &clearance, {"m", Rule::kPositive, "radial clearance C_r"});
     a->Visit("friction", &friction, {"", Rule::kNonNegative, "Coulomb friction factor mu"});
     a->VisitWordIndex("law", &law, Words<ContactLaw>::kList,
