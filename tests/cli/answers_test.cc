@@ -474,28 +474,26 @@ namespace studyrun {
 namespace {
 
 TEST_F(Answers, ADivergedRunIsNoSignThatNothingTouched) {
-  // Contact 2's clearance is 1e-6 m and the start puts it 4e4 clearances into
-  // its stator: the run fails (diverged), and the note that nothing reached
-  // the stator, with its advice to strike it, must not follow.
+  // Bearings whose cross-coupling (kxy = -kyx = 20 times their direct
+  // stiffness) destabilises the rotor: the run fails (diverged), and the note
+  // that nothing reached the stator, with its advice to strike it, must not
+  // follow. (A start deep inside a later contact, the other way a run
+  // diverged at once, is refused by plan: contacts-start-inside-a-later-contact.yaml.)
   WriteFile(dir_ + "/dv.yaml", R"(study: dv
 model:
   rotor:
-    type: uniform_beam
-    length: 12.04
-    diameter: 0.1778
-    density: 7833
-    youngs_modulus: 2.068e11
-    modes: 3
-    damping_ratio: 0.005
+    type: finite_element
+    material: {density: 7850, youngs_modulus: 2.0e11, poisson_ratio: 0.3}
+    sections: [{length: 1.0, diameter: 0.05, elements: 10}]
+    bearings:
+      - {location: 0.0, kxx: 1.0e7, kyy: 1.0e7, kxy: 2.0e8, kyx: -2.0e8, cxx: 10, cyy: 10}
+      - {location: 1.0, kxx: 1.0e7, kyy: 1.0e7, kxy: 2.0e8, kyx: -2.0e8, cxx: 10, cyy: 10}
+    modes: 4
+    damping_ratio: 0.001
   contacts:
-    - {location: 3.01, radius: 0.0889, clearance: 0.04445, friction: 0.25, stator: {mass: 139, stiffness: 3.361e6, damping: 216}}
-    - {location: 9.03, radius: 0.0889, clearance: 0.04445, friction: 0.25, stator: {mass: 139, stiffness: 3.361e6, damping: 216}}
-sweep:
-  grid:
-    model.contacts[1].clearance: [1e-6]
+    - {location: 0.5, radius: 0.025, clearance: 2.0e-4, friction: 0.3, stator: {mass: 2, stiffness: 1.0e6, damping: 50}}
 analyses:
-  analytic: {max_frequency_hz: 20}
-  transient: {speeds_rpm: [360], duration_s: 1, settle_fraction: 0.5, initial: {eccentricity: 1.0005, precession_hz: -5}}
+  transient: {speeds_rpm: [3000], duration_s: 0.5}
 )");
   const auto r = RunStudyrun("run dv.yaml --db dv.db", dir_);
   ASSERT_EQ(r.exit_code, 1) << r.output;
