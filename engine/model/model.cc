@@ -303,7 +303,7 @@ std::vector<ParameterIssue> ValidateParameters(const ParameterSet& values) {
   }
   if (fe) CheckFiniteElementRotor(values, issues);
   CheckStator(typed.stator, issues);
-  CheckMoreContacts(typed, ParameterIndex("more_contacts"), issues);
+  CheckMoreContacts(typed, ParameterIndex(kMoreContacts), issues);
   if (beam || fe) {
     const double modes = Real(values, I().rotor_modes);
     const auto& zeta = values[I().rotor_damping_ratio];

@@ -55,8 +55,7 @@ std::string ContactRows(const ParameterSpec& spec) {
       "shorthand (model.rotor.contact_location, model.rotor.radius, model.contact, model.stator: any stator type), each "
       "later one has the keys below and a point_mass, rotor_only or seal stator |\n";
   for (const auto& f : spec.fields) {
-    const std::string name(f.name);
-    const std::string key = name.rfind("stator_", 0) == 0 ? "stator." + name.substr(7) : name;
+    const std::string key = ContactEntryKey(f.name);
     const std::string fallback = !f.fallback ? "required"
                                  : f.words.empty() ? fmt::format("{:g}", *f.fallback)
                                                    : std::string(f.words[static_cast<size_t>(*f.fallback)]);
@@ -75,7 +74,7 @@ std::string ReadmeParameterTable() {
   for (size_t p : FormOrder()) {
     const ParameterSpec& spec = ModelParameters()[p];
     const std::string applies = AppliesText(spec);
-    if (spec.path == "more_contacts") {
+    if (spec.path == kMoreContacts) {
       out += ContactRows(spec);
       continue;
     }
@@ -269,7 +268,7 @@ std::string GroupSchema(const std::string& prefix, int indent) {
     const std::string name = rest.substr(0, rest.find('.'));
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) continue;
     seen.push_back(name);
-    if (name == "more_contacts") {
+    if (name == kMoreContacts) {
       properties.Add("contacts", ContactsSchema(spec, properties.inner()));
       continue;
     }

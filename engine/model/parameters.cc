@@ -283,7 +283,17 @@ size_t ParameterIndex(std::string_view path) {
 }
 
 std::string StudyKey(const ParameterSpec& spec) {
-  return spec.path == "more_contacts" ? "model.contacts" : "model." + spec.path;
+  return spec.path == kMoreContacts ? "model.contacts" : "model." + spec.path;
+}
+
+std::string ContactEntryKey(std::string_view field) {
+  constexpr std::string_view kStator = "stator_";
+  return field.substr(0, kStator.size()) == kStator ? "stator." + std::string(field.substr(kStator.size())) : std::string(field);
+}
+
+std::string ContactRecordField(std::string_view key) {
+  constexpr std::string_view kStator = "stator.";
+  return key.substr(0, kStator.size()) == kStator ? "stator_" + std::string(key.substr(kStator.size())) : std::string(key);
 }
 
 std::string ColumnName(const ParameterSpec& spec) { return ColumnName(spec.path); }

@@ -121,9 +121,19 @@ std::optional<size_t> FindParameter(std::string_view path);
 /// (a programming error, not an input error).
 size_t ParameterIndex(std::string_view path);
 
+/// The path of the records of the contacts after the first (model.h,
+/// ContactRecord), which a study writes as model.contacts.
+inline constexpr std::string_view kMoreContacts = "more_contacts";
+
 /// The key a study file writes for a parameter: "model." + its path, but
 /// "model.contacts" for more_contacts (written from that list).
 std::string StudyKey(const ParameterSpec& spec);
+
+/// A contact record's field as a key of its model.contacts entry: its
+/// stator's fields are flat in the record (stator_mass is stator.mass).
+std::string ContactEntryKey(std::string_view field);
+/// The inverse: an entry's key (stator.mass) as its record's field.
+std::string ContactRecordField(std::string_view key);
 
 /// SQL column name of a parameter: path with '.' replaced by '_'
 /// (rotor.material.density -> rotor_material_density).

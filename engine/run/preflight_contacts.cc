@@ -34,7 +34,7 @@ class SeveralContacts final : public Contribution {
     // another machine.
     const auto* fe = c.built().rotor.As<model::FiniteElementRotor>();
     if (s.analytic && fe && !model::HasIsotropicCoefficients(*fe))
-      f.Refuse({s.file, plan.MarkOf(model::ParameterIndex("more_contacts")), "model.contacts",
+      f.Refuse({s.file, plan.MarkOf(model::ParameterIndex(model::kMoreContacts)), "model.contacts",
                 fmt::format("lists {} contacts on anisotropic or cross-coupled supports: analyses.analytic's receptance "
                             "matrix between contacts holds isotropic supports only (one contact on these supports, or "
                             "analyses.transient, which holds both)",
@@ -44,7 +44,7 @@ class SeveralContacts final : public Contribution {
 
  private:
   static void Transient(const study::Plan& plan, const CaseView& c, Findings& f) {
-    static const size_t more = model::ParameterIndex("more_contacts");
+    static const size_t more = model::ParameterIndex(model::kMoreContacts);
     const study::Study& s = plan.study();
     const auto& sites = model::ContactSites(c.built());
     if (sites.size() > static_cast<size_t>(transient::kMaxContacts))

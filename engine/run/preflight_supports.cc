@@ -24,6 +24,15 @@ namespace studyrun::run::preflight {
 
 namespace {
 
+// The rub analyses a study asks for: "analyses.analytic, analyses.transient",
+// one of them, or "".
+std::string RubAnalyses(const study::Study& s) {
+  std::string out;
+  for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
+    if (on) out += (out.empty() ? "analyses." : ", analyses.") + std::string(name);
+  return out;
+}
+
 class Supports final : public Contribution {
  public:
   size_t Cases(const study::Plan& plan) const override {
@@ -69,9 +78,7 @@ class Supports final : public Contribution {
         }
         if (model::IsIsotropic(b) || !b.table) continue;
         // The rub analyses hold constant anisotropic coefficients, not a table.
-        std::string readers;
-        for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
-          if (on) readers += (readers.empty() ? "analyses." : ", analyses.") + std::string(name);
+        const std::string readers = RubAnalyses(s);
         if (readers.empty()) continue;
         const bool one = readers.find(',') == std::string::npos;
         f.Refuse({s.file, plan.MarkOf(parameter), key,
@@ -113,9 +120,7 @@ class Supports final : public Contribution {
     const study::Study& s = plan.study();
     for (size_t i = 0; i < fe.bearings.size(); ++i) {
       if (!fe.bearings[i].HasPedestal()) continue;
-      std::string readers;
-      for (const auto& [on, name] : {std::pair{s.analytic.has_value(), "analytic"}, std::pair{s.transient.has_value(), "transient"}})
-        if (on) readers += (readers.empty() ? "analyses." : ", analyses.") + std::string(name);
+      const std::string readers = RubAnalyses(s);
       if (readers.empty()) return;
       const std::string key = "model." + model::ModelParameters()[parameter].path;
       f.Refuse({s.file, plan.MarkOf(parameter), key,

@@ -54,8 +54,8 @@ std::optional<RecordAxisColumn> RecordAxisOf(const std::string& path) {
   static const std::regex contact(R"(contacts\[([0-9]+)\]\.([a-z_]+)(\.([a-z_]+))?)");
   std::smatch m;
   if (std::regex_match(path, m, contact) && std::stoi(m[1].str()) > 0) {
-    const std::string field = m[4].matched ? m[2].str() + "_" + m[4].str() : m[2].str();
-    return RecordAxisColumn{model::ColumnName(path), "model." + path, "more_contacts",
+    const std::string field = model::ContactRecordField(m[4].matched ? m[2].str() + "." + m[4].str() : m[2].str());
+    return RecordAxisColumn{model::ColumnName(path), "model." + path, std::string(model::kMoreContacts),
                             fmt::format("$[{}].{}", std::stoi(m[1].str()) - 1, field)};
   }
   static const std::regex form(R"(([a-z_.]+)\[([0-9]+)\]\.([a-z_]+))");

@@ -499,7 +499,7 @@ void ReadFirstContact(Reader& r, const YAML::Node& entry, Study& s) {
 // A later entry of model.contacts: one record of model.more_contacts
 // (model.h, ContactRecord), its words as their index, its stator flat.
 std::optional<std::vector<double>> ReadMoreContact(Reader& r, const YAML::Node& entry, const std::string& where) {
-  const ParameterSpec& spec = ModelParameters()[model::ParameterIndex("more_contacts")];
+  const ParameterSpec& spec = ModelParameters()[model::ParameterIndex(model::kMoreContacts)];
   std::vector<std::optional<double>> fields(spec.fields.size());
   for (size_t f = 0; f < spec.fields.size(); ++f) fields[f] = spec.fields[f].fallback;
   bool ok = true;
@@ -547,14 +547,13 @@ std::optional<std::vector<double>> ReadMoreContact(Reader& r, const YAML::Node& 
         ok = false;
         return r.Error(x, where + ".stator." + k, "applies to stator type point_mass, seal, not rotor_only");
       }
-      put(k == "type" ? "stator_type" : "stator_" + k, x, where + ".stator." + k);
+      put(model::ContactRecordField("stator." + k), x, where + ".stator." + k);
     });
   });
   for (size_t f = 0; f < spec.fields.size(); ++f)
     if (!fields[f] && ok) {
       ok = false;
-      const std::string name(spec.fields[f].name);
-      r.Error(entry, where + "." + (name.rfind("stator_", 0) == 0 ? "stator." + name.substr(7) : name), "is required");
+      r.Error(entry, where + "." + model::ContactEntryKey(spec.fields[f].name), "is required");
     }
   if (!ok) return std::nullopt;
   std::vector<double> flat;
@@ -583,7 +582,7 @@ void ReadContacts(Reader& r, const YAML::Node& key_node, const YAML::Node& list,
     if (record) flat.insert(flat.end(), record->begin(), record->end());
   }
   if (!ok) return;
-  const size_t index = model::ParameterIndex("more_contacts");
+  const size_t index = model::ParameterIndex(model::kMoreContacts);
   s.base[index] = flat;
   s.base_marks[index] = MarkOf(key_node);
 }
@@ -826,7 +825,7 @@ void CheckRecordAxes(Reader& r, const Study& s) {
                 fmt::format("model.{} holds a table against speed: its entries are not swept one by one (give a study "
                             "per table, or the coefficients as constants)",
                             ModelParameters()[axis.parameter].path));
-      else if (static_cast<size_t>(axis.element) >= records * fields && ModelParameters()[axis.parameter].path == "more_contacts")
+      else if (static_cast<size_t>(axis.element) >= records * fields && ModelParameters()[axis.parameter].path == model::kMoreContacts)
         r.Error(axis.mark, "model." + axis.path,
                 fmt::format("model.contacts lists {} entr{}: index {} does not exist (indices start at 0)", records + 1,
                             records == 0 ? "y" : "ies", static_cast<size_t>(axis.element) / fields + 1));
@@ -945,7 +944,7 @@ std::string ContactAxisPath(const std::string& key, std::string* field_error) {
     if (field == "radius") return "model.rotor.radius";
     return "model.contact." + field;
   }
-  return fmt::format("model.more_contacts[{}].{}", k - 1, stator ? "stator_" + sub : field);
+  return fmt::format("model.{}[{}].{}", model::kMoreContacts, k - 1, model::ContactRecordField(stator ? "stator." + sub : field));
 }
 
 void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, const YAML::Node& node, Study& s,
@@ -975,7 +974,7 @@ void ReadAxis(Reader& r, const std::string& key, const YAML::Node& key_node, con
   if (key.rfind("model.", 0) != 0 || !model::FindParameter(key.substr(6))) {
     std::vector<std::string> paths;
     for (const auto& spec : ModelParameters())
-      if (spec.path != "more_contacts") paths.push_back("model." + std::string(spec.path));
+      if (spec.path != model::kMoreContacts) paths.push_back("model." + std::string(spec.path));
     const std::string near = NearestWord(key, paths);
     r.Error(key_node, key,
             fmt::format("not a model parameter{}", near.empty() ? " (an axis is a key path such as model.rotor.modes)"
